@@ -199,7 +199,7 @@ cross:
 endif
 
 # --- the main job ------------------------------------------------------------------------
-RUN_CMD ?= $(PEDALSIM) sim --model track --table builtin && $(PEDALSIM) plot --table builtin:track --out $(BUILD)/figures
+RUN_CMD ?= $(PEDALSIM) sim --model track --table builtin && $(PEDALSIM) plot --table builtin:track --table builtin:ergometer --out $(BUILD)/figures
 run: $(PEDALSIM) $(RUN_DEPS)
 	$(Q)$(RUN_CMD)
 
