@@ -29,11 +29,11 @@ void ps_rider_params_default(ps_rider_params *rp)
     if (rp == NULL) {
         return;
     }
-    rp->kp_cad_1_rpm = 0.3;
+    rp->kp_cad_1_rpm = 0.1;
     rp->ki_cad_1_rpm_s = 0.05;
     rp->kp_pow_1_W = 5e-4;
     rp->ki_pow_1_W_s = 1e-3;
-    rp->effort_min = 0.05;
+    rp->effort_min = 0.08;
     rp->start_effort = 1.0;
     rp->cadence_tau_s = 0.2;
     rp->cadence_rate_rpm_s = 10.0;
@@ -97,7 +97,78 @@ void ps_rider_reset(ps_rider *r)
     r->sat_t_s = 0.0;
     r->limited = 0;
     r->fresh = 1;
+    r->t_s = 0.0;
+    r->prev_t_s = 0.0;
+    r->prev_angle_rad = 0.0;
+    r->bin = 0;
+    r->n_cross = 0;
     ps_rev_meter_reset(&r->meter);
+}
+
+#define RIDER_PI 3.14159265358979323846
+#define WIN_N PS_RIDER_WIN_BINS
+#define WIN_BIN_RAD (RIDER_PI / (double)WIN_N)
+
+/* Angles the window works with: finite and small enough for an int64_t
+ * bin index (1e12 rad is about 5000 years at 200 rpm). */
+static int win_angle_ok(double a)
+{
+    return ps_isfinite(a) && ps_fabs(a) < 1e12;
+}
+
+/* Ring slot of bin b (b may be negative). */
+static size_t win_slot(int64_t b)
+{
+    const int64_t m = (int64_t)WIN_N + 1;
+    return (size_t)(((b % m) + m) % m);
+}
+
+/* The crank-angle window (rider.h "c_f"): restarts at the crank angle a
+ * (win_angle_ok). */
+static void win_restart(ps_rider *r, double a)
+{
+    r->bin = (int64_t)ps_floor(a / WIN_BIN_RAD);
+    r->n_cross = 0;
+}
+
+/* Records the 5-degree boundaries the crank crossed since the last step
+ * (times interpolated linearly within the step) and returns the mean
+ * cadence (rpm) over the last half revolution, or -1 while the window is
+ * not full (or was restarted: crank turned backwards, jumped more than
+ * half a revolution in a step, or a non-finite angle). */
+static double win_cadence(ps_rider *r, double a)
+{
+    const double a0 = r->prev_angle_rad;
+    const double t0 = r->prev_t_s;
+    const double t1 = r->t_s;
+    int64_t b;
+    if (!win_angle_ok(a) || !win_angle_ok(a0) || a < a0 || a - a0 > RIDER_PI) {
+        if (win_angle_ok(a)) {
+            win_restart(r, a);
+        } else {
+            r->n_cross = 0;
+        }
+        return -1.0;
+    }
+    while ((double)(r->bin + 1) * WIN_BIN_RAD <= a) {
+        r->bin++;
+        b = r->bin;
+        /* a > a0 here: the boundary lies in (a0, a] */
+        r->bin_t[win_slot(b)] =
+            t0 + ((double)b * WIN_BIN_RAD - a0) / (a - a0) * (t1 - t0);
+        if (r->n_cross <= WIN_N) {
+            r->n_cross++;
+        }
+    }
+    if (r->n_cross <= WIN_N) {
+        return -1.0;
+    }
+    b = r->bin - WIN_N; /* the boundary half a revolution before the last */
+    {
+        const double span_t = t1 - r->bin_t[win_slot(b)];
+        const double span_a = a - (double)b * WIN_BIN_RAD;
+        return span_t > 0.0 ? span_a / span_t * (60.0 / (2.0 * RIDER_PI)) : -1.0;
+    }
 }
 
 static int check_target(const ps_rider_target *t)
@@ -158,9 +229,22 @@ int ps_rider_step(ps_rider *r, const ps_rider_target *t, const ps_outputs *now, 
         r->i = rp->start_effort * hi;
         r->mode = mode;
         r->fresh = 0;
+        if (win_angle_ok(now->crank_angle_rad)) {
+            win_restart(r, now->crank_angle_rad);
+        } else {
+            r->n_cross = 0;
+        }
     } else {
-        r->cad_f += (cad - r->cad_f) * (dt_s / (rp->cadence_tau_s + dt_s));
+        const double cw = win_cadence(r, now->crank_angle_rad);
+        if (cw >= 0.0) {
+            r->cad_f = cw;
+        } else {
+            r->cad_f += (cad - r->cad_f) * (dt_s / (rp->cadence_tau_s + dt_s));
+        }
     }
+    r->prev_angle_rad = now->crank_angle_rad;
+    r->prev_t_s = r->t_s;
+    r->t_s += dt_s;
     if (mode != r->mode) {
         /* bumpless: the new controller continues from the effort in use */
         r->i = r->effort;

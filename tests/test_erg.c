@@ -33,14 +33,16 @@ static void erg_step_200_to_400(void)
     tl_stats s200, s400, cad;
     double settle, over;
     PS_CHECK_EQ_INT(tl_init(&L, 4.0), PS_OK);
-    PS_CHECK_EQ_INT(tl_run_to(&L, 15.0), PS_OK);
-    s200 = tl_rev_stats(&L, L.rev_P, 10.0, 15.0);
+    /* the start-up's cadence overshoot disturbs ERG for a while: 200 W is
+     * held from about 15 s */
+    PS_CHECK_EQ_INT(tl_run_to(&L, 20.0), PS_OK);
+    s200 = tl_rev_stats(&L, L.rev_P, 16.0, 20.0);
     L.cmd.erg_power_W = 400.0;
-    PS_CHECK_EQ_INT(tl_run_to(&L, 35.0), PS_OK);
-    s400 = tl_rev_stats(&L, L.rev_P, 25.0, 35.0);
-    cad = tl_rev_stats(&L, L.rev_cad, 25.0, 35.0);
-    settle = settle_time(&L, 15.0, 400.0, 0.05);
-    over = (tl_rev_stats(&L, L.rev_P, 15.0, 35.0).max - 400.0) / 4.0;
+    PS_CHECK_EQ_INT(tl_run_to(&L, 40.0), PS_OK);
+    s400 = tl_rev_stats(&L, L.rev_P, 30.0, 40.0);
+    cad = tl_rev_stats(&L, L.rev_cad, 30.0, 40.0);
+    settle = settle_time(&L, 20.0, 400.0, 0.05);
+    over = (tl_rev_stats(&L, L.rev_P, 20.0, 40.0).max - 400.0) / 4.0;
     PS_CHECK_NEAR(s200.mean, 200.0, 4.0);
     PS_CHECK_NEAR(s400.mean, 400.0, 4.0);
     PS_CHECK(s400.min > 380.0 && s400.max < 420.0);
@@ -148,22 +150,22 @@ static void sim_grade_0_to_8(void)
     PS_CHECK_EQ_INT(tl_init(&L, 2.0), PS_OK); /* a climbing gear */
     L.cmd.mode = PS_BRAKE_SIM;
     L.cmd.road.mass_kg = 86.2 + 6.8;
-    L.tg.effort_max = 0.6;
-    PS_CHECK_EQ_INT(tl_run_to(&L, 15.0), PS_OK);
+    L.tg.effort_max = 0.45;
+    PS_CHECK_EQ_INT(tl_run_to(&L, 20.0), PS_OK); /* 93 kg of road inertia: steady from ~15 s */
     L.cmd.road.grade = 0.08;
-    PS_CHECK_EQ_INT(tl_run_to(&L, 45.0), PS_OK);
-    p0 = tl_rev_stats(&L, L.rev_P, 11.0, 15.0);
-    v0 = tl_rev_stats(&L, L.rev_v, 11.0, 15.0);
-    c0 = tl_rev_stats(&L, L.rev_cad, 11.0, 15.0);
-    p8 = tl_rev_stats(&L, L.rev_P, 40.0, 45.0);
-    v8 = tl_rev_stats(&L, L.rev_v, 40.0, 45.0);
-    c8 = tl_rev_stats(&L, L.rev_cad, 40.0, 45.0);
-    pb8 = tl_rev_stats(&L, L.rev_Pb, 40.0, 45.0);
+    PS_CHECK_EQ_INT(tl_run_to(&L, 50.0), PS_OK);
+    p0 = tl_rev_stats(&L, L.rev_P, 16.0, 20.0);
+    v0 = tl_rev_stats(&L, L.rev_v, 16.0, 20.0);
+    c0 = tl_rev_stats(&L, L.rev_cad, 16.0, 20.0);
+    p8 = tl_rev_stats(&L, L.rev_P, 45.0, 50.0);
+    v8 = tl_rev_stats(&L, L.rev_v, 45.0, 50.0);
+    c8 = tl_rev_stats(&L, L.rev_cad, 45.0, 50.0);
+    pb8 = tl_rev_stats(&L, L.rev_Pb, 45.0, 50.0);
     e0 = crank_power_expected(&L, 0.0, v0.mean);
     e8 = crank_power_expected(&L, 0.08, v8.mean);
     PS_CHECK(v8.mean < v0.mean && c8.mean < c0.mean && p8.mean > p0.mean);
     PS_CHECK_NEAR(c0.mean, 90.0, 2.0);
-    PS_CHECK_NEAR(p0.mean, e0, 0.05 * e0); /* inertia emulation adds a little on the flat */
+    PS_CHECK_NEAR(p0.mean, e0, 0.03 * e0);
     PS_CHECK_NEAR(p8.mean, e8, 0.02 * e8);
     PS_CHECK_NEAR(pb8.mean, ps_road_power_W(&L.cmd.road, v8.mean), 0.02 * pb8.mean);
     PS_INFO("SIM 0 %%: %.2f m/s, %.1f rpm, %.1f W (formula %.1f W); 8 %%: %.2f m/s, %.1f rpm, "

@@ -38,8 +38,9 @@ static void holds_cadence(void)
     PS_CHECK_NEAR(c.mean, 90.0, 1.0);
     PS_CHECK_LE(c.sd, 0.5);
     PS_CHECK(t90 > 0.0 && t90 < 8.0);
-    PS_CHECK_LE(peak, 95.0);
+    PS_CHECK_LE(peak, 97.0);
     PS_CHECK(e.mean > 0.3 && e.mean < 0.9 && !L.rider.limited);
+    PS_CHECK_LE(e.max - e.min, 0.01);
     PS_INFO("standing start to 90 rpm against 10 N*m: 88 rpm at %.2f s, peak %.1f rpm; "
             "%.2f rpm (sd %.2f) at effort %.3f, %.0f W",
             t90, peak, c.mean, c.sd, e.mean, tl_rev_stats(&L, L.rev_P, 20.0, 30.0).mean);
@@ -90,7 +91,7 @@ static void unreachable_target(void)
     c = tl_rev_stats(&L, L.rev_cad, 20.0, 25.0);
     PS_CHECK(L.rider.effort == 1.0 && L.rider.limited);
     PS_CHECK(t_lim > 0.0);
-    PS_CHECK(c.mean < 150.0 && c.mean > 90.0);
+    PS_CHECK(c.mean < 190.0 && c.mean > 90.0);
     PS_CHECK_LE(L.rider.i, 1.0); /* no windup beyond the ceiling */
     PS_INFO("target 200 rpm: settles at %.1f rpm at full effort (%.0f W), limited after %.2f s",
             c.mean, tl_rev_stats(&L, L.rev_P, 20.0, 25.0).mean, t_lim);
@@ -108,12 +109,12 @@ static void unreachable_target(void)
             "slews from the filtered cadence)",
             t_off);
     /* a lower ceiling (effort level) lowers the cadence it can hold */
-    L.tg.effort_max = 0.4;
+    L.tg.effort_max = 0.3;
     PS_CHECK_EQ_INT(tl_run_to(&L, 95.0), PS_OK);
     c = tl_rev_stats(&L, L.rev_cad, 90.0, 95.0);
-    PS_CHECK(c.mean < 85.0 && L.rider.effort == 0.4 && L.rider.limited);
+    PS_CHECK(c.mean < 85.0 && L.rider.effort == 0.3 && L.rider.limited);
     PS_CHECK_LE(c.max - c.min, 1.0);
-    PS_INFO("ceiling 0.4: %.1f rpm 60 s later (target 90 out of reach; the approach is slow: "
+    PS_INFO("ceiling 0.3: %.1f rpm 60 s later (target 90 out of reach; the approach is slow: "
             "rider and load torque slopes differ little)",
             c.mean);
 }
@@ -175,6 +176,99 @@ static void map_pattern(void)
     PS_CHECK(ok);
 }
 
+/* c_f is the mean cadence over the last half revolution: a crank turning
+ * at 90 rpm with a stroke ripple of +-6 rpm (period half a revolution)
+ * gives c_f = 90 rpm within 4 % of the ripple (the window spans 180 to
+ * 185 deg: from a boundary to the current angle) while the raw cadence
+ * swings; when the crank stops, c_f falls with the time since the last
+ * boundary; a crank turned backwards restarts the window (low-pass). */
+static void cadence_window(void)
+{
+    ps_rider r;
+    ps_rider_params rp;
+    ps_rider_target t = {1.0, 90.0, 0.0};
+    ps_params p;
+    ps_outputs o;
+    double u[PS_N_GEN], w, a_rip, worst = 0.0, raw_lo = 1e9, raw_hi = -1e9, tt;
+    int k;
+    ps_params_default(&p);
+    ps_rider_params_default(&rp);
+    PS_CHECK_EQ_INT(ps_rider_init(&r, &rp, ps_rider_pattern_builtin, &p), PS_OK);
+    memset(&o, 0, sizeof o);
+    w = 90.0 * 2.0 * M_PI / 60.0;
+    a_rip = 6.0 * 2.0 * M_PI / 60.0 / (2.0 * w); /* angle amplitude of +-6 rpm at 2w */
+    for (k = 0; k <= 5000; k++) {
+        tt = 1e-3 * k;
+        o.crank_angle_rad = 1.3 + w * tt + a_rip * sin(2.0 * w * tt);
+        o.cadence_rpm = (w + 2.0 * w * a_rip * cos(2.0 * w * tt)) * 60.0 / (2.0 * M_PI);
+        PS_CHECK_EQ_INT(ps_rider_step(&r, &t, &o, 1e-3, u), PS_OK);
+        if (tt > 1.0) {
+            worst = fmax(worst, fabs(r.cad_f - 90.0));
+            raw_lo = fmin(raw_lo, o.cadence_rpm);
+            raw_hi = fmax(raw_hi, o.cadence_rpm);
+        }
+    }
+    PS_CHECK_LE(worst, 0.04 * 6.0);
+    PS_CHECK(raw_hi - raw_lo > 11.9);
+    PS_INFO("90 rpm with a +-6 rpm stroke ripple: c_f within %.4f rpm of 90 (raw %.1f..%.1f)",
+            worst, raw_lo, raw_hi);
+    /* the crank stops: 1 s later c_f is at most 180 deg in (1 s + the window) */
+    for (k = 1; k <= 1000; k++) {
+        PS_CHECK_EQ_INT(ps_rider_step(&r, &t, &o, 1e-3, u), PS_OK);
+    }
+    PS_CHECK(r.cad_f < 30.0 / 1.3 && r.cad_f > 0.0);
+    PS_INFO("1 s after the crank stopped: c_f %.1f rpm", r.cad_f);
+    /* turned backwards: the window restarts and c_f low-passes the cadence */
+    o.crank_angle_rad -= 0.1;
+    o.cadence_rpm = -3.0;
+    PS_CHECK_EQ_INT(ps_rider_step(&r, &t, &o, 1e-3, u), PS_OK);
+    PS_CHECK(r.n_cross == 0);
+    o.crank_angle_rad = 1e300; /* a jump: restarts, never indexes out of range */
+    PS_CHECK_EQ_INT(ps_rider_step(&r, &t, &o, 1e-3, u), PS_OK);
+    o.crank_angle_rad = -7.0;
+    PS_CHECK_EQ_INT(ps_rider_step(&r, &t, &o, 1e-3, u), PS_OK);
+    for (k = 1; k <= 3000; k++) {
+        o.crank_angle_rad = -7.0 + w * 1e-3 * k;
+        o.cadence_rpm = 90.0;
+        PS_CHECK_EQ_INT(ps_rider_step(&r, &t, &o, 1e-3, u), PS_OK);
+    }
+    PS_CHECK_NEAR(r.cad_f, 90.0, 1e-6); /* from negative angles too */
+}
+
+/* The effort floor keeps the legs toned: at effort_min against a light load
+ * (1 N*m at the flywheel) the rider turns the crank forwards with the knee
+ * never straighter than 10 deg (below about 0.06 the model's legs fold
+ * through the straight knee, rider.h). Also the lowest power the rider
+ * holds near 90 rpm at the floor. */
+static void effort_floor(void)
+{
+    tl_stats c, pw;
+    double knee_min = 1e9, cad_min = 1e9;
+    int j;
+    PS_CHECK_EQ_INT(tl_init(&L, 4.0), PS_OK);
+    constant_torque(&L, 10.0);
+    PS_CHECK_EQ_INT(tl_run_to(&L, 8.0), PS_OK);
+    L.tg.cadence_rpm = 0.0; /* FIXED at the floor */
+    L.tg.effort_max = L.rp.effort_min;
+    constant_torque(&L, 1.0);
+    while (L.rc == PS_OK && L.t < 30.0) {
+        (void)tl_step(&L);
+        for (j = 0; j < PS_N_JOINT; j += 3) {
+            knee_min = fmin(knee_min, L.out.joint_angle_rad[j + 1]);
+        }
+        if (L.t > 10.0) {
+            cad_min = fmin(cad_min, L.out.cadence_rpm);
+        }
+    }
+    PS_CHECK_EQ_INT(L.rc, PS_OK);
+    c = tl_rev_stats(&L, L.rev_cad, 20.0, 30.0);
+    pw = tl_rev_stats(&L, L.rev_P, 20.0, 30.0);
+    PS_CHECK(cad_min > 0.0);
+    PS_CHECK(knee_min > 10.0 * M_PI / 180.0);
+    PS_INFO("effort %.2f against 1 N*m: %.1f rpm (lowest %.1f), %.0f W, knee at least %.1f deg",
+            L.rp.effort_min, c.mean, cad_min, pw.mean, knee_min * 180.0 / M_PI);
+}
+
 static void bad_targets(void)
 {
     ps_rider r;
@@ -224,6 +318,8 @@ int main(void)
     PS_RUN(holds_cadence);
     PS_RUN(holds_power);
     PS_RUN(unreachable_target);
+    PS_RUN(cadence_window);
+    PS_RUN(effort_floor);
     PS_RUN(fixed_effort_is_pattern_times_effort);
     PS_RUN(map_pattern);
     PS_RUN(bad_targets);

@@ -2,6 +2,7 @@
  * trainer_loop.h - the closed loop of the trainer unit tests, in-process
  * and without CAN: trainer model (ps_sim) + trainer plant (trainer.h) +
  * brake control law (trainer_ctl.h) + rider (rider.h), RK4 at 1 kHz.
+ * The rider uses the ergometer table's map (tl_rider_init).
  * Each step: per-revolution meter, control law, plant, rider, model step.
  * Completed revolutions are recorded (time, mean power, mean cadence,
  * mean brake power at the flywheel) for the checks.
@@ -16,6 +17,7 @@
 #include "pedalsim/error.h"
 #include "pedalsim/rider.h"
 #include "pedalsim/sim.h"
+#include "pedalsim/table.h"
 #include "pedalsim/trainer.h"
 #include "pedalsim/trainer_ctl.h"
 
@@ -41,6 +43,18 @@ typedef struct {
     double rev_v[TL_MAX_REV], rev_eff[TL_MAX_REV];
 } tl_loop;
 
+/* The rider's pattern, as pedalsim run's rider uses it
+ * (targets/linux/rider_source.c): the ergometer table's crank-angle x
+ * cadence map when the build has one, else the built-in pattern. */
+static inline int tl_rider_init(tl_loop *L)
+{
+    const ps_table_map *m = ps_table_builtin_map(PS_MODEL_ERGOMETER);
+    if (m != NULL) {
+        return ps_rider_init(&L->rider, &L->rp, ps_rider_pattern_map, m);
+    }
+    return ps_rider_init(&L->rider, &L->rp, ps_rider_pattern_builtin, &L->p);
+}
+
 /* Defaults everywhere; gear_ratio; rider at full ceiling, cadence 90, ERG
  * 200 W. Returns PS_OK or the first failing init. */
 static inline int tl_init(tl_loop *L, double gear_ratio)
@@ -61,7 +75,7 @@ static inline int tl_init(tl_loop *L, double gear_ratio)
         rc = ps_brake_ctl_init(&L->bc, &L->tp, &L->ep, L->tr.axle_inertia_kgm2);
     }
     if (rc == PS_OK) {
-        rc = ps_rider_init(&L->rider, &L->rp, ps_rider_pattern_builtin, &L->p);
+        rc = tl_rider_init(L);
     }
     ps_rev_meter_reset(&L->rm);
     ps_rev_meter_reset(&L->bm);
@@ -81,7 +95,7 @@ static inline int tl_reconfigure(tl_loop *L)
 {
     int rc = ps_brake_ctl_init(&L->bc, &L->tp, &L->ep, L->tr.axle_inertia_kgm2);
     if (rc == PS_OK) {
-        rc = ps_rider_init(&L->rider, &L->rp, ps_rider_pattern_builtin, &L->p);
+        rc = tl_rider_init(L);
     }
     return rc;
 }

@@ -16,8 +16,21 @@
  * The effort controller (targets in ps_rider_target)
  *   FIXED    (cadence 0, power 0): effort = effort_max.
  *   CADENCE  (cadence > 0): PI on the cadence error, e = target - c_f, where
- *            c_f is the cadence low-passed with cadence_tau_s (it smooths the
- *            ripple within a revolution), and the target is the cadence
+ *            c_f is the mean cadence over the last half crank revolution
+ *            (one stroke of each leg: the time the crank took for the last
+ *            180 deg, from the times it crossed 36 boundaries 5 deg apart,
+ *            interpolated within the step; the window ends at the current
+ *            angle, so c_f falls at once when the crank slows or stops).
+ *            The cadence ripple of the strokes (several rpm at 100 W) is
+ *            not something a rider fights: a controller on the raw cadence
+ *            modulates the effort within the stroke (with kp 0.3 /rpm it
+ *            swung between 0.05 and 0.4 every stroke at 100 W). Half a
+ *            revolution cancels the two legs' stroke ripple exactly and
+ *            costs a quarter revolution of delay; a full revolution would
+ *            also cancel left/right differences but its delay makes the
+ *            loop oscillate at 50 rpm. Before the first half revolution,
+ *            and after the crank turned backwards, c_f is the cadence
+ *            low-passed with cadence_tau_s. The target is the cadence
  *            reference: it follows a new target cadence at most
  *            cadence_rate_rpm_s (a rider changes cadence over a few
  *            seconds; a step from 90 to 50 rpm would otherwise make the PI
@@ -55,7 +68,7 @@
  *   death").
  *
  * Memory and time
- *   ps_rider is about 250 bytes, caller-owned; a step costs the pattern
+ *   ps_rider is about 600 bytes, caller-owned; a step costs the pattern
  *   (e.g. 12 ps_cos for the built-in one) and a few flops. No statics, no
  *   clock: dt is the simulator step.
  *
@@ -66,6 +79,8 @@
  */
 #ifndef PEDALSIM_RIDER_H
 #define PEDALSIM_RIDER_H
+
+#include <stdint.h>
 
 #include "pedalsim/params.h"
 #include "pedalsim/sim.h"
@@ -100,10 +115,18 @@ typedef struct {
     double limit_s;          /* time at the ceiling before `limited`, s, [0, 600] */
 } ps_rider_params;
 
-/* Defaults (est., tuned in tests/test_rider.c against the trainer model
- * with the built-in pattern): kp_cad 0.3 /rpm, ki_cad 0.05 /(rpm s),
- * kp_pow 5e-4 /W, ki_pow 1e-3 /(W s), effort_min 0.05, start_effort 1,
- * cadence_tau 0.2 s, cadence_rate 10 rpm/s, limit_s 3 s. */
+/* Defaults (est., tuned in tests/test_rider.c and tests/test_erg.c against
+ * the trainer model with the ergometer table's map): kp_cad 0.1 /rpm,
+ * ki_cad 0.05 /(rpm s), kp_pow 5e-4 /W, ki_pow 1e-3 /(W s), effort_min
+ * 0.08, start_effort 1, cadence_tau 0.2 s, cadence_rate 10 rpm/s,
+ * limit_s 3 s.
+ * effort_min 0.08 is a model limit, not a preference: below about 0.06 the
+ * legs go nearly limp, and at 90+ rpm the model's legs (Riener-Edrich
+ * passive moments, no joint damping, pedalsim/passive.h "No potential")
+ * can fold through the straight knee into hyperextension and drive the
+ * crank backwards; 0.08 keeps enough tone (tests/test_rider.c checks a
+ * 1-N*m load at the floor). So the lowest power the rider holds at 90 rpm
+ * is about 60 W: below it the cadence rises above the target. */
 void ps_rider_params_default(ps_rider_params *rp);
 
 /* PS_OK, PS_ERR_ARG, PS_ERR_NONFINITE, PS_ERR_RANGE (ranges above). */
@@ -117,6 +140,10 @@ typedef struct {
     double power_W;           /* target crank power (with cadence 0), 0 = none,
                                  [0, 4000]                                      */
 } ps_rider_target;
+
+/* Crank-angle bins of the cadence window: half a revolution in 5-degree
+ * steps. */
+#define PS_RIDER_WIN_BINS 36
 
 #define PS_RIDER_FIXED 0
 #define PS_RIDER_CADENCE 1
@@ -136,6 +163,13 @@ typedef struct {
     int limited;
     int fresh;             /* no step since reset                             */
     ps_rev_meter meter;    /* per-revolution power (POWER)                    */
+    /* the half-revolution cadence window (c_f above) */
+    double t_s;            /* time of the outputs of the next step, s        */
+    double prev_t_s;       /* time of the last step's outputs, s             */
+    double prev_angle_rad; /* crank angle of the last step's outputs         */
+    int64_t bin;           /* last 5-degree boundary crossed (angle / 5 deg) */
+    int n_cross;           /* boundaries recorded since the restart, <= N+1  */
+    double bin_t[PS_RIDER_WIN_BINS + 1]; /* their times, ring by bin index   */
 } ps_rider;
 
 /* Checks rp, stores the pattern (NULL: error) and resets. PS_OK,

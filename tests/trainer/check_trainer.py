@@ -146,22 +146,22 @@ def sim_grade(db, out, prm):
         w = v / r
         return v, (road + c0 * w + c1 * w * w) / eta
 
-    p0, _, _, _ = stats(s.window(8.0, 12.0, 1))
-    ca0, _, _, _ = stats(s.window(8.0, 12.0, 2))
-    p8, sd8, _, _ = stats(s.window(31.0, 36.0, 1))
-    ca8, _, _, _ = stats(s.window(31.0, 36.0, 2))
+    p0, _, _, _ = stats(s.window(16.0, 20.0, 1))
+    ca0, _, _, _ = stats(s.window(16.0, 20.0, 2))
+    p8, sd8, _, _ = stats(s.window(45.0, 50.0, 1))
+    ca8, _, _, _ = stats(s.window(45.0, 50.0, 2))
     v0, e0 = expected(0.0, ca0)
     v8, e8 = expected(0.08, ca8)
     S.check(v8 < v0 and ca8 < ca0 and p8 > p0,
             "SIM 0 -> 8 %%: speed %.2f -> %.2f m/s, cadence %.1f -> %.1f rpm fall, power %.1f -> "
             "%.1f W rises" % (v0, v8, ca0, ca8, p0, p8))
-    S.check(abs(p0 - e0) <= 0.06 * e0,
-            "SIM 0 %%: %.1f W vs the road formula %.1f W (within 6 %%: inertia emulation)"
+    S.check(abs(p0 - e0) <= 0.03 * e0,
+            "SIM 0 %%: %.1f W vs the road formula %.1f W (within 3 %%)"
             % (p0, e0))
     S.check(abs(p8 - e8) <= 0.03 * e8,
             "SIM 8 %%: %.1f W (sd %.1f) vs the road formula %.1f W at %.2f m/s (within 3 %%)"
             % (p8, sd8, e8, v8))
-    fl = [v for t, v in s.by["Flywheel"] if 31.0 <= t <= 36.0]
+    fl = [v for t, v in s.by["Flywheel"] if 45.0 <= t <= 50.0]
     if fl:
         pb = sum(v["BrakeTorqueActual"] * v["FlywheelSpeed"] * 2 * math.pi / 60 for v in fl) / len(fl)
         S.info("SIM 8 %%: brake power %.1f W (Flywheel frames), road formula alone %.1f W"
