@@ -100,7 +100,8 @@ void ps_rider_reset(ps_rider *r)
     r->t_s = 0.0;
     r->prev_t_s = 0.0;
     r->prev_angle_rad = 0.0;
-    r->bin = 0;
+    r->bin_angle_rad = 0.0;
+    r->slot = 0;
     r->n_cross = 0;
     ps_rev_meter_reset(&r->meter);
 }
@@ -109,25 +110,19 @@ void ps_rider_reset(ps_rider *r)
 #define WIN_N PS_RIDER_WIN_BINS
 #define WIN_BIN_RAD (RIDER_PI / (double)WIN_N)
 
-/* Angles the window works with: finite and small enough for an int64_t
- * bin index (1e12 rad is about 5000 years at 200 rpm). */
+/* Angles the window works with: finite and small enough that a 5-degree
+ * step is still resolved (1e12 rad is about 5000 years at 200 rpm). */
 static int win_angle_ok(double a)
 {
     return ps_isfinite(a) && ps_fabs(a) < 1e12;
-}
-
-/* Ring slot of bin b (b may be negative). */
-static size_t win_slot(int64_t b)
-{
-    const int64_t m = (int64_t)WIN_N + 1;
-    return (size_t)(((b % m) + m) % m);
 }
 
 /* The crank-angle window (rider.h "c_f"): restarts at the crank angle a
  * (win_angle_ok). */
 static void win_restart(ps_rider *r, double a)
 {
-    r->bin = (int64_t)ps_floor(a / WIN_BIN_RAD);
+    r->bin_angle_rad = ps_floor(a / WIN_BIN_RAD) * WIN_BIN_RAD;
+    r->slot = 0;
     r->n_cross = 0;
 }
 
@@ -141,7 +136,6 @@ static double win_cadence(ps_rider *r, double a)
     const double a0 = r->prev_angle_rad;
     const double t0 = r->prev_t_s;
     const double t1 = r->t_s;
-    int64_t b;
     if (!win_angle_ok(a) || !win_angle_ok(a0) || a < a0 || a - a0 > RIDER_PI) {
         if (win_angle_ok(a)) {
             win_restart(r, a);
@@ -150,12 +144,11 @@ static double win_cadence(ps_rider *r, double a)
         }
         return -1.0;
     }
-    while ((double)(r->bin + 1) * WIN_BIN_RAD <= a) {
-        r->bin++;
-        b = r->bin;
+    while (r->bin_angle_rad + WIN_BIN_RAD <= a) {
+        r->bin_angle_rad += WIN_BIN_RAD;
+        r->slot = r->slot < WIN_N ? r->slot + 1 : 0;
         /* a > a0 here: the boundary lies in (a0, a] */
-        r->bin_t[win_slot(b)] =
-            t0 + ((double)b * WIN_BIN_RAD - a0) / (a - a0) * (t1 - t0);
+        r->bin_t[r->slot] = t0 + (r->bin_angle_rad - a0) / (a - a0) * (t1 - t0);
         if (r->n_cross <= WIN_N) {
             r->n_cross++;
         }
@@ -163,10 +156,11 @@ static double win_cadence(ps_rider *r, double a)
     if (r->n_cross <= WIN_N) {
         return -1.0;
     }
-    b = r->bin - WIN_N; /* the boundary half a revolution before the last */
     {
-        const double span_t = t1 - r->bin_t[win_slot(b)];
-        const double span_a = a - (double)b * WIN_BIN_RAD;
+        /* the oldest slot: the boundary half a revolution before the last */
+        const int oldest = r->slot < WIN_N ? r->slot + 1 : 0;
+        const double span_t = t1 - r->bin_t[oldest];
+        const double span_a = a - (r->bin_angle_rad - (double)WIN_N * WIN_BIN_RAD);
         return span_t > 0.0 ? span_a / span_t * (60.0 / (2.0 * RIDER_PI)) : -1.0;
     }
 }

@@ -146,12 +146,18 @@ static double crank_power_expected(const tl_loop *l, double grade, double v)
 static void sim_grade_0_to_8(void)
 {
     tl_stats p0, p8, v0, v8, c0, c8, pb8;
-    double e0, e8;
+    double e0, e8, e_lo = 1e9, e_hi = -1e9;
     PS_CHECK_EQ_INT(tl_init(&L, 2.0), PS_OK); /* a climbing gear */
     L.cmd.mode = PS_BRAKE_SIM;
     L.cmd.road.mass_kg = 86.2 + 6.8;
     L.tg.effort_max = 0.45;
-    PS_CHECK_EQ_INT(tl_run_to(&L, 20.0), PS_OK); /* 93 kg of road inertia: steady from ~15 s */
+    /* 93 kg of road inertia: steady from ~15 s; the effort every step */
+    PS_CHECK_EQ_INT(tl_run_to(&L, 16.0), PS_OK);
+    while (L.rc == PS_OK && L.t < 20.0) {
+        (void)tl_step(&L);
+        e_lo = fmin(e_lo, L.rider.effort);
+        e_hi = fmax(e_hi, L.rider.effort);
+    }
     L.cmd.road.grade = 0.08;
     PS_CHECK_EQ_INT(tl_run_to(&L, 50.0), PS_OK);
     p0 = tl_rev_stats(&L, L.rev_P, 16.0, 20.0);
@@ -166,6 +172,8 @@ static void sim_grade_0_to_8(void)
     PS_CHECK(v8.mean < v0.mean && c8.mean < c0.mean && p8.mean > p0.mean);
     PS_CHECK_NEAR(c0.mean, 90.0, 2.0);
     PS_CHECK_NEAR(p0.mean, e0, 0.03 * e0);
+    PS_CHECK_LE(e_hi - e_lo, 0.08); /* the low-power rider does not pump within the stroke */
+    PS_INFO("SIM 0 %%: effort %.3f..%.3f over 16..20 s (every step)", e_lo, e_hi);
     PS_CHECK_NEAR(p8.mean, e8, 0.02 * e8);
     PS_CHECK_NEAR(pb8.mean, ps_road_power_W(&L.cmd.road, v8.mean), 0.02 * pb8.mean);
     PS_INFO("SIM 0 %%: %.2f m/s, %.1f rpm, %.1f W (formula %.1f W); 8 %%: %.2f m/s, %.1f rpm, "

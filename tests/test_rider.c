@@ -20,7 +20,7 @@ static void constant_torque(tl_loop *l, double nm)
 static void holds_cadence(void)
 {
     tl_stats c, e;
-    double t90 = -1.0, peak = 0.0;
+    double t90 = -1.0, peak = 0.0, e_lo = 1e9, e_hi = -1e9;
     PS_CHECK_EQ_INT(tl_init(&L, 4.0), PS_OK);
     constant_torque(&L, 10.0); /* ~400 W at 90 rpm */
     while (L.rc == PS_OK && L.t < 30.0) {
@@ -31,6 +31,10 @@ static void holds_cadence(void)
         if (L.rider.cad_f > peak) {
             peak = L.rider.cad_f;
         }
+        if (L.t >= 20.0) { /* every step: no effort swing within the stroke */
+            e_lo = fmin(e_lo, L.rider.effort);
+            e_hi = fmax(e_hi, L.rider.effort);
+        }
     }
     PS_CHECK_EQ_INT(L.rc, PS_OK);
     c = tl_rev_stats(&L, L.rev_cad, 20.0, 30.0);
@@ -40,10 +44,11 @@ static void holds_cadence(void)
     PS_CHECK(t90 > 0.0 && t90 < 8.0);
     PS_CHECK_LE(peak, 97.0);
     PS_CHECK(e.mean > 0.3 && e.mean < 0.9 && !L.rider.limited);
-    PS_CHECK_LE(e.max - e.min, 0.01);
+    PS_CHECK_LE(e_hi - e_lo, 0.01);
     PS_INFO("standing start to 90 rpm against 10 N*m: 88 rpm at %.2f s, peak %.1f rpm; "
-            "%.2f rpm (sd %.2f) at effort %.3f, %.0f W",
-            t90, peak, c.mean, c.sd, e.mean, tl_rev_stats(&L, L.rev_P, 20.0, 30.0).mean);
+            "%.2f rpm (sd %.2f) at effort %.3f (every step in 20..30 s: %.4f..%.4f), %.0f W",
+            t90, peak, c.mean, c.sd, e.mean, e_lo, e_hi,
+            tl_rev_stats(&L, L.rev_P, 20.0, 30.0).mean);
 
     /* a new target: the reference slews at cadence_rate_rpm_s */
     L.tg.cadence_rpm = 70.0;

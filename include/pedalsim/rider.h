@@ -80,8 +80,6 @@
 #ifndef PEDALSIM_RIDER_H
 #define PEDALSIM_RIDER_H
 
-#include <stdint.h>
-
 #include "pedalsim/params.h"
 #include "pedalsim/sim.h"
 #include "pedalsim/trainer_ctl.h"
@@ -167,9 +165,10 @@ typedef struct {
     double t_s;            /* time of the outputs of the next step, s        */
     double prev_t_s;       /* time of the last step's outputs, s             */
     double prev_angle_rad; /* crank angle of the last step's outputs         */
-    int64_t bin;           /* last 5-degree boundary crossed (angle / 5 deg) */
+    double bin_angle_rad;  /* last 5-degree boundary crossed, rad            */
+    int slot;              /* its slot in bin_t                              */
     int n_cross;           /* boundaries recorded since the restart, <= N+1  */
-    double bin_t[PS_RIDER_WIN_BINS + 1]; /* their times, ring by bin index   */
+    double bin_t[PS_RIDER_WIN_BINS + 1]; /* times of the last N+1 boundaries */
 } ps_rider;
 
 /* Checks rp, stores the pattern (NULL: error) and resets. PS_OK,
