@@ -24,36 +24,49 @@ static double ps_clamp(double x, double lo, double hi)
     return x;
 }
 
-/* Force-length factor and its derivative d f_l / d theta. */
+/* Force-length factor and its derivative d f_l / d theta (dfl NULL: the
+ * value only, with ps_cos: the same bits as ps_sincos's cosine). */
 static double ps_fl_eval(const ps_anderson_coef *c, double theta_rad, double *dfl)
 {
     double x = c->c2 * (theta_rad - c->c3);
-    double s;
+    double s = 0.0;
     double co;
     if (x != x) { /* NaN in, NaN out */
-        *dfl = x;
+        if (dfl != NULL) {
+            *dfl = x;
+        }
         return x;
     }
     if (!(ps_fabs(x) < PS_MUSCLE_PI_2)) { /* outside the main lobe (or inf) */
-        *dfl = 0.0;
+        if (dfl != NULL) {
+            *dfl = 0.0;
+        }
         return 0.0;
     }
-    ps_sincos(x, &s, &co);
+    if (dfl != NULL) {
+        ps_sincos(x, &s, &co);
+    } else {
+        co = ps_cos(x);
+    }
     if (co <= 0.0) { /* rounding right at the lobe edge */
-        *dfl = 0.0;
+        if (dfl != NULL) {
+            *dfl = 0.0;
+        }
         return 0.0;
     }
-    *dfl = -c->c2 * s;
+    if (dfl != NULL) {
+        *dfl = -c->c2 * s;
+    }
     return co;
 }
 
 /*
  * Concentric curve f_c(w) = (a + b w)/(a + d w) at w >= 0 (w = omega / s_v,
- * unscaled coefficients), and df_c/dw. Returns 0 from the numerator's zero
- * w_max on (the pole of the denominator lies beyond it, see muscle.h), uses
- * the 1/w form above w = 1 so nothing overflows, and saturates at
- * PS_ANDERSON_FV_MAX if a coefficient set that fails ps_anderson_check
- * brings the denominator to 0 first.
+ * unscaled coefficients), and df_c/dw (dfc NULL: the value only). Returns 0
+ * from the numerator's zero w_max on (the pole of the denominator lies
+ * beyond it, see muscle.h), uses the 1/w form above w = 1 so nothing
+ * overflows, and saturates at PS_ANDERSON_FV_MAX if a coefficient set that
+ * fails ps_anderson_check brings the denominator to 0 first.
  */
 static double ps_fc_eval(const ps_anderson_coef *c, double w, double *dfc)
 {
@@ -63,6 +76,10 @@ static double ps_fc_eval(const ps_anderson_coef *c, double w, double *dfc)
     double num;
     double den;
     double den_full; /* a + d*w */
+    double dummy;
+    if (dfc == NULL) {
+        dfc = &dummy;
+    }
     if (b < 0.0 && w * (-b) >= a) { /* w >= w_max = a / (-b) */
         *dfc = 0.0;
         return 0.0;
@@ -83,19 +100,27 @@ static double ps_fc_eval(const ps_anderson_coef *c, double w, double *dfc)
         *dfc = 0.0;
         return (num > 0.0) ? PS_ANDERSON_FV_MAX : 0.0;
     }
-    *dfc = a * (c->c4 - c->c5) / den_full / den_full;
+    if (dfc != &dummy) {
+        *dfc = a * (c->c4 - c->c5) / den_full / den_full;
+    }
     return num / den;
 }
 
-/* f_v(omega) and df_v/domega for a clamped velocity scale s_v. */
+/* f_v(omega) and df_v/domega for a clamped velocity scale s_v (dfv NULL:
+ * the value only). */
 static double ps_fv_eval(const ps_anderson_coef *c, double s_v, double omega, double *dfv)
 {
     double om = omega;
     int capped = 0;
     double dfc = 0.0;
+    double *pdfc = dfv != NULL ? &dfc : NULL;
     double fc;
     double fv;
-    double dv;
+    double dv = 0.0;
+    double dummy;
+    if (dfv == NULL) {
+        dfv = &dummy;
+    }
     if (om != om) {
         *dfv = om;
         return om;
@@ -108,20 +133,24 @@ static double ps_fv_eval(const ps_anderson_coef *c, double s_v, double omega, do
         capped = 1;
     }
     if (om >= 0.0) {
-        fc = ps_fc_eval(c, om / s_v, &dfc);
+        fc = ps_fc_eval(c, om / s_v, pdfc);
         fv = fc;
-        dv = dfc / s_v;
+        if (pdfc != NULL) {
+            dv = dfc / s_v;
+        }
     } else {
         double sp = -om; /* eccentric speed, > 0 */
         double rise = 1.0 + c->c6 * sp;
-        fc = ps_fc_eval(c, sp / s_v, &dfc);
+        fc = ps_fc_eval(c, sp / s_v, pdfc);
         if (fc == 0.0) {
             *dfv = 0.0;
             return 0.0;
         }
         fv = fc * rise;
         /* d/domega of f_c(-omega/s_v) * (1 - C6*omega) */
-        dv = -dfc / s_v * rise - fc * c->c6;
+        if (pdfc != NULL) {
+            dv = -dfc / s_v * rise - fc * c->c6;
+        }
     }
     if (fv >= PS_ANDERSON_FV_MAX) {
         fv = PS_ANDERSON_FV_MAX;
@@ -179,12 +208,21 @@ void ps_anderson_eval(const ps_anderson_coef *c, double mgh_Nm, double strength_
     out->dtmax_domega = peak * fl * dfv;
 }
 
+/* The value of ps_anderson_eval's tmax_Nm, bit for bit, without the
+ * derivatives (the simulator's step needs only the value). */
 double ps_anderson_tmax(const ps_anderson_coef *c, double mgh_Nm, double strength_scale,
                         double velocity_scale, double theta_rad, double omega_rad_s)
 {
-    ps_anderson_out o;
-    ps_anderson_eval(c, mgh_Nm, strength_scale, velocity_scale, theta_rad, omega_rad_s, &o);
-    return o.tmax_Nm;
+    double mgh = ps_clamp(mgh_Nm, 0.0, PS_ANDERSON_MGH_MAX);
+    double s_f = ps_clamp(strength_scale, 0.0, PS_ANDERSON_SCALE_MAX);
+    double s_v = ps_clamp(velocity_scale, PS_ANDERSON_VSCALE_MIN, PS_ANDERSON_SCALE_MAX);
+    double fl = ps_fl_eval(c, theta_rad, NULL);
+    double fv = ps_fv_eval(c, s_v, omega_rad_s, NULL);
+    double peak = s_f * c->c1 * mgh;
+    if (!(peak > 0.0) && peak == peak) {
+        peak = 0.0;
+    }
+    return peak * fl * fv;
 }
 
 int ps_anderson_check(const ps_anderson_coef *c, double strength_scale, double velocity_scale)

@@ -7,6 +7,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "../targets/linux/optimize_cmaes.h"
 #include "../targets/linux/optimize_rng.h"
@@ -194,6 +195,140 @@ static void jacobi_eigen(void)
     PS_CHECK_LE(sweeps, 15);
 }
 
+/* Householder + QL (what the strategy uses) against the definition and
+ * against Jacobi: random symmetric 12 x 12, a CMA-like 185 x 185 covariance
+ * (eigenvalues spread over 1e6), and degenerate cases (diagonal, repeated
+ * eigenvalues, n = 1). */
+static double eig_check(size_t n, const double *A0, const double *V, const double *ev,
+                        double *orth)
+{
+    double err = 0.0, scale = 0.0;
+    size_t i, j, k;
+    *orth = 0.0;
+    for (i = 0; i < n * n; i++) {
+        scale = fmax(scale, fabs(A0[i]));
+    }
+    for (i = 0; i < n; i++) {
+        for (k = 0; k < n; k++) {
+            double s = 0.0;
+            for (j = 0; j < n; j++) {
+                s += A0[k * n + j] * V[j * n + i];
+            }
+            err = fmax(err, fabs(s - ev[i] * V[k * n + i]) / scale);
+        }
+        for (j = 0; j < n; j++) {
+            double s = 0.0;
+            for (k = 0; k < n; k++) {
+                s += V[k * n + i] * V[k * n + j];
+            }
+            *orth = fmax(*orth, fabs(s - (i == j ? 1.0 : 0.0)));
+        }
+    }
+    return err;
+}
+
+static int cmp_d(const void *a, const void *b)
+{
+    const double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : (x > y ? 1 : 0);
+}
+
+static void ql_eigen(void)
+{
+    enum { N = 185 };
+    static double A[N * N], A0[N * N], V[N * N], VJ[N * N], G[N * N];
+    static double ev[N], evj[N], work[N];
+    double err, orth, dev = 0.0;
+    ps_rng r;
+    size_t i, j, k, n;
+    int it;
+    clock_t c0;
+    double t_ql, t_j;
+    ps_rng_seed(&r, 7);
+    /* 12 x 12 random */
+    n = 12;
+    for (i = 0; i < n; i++) {
+        for (j = 0; j <= i; j++) {
+            A0[i * n + j] = A0[j * n + i] = ps_rng_normal(&r);
+        }
+    }
+    it = ps_eig_sym(n, A0, V, ev, work);
+    err = eig_check(n, A0, V, ev, &orth);
+    PS_CHECK(it > 0);
+    PS_CHECK_LE(err, 1e-13);
+    PS_CHECK_LE(orth, 1e-13);
+    /* 185 x 185: G diag(l) G^T with G from a random matrix's Q and l = 10^(6 u) */
+    n = N;
+    for (i = 0; i < n * n; i++) {
+        G[i] = ps_rng_normal(&r);
+    }
+    for (i = 0; i < n; i++) { /* Gram-Schmidt on the rows */
+        for (k = 0; k < i; k++) {
+            double s = 0.0;
+            for (j = 0; j < n; j++) {
+                s += G[i * n + j] * G[k * n + j];
+            }
+            for (j = 0; j < n; j++) {
+                G[i * n + j] -= s * G[k * n + j];
+            }
+        }
+        {
+            double s = 0.0;
+            for (j = 0; j < n; j++) {
+                s += G[i * n + j] * G[i * n + j];
+            }
+            s = sqrt(s);
+            for (j = 0; j < n; j++) {
+                G[i * n + j] /= s;
+            }
+        }
+    }
+    for (k = 0; k < n; k++) {
+        work[k] = pow(10.0, 6.0 * ps_rng_uniform(&r));
+    }
+    for (i = 0; i < n; i++) {
+        for (j = 0; j <= i; j++) {
+            double s = 0.0;
+            for (k = 0; k < n; k++) {
+                s += G[k * n + i] * work[k] * G[k * n + j];
+            }
+            A0[i * n + j] = A0[j * n + i] = s;
+        }
+    }
+    c0 = clock();
+    it = ps_eig_sym(n, A0, V, ev, work);
+    t_ql = (double)(clock() - c0) / CLOCKS_PER_SEC;
+    err = eig_check(n, A0, V, ev, &orth);
+    memcpy(A, A0, sizeof A);
+    c0 = clock();
+    (void)ps_eig_jacobi(n, A, VJ, evj);
+    t_j = (double)(clock() - c0) / CLOCKS_PER_SEC;
+    qsort(ev, n, sizeof ev[0], cmp_d);
+    qsort(evj, n, sizeof evj[0], cmp_d);
+    for (i = 0; i < n; i++) {
+        dev = fmax(dev, fabs(ev[i] - evj[i]) / evj[n - 1]);
+    }
+    PS_CHECK(it > 0);
+    PS_CHECK_LE(err, 1e-12);
+    PS_CHECK_LE(orth, 1e-12);
+    PS_CHECK_LE(dev, 1e-13);
+    PS_INFO("185 x 185, condition 1e6: %d QL iterations, max |Av - lv| %.2e, |V^T V - I| %.2e, "
+            "eigenvalues as Jacobi's within %.1e; %.1f ms (Jacobi %.1f ms)",
+            it, err, orth, dev, 1e3 * t_ql, 1e3 * t_j);
+    /* degenerate: diagonal with repeated values, and n = 1 */
+    n = 5;
+    memset(A0, 0, n * n * sizeof A0[0]);
+    for (i = 0; i < n; i++) {
+        A0[i * n + i] = i < 3 ? 2.0 : -1.0;
+    }
+    it = ps_eig_sym(n, A0, V, ev, work);
+    err = eig_check(n, A0, V, ev, &orth);
+    PS_CHECK(it >= 0 && err <= 1e-15 && orth <= 1e-15);
+    A0[0] = 3.5;
+    PS_CHECK_EQ_INT(ps_eig_sym(1, A0, V, ev, work), 0);
+    PS_CHECK(ev[0] == 3.5 && V[0] == 1.0);
+}
+
 static void cmaes_sphere(void)
 {
     const run_result r = run(f_sphere, 10, 0.0, 0.5, 1, 2000, NULL, NULL);
@@ -271,6 +406,7 @@ int main(void)
     PS_RUN(rng_normal_moments);
     PS_RUN(rng_uniform_range);
     PS_RUN(jacobi_eigen);
+    PS_RUN(ql_eigen);
     PS_RUN(cmaes_sphere);
     PS_RUN(cmaes_ellipsoid);
     PS_RUN(cmaes_rosenbrock);

@@ -5,6 +5,7 @@
  * exact activation update. */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "pedalsim/error.h"
 #include "pedalsim/muscle.h"
@@ -332,6 +333,39 @@ static void finite_for_extreme_inputs(void)
     }
 }
 
+/* ps_anderson_tmax (the value-only path the simulator's step uses) gives
+ * the bits of ps_anderson_eval's tmax_Nm: random and extreme inputs, NaN. */
+static void tmax_is_eval_bit_for_bit(void)
+{
+    static const double ext[] = {0.0, -0.0, 1e-300, 1e-9, -1e-9, 1.0, -1.0, 40.0, -40.0, 1e3,
+                                 -1e3, 1e308, -1e308, NAN};
+    const int n = (int)(sizeof ext / sizeof ext[0]);
+    int i, k, a, b, differ = 0, count = 0;
+    srand(11);
+    for (i = 0; i < PS_N_EXERTION; i++) {
+        for (k = 0; k < 20000; k++) {
+            const double th = urand(-4.0, 4.0), om = urand(-30.0, 30.0);
+            const double sf = urand(0.0, 3.0), sv = urand(0.2, 3.0);
+            ps_anderson_out o;
+            const double t = ps_anderson_tmax(male(i), mgh, sf, sv, th, om);
+            ps_anderson_eval(male(i), mgh, sf, sv, th, om, &o);
+            differ += memcmp(&t, &o.tmax_Nm, sizeof t) != 0;
+            count++;
+        }
+        for (a = 0; a < n; a++) {
+            for (b = 0; b < n; b++) {
+                ps_anderson_out o;
+                const double t = ps_anderson_tmax(male(i), mgh, 1.5, 1.0, ext[a], ext[b]);
+                ps_anderson_eval(male(i), mgh, 1.5, 1.0, ext[a], ext[b], &o);
+                differ += memcmp(&t, &o.tmax_Nm, sizeof t) != 0;
+                count++;
+            }
+        }
+    }
+    PS_CHECK_EQ_INT(differ, 0);
+    PS_INFO("%d evaluations: ps_anderson_tmax == ps_anderson_eval().tmax_Nm bit for bit", count);
+}
+
 static void check_rejects_bad_parameters(void)
 {
     ps_anderson_coef c = *male(PS_EX_HIP_EXT);
@@ -402,6 +436,7 @@ int main(void)
     PS_RUN(pole_of_concentric_branch);
     PS_RUN(derivatives_match_finite_differences);
     PS_RUN(finite_for_extreme_inputs);
+    PS_RUN(tmax_is_eval_bit_for_bit);
     PS_RUN(check_rejects_bad_parameters);
     PS_RUN(activation_dynamics);
     return ps_test_summary("muscle");

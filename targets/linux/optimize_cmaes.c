@@ -188,10 +188,14 @@ static void update_eigen(ps_cmaes *es)
 {
     const size_t n = es->n;
     size_t i, j;
-    double *A = (double *)malloc(n * n * sizeof(double));
+    double *A = (double *)malloc((2 * n * n + 2 * n) * sizeof(double));
+    double *V, *ev, *work;
     if (A == NULL) {
         return; /* keep the old decomposition */
     }
+    V = A + n * n;
+    ev = V + n * n;
+    work = ev + n;
     for (i = 0; i < n; i++) {
         for (j = 0; j <= i; j++) {
             const double v = 0.5 * (es->C[i * n + j] + es->C[j * n + i]);
@@ -201,10 +205,12 @@ static void update_eigen(ps_cmaes *es)
             A[j * n + i] = v;
         }
     }
-    (void)ps_eig_jacobi(n, A, es->B, es->D);
-    for (i = 0; i < n; i++) {
-        es->D[i] = sqrt(fmax(es->D[i], 1e-300));
-    }
+    if (ps_eig_sym(n, A, V, ev, work) >= 0) {
+        memcpy(es->B, V, n * n * sizeof(double));
+        for (i = 0; i < n; i++) {
+            es->D[i] = sqrt(fmax(ev[i], 1e-300));
+        }
+    } /* else: keep the old decomposition */
     free(A);
     es->eigen_gen = es->gen;
 }

@@ -11,8 +11,8 @@
  *   mu best, negative ("active") covariance weights for the other
  *   lambda - mu (eqs. 50-53, their steps rescaled by n / |C^-1/2 y|^2), the
  *   "h_sigma" stall of p_c, eigendecomposition every
- *   max(1, floor(1 / (10 n (c1 + c_mu)))) generations by the cyclic Jacobi
- *   method, optimize_eig.c). Ask/tell interface: the caller evaluates the
+ *   max(1, floor(1 / (10 n (c1 + c_mu)))) generations by Householder
+ *   tridiagonalisation and implicit QL, optimize_eigql.c). Ask/tell interface: the caller evaluates the
  *   lambda candidates of a generation any way it likes (in parallel, say)
  *   and hands back their values; nothing here calls the objective.
  *
@@ -120,5 +120,12 @@ double ps_cmaes_repair(size_t n, const double *x, const double *lo, const double
  * eigenvalues and the columns of V[n x n] (row-major, V[r*n + i]) the
  * orthonormal eigenvectors. Returns the number of sweeps used (<= 50). */
 int ps_eig_jacobi(size_t n, double *A, double *V, double *eval);
+
+/* The same decomposition by Householder tridiagonalisation and implicit QL
+ * (optimize_eigql.c; what the strategy uses): A[n x n] symmetric row-major,
+ * not modified; V, eval as ps_eig_jacobi (eigenvalues unordered); work has
+ * n doubles. Returns the number of QL iterations, -1 when one eigenvalue did
+ * not converge in 60 (V and eval are then unusable). */
+int ps_eig_sym(size_t n, const double *A, double *V, double *eval, double *work);
 
 #endif /* PS_OPTIMIZE_CMAES_H */

@@ -110,6 +110,25 @@ static double excess(const ps_opt_problem *pb, const ps_outputs *o, double *max_
     return s;
 }
 
+/* The energy books (optimize_eval.h): balanced within 2 % of the work
+ * done, at least 2 J. */
+static int energy_ok(const ps_outputs *o)
+{
+    return fabs(o->energy_residual_J) <= 0.02 * fmax(fabs(o->work_in_J), 100.0);
+}
+
+/* Numerically unstable (at a coarse dt): not a valid trajectory. */
+static int energy_fail(const ps_opt_problem *pb, const ps_outputs *o, uint64_t step,
+                       ps_opt_result *r)
+{
+    r->energy_residual_J = o->energy_residual_J;
+    r->fail_code = PS_ERR_RANGE;
+    r->fail_step = step;
+    r->distance_m = o->distance_m;
+    r->score = -pb->fail_penalty_m;
+    return PS_OK;
+}
+
 int ps_opt_evaluate(const ps_opt_problem *pb, const ps_policy *pol, ps_opt_result *r,
                     const ps_opt_trace *trace)
 {
@@ -152,6 +171,10 @@ int ps_opt_evaluate(const ps_opt_problem *pb, const ps_policy *pol, ps_opt_resul
                             !(fabs(o.cadence_rpm) <= PS_OPT_MAX_CADENCE_RPM))) {
             rc = PS_ERR_RANGE; /* implausible: a numerical blow-up */
         }
+        if (rc == PS_OK && (k & (PS_OPT_ENERGY_EVERY - 1u)) == PS_OPT_ENERGY_EVERY - 1u &&
+            !energy_ok(&o)) {
+            return energy_fail(pb, &o, k + 1u, r); /* no need to run to the end */
+        }
         if (rc != PS_OK) {
             r->fail_code = rc;
             r->fail_step = (uint64_t)k + 1u;
@@ -168,13 +191,8 @@ int ps_opt_evaluate(const ps_opt_problem *pb, const ps_policy *pol, ps_opt_resul
         record(trace, pb->n_steps, &o);
     }
     r->energy_residual_J = o.energy_residual_J;
-    if (!(fabs(o.energy_residual_J) <= 0.02 * fmax(fabs(o.work_in_J), 100.0))) {
-        /* numerically unstable (at a coarse dt): not a valid trajectory */
-        r->fail_code = PS_ERR_RANGE;
-        r->fail_step = pb->n_steps;
-        r->distance_m = o.distance_m;
-        r->score = -pb->fail_penalty_m;
-        return PS_OK;
+    if (!energy_ok(&o)) {
+        return energy_fail(pb, &o, pb->n_steps, r);
     }
     viol += excess(pb, &o, &max_ex, &viol1);
     r->distance_m = o.distance_m;

@@ -19,7 +19,8 @@
  *   A simulation that fails (singular leg, non-finite state) scores its
  *   distance at the failure minus fail_penalty_m. So does one whose energy
  *   balance is broken (|E - E0 - W_in + W_loss| above 2 % of the work done,
- *   at least 2 J, at the end): a numerically unstable trajectory at a
+ *   at least 2 J, checked every PS_OPT_ENERGY_EVERY steps and at the end;
+ *   the run stops at the first breach): a numerically unstable trajectory at a
  *   coarse search dt must not be mistaken for a fast one (the search would
  *   exploit it). Sound trajectories stay below 0.2 % at the search's 2.5 ms
  *   (track, 6 s) and near 1e-7 at 1 ms; the balance breaks (several J per
@@ -45,6 +46,8 @@
 #include "pedalsim/sim.h"
 
 #define PS_OPT_MAX_SPEED_M_S 60.0
+/* Steps between energy-balance checks (a power of 2). */
+#define PS_OPT_ENERGY_EVERY 64u
 #define PS_OPT_MAX_CADENCE_RPM 600.0
 
 typedef struct {
