@@ -121,7 +121,7 @@ static void tred2(size_t n, double *V, double *d, double *e)
  * eigenvalue needed more than 60. */
 static int tql2(size_t n, double *V, double *d, double *e)
 {
-    size_t i, k, l, m;
+    size_t i, k, l;
     double f = 0.0, tst1 = 0.0;
     const double eps = 2.220446049250313e-16;
     int total = 0;
@@ -130,13 +130,13 @@ static int tql2(size_t n, double *V, double *d, double *e)
     }
     e[n - 1] = 0.0;
     for (l = 0; l < n; l++) {
-        int iter = 0;
+        size_t m = l;
         tst1 = fmax(tst1, fabs(d[l]) + fabs(e[l]));
-        m = l;
         while (m < n - 1 && !(fabs(e[m]) <= eps * tst1)) {
             m++;
         }
         if (m > l) {
+            int iter = 0;
             do {
                 double g, p, r, dl1, h, c, c2, c3 = 1.0, el1, s, s2 = 0.0;
                 size_t ii;
