@@ -67,14 +67,20 @@ void ps_opt_plan_make(ps_opt_plan *plan, ps_model_kind model, double dt_s, doubl
     ps_opt_layout_time(&time9, 9, duration_s);
     ps_opt_layout_time(&time17, 17, duration_s);
 
-    plan->st[0] = cmaes("phased-soft", &phased, dt_search, 0.2, gens(40, budget), 1e-3, s0 + 1u);
+    /* the opening: 4 short chains (the track start has local optima a few
+     * per cent apart; more chains find better ones than longer chains) */
+    plan->st[0] = cmaes("phased-soft", &phased, dt_search, 0.2, gens(30, budget), 1e-3, s0 + 1u);
     plan->st[0].penalty_scale = 0.01;
-    plan->st[1] = cmaes("phased", &phased, dt_search, 0.05, gens(80, budget), 1e-3, s0 + 2u);
+    plan->st[1] = cmaes("phased", &phased, dt_search, 0.05, gens(60, budget), 1e-3, s0 + 2u);
     plan->chain_len = 2;
-    plan->chains = 3;
+    plan->chains = 4;
     plan->st[2] = cmaes("phased-2", &phased, dt_search, 0.02, gens(120, budget), 1e-4, s0 + 5u);
     plan->st[3] = cmaes("time", &time3m, dt_search, 0.02, gens(150, budget), 1e-4, s0 + 6u);
-    plan->st[4] = cmaes("time-5", &time5, dt_search, 0.01, gens(200, budget), 1e-4, s0 + 7u);
+    /* 500 generations: with 200 the answer was not converged in its own
+     * parametrisation (300 more generations of the same 185 variables at
+     * 1 ms gained 1.1 %, as much as the finer check); with 500 the check
+     * finds nothing better */
+    plan->st[4] = cmaes("time-5", &time5, dt_search, 0.01, gens(500, budget), 1e-4, s0 + 7u);
     if (model == PS_MODEL_TRACK) {
         plan->st[5] = cmaes("final", &time5, dt_s, 0.005, gens(16, budget), 1e-5, s0 + 8u);
         plan->n = 6;

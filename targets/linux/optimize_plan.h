@@ -7,17 +7,19 @@
  *                  constant windows, cadence-dependent phase advance,
  *                  initial foot angles: 23 variables) with the joint-bound
  *                  penalty at 1 %, from the built-in windows: learns to
- *                  pedal before the bounds bite (40 generations);
- *   2 phased       the same with the full penalty (80 generations);
- *                  stages 1-2 form a chain run 3 times with different seeds
+ *                  pedal before the bounds bite (30 generations);
+ *   2 phased       the same with the full penalty (60 generations);
+ *                  stages 1-2 form a chain run 4 times with different seeds
  *                  (the track start has many local optima: single chains
  *                  end several per cent apart), the best chain continues;
  *   3 phased-2     120 more generations with a smaller step;
  *   4 time         the windows piecewise-linear in time through 3 nodes
  *                  (0, T/2, T), legs mirrored (59 variables), 150
  *                  generations;
- *   5 time-5       5 time nodes, both legs free (185 variables), 200
- *                  generations;
+ *   5 time-5       5 time nodes, both legs free (185 variables), 500
+ *                  generations (with 200 the answer was not converged in
+ *                  its own parametrisation: the check's gain was search,
+ *                  not resolution);
  *   6 final        16 generations with a small step at the table's dt (the
  *                  stages before search at the coarser dt_search).
  *   check (--check) the finer parametrisation: 9 time nodes, both legs
