@@ -31,8 +31,8 @@ void ps_rider_params_default(ps_rider_params *rp)
     }
     rp->kp_cad_1_rpm = 0.1;
     rp->ki_cad_1_rpm_s = 0.05;
-    rp->kp_pow_1_W = 5e-4;
-    rp->ki_pow_1_W_s = 1e-3;
+    rp->kp_pow_1_W = 2e-4;
+    rp->ki_pow_1_W_s = 4e-4;
     rp->effort_min = 0.08;
     rp->start_effort = 1.0;
     rp->cadence_tau_s = 0.2;

@@ -74,6 +74,7 @@ static void holds_power(void)
     PS_CHECK_EQ_INT(tl_run_to(&L, 40.0), PS_OK);
     p = tl_rev_stats(&L, L.rev_P, 30.0, 40.0);
     PS_CHECK_NEAR(p.mean, 300.0, 6.0);
+    PS_CHECK_LE(p.sd, 5.0); /* no revolution-to-revolution oscillation */
     PS_CHECK(L.rider.mode == PS_RIDER_POWER);
     PS_INFO("power target 300 W against 8 N*m: %.1f W (sd %.1f) at %.1f rpm, effort %.3f",
             p.mean, p.sd, tl_rev_stats(&L, L.rev_cad, 30.0, 40.0).mean, L.rider.effort);

@@ -115,9 +115,12 @@ typedef struct {
 
 /* Defaults (est., tuned in tests/test_rider.c and tests/test_erg.c against
  * the trainer model with the ergometer table's map): kp_cad 0.1 /rpm,
- * ki_cad 0.05 /(rpm s), kp_pow 5e-4 /W, ki_pow 1e-3 /(W s), effort_min
+ * ki_cad 0.05 /(rpm s), kp_pow 2e-4 /W, ki_pow 4e-4 /(W s), effort_min
  * 0.08, start_effort 1, cadence_tau 0.2 s, cadence_rate 10 rpm/s,
- * limit_s 3 s.
+ * limit_s 3 s. The power gains keep the per-revolution loop gain
+ * (kp_pow + ki_pow T_rev) x dP/d(effort) well below 1: with the ergometer
+ * table dP/d(effort) is about 1100 W at 300 W and 84 rpm, and 5e-4 / 1e-3
+ * made the revolutions alternate between 86 and 514 W.
  * effort_min 0.08 is a model limit, not a preference: below about 0.06 the
  * legs go nearly limp, and at 90+ rpm the model's legs (Riener-Edrich
  * passive moments, no joint damping, pedalsim/passive.h "No potential")
