@@ -59,7 +59,9 @@ expect_refusal() { # name, file, model, pattern
     fi
 }
 expect_refusal "model mismatch refused" "$tmp/a1.csv" track "for the ergometer model, not track"
-sed 's/^# param_hash: 0x\(.\)/# param_hash: 0x0/' "$tmp/a1.csv" | sed 's/^# param_hash: 0x00/# param_hash: 0x01/' >"$tmp/hash.csv"
+h=$(grep '^# param_hash: ' "$tmp/a1.csv" | sed 's/^# param_hash: //')
+h2=$(printf '0x%016x' $((h ^ 1))) # another hash: the lowest bit flipped
+sed "s/^# param_hash: .*/# param_hash: $h2/" "$tmp/a1.csv" >"$tmp/hash.csv"
 expect_refusal "parameter hash mismatch refused" "$tmp/hash.csv" ergometer "parameter hash mismatch"
 out=$($PS sim --model ergometer --table "$tmp/hash.csv" --force 2>&1)
 check "--force replays past a hash mismatch with a warning" \

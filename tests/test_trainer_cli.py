@@ -158,9 +158,11 @@ def replay(db, tmp):
         ratios.append(pslog.decode(db, f)["BrakeTorque"] * w / 300.0)
     mean = sum(ratios) / len(ratios) if ratios else float("nan")
     # open loop: the plant ignores the commands, so the power-matching term
-    # sits at its +-20 % bound; per command the flywheel ripple within a
-    # revolution adds to it (the law uses a 50-ms low-pass of the speed)
-    S.check(len(ratios) > 100 and 0.79 <= mean <= 1.21,
+    # sits at its +-20 % bound; the flywheel ripple within a revolution adds
+    # to it, per command and (up to a few per cent) on average: the law
+    # divides by a 50-ms low-pass of the speed, this check multiplies by the
+    # frame's instantaneous speed
+    S.check(len(ratios) > 100 and 0.75 <= mean <= 1.25,
             "ERG 300 W: torque x flywheel speed averages %.1f %% of 300 W over %d commands "
             "(%.0f..%.0f %% per command; open loop: feed-forward +- the 20 %% power-matching "
             "bound)" % (100 * mean, len(ratios), 100 * min(ratios), 100 * max(ratios)))

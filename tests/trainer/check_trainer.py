@@ -113,8 +113,8 @@ def erg(db, out, name):
     S.info("%s: ERG step 200 -> 400 W: settle time %.2f s, overshoot %.1f %% "
            "(per-revolution crank power)" % (name, settle, over))
     # cadence 90 -> 50 at 18 s, ERG 400 W: the guard (60 rpm) engages
-    cm50, _, clo, _ = stats(s.window(26.0, 32.0, 2))
-    pm50, _, _, _ = stats(s.window(26.0, 32.0, 1))
+    cm50, _, clo, _ = stats(s.window(34.0, 44.0, 2))
+    pm50, _, _, _ = stats(s.window(34.0, 44.0, 1))
     want = 400.0 * cm50 / 60.0
     guard = [v["SpiralGuard"] for t, v in s.by["TrainerStatus"] if t >= 26.0]
     fail = [v["FailSafe"] for t, v in s.by["TrainerStatus"]]
