@@ -15,6 +15,15 @@
 
 typedef int (*ps_cmd_fn)(int argc, char **argv);
 
+/* The number of option `opt` from its text s: the whole text a finite
+ * number (strtod) within [lo, hi]. Otherwise prints
+ *   "<cmd>: <opt>: not a finite number: '<s>'"   or
+ *   "<cmd>: <opt>: <s> out of range [<lo>, <hi>]"
+ * on stderr (cmd e.g. "pedalsim sim") and returns -1; 0 on success
+ * (cli_num.c). */
+int ps_cli_number(const char *cmd, const char *opt, const char *s, double lo, double hi,
+                  double *v);
+
 typedef struct {
     const char *name;
     ps_cmd_fn fn;

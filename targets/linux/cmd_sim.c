@@ -16,7 +16,6 @@
  * options, config file or parameters (message names option/file/line/key;
  * nothing is written).
  */
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -52,22 +51,6 @@ static void usage(FILE *f)
             "                  angles; after its end the crank-angle x cadence map drives.\n"
             "                  Duration defaults to the table's. A table made for other\n"
             "                  parameters (hash mismatch) is refused unless --force\n");
-}
-
-static int parse_double(const char *opt, const char *s, double lo, double hi, double *v)
-{
-    char *end;
-    errno = 0;
-    *v = strtod(s, &end);
-    if (end == s || *end != '\0' || !isfinite(*v)) {
-        fprintf(stderr, "pedalsim sim: %s: not a finite number: '%s'\n", opt, s);
-        return -1;
-    }
-    if (!(*v >= lo && *v <= hi)) {
-        fprintf(stderr, "pedalsim sim: %s: %s out of range [%g, %g]\n", opt, s, lo, hi);
-        return -1;
-    }
-    return 0;
 }
 
 static int known_option(const char *opt)
@@ -161,20 +144,20 @@ static int parse_opts(int argc, char **argv, sim_opts *o)
             }
         } else if (strcmp(opt, "--duration") == 0) {
             o->duration_set = 1;
-            if (parse_double(opt, val, 0.0, 1.0e6, &o->duration_s) != 0) {
+            if (ps_cli_number("pedalsim sim", opt, val, 0.0, 1.0e6, &o->duration_s) != 0) {
                 return -1;
             }
         } else if (strcmp(opt, "--dt") == 0) {
             o->dt_set = 1;
-            if (parse_double(opt, val, 1e-6, 0.02, &o->dt_s) != 0) {
+            if (ps_cli_number("pedalsim sim", opt, val, 1e-6, 0.02, &o->dt_s) != 0) {
                 return -1;
             }
         } else if (strcmp(opt, "--brake") == 0) {
-            if (parse_double(opt, val, 0.0, 1.0e4, &o->brake_Nm) != 0) {
+            if (ps_cli_number("pedalsim sim", opt, val, 0.0, 1.0e4, &o->brake_Nm) != 0) {
                 return -1;
             }
         } else if (strcmp(opt, "--every") == 0) {
-            if (parse_double(opt, val, 1.0, 1.0e9, &v) != 0) {
+            if (ps_cli_number("pedalsim sim", opt, val, 1.0, 1.0e9, &v) != 0) {
                 return -1;
             }
             if (floor(v) != v) {

@@ -17,7 +17,6 @@
  * Exit status: 0 done (or interrupted, table written); 1 runtime failure
  * (write error, the final trajectory fails); 2 bad options or config.
  */
-#include <errno.h>
 #include <inttypes.h>
 #include <math.h>
 #include <signal.h>
@@ -73,22 +72,6 @@ typedef struct {
     const char *out, *config;
 } opt_opts;
 
-static int parse_num(const char *opt, const char *val, double lo, double hi, double *v)
-{
-    char *end;
-    errno = 0;
-    *v = strtod(val, &end);
-    if (end == val || *end != '\0' || !isfinite(*v)) {
-        fprintf(stderr, "pedalsim optimize: %s: not a finite number: '%s'\n", opt, val);
-        return -1;
-    }
-    if (!(*v >= lo && *v <= hi)) {
-        fprintf(stderr, "pedalsim optimize: %s: %s out of range [%g, %g]\n", opt, val, lo, hi);
-        return -1;
-    }
-    return 0;
-}
-
 static int parse_opts(int argc, char **argv, opt_opts *o)
 {
     int a;
@@ -134,19 +117,19 @@ static int parse_opts(int argc, char **argv, opt_opts *o)
                 return -1;
             }
         } else if (strcmp(opt, "--duration") == 0) {
-            if (parse_num(opt, val, 0.1, 60.0, &o->duration_s) != 0) {
+            if (ps_cli_number("pedalsim optimize", opt, val, 0.1, 60.0, &o->duration_s) != 0) {
                 return -1;
             }
         } else if (strcmp(opt, "--dt") == 0) {
-            if (parse_num(opt, val, 1e-4, 0.02, &o->dt_s) != 0) {
+            if (ps_cli_number("pedalsim optimize", opt, val, 1e-4, 0.02, &o->dt_s) != 0) {
                 return -1;
             }
         } else if (strcmp(opt, "--budget") == 0) {
-            if (parse_num(opt, val, 1e-3, 100.0, &o->budget) != 0) {
+            if (ps_cli_number("pedalsim optimize", opt, val, 1e-3, 100.0, &o->budget) != 0) {
                 return -1;
             }
         } else if (strcmp(opt, "--seed") == 0) {
-            if (parse_num(opt, val, 0.0, 9007199254740992.0, &v) != 0) {
+            if (ps_cli_number("pedalsim optimize", opt, val, 0.0, 9007199254740992.0, &v) != 0) {
                 return -1;
             }
             if (floor(v) != v) {
@@ -155,7 +138,7 @@ static int parse_opts(int argc, char **argv, opt_opts *o)
             }
             o->seed = (uint64_t)v;
         } else if (strcmp(opt, "--threads") == 0) {
-            if (parse_num(opt, val, 1.0, (double)PS_POOL_MAX_THREADS, &v) != 0) {
+            if (ps_cli_number("pedalsim optimize", opt, val, 1.0, (double)PS_POOL_MAX_THREADS, &v) != 0) {
                 return -1;
             }
             if (floor(v) != v) {
