@@ -15,6 +15,9 @@
 
 typedef double (*test_fn)(const double *x, size_t n);
 
+/* 1: run() uses the diagonal (sep-CMA-ES) variant */
+static int g_diagonal;
+
 static double f_sphere(const double *x, size_t n)
 {
     double s = 0.0;
@@ -69,6 +72,7 @@ static run_result run(test_fn f, size_t n, double start, double sigma0, uint64_t
     o.tolfun = 1e-14;
     o.tolx = 1e-13;
     o.seed = seed;
+    o.diagonal = g_diagonal;
     for (i = 0; i < n; i++) {
         x0[i] = start;
     }
@@ -383,6 +387,50 @@ static void cmaes_deterministic(void)
     PS_CHECK(a.fbest != c.fbest);
 }
 
+/* sep-CMA-ES: converges on the sphere, the box and (separable) the
+ * ellipsoid; on the ellipsoid in 60 dimensions it learns the 1e6 range of
+ * scales far sooner than the full update, whose covariance needs about
+ * n^2 / mueff generations; deterministic; no n x n matrices. */
+static void cmaes_diagonal(void)
+{
+    double lo[6], hi[6];
+    size_t i;
+    run_result s, b, full, sep, a2, c2;
+    g_diagonal = 1;
+    s = run(f_sphere, 10, 0.0, 0.5, 1, 2000, NULL, NULL);
+    for (i = 0; i < 6; i++) {
+        lo[i] = -1.0;
+        hi[i] = 0.5;
+    }
+    b = run(f_sphere, 6, -0.5, 0.3, 4, 3000, lo, hi);
+    sep = run(f_ellipsoid, 60, 1.0, 0.5, 2, 1500, NULL, NULL);
+    a2 = run(f_rosenbrock, 5, 0.0, 0.5, 11, 60, NULL, NULL);
+    c2 = run(f_rosenbrock, 5, 0.0, 0.5, 11, 60, NULL, NULL);
+    g_diagonal = 0;
+    full = run(f_ellipsoid, 60, 1.0, 0.5, 2, 1500, NULL, NULL);
+    PS_INFO("sep-CMA-ES: sphere n=10 f %.3g (%ld evaluations); box f %.12f (exact 1.5)", s.fbest,
+            s.evals, b.fbest);
+    PS_INFO("ellipsoid n=60, cond 1e6, 1500 generations: sep-CMA-ES f %.3g, full CMA-ES f %.3g",
+            sep.fbest, full.fbest);
+    PS_CHECK_LE(s.fbest, 1e-12);
+    PS_CHECK_LE(s.evals, 3000);
+    PS_CHECK_NEAR(b.fbest, 1.5, 1e-8);
+    PS_CHECK_LE(sep.fbest, 1e-8);
+    PS_CHECK_LE(sep.fbest * 1e3, full.fbest);
+    PS_CHECK(memcmp(&a2.fbest, &c2.fbest, sizeof(double)) == 0);
+    {
+        ps_cmaes es;
+        ps_cmaes_opts o;
+        const double x0[3] = {0.0, 0.0, 0.0};
+        memset(&o, 0, sizeof o);
+        o.max_gen = 10;
+        o.diagonal = 1;
+        PS_CHECK(ps_cmaes_init(&es, 3, x0, 1.0, NULL, &o) == 0);
+        PS_CHECK(es.B == NULL);
+        ps_cmaes_free(&es);
+    }
+}
+
 static void cmaes_bad_args(void)
 {
     ps_cmaes es;
@@ -412,6 +460,7 @@ int main(void)
     PS_RUN(cmaes_rosenbrock);
     PS_RUN(cmaes_box);
     PS_RUN(cmaes_deterministic);
+    PS_RUN(cmaes_diagonal);
     PS_RUN(cmaes_bad_args);
     return ps_test_summary("cmaes");
 }

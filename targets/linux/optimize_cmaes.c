@@ -58,8 +58,8 @@ int ps_cmaes_init(ps_cmaes *es, size_t n, const double *x0, double sigma0, const
     es->mean_old = alloc_d(n);
     es->pc = alloc_d(n);
     es->ps = alloc_d(n);
-    es->C = alloc_d(n * n);
-    es->B = alloc_d(n * n);
+    es->C = alloc_d(opts->diagonal ? n : n * n);
+    es->B = opts->diagonal ? NULL : alloc_d(n * n);
     es->D = alloc_d(n);
     es->tmp = alloc_d(n);
     es->tmp2 = alloc_d(n);
@@ -67,7 +67,8 @@ int ps_cmaes_init(ps_cmaes *es, size_t n, const double *x0, double sigma0, const
     es->hist = alloc_d(es->hist_cap);
     es->best_x = alloc_d(n);
     if (es->w == NULL || es->wc == NULL || es->mean == NULL || es->mean_old == NULL || es->pc == NULL ||
-        es->ps == NULL || es->C == NULL || es->B == NULL || es->D == NULL || es->tmp == NULL ||
+        es->ps == NULL || es->C == NULL || (es->B == NULL && !opts->diagonal) || es->D == NULL ||
+        es->tmp == NULL ||
         es->tmp2 == NULL || es->order == NULL || es->hist == NULL || es->best_x == NULL) {
         ps_cmaes_free(es);
         return -1;
@@ -94,6 +95,10 @@ int ps_cmaes_init(ps_cmaes *es, size_t n, const double *x0, double sigma0, const
     es->c1 = 2.0 / ((nd + 1.3) * (nd + 1.3) + es->mueff);
     es->cmu = fmin(1.0 - es->c1, 2.0 * (es->mueff - 2.0 + 1.0 / es->mueff) /
                                      ((nd + 2.0) * (nd + 2.0) + es->mueff));
+    if (opts->diagonal) { /* sep-CMA-ES: n variances learn (n + 2) / 3 faster */
+        es->c1 = fmin(1.0, es->c1 * (nd + 2.0) / 3.0);
+        es->cmu = fmin(1.0 - es->c1, es->cmu * (nd + 2.0) / 3.0);
+    }
     {
         double sn = 0.0, sn2 = 0.0;
         for (i = mu; i < lambda; i++) {
@@ -124,8 +129,12 @@ int ps_cmaes_init(ps_cmaes *es, size_t n, const double *x0, double sigma0, const
         const double s = stds != NULL ? stds[i] : 1.0;
         es->mean[i] = x0[i];
         es->D[i] = s;
-        es->B[i * n + i] = 1.0;
-        es->C[i * n + i] = s * s;
+        if (opts->diagonal) {
+            es->C[i] = s * s;
+        } else {
+            es->B[i * n + i] = 1.0;
+            es->C[i * n + i] = s * s;
+        }
     }
     es->best_f = HUGE_VAL;
     memcpy(es->best_x, x0, n * sizeof(double));
@@ -142,6 +151,12 @@ void ps_cmaes_ask(ps_cmaes *es, double *X)
         double *x = X + k * n;
         for (i = 0; i < n; i++) {
             es->tmp[i] = es->D[i] * ps_rng_normal(&es->rng);
+        }
+        if (es->B == NULL) { /* diagonal */
+            for (i = 0; i < n; i++) {
+                x[i] = es->mean[i] + es->sigma * es->tmp[i];
+            }
+            continue;
         }
         for (i = 0; i < n; i++) {
             double y = 0.0;
@@ -215,11 +230,17 @@ static void update_eigen(ps_cmaes *es)
     es->eigen_gen = es->gen;
 }
 
-/* tmp2 = C^(-1/2) v = B diag(1/D) B^T v */
+/* out = C^(-1/2) v = B diag(1/D) B^T v */
 static void invsqrt_c(const ps_cmaes *es, const double *v, double *out, double *scratch)
 {
     const size_t n = es->n;
     size_t i, j;
+    if (es->B == NULL) { /* diagonal */
+        for (i = 0; i < n; i++) {
+            out[i] = v[i] / es->D[i];
+        }
+        return;
+    }
     for (j = 0; j < n; j++) {
         double s = 0.0;
         for (i = 0; i < n; i++) {
@@ -259,7 +280,7 @@ static void check_stop(ps_cmaes *es)
         }
     }
     for (i = 0; i < n; i++) {
-        const double sd = es->sigma * sqrt(es->C[i * n + i]);
+        const double sd = es->sigma * sqrt(es->C[es->B == NULL ? i : i * n + i]);
         if (sd >= es->opts.tolx || es->sigma * fabs(es->pc[i]) >= es->opts.tolx) {
             tolx = 0;
         }
@@ -369,6 +390,18 @@ void ps_cmaes_tell(ps_cmaes *es, const double *X, const double *f)
         }
         for (i = 0; i < n; i++) {
             size_t j;
+            if (es->B == NULL) { /* diagonal: the variances only */
+                double rmu = 0.0;
+                for (k = 0; k < lambda; k++) {
+                    const double d = X[es->order[k] * n + i] - es->mean_old[i];
+                    rmu += wk[k] * d * d;
+                }
+                rmu /= es->sigma * es->sigma;
+                es->C[i] = (1.0 - c1a - es->cmu * es->wc_sum) * es->C[i] +
+                           es->c1 * es->pc[i] * es->pc[i] + es->cmu * rmu;
+                es->D[i] = sqrt(fmax(es->C[i], 1e-300));
+                continue;
+            }
             for (j = 0; j <= i; j++) {
                 double rmu = 0.0;
                 for (k = 0; k < lambda; k++) {
@@ -388,7 +421,7 @@ void ps_cmaes_tell(ps_cmaes *es, const double *X, const double *f)
     /* step size (eq. 44) */
     es->sigma *= exp((es->cs / es->ds) * (psn / es->chin - 1.0));
     es->gen++;
-    if ((double)(es->gen - es->eigen_gen) >=
+    if (es->B != NULL && (double)(es->gen - es->eigen_gen) >=
         fmax(1.0, floor(1.0 / (10.0 * (double)n * (es->c1 + es->cmu))))) {
         update_eigen(es);
     }

@@ -22,6 +22,17 @@
  *   candidate index, and NaN ranks last. The same seed, start point and
  *   values give the same candidates bit for bit.
  *
+ * Diagonal variant (opts.diagonal)
+ *   sep-CMA-ES (R. Ros and N. Hansen, "A Simple Modification in CMA-ES
+ *   Achieving Linear Time and Space Complexity", PPSN X, 2008): only the
+ *   diagonal of the covariance is adapted (B = I), with the learning rates
+ *   c1 and c_mu multiplied by (n + 2) / 3. It learns per-variable scales
+ *   about n / 3 times faster than the full update but no correlations; its
+ *   ask and tell cost O(lambda n), no eigendecomposition. For many
+ *   variables and a few hundred generations, where the full covariance
+ *   cannot be learnt anyway (its learning time is about n^2 / mueff
+ *   generations).
+ *
  * Bounds
  *   The strategy is unconstrained. ps_cmaes_repair() gives the usual box
  *   treatment: evaluate the objective at the candidate clipped to the box
@@ -32,7 +43,8 @@
  * Memory and time
  *   Heap arrays of O(n^2 + lambda n) doubles, allocated by ps_cmaes_init and
  *   released by ps_cmaes_free. ask costs O(lambda n^2), tell O(lambda n +
- *   mu n^2) plus, every few generations, an O(n^3) eigendecomposition.
+ *   mu n^2) plus, every few generations, an O(n^3) eigendecomposition
+ *   (diagonal: O(n + lambda n) memory, O(lambda n) per generation).
  *   Practical for n up to a few hundred. One instance is used from one
  *   thread.
  */
@@ -60,6 +72,8 @@ typedef struct {
                          current generation's values span less than this   */
     double tolx;      /* stop when sigma * max(sqrt(C_ii), |pc_i|) < tolx   */
     uint64_t seed;
+    int diagonal;     /* 1 = sep-CMA-ES: a diagonal covariance only (see
+                         above); 0 = the full covariance                   */
 } ps_cmaes_opts;
 
 typedef struct {
@@ -72,7 +86,9 @@ typedef struct {
     double mueff, cs, ds, cc, c1, cmu, chin;
     double sigma;
     double *mean, *mean_old, *pc, *ps; /* n                                 */
-    double *C, *B;                  /* n x n, row-major; C = B diag(D^2) B^T */
+    double *C, *B;                  /* n x n, row-major; C = B diag(D^2) B^T;
+                                       diagonal: C holds the n variances,
+                                       B is unused (NULL)                 */
     double *D;                      /* n: square roots of C's eigenvalues */
     double *tmp, *tmp2;             /* n                                  */
     size_t *order;                  /* lambda                             */

@@ -187,8 +187,9 @@ int ps_opt_report_make(ps_opt_report *rep, const ps_opt_problem *pb, const ps_po
     for (i = 0; i < plan->n && len < sizeof rep->table.solver; i++) {
         const ps_opt_stage *st = &plan->st[i];
         len += (size_t)snprintf(rep->table.solver + len, sizeof rep->table.solver - len,
-                                " %s: cmaes %d vars dt %.3g s sigma0 %.3g %dx max %ld gens%s;",
-                                st->name, (int)ps_policy_dim(&st->lay), st->dt_s, st->sigma0,
+                                " %s: %s %d vars dt %.3g s sigma0 %.3g %dx max %ld gens%s;",
+                                st->name, st->diagonal ? "sep-cmaes" : "cmaes",
+                                (int)ps_policy_dim(&st->lay), st->dt_s, st->sigma0,
                                 st->restarts > 1 ? st->restarts : 1, st->max_iter,
                                 i < n_run ? "" : " (not run)");
     }

@@ -170,6 +170,7 @@ static int run_cmaes_once(space *c, const ps_opt_stage *st, ps_pool *pool, const
     o.tolfun = st->tol_m;
     o.tolx = 1e-7;
     o.seed = st->seed + (uint64_t)restart;
+    o.diagonal = st->diagonal;
     if (ps_cmaes_init(&es, c->n, z, st->sigma0, NULL, &o) != 0 || es.lambda > c->cap) {
         return -1;
     }

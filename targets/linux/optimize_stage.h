@@ -53,6 +53,7 @@ typedef struct {
     double sigma0;           /* initial step, in normalised units           */
     size_t lambda;           /* 0 = CMA-ES default                          */
     uint64_t seed;
+    int diagonal;            /* 1 = sep-CMA-ES (diagonal covariance)         */
     int restarts;            /* independent CMA-ES runs from the start (seeds
                                 seed, seed + 1, ...), the best kept; 0 = 1  */
     double box_penalty_m;
