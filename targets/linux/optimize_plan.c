@@ -78,19 +78,20 @@ void ps_opt_plan_make(ps_opt_plan *plan, ps_model_kind model, double dt_s, doubl
     plan->st[3] = cmaes("time", &time3m, dt_search, 0.02, gens(150, budget), 1e-4, s0 + 6u);
     /* 500 generations: with 200 the answer was not converged in its own
      * parametrisation (300 more generations of the same 185 variables at
-     * 1 ms gained 1.1 %, as much as the finer check); with 500 the check
-     * finds nothing better */
+     * 1 ms gained 1.1 %, as much as the finer check); with 500 a check
+     * started from step 0.01 found nothing better, the stronger check
+     * (step 0.002) still +0.8 % (optimize_plan.h) */
     plan->st[4] = cmaes("time-5", &time5, dt_search, 0.01, gens(500, budget), 1e-4, s0 + 7u);
     if (model == PS_MODEL_TRACK) {
         plan->st[5] = cmaes("final", &time5, dt_s, 0.005, gens(16, budget), 1e-5, s0 + 8u);
         plan->n = 6;
-        plan->check = cmaes("check-finer", &time9, dt_s, 0.01, gens(300, budget), 1e-5, s0 + 9u);
+        plan->check = cmaes("check-finer", &time9, dt_s, 0.002, gens(300, budget), 1e-5, s0 + 9u);
     } else {
         /* the ergometer passes 13 revolutions on its way to 150+ rpm: its
          * pattern needs a finer time resolution */
         plan->st[5] = cmaes("time-9", &time9, dt_search, 0.01, gens(200, budget), 1e-4, s0 + 10u);
         plan->st[6] = cmaes("final", &time9, dt_s, 0.005, gens(16, budget), 1e-5, s0 + 8u);
         plan->n = 7;
-        plan->check = cmaes("check-finer", &time17, dt_s, 0.01, gens(300, budget), 1e-5, s0 + 9u);
+        plan->check = cmaes("check-finer", &time17, dt_s, 0.002, gens(300, budget), 1e-5, s0 + 9u);
     }
 }

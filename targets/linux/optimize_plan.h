@@ -23,9 +23,13 @@
  *   6 final        16 generations with a small step at the table's dt (the
  *                  stages before search at the coarser dt_search).
  *   check (--check) the finer parametrisation: 9 time nodes, both legs
- *                  free (329 variables), 300 generations at the table's dt;
- *                  its gain over the final answer measures how far from
- *                  optimal the answer is (criterion: < 0.5 %).
+ *                  free (329 variables), 300 generations at the table's dt
+ *                  from step 0.002; its gain over the final answer measures
+ *                  how far from optimal the answer is (criterion: < 0.5 %).
+ *                  The step matters: started at 0.01 the check shrinks its
+ *                  step too slowly in hundreds of variables and finds
+ *                  little or nothing (a weak check: +0.000 % on the track
+ *                  answer, where 0.002 finds +0.81 %).
  * The ergometer passes 13 revolutions on its way to 150+ rpm and its
  * pattern needs a finer time resolution: after stage 5 it searches 9 time
  * nodes (329 variables, 200 generations) before the final stage, and the
@@ -33,6 +37,12 @@
  * All stages but the final one simulate at dt_search = max(dt, 2.5 ms): at
  * 2.5 ms RK4 gives the distance of these trajectories within about 0.05 %
  * of 1 ms, at a 2.5x lower cost; the final stage and the table use dt.
+ * 2.5 ms is close to RK4's stability edge for this model (energy residual
+ * of a good track trajectory: 0.002 J at 2 ms, 2 J at 2.5 ms; at 3 ms the
+ * run breaks its energy balance within 0.1 m), and a brief joint-bound
+ * excursion can be seen at 1 ms but not at 2.5 ms (one search answer
+ * scored 29.79 m at 2.5 ms, 28.79 m at 1 ms: the same distance and 1 m of
+ * bound penalty); the final stage at dt removes such excursions.
  *
  * budget scales every stage's generation limit (1 = the default plan).
  */
