@@ -140,6 +140,102 @@ static void evaluate_deterministic(void)
     }
 }
 
+/* A run resumed from a saved state is the rest of the full run, bit for
+ * bit, also when the policy changes only after the saved step. */
+static void evaluate_resume_exact(void)
+{
+    ps_params p;
+    ps_opt_problem pb;
+    ps_policy_layout lay;
+    ps_policy pol, mod;
+    ps_opt_result full, resumed, rm, fm;
+    ps_opt_snapshot *snap = (ps_opt_snapshot *)malloc(sizeof *snap);
+    int g;
+    PS_CHECK(snap != NULL);
+    if (snap == NULL) {
+        return;
+    }
+    ps_params_default(&p);
+    ps_opt_problem_init(&pb, &p, PS_MODEL_TRACK, 2e-3, 1.2);
+    ps_opt_layout_time(&lay, 5, 1.2); /* nodes 0, 0.3, 0.6, 0.9, 1.2 s */
+    ps_policy_from_params(&lay, &p, &pol);
+    pol.lead_on_s = 0.02;
+    PS_CHECK_EQ_INT(ps_opt_evaluate(&pb, &pol, &full, NULL), PS_OK);
+    snap->k = 140; /* t = 0.28 s: before node 1 */
+    PS_CHECK_EQ_INT(ps_opt_evaluate_from(&pb, &pol, NULL, snap, &resumed, NULL), PS_OK);
+    PS_CHECK_EQ_INT(snap->k, 140);
+    PS_CHECK(memcmp(&full, &resumed, sizeof full) == 0);
+    PS_CHECK_EQ_INT(ps_opt_evaluate_from(&pb, &pol, snap, NULL, &resumed, NULL), PS_OK);
+    PS_CHECK(memcmp(&full.score, &resumed.score, sizeof(double)) == 0);
+    PS_CHECK(memcmp(&full.distance_m, &resumed.distance_m, sizeof(double)) == 0);
+    PS_CHECK(memcmp(&full.violation, &resumed.violation, sizeof(double)) == 0);
+    /* nodes 2.. change (they act after node 1, t = 0.3 s): resumed = full */
+    mod = pol;
+    for (g = 0; g < PS_N_GEN; g++) {
+        mod.amp[2][g] *= 0.7;
+        mod.on_rad[3][g] += 0.2;
+        mod.len_rad[4][g] *= 0.9;
+    }
+    PS_CHECK_EQ_INT(ps_opt_evaluate(&pb, &mod, &fm, NULL), PS_OK);
+    PS_CHECK_EQ_INT(ps_opt_evaluate_from(&pb, &mod, snap, NULL, &rm, NULL), PS_OK);
+    PS_CHECK(memcmp(&fm.score, &rm.score, sizeof(double)) == 0);
+    PS_CHECK(fm.distance_m != full.distance_m);
+    /* a step the run never reaches */
+    snap->k = 100000;
+    PS_CHECK_EQ_INT(ps_opt_evaluate_from(&pb, &pol, NULL, snap, &resumed, NULL), PS_OK);
+    PS_CHECK(snap->k == PS_OPT_NO_SNAPSHOT);
+    PS_INFO("track 1.2 s: full %.12f m, resumed at step 140 identical; changed after node 1:"
+            " %.12f m both ways",
+            full.distance_m, fm.distance_m);
+    free(snap);
+}
+
+/* A windowed stage: the same on 1 and 2 threads, its best is what a full
+ * evaluation of its policy scores, and it never loses the start. */
+static void stage_windows(void)
+{
+    ps_params p;
+    ps_opt_problem pb;
+    ps_opt_stage st;
+    ps_policy start;
+    ps_pool pool1, pool2;
+    ps_opt_stage_result r1, r2;
+    ps_opt_result check;
+    ps_opt_problem pbs;
+    ps_params_default(&p);
+    ps_opt_problem_init(&pb, &p, PS_MODEL_TRACK, 2e-3, 1.2);
+    memset(&st, 0, sizeof st);
+    st.name = "windows";
+    st.method = PS_OPT_CMAES;
+    ps_opt_layout_time(&st.lay, 5, 1.2);
+    st.dt_s = 2e-3;
+    st.max_iter = 3;
+    st.tol_m = 1e-9;
+    st.sigma0 = 0.01;
+    st.seed = 11;
+    st.box_penalty_m = 10.0;
+    st.window_nodes = 2; /* windows: nodes {0, 1} (+ globals), {2, 3, 4} */
+    st.sweeps = 2;
+    PS_CHECK_EQ_INT(ps_opt_stage_windows(&st), 2);
+    PS_CHECK_EQ_INT(ps_opt_stage_max_gens(&st), 12);
+    ps_policy_from_params(&st.lay, &p, &start);
+    PS_CHECK(ps_pool_init(&pool1, 1) == 0 && ps_pool_init(&pool2, 2) == 0);
+    PS_CHECK(ps_opt_run_stage(&pb, &st, &start, &pool1, NULL, NULL, NULL, &r1) == 0);
+    PS_CHECK(ps_opt_run_stage(&pb, &st, &start, &pool2, NULL, NULL, NULL, &r2) == 0);
+    PS_CHECK(memcmp(&r1.best, &r2.best, sizeof r1.best) == 0);
+    PS_CHECK(memcmp(&r1.best_r.score, &r2.best_r.score, sizeof(double)) == 0);
+    PS_CHECK_EQ_INT(r1.iters, 12);
+    PS_CHECK(r1.best_r.score >= r1.start_score);
+    ps_opt_problem_at_dt(&pb, st.dt_s, &pbs);
+    PS_CHECK_EQ_INT(ps_opt_evaluate(&pbs, &r1.best, &check, NULL), PS_OK);
+    PS_CHECK(memcmp(&check.score, &r1.best_r.score, sizeof(double)) == 0);
+    PS_INFO("2 windows x 2 sweeps x 3 generations: %.9f -> %.9f m, %ld evaluations,"
+            " 1 = 2 threads, full re-evaluation identical",
+            r1.start_score, r1.best_r.score, r1.evals);
+    ps_pool_free(&pool1);
+    ps_pool_free(&pool2);
+}
+
 /* The same stage on 1 and 2 threads: identical results. */
 static void stage_thread_independent(void)
 {
@@ -324,7 +420,9 @@ int main(void)
     PS_RUN(policy_mirror);
     PS_RUN(quantize);
     PS_RUN(evaluate_deterministic);
+    PS_RUN(evaluate_resume_exact);
     PS_RUN(stage_thread_independent);
+    PS_RUN(stage_windows);
     PS_RUN(lbfgs_rosenbrock);
     PS_RUN(replay_bit_exact);
     return ps_test_summary("optimize");

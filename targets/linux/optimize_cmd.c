@@ -171,15 +171,6 @@ typedef struct {
     long stage_max_iter;
 } progress_state;
 
-/* Planned cost of a stage: evaluations x simulated steps. */
-static double stage_cost(const ps_opt_stage *st, double duration_s)
-{
-    const size_t n = ps_policy_dim(&st->lay);
-    const double lambda = st->lambda > 0 ? (double)st->lambda : 4.0 + floor(3.0 * log((double)n));
-    const double runs = st->restarts > 1 ? (double)st->restarts : 1.0;
-    return runs * (double)st->max_iter * lambda * (duration_s / st->dt_s);
-}
-
 static void progress(void *ctx, const ps_opt_stage *st, long iter, const ps_opt_result *best,
                      double elapsed_s)
 {
@@ -207,8 +198,8 @@ static int run_stage(const ps_opt_problem *pb, const ps_opt_stage *st, const ps_
                      int quiet, ps_opt_stage_result *r)
 {
     prog->stage = number;
-    prog->cost_stage = stage_cost(st, (double)pb->n_steps * pb->dt_s);
-    prog->stage_max_iter = st->max_iter * (st->restarts > 1 ? st->restarts : 1);
+    prog->cost_stage = ps_opt_stage_cost(st, (double)pb->n_steps * pb->dt_s);
+    prog->stage_max_iter = ps_opt_stage_max_gens(st);
     prog->last_print = 0.0;
     if (ps_opt_run_stage(pb, st, start, pool, &g_interrupt, progress, prog, r) != 0) {
         fprintf(stderr, "pedalsim optimize: stage %s could not start (out of memory)\n",
@@ -285,11 +276,11 @@ int ps_cmd_optimize(int argc, char **argv)
     prog.n_stages = plan.n + (o.check ? 1 : 0);
     prog.t_start = ps_opt_now_s();
     for (i = 0; i < plan.n; i++) {
-        cost_all += stage_cost(&plan.st[i], o.duration_s) *
+        cost_all += ps_opt_stage_cost(&plan.st[i], o.duration_s) *
                     (i < plan.chain_len && plan.chains > 1 ? (double)plan.chains : 1.0);
     }
     if (o.check) {
-        cost_all += stage_cost(&plan.check, o.duration_s);
+        cost_all += ps_opt_stage_cost(&plan.check, o.duration_s);
     }
     prog.cost_total = cost_all;
     for (i = 0; i < plan.n + (o.check ? 1 : 0) && !interrupted; i++) {

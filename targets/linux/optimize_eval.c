@@ -132,31 +132,52 @@ static int energy_fail(const ps_opt_problem *pb, const ps_outputs *o, uint64_t s
 int ps_opt_evaluate(const ps_opt_problem *pb, const ps_policy *pol, ps_opt_result *r,
                     const ps_opt_trace *trace)
 {
-    ps_sim sim;
-    ps_params p = pb->base;
+    return ps_opt_evaluate_from(pb, pol, NULL, NULL, r, trace);
+}
+
+int ps_opt_evaluate_from(const ps_opt_problem *pb, const ps_policy *pol,
+                         const ps_opt_snapshot *from, ps_opt_snapshot *save, ps_opt_result *r,
+                         const ps_opt_trace *trace)
+{
+    ps_opt_snapshot s;
     ps_inputs in;
-    ps_outputs o;
     uint32_t k;
     int rc, g;
-    double viol = 0.0, viol1 = 0.0, max_ex = 0.0;
+    const uint32_t save_k = save != NULL ? save->k : 0u;
 
     memset(r, 0, sizeof *r);
-    p.init_foot_angle_r_rad = pol->foot_r_rad;
-    p.init_foot_angle_l_rad = pol->foot_l_rad;
-    rc = ps_sim_init(&sim, &p, pb->model, pb->dt_s, pb->rk_method);
-    if (rc != PS_OK) {
-        r->score = -pb->fail_penalty_m;
-        r->fail_code = rc;
-        return rc;
+    if (save != NULL) {
+        save->k = PS_OPT_NO_SNAPSHOT; /* until the run gets there */
+    }
+    if (from != NULL) {
+        s = *from;
+    } else {
+        ps_params p = pb->base;
+        p.init_foot_angle_r_rad = pol->foot_r_rad;
+        p.init_foot_angle_l_rad = pol->foot_l_rad;
+        rc = ps_sim_init(&s.sim, &p, pb->model, pb->dt_s, pb->rk_method);
+        if (rc != PS_OK) {
+            r->score = -pb->fail_penalty_m;
+            r->fail_code = rc;
+            return rc;
+        }
+        s.o = *ps_sim_outputs(&s.sim);
+        s.k = 0;
+        s.viol = 0.0;
+        s.viol1 = 0.0;
+        s.max_ex = 0.0;
     }
     memset(&in, 0, sizeof in);
-    o = *ps_sim_outputs(&sim);
-    for (k = 0; k < pb->n_steps; k++) {
-        if (trace != NULL) {
-            record(trace, k, &o);
+    for (k = s.k; k < pb->n_steps; k++) {
+        if (save != NULL && k == save_k) {
+            *save = s; /* the state before step k: what a resumed run starts from */
+            save->k = k;
         }
-        viol += excess(pb, &o, &max_ex, &viol1);
-        ps_policy_u(pol, o.t_s, o.crank_angle_rad, o.crank_rate_rad_s, in.u);
+        if (trace != NULL) {
+            record(trace, k, &s.o);
+        }
+        s.viol += excess(pb, &s.o, &s.max_ex, &s.viol1);
+        ps_policy_u(pol, s.o.t_s, s.o.crank_angle_rad, s.o.crank_rate_rad_s, in.u);
         if (pb->quantize_u) {
             ps_policy_quantize(in.u);
         }
@@ -166,39 +187,39 @@ int ps_opt_evaluate(const ps_opt_problem *pb, const ps_policy *pol, ps_opt_resul
                     (uint16_t)floor(in.u[g] * PS_TABLE_U_SCALE + 0.5);
             }
         }
-        rc = ps_sim_step(&sim, &in, &o);
-        if (rc == PS_OK && (!(fabs(o.speed_m_s) <= PS_OPT_MAX_SPEED_M_S) ||
-                            !(fabs(o.cadence_rpm) <= PS_OPT_MAX_CADENCE_RPM))) {
+        rc = ps_sim_step(&s.sim, &in, &s.o);
+        if (rc == PS_OK && (!(fabs(s.o.speed_m_s) <= PS_OPT_MAX_SPEED_M_S) ||
+                            !(fabs(s.o.cadence_rpm) <= PS_OPT_MAX_CADENCE_RPM))) {
             rc = PS_ERR_RANGE; /* implausible: a numerical blow-up */
         }
         if (rc == PS_OK && (k & (PS_OPT_ENERGY_EVERY - 1u)) == PS_OPT_ENERGY_EVERY - 1u &&
-            !energy_ok(&o)) {
-            return energy_fail(pb, &o, k + 1u, r); /* no need to run to the end */
+            !energy_ok(&s.o)) {
+            return energy_fail(pb, &s.o, k + 1u, r); /* no need to run to the end */
         }
         if (rc != PS_OK) {
             r->fail_code = rc;
             r->fail_step = (uint64_t)k + 1u;
-            r->distance_m = o.distance_m;
-            r->violation = viol * pb->dt_s;
-            r->violation1 = viol1 * pb->dt_s;
-            r->max_excess_rad = max_ex;
-            r->score = o.distance_m - pb->fail_penalty_m - pb->penalty1_m * r->violation1 -
+            r->distance_m = s.o.distance_m;
+            r->violation = s.viol * pb->dt_s;
+            r->violation1 = s.viol1 * pb->dt_s;
+            r->max_excess_rad = s.max_ex;
+            r->score = s.o.distance_m - pb->fail_penalty_m - pb->penalty1_m * r->violation1 -
                        pb->penalty_m * r->violation;
             return PS_OK;
         }
     }
     if (trace != NULL) {
-        record(trace, pb->n_steps, &o);
+        record(trace, pb->n_steps, &s.o);
     }
-    r->energy_residual_J = o.energy_residual_J;
-    if (!energy_ok(&o)) {
-        return energy_fail(pb, &o, pb->n_steps, r);
+    r->energy_residual_J = s.o.energy_residual_J;
+    if (!energy_ok(&s.o)) {
+        return energy_fail(pb, &s.o, pb->n_steps, r);
     }
-    viol += excess(pb, &o, &max_ex, &viol1);
-    r->distance_m = o.distance_m;
-    r->violation = viol * pb->dt_s;
-    r->violation1 = viol1 * pb->dt_s;
-    r->max_excess_rad = max_ex;
+    s.viol += excess(pb, &s.o, &s.max_ex, &s.viol1);
+    r->distance_m = s.o.distance_m;
+    r->violation = s.viol * pb->dt_s;
+    r->violation1 = s.viol1 * pb->dt_s;
+    r->max_excess_rad = s.max_ex;
     r->score = r->distance_m - pb->penalty1_m * r->violation1 - pb->penalty_m * r->violation;
     return PS_OK;
 }

@@ -108,4 +108,30 @@ void ps_opt_joint_bounds(double lo_rad[PS_N_JOINT_PER_SIDE], double hi_rad[PS_N_
 int ps_opt_evaluate(const ps_opt_problem *pb, const ps_policy *pol, ps_opt_result *r,
                     const ps_opt_trace *trace);
 
+/* The state of an evaluation before step k: the simulator, its outputs and
+ * the violation sums so far. A run resumed from it is bit for bit the rest
+ * of the run it was saved from when the policy gives the same excitations
+ * at every step from k on, and the same score whenever the policies agree
+ * before k (the windowed stage, optimize_stage.h, relies on this). */
+typedef struct {
+    ps_sim sim;
+    ps_outputs o;
+    uint32_t k;              /* the next step                                   */
+    double viol, viol1;      /* sums of e^2 and of e over the steps before k    */
+    double max_ex;           /* largest e so far                                */
+} ps_opt_snapshot;
+
+#define PS_OPT_NO_SNAPSHOT UINT32_MAX
+
+/* ps_opt_evaluate resumed and/or saving its state (ps_opt_evaluate is this
+ * with both NULL). from == NULL starts at t = 0, else at from->k with
+ * from's state (pb and pol's foot angles must be those it was saved with).
+ * save != NULL: the caller sets save->k; the run stores its state before
+ * step save->k there, or sets save->k = PS_OPT_NO_SNAPSHOT when it does
+ * not get there (it failed earlier, or started later). A trace records
+ * only the steps this call runs. */
+int ps_opt_evaluate_from(const ps_opt_problem *pb, const ps_policy *pol,
+                         const ps_opt_snapshot *from, ps_opt_snapshot *save, ps_opt_result *r,
+                         const ps_opt_trace *trace);
+
 #endif /* PS_OPTIMIZE_EVAL_H */

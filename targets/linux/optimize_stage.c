@@ -13,6 +13,28 @@
 #include "optimize_lbfgs.h"
 #include "pedalsim/error.h"
 
+/* Window w of a windowed stage: the variables [*off, *end) of the nodes
+ * [w * W, ...) (the last window takes the remainder; the first also holds
+ * the globals), and the first step whose excitation they can change. */
+static void window_span(const ps_opt_stage *st, const ps_opt_problem *pb, int w, size_t *off,
+                        size_t *end, uint32_t *first_step)
+{
+    const int W = st->window_nodes, n_win = ps_opt_stage_windows(st);
+    const size_t per_node = ps_policy_dim(&st->lay) - PS_POLICY_N_GLOBAL;
+    const size_t vpn = per_node / (size_t)st->lay.n_nodes;
+    const int j0 = w * W, j1 = w + 1 == n_win ? st->lay.n_nodes : j0 + W; /* nodes [j0, j1) */
+    *off = j0 == 0 ? 0u : PS_POLICY_N_GLOBAL + (size_t)j0 * vpn;
+    *end = PS_POLICY_N_GLOBAL + (size_t)j1 * vpn;
+    *first_step = 0u;
+    if (j0 > 0) {
+        /* node j0 enters the excitation after node j0 - 1 (linear
+         * interpolation in time): every step before is unchanged. One step
+         * of margin against the rounding of node / dt. */
+        const double k = floor(st->lay.node[j0 - 1] / pb->dt_s) - 1.0;
+        *first_step = k > 0.0 ? (uint32_t)k : 0u;
+    }
+}
+
 double ps_opt_now_s(void)
 {
     struct timespec ts;
@@ -25,6 +47,53 @@ double ps_opt_cpu_s(void)
     struct timespec ts;
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+int ps_opt_stage_windows(const ps_opt_stage *st)
+{
+    const int n = st->window_nodes > 0 ? st->lay.n_nodes / st->window_nodes : 1;
+    return n > 1 ? n : 1;
+}
+
+long ps_opt_stage_max_gens(const ps_opt_stage *st)
+{
+    if (st->window_nodes > 0) {
+        return (long)(st->sweeps > 1 ? st->sweeps : 1) * ps_opt_stage_windows(st) * st->max_iter;
+    }
+    return (long)(st->restarts > 1 ? st->restarts : 1) * st->max_iter;
+}
+
+static size_t default_lambda(size_t n)
+{
+    return 4u + (size_t)floor(3.0 * log((double)n));
+}
+
+double ps_opt_stage_cost(const ps_opt_stage *st, double duration_s)
+{
+    const double steps = duration_s / st->dt_s;
+    if (st->window_nodes > 0) {
+        const double sweeps = st->sweeps > 1 ? (double)st->sweeps : 1.0;
+        ps_opt_problem pb;
+        double cost = 0.0;
+        int w;
+        memset(&pb, 0, sizeof pb);
+        pb.dt_s = st->dt_s;
+        for (w = 0; w < ps_opt_stage_windows(st); w++) {
+            size_t off, end;
+            uint32_t k0;
+            double lam;
+            window_span(st, &pb, w, &off, &end, &k0);
+            lam = st->lambda > 0 ? (double)st->lambda : (double)default_lambda(end - off);
+            cost += (double)st->max_iter * lam * (steps - (double)k0);
+        }
+        return sweeps * cost;
+    }
+    {
+        const size_t n = ps_policy_dim(&st->lay);
+        const double lam = st->lambda > 0 ? (double)st->lambda : (double)default_lambda(n);
+        const double runs = st->restarts > 1 ? (double)st->restarts : 1.0;
+        return runs * (double)st->max_iter * lam * steps;
+    }
 }
 
 void ps_opt_problem_at_dt(const ps_opt_problem *pb, double dt_s, ps_opt_problem *out)
@@ -42,6 +111,7 @@ typedef struct {
     const double *lo, *hi;   /* variable boxes                            */
     size_t n;
     const double *X;         /* count x n normalised points               */
+    const ps_opt_snapshot *from; /* NULL, or the state candidates resume from */
     double *F;               /* count values (minimised)                  */
     ps_opt_result *R;        /* count results                             */
     ps_policy *P;            /* count policies                            */
@@ -50,6 +120,7 @@ typedef struct {
     /* the stage's best */
     ps_opt_stage_result *out;
     double best_f;
+    double *best_z;          /* n: the best candidate's normalised point  */
     const ps_opt_stage *st;
     ps_opt_progress_fn progress;
     void *progress_ctx;
@@ -81,14 +152,14 @@ static void eval_one(void *ctx, size_t k)
     const space *c = (const space *)ctx;
     double d2;
     to_policy(c, c->X + k * c->n, &c->P[k], &d2);
-    (void)ps_opt_evaluate(c->pb, &c->P[k], &c->R[k], NULL);
+    (void)ps_opt_evaluate_from(c->pb, &c->P[k], c->from, NULL, &c->R[k], NULL);
     c->F[k] = -c->R[k].score + c->box_penalty_m * d2;
 }
 
 /* Evaluates count points on the pool and keeps the best (index order). */
 static void eval_batch(space *c, ps_pool *pool, const double *X, size_t count)
 {
-    size_t k;
+    size_t k, i;
     c->X = X;
     ps_pool_run(pool, eval_one, c, count);
     for (k = 0; k < count; k++) {
@@ -99,9 +170,21 @@ static void eval_batch(space *c, ps_pool *pool, const double *X, size_t count)
             c->best_f = -c->R[k].score;
             c->out->best = c->P[k];
             c->out->best_r = c->R[k];
+            for (i = 0; i < c->n; i++) { /* as evaluated: clipped into the box */
+                const double zi = X[k * c->n + i];
+                c->best_z[i] = zi < 0.0 ? 0.0 : (zi > 1.0 ? 1.0 : zi);
+            }
         }
     }
     c->out->evals += (long)count;
+}
+
+static void space_free(space *c)
+{
+    free(c->F);
+    free(c->R);
+    free(c->P);
+    free(c->best_z);
 }
 
 static int space_init(space *c, const ps_opt_problem *pb, const ps_opt_stage *st,
@@ -133,22 +216,15 @@ static int space_init(space *c, const ps_opt_problem *pb, const ps_opt_stage *st
     c->F = (double *)malloc(cap * sizeof(double));
     c->R = (ps_opt_result *)malloc(cap * sizeof(ps_opt_result));
     c->P = (ps_policy *)malloc(cap * sizeof(ps_policy));
+    c->best_z = (double *)malloc(n * sizeof(double));
     c->best_f = HUGE_VAL;
-    if (c->F == NULL || c->R == NULL || c->P == NULL) {
-        free(c->F);
-        free(c->R);
-        free(c->P);
+    if (c->F == NULL || c->R == NULL || c->P == NULL || c->best_z == NULL) {
+        space_free(c);
         return -1;
     }
     return 0;
 }
 
-static void space_free(space *c)
-{
-    free(c->F);
-    free(c->R);
-    free(c->P);
-}
 
 /* The start point: the first incumbent. */
 static void eval_start(space *c, ps_pool *pool, const double *z)
@@ -213,6 +289,90 @@ static int run_cmaes(space *c, const ps_opt_stage *st, ps_pool *pool, const doub
         }
     }
     return 0;
+}
+
+static int run_windows(space *c, const ps_opt_stage *st, ps_pool *pool, const double *z0,
+                       const volatile sig_atomic_t *interrupt)
+{
+    const int sweeps = st->sweeps > 1 ? st->sweeps : 1, n_win = ps_opt_stage_windows(st);
+    ps_opt_snapshot *snap = (ps_opt_snapshot *)malloc(sizeof *snap);
+    double *base = (double *)malloc(c->n * sizeof(double));
+    double *X = (double *)malloc(c->cap * c->n * sizeof(double));
+    double *Xw = (double *)malloc(c->cap * c->n * sizeof(double));
+    int sw, w, rc = 0;
+    if (snap == NULL || base == NULL || X == NULL || Xw == NULL) {
+        rc = -1;
+        goto done;
+    }
+    (void)z0; /* the start is the incumbent (eval_start) */
+    for (sw = 0; sw < sweeps && c->out->stop != -1 && rc == 0; sw++) {
+        for (w = 0; w < n_win && c->out->stop != -1; w++) {
+            ps_cmaes es;
+            ps_cmaes_opts o;
+            ps_opt_result r0;
+            size_t off, end, m, k;
+            uint32_t k0;
+            const long offset = c->out->iters;
+            window_span(st, c->pb, w, &off, &end, &k0);
+            m = end - off;
+            /* the state where the window's influence starts, from the incumbent */
+            memcpy(base, c->best_z, c->n * sizeof(double));
+            c->from = NULL;
+            if (k0 > 0u) {
+                ps_policy inc;
+                double d2;
+                to_policy(c, base, &inc, &d2);
+                snap->k = k0;
+                (void)ps_opt_evaluate_from(c->pb, &inc, NULL, snap, &r0, NULL);
+                c->out->evals++;
+                if (snap->k == k0) {
+                    c->from = snap;
+                }
+            }
+            memset(&o, 0, sizeof o);
+            o.lambda = st->lambda;
+            o.max_gen = st->max_iter;
+            o.tolfun = st->tol_m;
+            o.tolx = 1e-7;
+            o.seed = st->seed + 1000u * (uint64_t)sw + (uint64_t)w;
+            o.diagonal = st->diagonal;
+            if (ps_cmaes_init(&es, m, base + off, st->sigma0, NULL, &o) != 0 ||
+                es.lambda > c->cap) {
+                rc = -1;
+                break;
+            }
+            while (ps_cmaes_stop(&es) == PS_CMAES_RUNNING) {
+                if (interrupt != NULL && *interrupt) {
+                    c->out->stop = -1;
+                    break;
+                }
+                ps_cmaes_ask(&es, Xw);
+                for (k = 0; k < es.lambda; k++) { /* the window's values in the incumbent */
+                    memcpy(X + k * c->n, base, c->n * sizeof(double));
+                    memcpy(X + k * c->n + off, Xw + k * m, m * sizeof(double));
+                }
+                eval_batch(c, pool, X, es.lambda);
+                ps_cmaes_tell(&es, Xw, c->F);
+                if (c->progress != NULL) {
+                    c->progress(c->progress_ctx, st, offset + es.gen, &c->out->best_r,
+                                ps_opt_now_s() - c->t0);
+                }
+            }
+            if (c->out->stop != -1) {
+                c->out->stop = ps_cmaes_stop(&es);
+                c->out->stop_name = ps_cmaes_stop_name(c->out->stop);
+            }
+            c->out->iters = offset + es.gen;
+            ps_cmaes_free(&es);
+        }
+    }
+done:
+    c->from = NULL;
+    free(snap);
+    free(base);
+    free(X);
+    free(Xw);
+    return rc;
 }
 
 typedef struct {
@@ -292,7 +452,7 @@ int ps_opt_run_stage(const ps_opt_problem *pb0, const ps_opt_stage *st, const ps
         pb.penalty_m *= st->penalty_scale;
         pb.penalty1_m *= st->penalty_scale;
     }
-    cap = st->method == PS_OPT_CMAES ? 4u + (size_t)floor(3.0 * log((double)n)) : n;
+    cap = st->method == PS_OPT_CMAES ? default_lambda(n) : n;
     if (st->lambda > cap) {
         cap = st->lambda;
     }
@@ -308,8 +468,12 @@ int ps_opt_run_stage(const ps_opt_problem *pb0, const ps_opt_stage *st, const ps
     c.progress_ctx = progress_ctx;
     c.t0 = ps_opt_now_s();
     eval_start(&c, pool, z);
-    rc = st->method == PS_OPT_CMAES ? run_cmaes(&c, st, pool, z, interrupt)
-                                    : run_lbfgs(&c, st, pool, z, interrupt);
+    if (st->method == PS_OPT_CMAES && st->window_nodes > 0) {
+        rc = run_windows(&c, st, pool, z, interrupt);
+    } else {
+        rc = st->method == PS_OPT_CMAES ? run_cmaes(&c, st, pool, z, interrupt)
+                                        : run_lbfgs(&c, st, pool, z, interrupt);
+    }
     if (out->stop == -1) {
         out->stop_name = "interrupted";
     }

@@ -12,7 +12,23 @@
  * L-BFGS (optimize_lbfgs.h) stays inside the box. The best policy ever
  * evaluated is kept. A CMA-ES stage may restart: several independent runs
  * from the same start with successive seeds, against the landscape's many
- * local optima (the track start's dynamics are rough at small scales). A stage stops on its method's criteria, at its
+ * local optima (the track start's dynamics are rough at small scales).
+ *
+ * Windowed CMA-ES (window_nodes = W > 0, time-node layouts)
+ *   The nodes are split into windows of W consecutive nodes (the last
+ *   takes the remainder; the first also holds the 5 global variables). In
+ *   turn, for each window and for `sweeps` passes, a CMA-ES of max_iter
+ *   generations from sigma0 searches that window's variables with all the
+ *   others held at the best so far. The excitation between nodes is linear
+ *   in time, so a window starting at node j changes nothing before node
+ *   j - 1: every candidate resumes from the incumbent's state at that time
+ *   (ps_opt_snapshot, one extra evaluation per window) and simulates only
+ *   the rest, bit for bit what a full run would give. Late windows are
+ *   cheap, and each CMA-ES learns the covariance of tens of variables,
+ *   not hundreds. A block-coordinate method: it refines, it does not jump
+ *   between optima.
+ *
+ * A stage stops on its method's criteria, at its
  * iteration limit, or when *interrupt becomes non-zero (between
  * generations / iterations), keeping the best so far.
  *
@@ -56,6 +72,9 @@ typedef struct {
     int diagonal;            /* 1 = sep-CMA-ES (diagonal covariance)         */
     int restarts;            /* independent CMA-ES runs from the start (seeds
                                 seed, seed + 1, ...), the best kept; 0 = 1  */
+    int window_nodes;        /* 0: CMA-ES over all the variables; W > 0 (time
+                                nodes only): windowed, see above           */
+    int sweeps;              /* windowed: passes over the windows; 0 = 1   */
     double box_penalty_m;
     /* L-BFGS */
     double fd_step;          /* normalised units                            */
@@ -86,6 +105,15 @@ int ps_opt_run_stage(const ps_opt_problem *pb, const ps_opt_stage *st, const ps_
                      void *progress_ctx, ps_opt_stage_result *out);
 
 #define PS_OPT_MAX_DIM 1024
+
+/* Windows of a windowed stage (1 otherwise). */
+int ps_opt_stage_windows(const ps_opt_stage *st);
+
+/* Planned generations (all restarts, windows and sweeps), and planned cost
+ * in simulated steps (evaluations x steps each) for a problem of
+ * duration_s: for progress and ETA. */
+long ps_opt_stage_max_gens(const ps_opt_stage *st);
+double ps_opt_stage_cost(const ps_opt_stage *st, double duration_s);
 
 /* The problem at another step size, same duration. */
 void ps_opt_problem_at_dt(const ps_opt_problem *pb, double dt_s, ps_opt_problem *out);
