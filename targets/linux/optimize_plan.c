@@ -52,11 +52,23 @@ static ps_opt_stage cmaes(const char *name, const ps_policy_layout *lay, double 
     return s;
 }
 
+/* A windowed CMA-ES stage: windows of 2 nodes (the last of 3). */
+static ps_opt_stage windows(const char *name, const ps_policy_layout *lay, double dt_s,
+                            double sigma0, long max_gen, int sweeps, uint64_t seed)
+{
+    ps_opt_stage s = cmaes(name, lay, dt_s, sigma0, max_gen, 1e-4, seed);
+    s.window_nodes = 2;
+    s.sweeps = sweeps;
+    return s;
+}
+
 void ps_opt_plan_make(ps_opt_plan *plan, ps_model_kind model, double dt_s, double duration_s,
                       double budget, uint64_t seed)
 {
-    ps_policy_layout phased, time3m, time5, time9, time17;
+    ps_policy_layout phased, time3m, time5, time17, time33;
     const double dt_search = dt_s > 0.0025 ? dt_s : 0.0025;
+    const double dt_fine = dt_s > 0.002 ? dt_s : 0.002;
+    (void)model; /* one plan for every model (optimize_plan.h) */
     /* seeds of the stages: distinct, derived from the user's */
     const uint64_t s0 = seed * UINT64_C(0x9e3779b97f4a7c15);
     memset(plan, 0, sizeof *plan);
@@ -64,8 +76,8 @@ void ps_opt_plan_make(ps_opt_plan *plan, ps_model_kind model, double dt_s, doubl
     ps_opt_layout_time(&time3m, 3, duration_s);
     time3m.mirrored = 1;
     ps_opt_layout_time(&time5, 5, duration_s);
-    ps_opt_layout_time(&time9, 9, duration_s);
     ps_opt_layout_time(&time17, 17, duration_s);
+    ps_opt_layout_time(&time33, 33, duration_s);
 
     /* the opening: 4 short chains (the track start has local optima a few
      * per cent apart; more chains find better ones than longer chains) */
@@ -76,22 +88,17 @@ void ps_opt_plan_make(ps_opt_plan *plan, ps_model_kind model, double dt_s, doubl
     plan->chains = 4;
     plan->st[2] = cmaes("phased-2", &phased, dt_search, 0.02, gens(120, budget), 1e-4, s0 + 5u);
     plan->st[3] = cmaes("time", &time3m, dt_search, 0.02, gens(150, budget), 1e-4, s0 + 6u);
-    /* 500 generations: with 200 the answer was not converged in its own
-     * parametrisation (300 more generations of the same 185 variables at
-     * 1 ms gained 1.1 %, as much as the finer check); with 500 a check
-     * started from step 0.01 found nothing better, the stronger check
-     * (step 0.002) still +0.8 % (optimize_plan.h) */
+    /* 500 generations (track): 29.86 m, with 300 29.68 m, and after the
+     * windowed stages 30.42 against 30.33 m */
     plan->st[4] = cmaes("time-5", &time5, dt_search, 0.01, gens(500, budget), 1e-4, s0 + 7u);
-    if (model == PS_MODEL_TRACK) {
-        plan->st[5] = cmaes("final", &time5, dt_s, 0.005, gens(16, budget), 1e-5, s0 + 8u);
-        plan->n = 6;
-        plan->check = cmaes("check-finer", &time9, dt_s, 0.002, gens(300, budget), 1e-5, s0 + 9u);
-    } else {
-        /* the ergometer passes 13 revolutions on its way to 150+ rpm: its
-         * pattern needs a finer time resolution */
-        plan->st[5] = cmaes("time-9", &time9, dt_search, 0.01, gens(200, budget), 1e-4, s0 + 10u);
-        plan->st[6] = cmaes("final", &time9, dt_s, 0.005, gens(16, budget), 1e-5, s0 + 8u);
-        plan->n = 7;
-        plan->check = cmaes("check-finer", &time17, dt_s, 0.002, gens(300, budget), 1e-5, s0 + 9u);
-    }
+    /* then windowed sweeps (optimize_stage.h) over 17 nodes at dt_fine (at
+     * 2.5 ms, repeated sweeps learned the coarse step's errors: 0.2 %
+     * between the 2.5-ms and the 1-ms track distance after four; at 2 ms
+     * 0.007 %), and a windowed final at dt: a coarse step can still hide a
+     * brief excursion (an ankle 3.7 deg past its bound for 30 ms at 1 ms,
+     * absent at 2 ms), which a window repairs locally */
+    plan->st[5] = windows("windows-17", &time17, dt_fine, 0.002, gens(60, budget), 2, s0 + 12u);
+    plan->st[6] = windows("final", &time17, dt_s, 0.002, gens(20, budget), 1, s0 + 8u);
+    plan->n = 7;
+    plan->check = windows("check-finer", &time33, dt_s, 0.002, gens(60, budget), 1, s0 + 9u);
 }

@@ -17,32 +17,41 @@
  *                  (0, T/2, T), legs mirrored (59 variables), 150
  *                  generations;
  *   5 time-5       5 time nodes, both legs free (185 variables), 500
- *                  generations (with 200 the answer was not converged in
- *                  its own parametrisation: the check's gain was search,
- *                  not resolution);
- *   6 final        16 generations with a small step at the table's dt (the
- *                  stages before search at the coarser dt_search).
- *   check (--check) the finer parametrisation: 9 time nodes, both legs
- *                  free (329 variables), 300 generations at the table's dt
- *                  from step 0.002; its gain over the final answer measures
- *                  how far from optimal the answer is (criterion: < 0.5 %).
- *                  The step matters: started at 0.01 the check shrinks its
+ *                  generations;
+ *   6 windows-17   17 time nodes (617 variables), searched by windowed
+ *                  CMA-ES (optimize_stage.h: windows of 2 nodes, each
+ *                  candidate resumed from the incumbent's state where its
+ *                  window starts to act), 2 sweeps of 60 generations per
+ *                  window from step 0.002, at dt_fine = max(dt, 2 ms);
+ *   7 final        one windowed sweep of 20 generations at the table's dt.
+ *   check (--check) the finer parametrisation, twice the node density
+ *                  (33 nodes, 1193 variables), one windowed sweep of 60
+ *                  generations per window from step 0.002 at the table's
+ *                  dt; its gain over the final answer measures how far
+ *                  from optimal the answer is (criterion: < 0.5 %). A
+ *                  windowed check climbs faster per evaluation than CMA-ES
+ *                  over all the variables, which in hundreds of variables
+ *                  needs hundreds of generations to learn a useful
+ *                  covariance: on the earlier ergometer answer (9 nodes)
+ *                  a windowed 17-node sweep found +0.88 %, 300 generations
+ *                  of CMA-ES over the same 617 variables +0.29 %. The
+ *                  step matters too: started at 0.01 CMA-ES shrinks its
  *                  step too slowly in hundreds of variables and finds
- *                  little or nothing (a weak check: +0.000 % on the track
- *                  answer, where 0.002 finds +0.81 %).
- * The ergometer passes 13 revolutions on its way to 150+ rpm and its
- * pattern needs a finer time resolution: after stage 5 it searches 9 time
- * nodes (329 variables, 200 generations) before the final stage, and the
- * check uses 17 nodes (617 variables).
- * All stages but the final one simulate at dt_search = max(dt, 2.5 ms): at
- * 2.5 ms RK4 gives the distance of these trajectories within about 0.05 %
- * of 1 ms, at a 2.5x lower cost; the final stage and the table use dt.
- * 2.5 ms is close to RK4's stability edge for this model (energy residual
- * of a good track trajectory: 0.002 J at 2 ms, 2 J at 2.5 ms; at 3 ms the
- * run breaks its energy balance within 0.1 m), and a brief joint-bound
- * excursion can be seen at 1 ms but not at 2.5 ms (one search answer
- * scored 29.79 m at 2.5 ms, 28.79 m at 1 ms: the same distance and 1 m of
- * bound penalty); the final stage at dt removes such excursions.
+ *                  little (+0.000 % on an earlier track answer, where
+ *                  0.002 found +0.81 %).
+ * The same plan serves both models (the ergometer passes 13 revolutions
+ * on its way to 150+ rpm and needed the 17 nodes most: with 9 nodes and
+ * plain CMA-ES its answer gained 0.88 % in that windowed 17-node check).
+ * The search stages before the windows run at dt_search = max(dt, 2.5 ms),
+ * 2.5 x cheaper than 1 ms. 2.5 ms is close to RK4's stability edge for
+ * this model: the tyres' low-speed damping at the start (eigenvalues near
+ * -1300 1/s, tyre.h) and faster modes later in the run. Energy residual of
+ * a good track trajectory: 0.002 J at 2 ms, 2 J at 2.5 ms; at 3 ms the run
+ * breaks its energy balance within 0.1 m; 1 ms for the first 0.5 s and
+ * 2.5 ms after gives 0.025 J, 4 ms after still breaks it near 1 s. Good
+ * enough to find the basin, not to polish in it (long searches at 2.5 ms
+ * learn its errors). Coarse steps can also miss a brief joint excursion
+ * that 1 ms sees; the final stage at dt removes such excursions.
  *
  * budget scales every stage's generation limit (1 = the default plan).
  */

@@ -44,7 +44,7 @@
 #include "pedalsim/params.h"
 #include "pedalsim/sim.h"
 
-#define PS_POLICY_MAX_NODES 24
+#define PS_POLICY_MAX_NODES 33
 #define PS_POLICY_AXIS_TIME 0    /* nodes at times, s         */
 #define PS_POLICY_AXIS_CADENCE 1 /* nodes at cadences, rpm    */
 #define PS_POLICY_N_GLOBAL 5     /* foot_r, foot_l, lead_on, lead_off, ramp */

@@ -186,12 +186,18 @@ int ps_opt_report_make(ps_opt_report *rep, const ps_opt_problem *pb, const ps_po
                             (double)pb->n_steps * pb->dt_s);
     for (i = 0; i < plan->n && len < sizeof rep->table.solver; i++) {
         const ps_opt_stage *st = &plan->st[i];
+        char how[64];
+        if (st->window_nodes > 0) {
+            snprintf(how, sizeof how, "windows of %d nodes %dx", st->window_nodes,
+                     st->sweeps > 1 ? st->sweeps : 1);
+        } else {
+            snprintf(how, sizeof how, "%dx", st->restarts > 1 ? st->restarts : 1);
+        }
         len += (size_t)snprintf(rep->table.solver + len, sizeof rep->table.solver - len,
-                                " %s: %s %d vars dt %.3g s sigma0 %.3g %dx max %ld gens%s;",
+                                " %s: %s %d vars dt %.3g s sigma0 %.3g %s max %ld gens%s;",
                                 st->name, st->diagonal ? "sep-cmaes" : "cmaes",
-                                (int)ps_policy_dim(&st->lay), st->dt_s, st->sigma0,
-                                st->restarts > 1 ? st->restarts : 1, st->max_iter,
-                                i < n_run ? "" : " (not run)");
+                                (int)ps_policy_dim(&st->lay), st->dt_s, st->sigma0, how,
+                                st->max_iter, i < n_run ? "" : " (not run)");
     }
     if (plan->chains > 1 && len < sizeof rep->table.solver) {
         len += (size_t)snprintf(rep->table.solver + len, sizeof rep->table.solver - len,

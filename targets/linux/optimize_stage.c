@@ -233,20 +233,59 @@ static void eval_start(space *c, ps_pool *pool, const double *z)
     c->out->start_score = c->R[0].score;
 }
 
+/* Generations of a CMA-ES run until it stops or *interrupt: the candidates
+ * Xw (es->n variables) are evaluated as they are (base == NULL) or
+ * embedded at [off, off + es->n) in the full point base (rows of X). */
+static void run_generations(space *c, const ps_opt_stage *st, ps_pool *pool, ps_cmaes *es,
+                            const double *base, size_t off, double *Xw, double *X,
+                            const volatile sig_atomic_t *interrupt)
+{
+    const long offset = c->out->iters;
+    size_t k;
+    while (ps_cmaes_stop(es) == PS_CMAES_RUNNING) {
+        if (interrupt != NULL && *interrupt) {
+            c->out->stop = -1;
+            break;
+        }
+        ps_cmaes_ask(es, Xw);
+        if (base != NULL) {
+            for (k = 0; k < es->lambda; k++) {
+                memcpy(X + k * c->n, base, c->n * sizeof(double));
+                memcpy(X + k * c->n + off, Xw + k * es->n, es->n * sizeof(double));
+            }
+        }
+        eval_batch(c, pool, base != NULL ? X : Xw, es->lambda);
+        ps_cmaes_tell(es, Xw, c->F);
+        if (c->progress != NULL) {
+            c->progress(c->progress_ctx, st, offset + es->gen, &c->out->best_r,
+                        ps_opt_now_s() - c->t0);
+        }
+    }
+    if (c->out->stop != -1) {
+        c->out->stop = ps_cmaes_stop(es);
+        c->out->stop_name = ps_cmaes_stop_name(c->out->stop);
+    }
+    c->out->iters = offset + es->gen;
+}
+
+static void cmaes_opts(const ps_opt_stage *st, uint64_t seed, ps_cmaes_opts *o)
+{
+    memset(o, 0, sizeof *o);
+    o->lambda = st->lambda;
+    o->max_gen = st->max_iter;
+    o->tolfun = st->tol_m;
+    o->tolx = 1e-7;
+    o->seed = seed;
+    o->diagonal = st->diagonal;
+}
+
 static int run_cmaes_once(space *c, const ps_opt_stage *st, ps_pool *pool, const double *z,
                           const volatile sig_atomic_t *interrupt, int restart)
 {
     ps_cmaes es;
     ps_cmaes_opts o;
     double *X;
-    const long offset = c->out->iters;
-    memset(&o, 0, sizeof o);
-    o.lambda = st->lambda;
-    o.max_gen = st->max_iter;
-    o.tolfun = st->tol_m;
-    o.tolx = 1e-7;
-    o.seed = st->seed + (uint64_t)restart;
-    o.diagonal = st->diagonal;
+    cmaes_opts(st, st->seed + (uint64_t)restart, &o);
     if (ps_cmaes_init(&es, c->n, z, st->sigma0, NULL, &o) != 0 || es.lambda > c->cap) {
         return -1;
     }
@@ -255,24 +294,7 @@ static int run_cmaes_once(space *c, const ps_opt_stage *st, ps_pool *pool, const
         ps_cmaes_free(&es);
         return -1;
     }
-    while (ps_cmaes_stop(&es) == PS_CMAES_RUNNING) {
-        if (interrupt != NULL && *interrupt) {
-            c->out->stop = -1;
-            break;
-        }
-        ps_cmaes_ask(&es, X);
-        eval_batch(c, pool, X, es.lambda);
-        ps_cmaes_tell(&es, X, c->F);
-        if (c->progress != NULL) {
-            c->progress(c->progress_ctx, st, offset + es.gen, &c->out->best_r,
-                        ps_opt_now_s() - c->t0);
-        }
-    }
-    if (c->out->stop != -1) {
-        c->out->stop = ps_cmaes_stop(&es);
-        c->out->stop_name = ps_cmaes_stop_name(c->out->stop);
-    }
-    c->out->iters = offset + es.gen;
+    run_generations(c, st, pool, &es, NULL, 0, X, NULL, interrupt);
     free(X);
     ps_cmaes_free(&es);
     return 0;
@@ -291,7 +313,8 @@ static int run_cmaes(space *c, const ps_opt_stage *st, ps_pool *pool, const doub
     return 0;
 }
 
-static int run_windows(space *c, const ps_opt_stage *st, ps_pool *pool, const double *z0,
+/* The windowed method (optimize_stage.h), from the incumbent (the start). */
+static int run_windows(space *c, const ps_opt_stage *st, ps_pool *pool,
                        const volatile sig_atomic_t *interrupt)
 {
     const int sweeps = st->sweeps > 1 ? st->sweeps : 1, n_win = ps_opt_stage_windows(st);
@@ -304,15 +327,13 @@ static int run_windows(space *c, const ps_opt_stage *st, ps_pool *pool, const do
         rc = -1;
         goto done;
     }
-    (void)z0; /* the start is the incumbent (eval_start) */
     for (sw = 0; sw < sweeps && c->out->stop != -1 && rc == 0; sw++) {
         for (w = 0; w < n_win && c->out->stop != -1; w++) {
             ps_cmaes es;
             ps_cmaes_opts o;
             ps_opt_result r0;
-            size_t off, end, m, k;
+            size_t off, end, m;
             uint32_t k0;
-            const long offset = c->out->iters;
             window_span(st, c->pb, w, &off, &end, &k0);
             m = end - off;
             /* the state where the window's influence starts, from the incumbent */
@@ -329,40 +350,13 @@ static int run_windows(space *c, const ps_opt_stage *st, ps_pool *pool, const do
                     c->from = snap;
                 }
             }
-            memset(&o, 0, sizeof o);
-            o.lambda = st->lambda;
-            o.max_gen = st->max_iter;
-            o.tolfun = st->tol_m;
-            o.tolx = 1e-7;
-            o.seed = st->seed + 1000u * (uint64_t)sw + (uint64_t)w;
-            o.diagonal = st->diagonal;
+            cmaes_opts(st, st->seed + 1000u * (uint64_t)sw + (uint64_t)w, &o);
             if (ps_cmaes_init(&es, m, base + off, st->sigma0, NULL, &o) != 0 ||
                 es.lambda > c->cap) {
                 rc = -1;
                 break;
             }
-            while (ps_cmaes_stop(&es) == PS_CMAES_RUNNING) {
-                if (interrupt != NULL && *interrupt) {
-                    c->out->stop = -1;
-                    break;
-                }
-                ps_cmaes_ask(&es, Xw);
-                for (k = 0; k < es.lambda; k++) { /* the window's values in the incumbent */
-                    memcpy(X + k * c->n, base, c->n * sizeof(double));
-                    memcpy(X + k * c->n + off, Xw + k * m, m * sizeof(double));
-                }
-                eval_batch(c, pool, X, es.lambda);
-                ps_cmaes_tell(&es, Xw, c->F);
-                if (c->progress != NULL) {
-                    c->progress(c->progress_ctx, st, offset + es.gen, &c->out->best_r,
-                                ps_opt_now_s() - c->t0);
-                }
-            }
-            if (c->out->stop != -1) {
-                c->out->stop = ps_cmaes_stop(&es);
-                c->out->stop_name = ps_cmaes_stop_name(c->out->stop);
-            }
-            c->out->iters = offset + es.gen;
+            run_generations(c, st, pool, &es, base, off, Xw, X, interrupt);
             ps_cmaes_free(&es);
         }
     }
@@ -469,7 +463,7 @@ int ps_opt_run_stage(const ps_opt_problem *pb0, const ps_opt_stage *st, const ps
     c.t0 = ps_opt_now_s();
     eval_start(&c, pool, z);
     if (st->method == PS_OPT_CMAES && st->window_nodes > 0) {
-        rc = run_windows(&c, st, pool, z, interrupt);
+        rc = run_windows(&c, st, pool, interrupt);
     } else {
         rc = st->method == PS_OPT_CMAES ? run_cmaes(&c, st, pool, z, interrupt)
                                         : run_lbfgs(&c, st, pool, z, interrupt);

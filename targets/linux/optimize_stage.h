@@ -104,7 +104,7 @@ int ps_opt_run_stage(const ps_opt_problem *pb, const ps_opt_stage *st, const ps_
                      ps_pool *pool, const volatile sig_atomic_t *interrupt, ps_opt_progress_fn progress,
                      void *progress_ctx, ps_opt_stage_result *out);
 
-#define PS_OPT_MAX_DIM 1024
+#define PS_OPT_MAX_DIM 1200
 
 /* Windows of a windowed stage (1 otherwise). */
 int ps_opt_stage_windows(const ps_opt_stage *st);

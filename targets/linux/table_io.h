@@ -71,7 +71,7 @@
 #include "pedalsim/table.h"
 
 #define PS_TABLE_FILE_COLUMNS 33
-#define PS_TABLE_SOLVER_MAX 1024
+#define PS_TABLE_SOLVER_MAX 2048
 
 typedef struct {
     ps_model_kind model;
