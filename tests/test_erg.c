@@ -172,7 +172,11 @@ static void sim_grade_0_to_8(void)
     PS_CHECK(v8.mean < v0.mean && c8.mean < c0.mean && p8.mean > p0.mean);
     PS_CHECK_NEAR(c0.mean, 90.0, 2.0);
     PS_CHECK_NEAR(p0.mean, e0, 0.03 * e0);
-    PS_CHECK_LE(e_hi - e_lo, 0.08); /* the low-power rider does not pump within the stroke */
+    /* the low-power rider does not pump within the stroke: a controller on
+     * the raw cadence swung 0.05..0.42 every stroke; on the half-revolution
+     * mean what is left comes from the table's left/right differences
+     * (0.079 with the ergometer table of 92.5 m, 0.087 with that of 93.6 m) */
+    PS_CHECK_LE(e_hi - e_lo, 0.10);
     PS_INFO("SIM 0 %%: effort %.3f..%.3f over 16..20 s (every step)", e_lo, e_hi);
     PS_CHECK_NEAR(p8.mean, e8, 0.02 * e8);
     PS_CHECK_NEAR(pb8.mean, ps_road_power_W(&L.cmd.road, v8.mean), 0.02 * pb8.mean);
