@@ -190,6 +190,24 @@ static void evaluate_resume_exact(void)
     free(snap);
 }
 
+/* Runs st from start on a 1-thread and a 2-thread pool: the results must
+ * be identical, and never below the start. */
+static void run_on_1_and_2_threads(const ps_opt_problem *pb, const ps_opt_stage *st,
+                                   const ps_policy *start, ps_opt_stage_result *r1,
+                                   ps_opt_stage_result *r2)
+{
+    ps_pool pool1, pool2;
+    PS_CHECK(ps_pool_init(&pool1, 1) == 0 && ps_pool_init(&pool2, 2) == 0);
+    PS_CHECK(ps_opt_run_stage(pb, st, start, &pool1, NULL, NULL, NULL, r1) == 0);
+    PS_CHECK(ps_opt_run_stage(pb, st, start, &pool2, NULL, NULL, NULL, r2) == 0);
+    PS_CHECK(memcmp(&r1->best, &r2->best, sizeof r1->best) == 0);
+    PS_CHECK(memcmp(&r1->best_r.score, &r2->best_r.score, sizeof(double)) == 0);
+    PS_CHECK_EQ_INT(r1->evals, r2->evals);
+    PS_CHECK(r1->best_r.score >= r1->start_score);
+    ps_pool_free(&pool1);
+    ps_pool_free(&pool2);
+}
+
 /* A windowed stage: the same on 1 and 2 threads, its best is what a full
  * evaluation of its policy scores, and it never loses the start. */
 static void stage_windows(void)
@@ -198,7 +216,6 @@ static void stage_windows(void)
     ps_opt_problem pb;
     ps_opt_stage st;
     ps_policy start;
-    ps_pool pool1, pool2;
     ps_opt_stage_result r1, r2;
     ps_opt_result check;
     ps_opt_problem pbs;
@@ -219,21 +236,14 @@ static void stage_windows(void)
     PS_CHECK_EQ_INT(ps_opt_stage_windows(&st), 2);
     PS_CHECK_EQ_INT(ps_opt_stage_max_gens(&st), 12);
     ps_policy_from_params(&st.lay, &p, &start);
-    PS_CHECK(ps_pool_init(&pool1, 1) == 0 && ps_pool_init(&pool2, 2) == 0);
-    PS_CHECK(ps_opt_run_stage(&pb, &st, &start, &pool1, NULL, NULL, NULL, &r1) == 0);
-    PS_CHECK(ps_opt_run_stage(&pb, &st, &start, &pool2, NULL, NULL, NULL, &r2) == 0);
-    PS_CHECK(memcmp(&r1.best, &r2.best, sizeof r1.best) == 0);
-    PS_CHECK(memcmp(&r1.best_r.score, &r2.best_r.score, sizeof(double)) == 0);
+    run_on_1_and_2_threads(&pb, &st, &start, &r1, &r2);
     PS_CHECK_EQ_INT(r1.iters, 12);
-    PS_CHECK(r1.best_r.score >= r1.start_score);
     ps_opt_problem_at_dt(&pb, st.dt_s, &pbs);
     PS_CHECK_EQ_INT(ps_opt_evaluate(&pbs, &r1.best, &check, NULL), PS_OK);
     PS_CHECK(memcmp(&check.score, &r1.best_r.score, sizeof(double)) == 0);
     PS_INFO("2 windows x 2 sweeps x 3 generations: %.9f -> %.9f m, %ld evaluations,"
             " 1 = 2 threads, full re-evaluation identical",
             r1.start_score, r1.best_r.score, r1.evals);
-    ps_pool_free(&pool1);
-    ps_pool_free(&pool2);
 }
 
 /* The same stage on 1 and 2 threads: identical results. */
@@ -243,7 +253,6 @@ static void stage_thread_independent(void)
     ps_opt_problem pb;
     ps_opt_plan plan;
     ps_policy start;
-    ps_pool pool1, pool2;
     ps_opt_stage_result r1, r2;
     ps_opt_stage st;
     ps_params_default(&p);
@@ -252,17 +261,9 @@ static void stage_thread_independent(void)
     st = plan.st[1];
     st.max_iter = 4;
     ps_policy_from_params(&st.lay, &p, &start);
-    PS_CHECK(ps_pool_init(&pool1, 1) == 0 && ps_pool_init(&pool2, 2) == 0);
-    PS_CHECK(ps_opt_run_stage(&pb, &st, &start, &pool1, NULL, NULL, NULL, &r1) == 0);
-    PS_CHECK(ps_opt_run_stage(&pb, &st, &start, &pool2, NULL, NULL, NULL, &r2) == 0);
-    PS_CHECK(memcmp(&r1.best, &r2.best, sizeof r1.best) == 0);
-    PS_CHECK(memcmp(&r1.best_r.score, &r2.best_r.score, sizeof(double)) == 0);
-    PS_CHECK_EQ_INT(r1.evals, r2.evals);
-    PS_CHECK(r1.best_r.score >= r1.start_score);
+    run_on_1_and_2_threads(&pb, &st, &start, &r1, &r2);
     PS_INFO("4 generations, 1 vs 2 threads: %.9f vs %.9f m (start %.6f)", r1.best_r.score,
             r2.best_r.score, r1.start_score);
-    ps_pool_free(&pool1);
-    ps_pool_free(&pool2);
 }
 
 /* The gradient refiner on the Rosenbrock function mapped to the box. */
