@@ -37,9 +37,11 @@
  * so the result does not depend on the number of threads.
  *
  * Memory and time
- *   O(lambda n) (CMA-ES) or O(n^2) (L-BFGS gradient batch) heap; the
- *   evaluations dominate: about lambda per generation, n + 2..4 per
- *   L-BFGS iteration, each a simulation at the stage's dt.
+ *   O(lambda n) (CMA-ES; windowed: plus one ps_opt_snapshot, ~7 kB) or
+ *   O(n^2) (L-BFGS gradient batch) heap; the evaluations dominate: about
+ *   lambda per generation, n + 2..4 per L-BFGS iteration, each a simulation
+ *   at the stage's dt (windowed: from the window's start to the end, plus
+ *   one full run per window for the snapshot).
  */
 #ifndef PS_OPTIMIZE_STAGE_H
 #define PS_OPTIMIZE_STAGE_H
