@@ -109,9 +109,9 @@ int ps_opt_evaluate(const ps_opt_problem *pb, const ps_policy *pol, ps_opt_resul
                     const ps_opt_trace *trace);
 
 /* The state of an evaluation before step k: the simulator, its outputs and
- * the violation sums so far. A run resumed from it is bit for bit the rest
- * of the run it was saved from when the policy gives the same excitations
- * at every step from k on, and the same score whenever the policies agree
+ * the violation sums so far. Resumed with a policy pol, it gives bit for
+ * bit pol's full run (trajectory and score) whenever pol has the same foot
+ * angles and gives the same excitations as the saved run at every step
  * before k (the windowed stage, optimize_stage.h, relies on this). */
 typedef struct {
     ps_sim sim;
