@@ -16,8 +16,8 @@
 /* Window w of a windowed stage: the variables [*off, *end) of the nodes
  * [w * W, ...) (the last window takes the remainder; the first also holds
  * the globals), and the first step whose excitation they can change. */
-static void window_span(const ps_opt_stage *st, const ps_opt_problem *pb, int w, size_t *off,
-                        size_t *end, uint32_t *first_step)
+static void window_span(const ps_opt_stage *st, int w, size_t *off, size_t *end,
+                        uint32_t *first_step)
 {
     const int W = st->window_nodes, n_win = ps_opt_stage_windows(st);
     const size_t per_node = ps_policy_dim(&st->lay) - PS_POLICY_N_GLOBAL;
@@ -30,7 +30,7 @@ static void window_span(const ps_opt_stage *st, const ps_opt_problem *pb, int w,
         /* node j0 enters the excitation after node j0 - 1 (linear
          * interpolation in time): every step before is unchanged. One step
          * of margin against the rounding of node / dt. */
-        const double k = floor(st->lay.node[j0 - 1] / pb->dt_s) - 1.0;
+        const double k = floor(st->lay.node[j0 - 1] / st->dt_s) - 1.0;
         *first_step = k > 0.0 ? (uint32_t)k : 0u;
     }
 }
@@ -73,16 +73,13 @@ double ps_opt_stage_cost(const ps_opt_stage *st, double duration_s)
     const double steps = duration_s / st->dt_s;
     if (st->window_nodes > 0) {
         const double sweeps = st->sweeps > 1 ? (double)st->sweeps : 1.0;
-        ps_opt_problem pb;
         double cost = 0.0;
         int w;
-        memset(&pb, 0, sizeof pb);
-        pb.dt_s = st->dt_s;
         for (w = 0; w < ps_opt_stage_windows(st); w++) {
             size_t off, end;
             uint32_t k0;
             double lam;
-            window_span(st, &pb, w, &off, &end, &k0);
+            window_span(st, w, &off, &end, &k0);
             lam = st->lambda > 0 ? (double)st->lambda : (double)default_lambda(end - off);
             cost += (double)st->max_iter * lam * (steps - (double)k0);
         }
@@ -334,7 +331,7 @@ static int run_windows(space *c, const ps_opt_stage *st, ps_pool *pool,
             ps_opt_result r0;
             size_t off, end, m;
             uint32_t k0;
-            window_span(st, c->pb, w, &off, &end, &k0);
+            window_span(st, w, &off, &end, &k0); /* the stage's problem runs at st->dt_s */
             m = end - off;
             /* the state where the window's influence starts, from the incumbent */
             memcpy(base, c->best_z, c->n * sizeof(double));
