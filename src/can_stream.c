@@ -292,6 +292,26 @@ static int fill(ps_can_tx *tx, size_t i, const ps_outputs *out, const ps_can_sta
     }
 }
 
+/* One frame of message i into f (identifier, payload, alive counter, Crc);
+ * advances the message's alive counter. */
+static void emit(ps_can_tx *tx, size_t i, const ps_outputs *out, const ps_can_status *st,
+                 ps_can_frame *f)
+{
+    int flags;
+    (void)ps_can_frame_init(f, tx->base_id + ps_can_msg_table[i].offset, 8u);
+    flags = fill(tx, i, out, st, f->data);
+    PS_ASSERT(flags >= 0);
+    if (flags != 0) {
+        tx->saturations++;
+        tx->saturated_since_status = true;
+    }
+    ps_can_frame_set_alive(f, tx->alive[i]);
+    if ((ps_can_msg_table[i].flags & PS_CAN_MSG_F_CRC) != 0u) {
+        ps_can_frame_seal(f);
+    }
+    tx->alive[i] = (uint8_t)((tx->alive[i] + 1u) % PS_CAN_ALIVE_MODULO);
+}
+
 int ps_can_tx_step(ps_can_tx *tx, const ps_outputs *out, const ps_can_status *st,
                    ps_can_frame *frames, size_t capacity, size_t *n_frames)
 {
@@ -305,8 +325,6 @@ int ps_can_tx_step(ps_can_tx *tx, const ps_outputs *out, const ps_can_status *st
         tx->saturated_since_status = true;
     }
     for (i = 0; i < PS_CAN_N_MSG; i++) {
-        ps_can_frame *f;
-        int flags;
         if (tx->period[i] == 0u) {
             continue;
         }
@@ -318,24 +336,30 @@ int ps_can_tx_step(ps_can_tx *tx, const ps_outputs *out, const ps_can_status *st
         if (i == PS_CAN_MSG_POWER_ACCUM) {
             tx->power_events++; /* one power event per scheduled frame */
         }
-        f = &frames[n];
-        (void)ps_can_frame_init(f, tx->base_id + ps_can_msg_table[i].offset, 8u);
-        flags = fill(tx, i, out, st, f->data);
-        PS_ASSERT(flags >= 0);
-        if (flags != 0) {
-            tx->saturations++;
-            tx->saturated_since_status = true;
-        }
-        ps_can_frame_set_alive(f, tx->alive[i]);
-        if ((ps_can_msg_table[i].flags & PS_CAN_MSG_F_CRC) != 0u) {
-            ps_can_frame_seal(f);
-        }
-        tx->alive[i] = (uint8_t)((tx->alive[i] + 1u) % PS_CAN_ALIVE_MODULO);
+        emit(tx, i, out, st, &frames[n]);
         n++;
     }
     tx->frames_sent += n;
     tx->tick++;
     *n_frames = n;
+    return PS_OK;
+}
+
+int ps_can_tx_final_status(ps_can_tx *tx, const ps_outputs *out, const ps_can_status *st,
+                           ps_can_frame *f)
+{
+    if (tx == NULL || out == NULL || st == NULL || f == NULL) {
+        return PS_ERR_ARG;
+    }
+    if (tx->period[PS_CAN_MSG_STATUS] == 0u) {
+        return PS_ERR_STATE; /* Status is not part of this stream */
+    }
+    if (st->state != PS_CAN_STATUS_STATE_STOPPED_CHOICE &&
+        st->state != PS_CAN_STATUS_STATE_FAULT_CHOICE) {
+        return PS_ERR_RANGE;
+    }
+    emit(tx, PS_CAN_MSG_STATUS, out, st, f);
+    tx->frames_sent++;
     return PS_OK;
 }
 

@@ -146,6 +146,8 @@ stop_case() {
         "$name: CSV complete (one row per period: $rows rows, $periods periods)"
     check '"$PYTHON" -c "import sys; sys.path.insert(0, \"$here/can\"); import pslog; f = pslog.parse_candump(\"$tmp/$sig.log\"); sys.exit(0 if len(f) > 0 else 1)"' \
         "$name: candump log complete and well-formed to its last line"
+    check '"$PYTHON" -c "import sys; sys.path.insert(0, \"$here/can\"); import pslog; db = pslog.load_db(); f = pslog.parse_candump(\"$tmp/$sig.log\")[-1]; d = pslog.decode(db, f); sys.exit(0 if f.id == 0x118 and int(d[\"State\"]) == 3 and pslog.frame_crc(f.id, f.data) == f.data[7] else 1)"' \
+        "$name: the last frame is a final Status with State STOPPED (valid Crc)"
 }
 stop_case INT SIGINT
 stop_case TERM SIGTERM

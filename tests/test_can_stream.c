@@ -542,6 +542,68 @@ static void stopped_and_reset_simulation(void)
             (unsigned)tx.crank_revs, (unsigned)revs_before, tx.energy_J, e_before);
 }
 
+/* The last Status of a stream: out of schedule, STOPPED or FAULT, its alive
+ * counter continuing the sequence (a strict receiver accepts it), the
+ * schedule unmoved. */
+static void final_status_continues_the_sequence(void)
+{
+    ps_can_tx_config cfg;
+    ps_can_tx tx, before;
+    ps_can_rx_config rcfg;
+    ps_can_rx rx;
+    ps_can_frame fr[PS_CAN_TX_MAX_FRAMES], f;
+    ps_can_db_phys p;
+    ps_outputs o;
+    ps_can_status st;
+    size_t n, k, m;
+    long t, rejected = 0, status_frames = 0;
+    uint8_t last_alive = 0;
+    ps_can_tx_config_default(&cfg);
+    PS_CHECK_EQ_INT(ps_can_tx_init(&tx, &cfg), PS_OK);
+    ps_can_rx_config_default(&rcfg);
+    rcfg.accept_mask = PS_CAN_RX_MASK_TRAINER;
+    PS_CHECK_EQ_INT(ps_can_rx_init(&rx, &rcfg), PS_OK);
+    status_of(0, &st);
+    for (t = 0; t < 350; t++) {
+        rider((uint64_t)t, &o);
+        (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+        for (k = 0; k < n; k++) {
+            if (fr[k].id == PS_CAN_STATUS_FRAME_ID) {
+                status_frames++;
+                last_alive = (uint8_t)(fr[k].data[6] >> 4);
+                rejected += ps_can_rx_accept(&rx, &fr[k], (uint64_t)t, &m, &p, NULL) != PS_OK;
+            }
+        }
+    }
+    PS_CHECK_EQ_INT(status_frames, 4); /* ticks 1, 101, 201, 301 */
+    before = tx;
+    PS_CHECK_EQ_INT(ps_can_tx_final_status(&tx, &o, &st, &f), PS_ERR_RANGE); /* RUNNING */
+    PS_CHECK_EQ_INT(tx.alive[PS_CAN_MSG_STATUS], before.alive[PS_CAN_MSG_STATUS]);
+    PS_CHECK_EQ_INT(tx.frames_sent, before.frames_sent);
+    PS_CHECK_EQ_INT(ps_can_tx_final_status(NULL, &o, &st, &f), PS_ERR_ARG);
+    PS_CHECK_EQ_INT(ps_can_tx_final_status(&tx, &o, &st, NULL), PS_ERR_ARG);
+    st.state = PS_CAN_STATUS_STATE_STOPPED_CHOICE;
+    PS_CHECK_EQ_INT(ps_can_tx_final_status(&tx, &o, &st, &f), PS_OK);
+    PS_CHECK_EQ_INT(f.id, PS_CAN_STATUS_FRAME_ID);
+    PS_CHECK_EQ_INT(f.data[6] >> 4, (last_alive + 1u) % 16u);
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, 350, &m, &p, NULL), PS_OK);
+    PS_CHECK_EQ_INT(m, PS_CAN_MSG_STATUS);
+    PS_CHECK_EQ_INT(p.status.state, PS_CAN_STATUS_STATE_STOPPED_CHOICE);
+    PS_CHECK_NEAR(p.status.sim_time, o.t_s, 0.0005);
+    PS_CHECK_EQ_INT(rejected, 0);
+    PS_CHECK_EQ_INT(tx.tick, before.tick);
+    PS_CHECK_EQ_INT(memcmp(tx.due_in, before.due_in, sizeof tx.due_in), 0);
+    PS_CHECK_EQ_INT(tx.frames_sent, before.frames_sent + 1u);
+    st.state = PS_CAN_STATUS_STATE_FAULT_CHOICE;
+    PS_CHECK_EQ_INT(ps_can_tx_final_status(&tx, &o, &st, &f), PS_OK);
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, 351, &m, &p, NULL), PS_OK);
+    PS_CHECK_EQ_INT(p.status.state, PS_CAN_STATUS_STATE_FAULT_CHOICE);
+    /* a stream without Status has no final Status */
+    cfg.msg_mask &= ~(1u << PS_CAN_MSG_STATUS);
+    PS_CHECK_EQ_INT(ps_can_tx_init(&tx, &cfg), PS_OK);
+    PS_CHECK_EQ_INT(ps_can_tx_final_status(&tx, &o, &st, &f), PS_ERR_STATE);
+}
+
 static void counter_roll_overs(void)
 {
     ps_can_tx_config cfg;
@@ -1327,6 +1389,7 @@ int main(int argc, char **argv)
     PS_RUN(accumulators_match_closed_form);
     PS_RUN(dropped_frames_lose_nothing);
     PS_RUN(stopped_and_reset_simulation);
+    PS_RUN(final_status_continues_the_sequence);
     PS_RUN(counter_roll_overs);
     PS_RUN(saturation_is_flagged_not_wrapped);
     PS_RUN(crank_angle_wraps_never_reads_360);

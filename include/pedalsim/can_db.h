@@ -651,7 +651,10 @@ bool ps_can_speed_crc_is_in_range(uint8_t raw);
 
 /* ---- Status (0x118, PEDALSIM -> TRAINER,APP, 100 ms) ----------------------
  * Simulator heartbeat: state, model, faults. Receivers supervising the
- * simulator use this message's staleness (500 ms).
+ * simulator use this message's staleness (500 ms). When the simulator stops
+ * for good (end of its run, SIGINT or SIGTERM, a fault) it sends one last
+ * Status out of schedule with State STOPPED or FAULT, its AliveCounter
+ * continuing the sequence.
  */
 #define PS_CAN_STATUS_OFFSET 0x018u
 #define PS_CAN_STATUS_FRAME_ID 0x118u

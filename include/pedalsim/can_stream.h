@@ -201,6 +201,18 @@ int ps_can_tx_init(ps_can_tx *tx, const ps_can_tx_config *cfg);
 int ps_can_tx_step(ps_can_tx *tx, const ps_outputs *out, const ps_can_status *st,
                    ps_can_frame *frames, size_t capacity, size_t *n_frames);
 
+/* The last Status frame of a stream, sent out of schedule when the
+ * simulator stops for good (end of its run, a signal, a fault), so that a
+ * supervising receiver learns it at once instead of by the 500 ms timeout.
+ * st->state must be STOPPED or FAULT; out is the last step's outputs (its
+ * SimTime goes in the frame). The frame uses and advances Status's alive
+ * counter, so a receiver sees an unbroken sequence; the schedule (tick,
+ * due times) does not move. Returns PS_OK; PS_ERR_ARG for NULL pointers;
+ * PS_ERR_STATE when the stream does not send Status (msg_mask);
+ * PS_ERR_RANGE for another state (nothing is written then). */
+int ps_can_tx_final_status(ps_can_tx *tx, const ps_outputs *out, const ps_can_status *st,
+                           ps_can_frame *f);
+
 /* ---- receive side ------------------------------------------------------------- */
 
 /* Rejection reasons (index of the counters). */

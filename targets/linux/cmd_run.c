@@ -9,7 +9,8 @@
  *   frame scheduler and receiver, the simulator and rider source, signal
  *   handlers, then --rt (SCHED_FIFO, mlockall, pre-faulted stack).
  * The loop then runs until --duration or SIGINT / SIGTERM. A signal stops it
- * cleanly: the period in progress completes (its frames go out), the writer
+ * cleanly: the period in progress completes (its frames go out), a last
+ * Status frame says STOPPED (run.h ps_run_final_status), the writer
  * drains the rings and closes the files, the statistics are printed on
  * stderr, and the exit status is 0 (1 when the simulation ended in FAULT or
  * a log could not be written).
@@ -328,6 +329,7 @@ int ps_cmd_run(int argc, char **argv)
     }
 
     (void)run_loop(r);
+    ps_run_final_status(r);
 
     if (r->pmqos_fd >= 0) {
         (void)close(r->pmqos_fd);

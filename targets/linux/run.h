@@ -22,6 +22,13 @@
  *      period that sent CrankMotion (run_hil.h);
  *   4. log: one CSV row every csv_every periods into the writer's ring.
  *
+ * When the loop ends (--duration, scenario end, SIGINT / SIGTERM),
+ * ps_run_final_status sends one last Status frame out of schedule with
+ * State STOPPED (FAULT if the simulation faulted), the alive counter
+ * continuing (pedalsim/can_stream.h ps_can_tx_final_status): a supervising
+ * controller learns at once that the rider is gone. Its timestamp is one
+ * period after the last period's in --fast mode, the wall clock otherwise.
+ *
  * Timestamps of logged frames: in --fast mode the runner's simulated clock,
  * (tick + 1) * period (equal to the simulation time t_s of the values the
  * frames carry while the simulation runs from start-up without stopping);
@@ -87,6 +94,10 @@ typedef struct {
 
 /* Runs one period as described above (the caller paces with rt_loop). */
 void ps_run_period(ps_run *r);
+
+/* The last Status frame of the run (above); call once after the loop,
+ * before the CAN backend is closed. */
+void ps_run_final_status(ps_run *r);
 
 /* Total transmit drops (all messages) and receive rejections (validator
  * plus remote frames in the receive filter). */

@@ -127,6 +127,35 @@ static void fill_status(ps_run *r)
     st->rx_rejects = rejects;
 }
 
+/* Sends one frame of the simulator's stream and keeps the books. */
+static void send_frame(ps_run *r, const ps_can_frame *f, uint64_t t_us)
+{
+    const uint32_t off = (f->id & PS_CAN_SFF_MASK) - r->tx.base_id;
+    size_t m;
+    int rc;
+    for (m = 0; m < PS_CAN_N_MSG && ps_can_msg_table[m].offset != off; m++) {
+    }
+    if (m == PS_CAN_N_MSG) {
+        return; /* not a message of the table: cannot happen */
+    }
+    rc = ps_canb_send(&r->can, f, t_us);
+    if (rc == PS_OK) {
+        r->tx_sent[m]++;
+    } else if (rc == PS_ERR_FULL) {
+        r->tx_drop[m]++;
+    } else {
+        r->tx_errors++;
+    }
+    if (m == PS_CAN_MSG_STATUS) {
+        r->st_overruns = r->status.overruns;
+        r->st_drops = r->status.tx_drops;
+        r->st_rejects = r->status.rx_rejects;
+        r->st_errframes = r->can.st.err_frames;
+    } else if (m == PS_CAN_MSG_TIMING) {
+        memset(&r->win, 0, sizeof r->win);
+    }
+}
+
 static void transmit(ps_run *r, uint64_t t_us)
 {
     ps_can_frame frames[PS_CAN_TX_MAX_FRAMES];
@@ -136,30 +165,25 @@ static void transmit(ps_run *r, uint64_t t_us)
         return; /* only for NULL pointers / capacity: cannot happen here */
     }
     for (i = 0; i < n; i++) {
-        uint32_t off = (frames[i].id & PS_CAN_SFF_MASK) - r->tx.base_id;
-        size_t m;
-        int rc;
-        for (m = 0; m < PS_CAN_N_MSG && ps_can_msg_table[m].offset != off; m++) {
-        }
-        if (m == PS_CAN_N_MSG) {
-            continue; /* not a message of the table: cannot happen */
-        }
-        rc = ps_canb_send(&r->can, &frames[i], t_us);
-        if (rc == PS_OK) {
-            r->tx_sent[m]++;
-        } else if (rc == PS_ERR_FULL) {
-            r->tx_drop[m]++;
-        } else {
-            r->tx_errors++;
-        }
-        if (m == PS_CAN_MSG_STATUS) {
-            r->st_overruns = r->status.overruns;
-            r->st_drops = r->status.tx_drops;
-            r->st_rejects = r->status.rx_rejects;
-            r->st_errframes = r->can.st.err_frames;
-        } else if (m == PS_CAN_MSG_TIMING) {
-            memset(&r->win, 0, sizeof r->win);
-        }
+        send_frame(r, &frames[i], t_us);
+    }
+}
+
+void ps_run_final_status(ps_run *r)
+{
+    ps_can_frame f;
+    uint64_t t_us;
+    if (r->opt.fast) {
+        t_us = (r->tick + 1u) * (uint64_t)r->period_us;
+    } else {
+        t_us = (uint64_t)((ps_rt_now_ns() + r->realtime_offset_ns) / 1000);
+    }
+    fill_status(r);
+    if (r->status.state != PS_RUN_FAULT) {
+        r->status.state = (uint8_t)PS_RUN_STOPPED;
+    }
+    if (ps_can_tx_final_status(&r->tx, &r->rs.out, &r->status, &f) == PS_OK) {
+        send_frame(r, &f, t_us);
     }
 }
 

@@ -4,8 +4,10 @@ Checks a candump log written by `pedalsim run --fast --can log:LOG --csv CSV`
 (tests/test-run-cli.sh): every line is a valid candump -L line (strict
 regular expression, and python-can's own reader reads the same frames), the
 interface name, timestamps exactly (tick + 1) * period, the frames of every
-message at exactly the ticks the DBC's cycle time and start delay give, CRC
-and alive counters, and the decoded values against the CSV log.
+message at exactly the ticks the DBC's cycle time and start delay give, the
+final out-of-schedule Status (STOPPED) one period after the last tick, CRC
+and alive counters (the final Status included), and the decoded values
+against the CSV log.
 Prints "check_fastlog: N passed, M failed"; exit status 1 on a failure.
 """
 import sys
@@ -35,6 +37,8 @@ def main():
     s.check(theirs == mine, "python-can's CanutilsLogReader reads the same %d frames" % len(theirs),
             "%d vs %d frames" % (len(theirs), len(mine)))
     s.check(all(f.iface == iface for f in frames), "interface name %s on every line" % iface)
+    frames, final = check_stream.split_final_status(db, sched, frames, s, (ticks + 1) * period_us,
+                                                    ticks * period_us * 1e-6)
 
     bad_ts = [f for f in frames if f.t_us % period_us != 0 or not (1 <= f.t_us // period_us <= ticks)]
     s.check(not bad_ts, "timestamps are (tick + 1) * %d us for ticks 0..%d" % (period_us, ticks - 1),
@@ -61,7 +65,7 @@ def main():
     s.check(not sched_bad, "every message at exactly the ticks of its cycle time and start delay",
             "; ".join(sched_bad))
 
-    check_stream.protection(frames_by_msg, s)
+    check_stream.protection(dict(frames_by_msg, Status=frames_by_msg.get("Status", []) + ([final] if final else [])), s)
     timing = [pslog.decode(db, f) for f in frames_by_msg.get("Timing", [])]
     s.check(timing and all(v == 0.0 for d in timing for k, v in d.items() if k not in ("AliveCounter", "Crc")),
             "Timing frames carry 0 in --fast mode (%d frames)" % len(timing))

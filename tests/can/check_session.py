@@ -2,7 +2,8 @@
 on what tests/can/vm-session.sh recorded on a real vcan:
 
  (1) stream: every message's frame count is exactly the DBC schedule over
-     the run's ticks, CRC and alive counters hold, the wall-clock rate per
+     the run's ticks, then one final Status (STOPPED), CRC and alive
+     counters hold, the wall-clock rate per
      message (real candump timestamps) matches the cycle time, the values
      decoded with python3-canmatrix match the runner's CSV log;
  (2) control: START / STOP / RESET sent with cansend show up in the Status
@@ -85,9 +86,9 @@ def main():
     overruns = stat(err, r"^  overruns: (\d+)") or 0
     tx_ids = {v[0]: k for k, v in sched.items()}
     frames_by_msg = {k: [] for k in sched}
-    for f in bus:
-        if f.id in tx_ids:
-            frames_by_msg[tx_ids[f.id]].append(f)
+    body, final = check_stream.split_final_status(db, sched, [f for f in bus if f.id in tx_ids], s)
+    for f in body:
+        frames_by_msg[tx_ids[f.id]].append(f)
     ticks_by_msg = {}
     bad = []
     for name, (cid, cyc, dly) in sorted(sched.items(), key=lambda kv: kv[1][0]):
@@ -98,7 +99,7 @@ def main():
             bad.append("%s %d frames, schedule %d" % (name, len(got), len(want)))
     s.check(ticks and not bad, "every message sent exactly per its cycle time over %s ticks" % ticks,
             "; ".join(bad))
-    check_stream.protection(frames_by_msg, s)
+    check_stream.protection(dict(frames_by_msg, Status=frames_by_msg["Status"] + ([final] if final else [])), s)
 
     # wall-clock rate: a stall longer than 100 periods drops deadlines
     # (targets/linux/rt_loop.h), which lowers the rate by ticks/(ticks+skipped)

@@ -145,6 +145,26 @@ def compare(db, sched, frames_by_msg, ticks_by_msg, head, rows, suite, tag="", a
     return n
 
 
+def split_final_status(db, sched, frames, suite, t_us=None, sim_time_s=None):
+    """The runner's last frame is an out-of-schedule Status with State STOPPED
+    (targets/linux/run.h). Checks it (and its timestamp t_us and SimTime
+    when given) and returns (the frames before it, that frame or None)."""
+    status_id = sched["Status"][0]
+    last = frames[-1] if frames else None
+    ok = last is not None and last.id == status_id
+    d = pslog.decode(db, last) if ok else {}
+    ok = ok and int(d["State"]) == 3
+    if ok and t_us is not None:
+        ok = last.t_us == t_us
+    if ok and sim_time_s is not None:
+        ok = abs(d["SimTime"] - sim_time_s) < 5e-4
+    suite.check(ok, "the last frame is a final Status, State STOPPED%s%s" % (
+        "" if t_us is None else ", one period after the last tick",
+        "" if sim_time_s is None else ", SimTime of the last step"),
+        "last frame %s" % ("none" if last is None else "%03X at %d us %s" % (last.id, last.t_us, d)))
+    return (frames[:-1], last) if ok else (frames, None)
+
+
 def protection(frames_by_msg, suite, tag=""):
     """Crc of every frame (J1850 over id + data[0..6]) and AliveCounter +1 mod 16."""
     bad_crc = bad_alive = total = 0
