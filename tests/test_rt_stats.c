@@ -2,9 +2,11 @@
  * bins tile the range without gaps, a value lies in its own bin, the
  * percentile is within one bin width (<= 1/32) above the exact order
  * statistic, min / mean / max are exact; and the loop pacing of rt_loop.h
- * keeps an absolute period grid (no drift) in a short paced run. */
+ * keeps an absolute period grid (no drift) in a short paced run, and asks
+ * for a 1 ns timer slack when paced (not in fast mode). */
 #include <stdint.h>
 #include <stdlib.h>
+#include <sys/prctl.h>
 
 #include "../targets/linux/rt_loop.h"
 #include "../targets/linux/rt_stats.h"
@@ -144,6 +146,19 @@ static void fast_mode_does_not_wait(void)
     PS_CHECK_EQ_INT((long long)l.compute.n, 1000);
 }
 
+static void paced_loop_asks_for_minimal_timer_slack(void)
+{
+    static ps_rt_loop l;
+    long dflt;
+    PS_CHECK_EQ_INT(prctl(PR_SET_TIMERSLACK, 0UL, 0UL, 0UL, 0UL), 0); /* 0: the default */
+    dflt = (long)prctl(PR_GET_TIMERSLACK, 0UL, 0UL, 0UL, 0UL);
+    PS_CHECK_EQ_INT(ps_rt_loop_start(&l, 1000000, 1), PS_OK);
+    PS_CHECK_EQ_INT((long)prctl(PR_GET_TIMERSLACK, 0UL, 0UL, 0UL, 0UL), dflt);
+    PS_CHECK_EQ_INT(ps_rt_loop_start(&l, 1000000, 0), PS_OK);
+    PS_CHECK_EQ_INT((long)prctl(PR_GET_TIMERSLACK, 0UL, 0UL, 0UL, 0UL), 1);
+    PS_INFO("timer slack: default %ld ns, paced loop 1 ns", dflt);
+}
+
 int main(void)
 {
     PS_RUN(bins_tile_the_range);
@@ -151,5 +166,6 @@ int main(void)
     PS_RUN(percentile_matches_sorted_data);
     PS_RUN(loop_keeps_absolute_grid);
     PS_RUN(fast_mode_does_not_wait);
+    PS_RUN(paced_loop_asks_for_minimal_timer_slack);
     return ps_test_summary("rt_stats");
 }

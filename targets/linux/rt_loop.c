@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <string.h>
 #include <sys/mman.h>
+#include <sys/prctl.h>
 #include <unistd.h>
 
 #include "pedalsim/error.h"
@@ -39,6 +40,9 @@ int ps_rt_loop_start(ps_rt_loop *l, int64_t period_ns, int fast)
     l->fast = fast ? 1 : 0;
     ps_rt_stats_reset(&l->latency);
     ps_rt_stats_reset(&l->compute);
+    if (!l->fast) {
+        (void)prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL); /* rt_loop.h "Timer slack" */
+    }
     l->start_ns = ps_rt_now_ns() + period_ns;
     l->next_ns = l->start_ns;
     return PS_OK;

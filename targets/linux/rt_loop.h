@@ -15,6 +15,13 @@
  *   SIGSTOP, swap), it drops those deadlines, counts them in `skipped` and
  *   restarts from the current time rather than bursting thousands of steps.
  *
+ *   Timer slack: Linux lets the timer of a SCHED_OTHER thread expire up to
+ *   its timer slack late (50 us by default) so that wake-ups can be
+ *   batched; the loop asks for 1 ns (prctl PR_SET_TIMERSLACK on the calling
+ *   thread, in paced mode), which halves the mean wake-up latency under
+ *   normal scheduling (README "Real-time runner"). SCHED_FIFO threads get
+ *   no slack anyway.
+ *
  *   In fast mode (batch runs) there is no pacing: waits return at once, the
  *   compute time is still measured, latency and overruns are not recorded.
  *
@@ -63,7 +70,9 @@ typedef struct {
 /* Nanoseconds on CLOCK_MONOTONIC. */
 int64_t ps_rt_now_ns(void);
 
-/* Prepares the loop; the first deadline is one period from now.
+/* Prepares the loop; the first deadline is one period from now. In paced
+ * mode it sets the calling thread's timer slack to 1 ns (above; a kernel
+ * that refuses keeps its default, which only costs latency).
  * period_ns in [10 us, 10 s]. Returns PS_OK or PS_ERR_RANGE. */
 int ps_rt_loop_start(ps_rt_loop *l, int64_t period_ns, int fast);
 
