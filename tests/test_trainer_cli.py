@@ -12,6 +12,11 @@
   - the fail-safe: a 1-s gap cut into the log -> TrainerStatus FailSafe = 1
     and BrakeCommand 0 N*m 100 ms after the last CrankMotion, repeated every
     100 ms, control resumes after the gap;
+  - the simulator's Status: STOP (scenario) -> FailSafe = 1, SimStale = 0 and
+    BrakeCommand 0 N*m in answer to the first Status STOPPED, only the
+    100-ms keep-alive while stopped although CrankMotion goes on, control
+    again after START; the runner's final Status (STOPPED) gets the same
+    answer;
   - the ASan + UBSan build gives the same output bytes;
   - pedalsim run: bad --scenario / --table / --lockstep usage, scenario end.
 Run with /usr/bin/python3 (Debian's: canmatrix).
@@ -107,6 +112,65 @@ def decode_out(db, data):
     return frames
 
 
+def final_answer(db, status, answer, what):
+    """The controller's answer to a Status STOPPED: TrainerStatus FailSafe = 1,
+    SimStale = 0, then BrakeCommand 0 N*m, at that frame's time."""
+    st = pslog.decode(db, status) if status.id == 0x118 else {}
+    dec = [(f.id, pslog.decode(db, f)) for f in answer]
+    ok = (st.get("State") == 3 and len(dec) == 2 and dec[0][0] == 0x120 and dec[1][0] == 0x101 and
+          dec[0][1]["FailSafe"] == 1 and dec[0][1]["SimStale"] == 0 and
+          dec[1][1]["BrakeTorque"] == 0.0 and all(f.t_us == status.t_us for f in answer))
+    S.check(ok, "%s: answered at once by TrainerStatus FailSafe = 1, SimStale = 0 and "
+            "BrakeCommand 0 N*m" % what, "Status %s, answer %s" % (st, dec))
+
+
+def stop_restart(db, tmp):
+    scn = os.path.join(tmp, "stop.scn")
+    with open(scn, "w") as fh:
+        fh.write("0 model trainer\n0 table cruise\n0 cadence 90\n0 reset\n0 start\n"
+                 "0 user 86.2 6.8\n0 erg 300\n2 stop\n3 start\n4 end\n")
+    log = os.path.join(tmp, "stop.log")
+    rc, _, err = run([PEDALSIM, "run", "--fast", "--scenario", scn, "--can", "log:" + log,
+                      "--quiet"])
+    S.check(rc == 0, "pedalsim run --fast with STOP at 2 s, START at 3 s (exit %d)" % rc, err)
+    with open(log, "rb") as fh:
+        data = fh.read()
+    rc, out, err = run([TRAINER, "--stdio"], stdin=data)
+    S.check(rc == 0 and "0 fail-safes, 2 simulator stops (in fail-safe)" in err,
+            "ps-trainer: no stale fail-safe, two simulator stops (STOP, the final Status): %s"
+            % err.strip())
+    inp = pslog.parse_candump(log)
+    outf = decode_out(db, out)
+    stopped = [f for f in inp if f.id == 0x118 and pslog.decode(db, f)["State"] == 3]
+    first = stopped[0] if stopped else None
+    running = [f for f in inp if f.id == 0x118 and first is not None and f.t_us > first.t_us and
+               pslog.decode(db, f)["State"] == 2]
+    if first is None or not running:
+        S.check(False, "the log has a Status STOPPED and a Status RUNNING after it")
+        return
+    t_stop, t_run = first.t_us, running[0].t_us
+    S.check(2_000_000 <= t_stop <= 2_101_000, "Status says STOPPED %.0f ms after the STOP at 2 s"
+            % ((t_stop - 2_000_000) / 1e3))
+    final_answer(db, first, [f for f in outf if f.t_us == t_stop], "the first Status STOPPED")
+    held = [f for f in outf if t_stop < f.t_us < t_run]
+    motion = [f for f in inp if f.id == 0x111 and t_stop < f.t_us < t_run]
+    brakes = [pslog.decode(db, f) for f in held if f.id == 0x101]
+    fs = [pslog.decode(db, f) for f in held if f.id == 0x120]
+    S.check(len(motion) >= 90 and 9 <= len(brakes) <= 11 and all(b["BrakeTorque"] == 0.0 for b in brakes)
+            and len(fs) == len(brakes) and all(v["FailSafe"] == 1 and v["SimStale"] == 0 for v in fs),
+            "while STOPPED: %d CrankMotion frames, only the 100-ms keep-alive answers "
+            "(%d BrakeCommand 0 N*m, %d TrainerStatus FailSafe = 1)" % (len(motion), len(brakes), len(fs)))
+    t_end = inp[-1].t_us
+    again = [f for f in outf if t_run < f.t_us < t_end]
+    m_again = [f for f in inp if f.id == 0x111 and t_run < f.t_us < t_end]
+    st_again = [pslog.decode(db, f) for f in again if f.id == 0x120]
+    S.check(len([f for f in again if f.id == 0x101]) == len(m_again) and st_again and
+            all(v["FailSafe"] == 0 for v in st_again),
+            "after START (Status RUNNING): one BrakeCommand per CrankMotion again (%d), FailSafe = 0"
+            % len(m_again))
+    final_answer(db, inp[-1], [f for f in outf if f.t_us >= t_end], "the runner's final Status")
+
+
 def replay(db, tmp):
     scn = os.path.join(tmp, "open.scn")
     with open(scn, "w") as fh:
@@ -122,6 +186,9 @@ def replay(db, tmp):
     S.check(rc == 0, "ps-trainer --stdio replays it (exit %d): %s" % (rc, err.strip()))
     inp = pslog.parse_candump(log)
     outf = decode_out(db, out)
+    t_end = inp[-1].t_us  # the runner's final Status (STOPPED)
+    final_answer(db, inp[-1], [f for f in outf if f.t_us >= t_end], "the runner's final Status")
+    outf = [f for f in outf if f.t_us < t_end]
     n_motion = sum(1 for f in inp if f.id == 0x111)
     brakes = [f for f in outf if f.id == 0x101]
     status = [f for f in outf if f.id == 0x120]
@@ -189,7 +256,8 @@ def failsafe(db, data):
     S.check(len(on) >= 8 and len(zero) == len(on),
             "fail-safe keep-alive every 100 ms: %d TrainerStatus FailSafe=1, %d BrakeCommand 0 N*m"
             % (len(on), len(zero)))
-    after = [v for t, v in fs if t >= 6_000_000]
+    t_end = int(cut[-1][1:cut[-1].index(".")]) * 1000000 + int(cut[-1][cut[-1].index(".") + 1:cut[-1].index(")")])
+    after = [v for t, v in fs if 6_000_000 <= t < t_end]  # before the final Status's answer
     S.check(after and after[-1]["FailSafe"] == 0, "control resumes after the gap")
 
 
@@ -245,6 +313,7 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         data, out = replay(db, tmp)
         failsafe(db, data)
+        stop_restart(db, tmp)
         asan_same(data, out)
         pedalsim_options(tmp)
     return S.summary()

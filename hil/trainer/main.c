@@ -352,10 +352,11 @@ static void report(const ps_tctl *t, const meas *m, const opts *o)
     }
     fprintf(stderr,
             "ps-trainer: %llu frames in, %llu rejected, %llu App frames, %llu BrakeCommand and "
-            "%llu TrainerStatus sent, %llu fail-safes%s, mode %s\n",
+            "%llu TrainerStatus sent, %llu fail-safes, %llu simulator stops%s, mode %s\n",
             (unsigned long long)t->frames_in, (unsigned long long)t->rejected,
             (unsigned long long)t->app_frames, (unsigned long long)t->brake_sent,
             (unsigned long long)t->status_sent, (unsigned long long)t->failsafes,
+            (unsigned long long)t->sim_stops,
             t->failsafe ? " (in fail-safe)" : "", mode[t->cmd.mode >= 0 && t->cmd.mode < 5 ? t->cmd.mode : 0]);
     if (o->have_bench && m->n_first > 0) {
         fprintf(stderr,

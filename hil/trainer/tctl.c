@@ -139,7 +139,7 @@ static void send_status(ps_tctl *t, ps_can_frame *out, size_t *n_out)
     ph.trainer_status.trainer_mode = t->cmd.mode;
     ph.trainer_status.fail_safe = t->failsafe;
     ph.trainer_status.spiral_guard = ps_brake_ctl_guard(&t->law) && !t->failsafe;
-    ph.trainer_status.sim_stale = t->failsafe;
+    ph.trainer_status.sim_stale = t->stale;
     ph.trainer_status.app_stale = ps_tctl_app_stale(t);
     ph.trainer_status.measured_power = t->rev_power_W;
     ph.trainer_status.target_power = t->failsafe ? 0.0 : ps_brake_ctl_erg_target_W(&t->law);
@@ -179,6 +179,30 @@ static void control(ps_tctl *t, ps_can_frame *out, size_t *n_out)
         send_status(t, out, n_out);
     }
     send_brake(t, tq, out, n_out);
+}
+
+/* The simulator's run state from an accepted Status (tctl.h "Fail-safe"). */
+static void sim_state(ps_tctl *t, double state, int64_t now_ns, ps_can_frame *out,
+                      size_t *n_out)
+{
+    const int stopped = state == (double)PS_CAN_STATUS_STATE_STOPPED_CHOICE ||
+                        state == (double)PS_CAN_STATUS_STATE_FAULT_CHOICE;
+    if (!stopped) {
+        t->sim_stopped = 0; /* the next CrankMotion leaves FAILSAFE */
+        return;
+    }
+    if (t->sim_stopped) {
+        return;
+    }
+    t->sim_stopped = 1;
+    t->sim_stops++;
+    if (!t->failsafe) {
+        t->failsafe = 1;
+        ps_brake_ctl_reset(&t->law);
+    }
+    send_status(t, out, n_out);
+    send_brake(t, 0.0, out, n_out);
+    t->next_failsafe_ns = now_ns + 100000000LL;
 }
 
 int ps_tctl_frame(ps_tctl *t, const ps_can_frame *f, int64_t now_ns, ps_can_frame *out,
@@ -222,6 +246,11 @@ int ps_tctl_frame(ps_tctl *t, const ps_can_frame *f, int64_t now_ns, ps_can_fram
         t->crank_power_W = ph.crank_motion.crank_power;
         t->last_motion_ns = now_ns;
         t->have_motion = 1;
+        t->stale = 0;
+        if (t->sim_stopped) {
+            t->tick++; /* FAILSAFE holds: the keep-alive comes from ps_tctl_poll */
+            break;
+        }
         if (t->failsafe) {
             t->failsafe = 0;
             ps_brake_ctl_reset(&t->law); /* ERG restarts its ramp */
@@ -229,7 +258,10 @@ int ps_tctl_frame(ps_tctl *t, const ps_can_frame *f, int64_t now_ns, ps_can_fram
         control(t, out, n_out);
         t->tick++;
         break;
-    default: /* Status, RunInfo, Timing, Counters: accepted, not needed */
+    case PS_CAN_MSG_STATUS:
+        sim_state(t, ph.status.state, now_ns, out, n_out);
+        break;
+    default: /* RunInfo, Timing, Counters: accepted, not needed */
         break;
     }
     return PS_OK;
@@ -242,7 +274,10 @@ int ps_tctl_poll(ps_tctl *t, int64_t now_ns, ps_can_frame *out, size_t *n_out)
         return PS_ERR_ARG;
     }
     *n_out = 0;
-    if (!t->have_motion || now_ns - t->last_motion_ns < timeout_ns) {
+    if (t->have_motion && now_ns - t->last_motion_ns >= timeout_ns) {
+        t->stale = 1;
+    }
+    if (!t->stale && !t->sim_stopped) {
         return PS_OK;
     }
     if (!t->failsafe) {

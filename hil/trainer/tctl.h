@@ -47,6 +47,14 @@
  *   without feedback can neither stall nor overload a rider) with a
  *   TrainerStatus FailSafe = 1, SimStale = 1. The next accepted CrankMotion
  *   leaves FAILSAFE; ERG then ramps up again from the measured power.
+ *   The simulator's own word counts too: an accepted Status with State
+ *   STOPPED or FAULT (a paused simulation, or the last frame of a stopped
+ *   runner, pedalsim/can_stream.h ps_can_tx_final_status) enters FAILSAFE
+ *   at once - TrainerStatus FailSafe = 1, SimStale = 0 and BrakeCommand
+ *   0 N*m in answer to that frame, then the keep-alive every 100 ms -
+ *   and holds it while the simulator stays stopped, CrankMotion or not.
+ *   A Status with another state (RUNNING after a START) lets the next
+ *   accepted CrankMotion leave FAILSAFE.
  *
  * Memory: ps_tctl is about 1.5 kB, caller-owned; nothing is allocated.
  */
@@ -87,7 +95,9 @@ typedef struct {
     uint64_t tick;              /* accepted CrankMotion frames                 */
     int64_t last_motion_ns;     /* caller's clock at the last one              */
     int have_motion;
-    int failsafe;
+    int failsafe;               /* in FAILSAFE (stale or simulator stopped)    */
+    int stale;                  /* the simulator's CrankMotion is stale        */
+    int sim_stopped;            /* the last Status said STOPPED or FAULT       */
     int64_t next_failsafe_ns;   /* next fail-safe keep-alive                   */
     /* latest measurements */
     double cadence_rpm, crank_power_W, torque_Nm, flywheel_rad_s, limit_Nm, brake_actual_Nm;
@@ -103,7 +113,9 @@ typedef struct {
     double out_torque_Nm;       /* last commanded flywheel torque              */
     uint8_t alive_brake, alive_status;
     /* counters */
-    uint64_t frames_in, rejected, brake_sent, status_sent, failsafes, app_frames;
+    uint64_t frames_in, rejected, brake_sent, status_sent, app_frames;
+    uint64_t failsafes;         /* FAILSAFE entries on stale CrankMotion        */
+    uint64_t sim_stops;         /* ... on a Status STOPPED / FAULT              */
 } ps_tctl;
 
 /* Validates the configuration (modes, targets, parameters). PS_OK,

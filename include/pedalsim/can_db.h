@@ -1095,7 +1095,8 @@ typedef struct {
     double trainer_mode; /* no unit, [0|4] */
     /*
      * 1 = the controller is in its fail-safe state (the simulator's frames
-     * went stale).
+     * went stale, or its Status reports STOPPED or FAULT; SimStale tells the
+     * two apart).
      */
     double fail_safe; /* no unit, [0|1] */
     /*
