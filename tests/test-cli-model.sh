@@ -118,6 +118,9 @@ expect_nolog "sim option without value" "option --dt needs a value" --model trac
 expect_nolog "sim --dt 0" "--dt: 0 out of range" --model track --dt 0
 expect_nolog "sim --dt nan" "--dt: not a finite number: 'nan'" --model track --dt nan
 expect_nolog "sim --duration -1" "--duration: -1 out of range" --model track --duration -1
+expect_nolog "sim --dt hex float" "--dt: not a finite number: '0x1p-10'" --model track --dt 0x1p-10
+expect_nolog "sim --duration 1e-400 (underflow)" "--duration: '1e-400' is below the smallest normal" \
+    --model track --duration 1e-400
 expect_nolog "sim --method rk5" "unknown method 'rk5'" --model track --method rk5
 expect_nolog "sim --excitation file" "--excitation: unknown 'table.csv'" --model track \
     --excitation table.csv
@@ -134,6 +137,12 @@ expect_nolog "sim out-of-range value" "$tmp/range.cfg:1: gear_ratio: 20 out of r
 printf 'hip_z_m = inf\n' >"$tmp/inf.cfg"
 expect_nolog "sim non-finite value" "$tmp/inf.cfg:1: hip_z_m: value is not finite" \
     --model track --config "$tmp/inf.cfg"
+printf 'rider_mass_kg = 0x50\n' >"$tmp/hex.cfg"
+expect_nolog "sim hexadecimal value" "$tmp/hex.cfg:1: rider_mass_kg: malformed value '0x50'" \
+    --model track --config "$tmp/hex.cfg"
+printf 'rider_mass_kg = 80 m\n' >"$tmp/unit.cfg"
+expect_nolog "sim wrong unit" "$tmp/unit.cfg:1: rider_mass_kg: malformed value '80 m'" \
+    --model track --config "$tmp/unit.cfg"
 printf 'rider_stature_m 1.8\n' >"$tmp/mal.cfg"
 expect_nolog "sim malformed line" "$tmp/mal.cfg:1: malformed line" --model track \
     --config "$tmp/mal.cfg"

@@ -24,6 +24,7 @@
 #include <time.h>
 
 #include "../../targets/linux/can_backend.h"
+#include "../../targets/linux/num_parse.h"
 #include "candump_line.h"
 #include "pedalsim/can_db.h"
 #include "pedalsim/error.h"
@@ -85,13 +86,10 @@ static int bad(const char *opt, const char *val, const char *what)
 
 static int num(const char *opt, const char *s, double lo, double hi, double *out)
 {
-    char *end = NULL;
     char what[96];
-    double v;
-    errno = 0;
-    v = strtod(s, &end);
+    double v = 0.0;
     (void)snprintf(what, sizeof what, "expected a number in %g..%g", lo, hi);
-    if (end == s || *end != '\0' || errno != 0 || !isfinite(v) || v < lo || v > hi) {
+    if (ps_num_double(s, &v) != PS_NUM_OK || v < lo || v > hi) {
         return bad(opt, s, what);
     }
     *out = v;
@@ -109,19 +107,25 @@ typedef struct {
 
 static int parse_bench(const char *v, opts *o)
 {
-    char *e1 = NULL, *e2 = NULL, *e3 = NULL;
-    o->bench_lo = strtod(v, &e1);
-    if (e1 == v || *e1 != ':') {
+    char buf[96], *c1, *c2;
+    if (strlen(v) >= sizeof buf) {
         return bad("--bench-torque", v, "expected LOW:HIGH:SECONDS");
     }
-    o->bench_hi = strtod(e1 + 1, &e2);
-    if (e2 == e1 + 1 || *e2 != ':') {
+    memcpy(buf, v, strlen(v) + 1);
+    c1 = strchr(buf, ':');
+    c2 = c1 != NULL ? strchr(c1 + 1, ':') : NULL;
+    if (c2 == NULL) {
         return bad("--bench-torque", v, "expected LOW:HIGH:SECONDS");
     }
-    o->bench_s = strtod(e2 + 1, &e3);
-    if (e3 == e2 + 1 || *e3 != '\0' || !(o->bench_lo >= 0.0 && o->bench_hi <= 655.0 &&
-                                         o->bench_lo < o->bench_hi && o->bench_s >= 0.1 &&
-                                         o->bench_s <= 3600.0)) {
+    *c1 = '\0';
+    *c2 = '\0';
+    if (ps_num_double(buf, &o->bench_lo) != PS_NUM_OK ||
+        ps_num_double(c1 + 1, &o->bench_hi) != PS_NUM_OK ||
+        ps_num_double(c2 + 1, &o->bench_s) != PS_NUM_OK) {
+        return bad("--bench-torque", v, "expected LOW:HIGH:SECONDS");
+    }
+    if (!(o->bench_lo >= 0.0 && o->bench_hi <= 655.0 && o->bench_lo < o->bench_hi &&
+          o->bench_s >= 0.1 && o->bench_s <= 3600.0)) {
         return bad("--bench-torque", v, "expected 0 <= LOW < HIGH <= 655 N*m, 0.1..3600 s");
     }
     o->have_bench = 1;
@@ -173,9 +177,8 @@ static int parse(int argc, char **argv, opts *o)
         } else if (strcmp(a, "--ready") == 0) {
             o->ready_path = v;
         } else if (strcmp(a, "--can-base") == 0) {
-            char *end = NULL;
-            long b = strtol(v, &end, 0);
-            if (end == v || *end != '\0' || b < 0 || b > (long)(0x7FF - PS_CAN_MAX_OFFSET)) {
+            unsigned long b = 0;
+            if (ps_num_id(v, 0x7FFu - PS_CAN_MAX_OFFSET, &b) != PS_NUM_OK) {
                 return bad(a, v, "expected an identifier 0..0x7CC");
             }
             o->cfg.base_id = (uint32_t)b;

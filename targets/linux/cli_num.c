@@ -7,14 +7,18 @@
 #include <stdlib.h>
 
 #include "cli.h"
+#include "num_parse.h"
 
 int ps_cli_number(const char *cmd, const char *opt, const char *s, double lo, double hi,
                   double *v)
 {
-    char *end;
-    errno = 0;
-    *v = strtod(s, &end);
-    if (end == s || *end != '\0' || !isfinite(*v)) {
+    const int rc = ps_num_double(s, v);
+    if (rc == PS_NUM_TINY) {
+        fprintf(stderr, "%s: %s: '%s' is below the smallest normal double (2.2e-308)\n", cmd, opt,
+                s);
+        return -1;
+    }
+    if (rc != PS_NUM_OK) {
         fprintf(stderr, "%s: %s: not a finite number: '%s'\n", cmd, opt, s);
         return -1;
     }

@@ -25,6 +25,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "num_parse.h"
 #include "pedalsim/error.h"
 #include "pedalsim/trainer.h"
 #include "run.h"
@@ -60,8 +61,7 @@ static int apply_params(ps_params *p, ps_trainer_params *tp, const ps_run_opts *
         char name[128];
         const char *eq = strchr(o->params[i], '=');
         size_t n = (size_t)(eq - o->params[i]);
-        char *end = NULL;
-        double v;
+        double v = 0.0;
         int rc;
         if (n >= sizeof name) {
             fprintf(stderr, "pedalsim run: --param '%s': name too long\n", o->params[i]);
@@ -69,9 +69,7 @@ static int apply_params(ps_params *p, ps_trainer_params *tp, const ps_run_opts *
         }
         memcpy(name, o->params[i], n);
         name[n] = '\0';
-        errno = 0;
-        v = strtod(eq + 1, &end);
-        if (end == eq + 1 || *end != '\0' || errno != 0) {
+        if (ps_num_double(eq + 1, &v) != PS_NUM_OK) {
             fprintf(stderr, "pedalsim run: --param '%s': '%s' is not a number\n", o->params[i],
                     eq + 1);
             return PS_EXIT_USAGE;

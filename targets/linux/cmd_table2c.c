@@ -30,6 +30,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "num_parse.h"
 #include "pedalsim/error.h"
 #include "pedalsim/rk.h"
 #include "table_io.h"
@@ -182,9 +183,7 @@ static int write_source(const char *out, entry *e, int n, const char *cmdline, c
 
 static int parse_pos(const char *opt, const char *val, double hi, double *v)
 {
-    char *end;
-    *v = strtod(val, &end);
-    if (end == val || *end != '\0' || !isfinite(*v) || !(*v > 0.0 && *v <= hi)) {
+    if (ps_num_double(val, v) != PS_NUM_OK || !(*v > 0.0 && *v <= hi)) {
         fprintf(stderr, "pedalsim table2c: %s: expected a number in (0, %g], got '%s'\n", opt, hi,
                 val);
         return -1;

@@ -2,6 +2,7 @@
  * config.c - parameter files: `name = value` lines, # comments (config.h).
  */
 #include "config.h"
+#include "num_parse.h"
 
 #include <errno.h>
 #include <math.h>
@@ -43,7 +44,7 @@ static int parse_line(const char *b, const char *e, const char *name, unsigned l
                       ps_params *p, unsigned char *seen, char *msg, size_t msg_size)
 {
     const char *eq, *kb, *ke, *vb, *ve, *hash;
-    char key[128], val[128], *end;
+    char key[128], val[128];
     const ps_param_desc *d;
     size_t idx;
     double v;
@@ -106,27 +107,38 @@ static int parse_line(const char *b, const char *e, const char *name, unsigned l
         return -1;
     }
     seen[idx] = 1;
-    errno = 0;
-    v = strtod(val, &end);
-    if (end != val && *end != '\0') {
-        /* an optional unit after the number, as `pedalsim params` prints it */
-        const char *ub = end, *ue = val + strlen(val);
+    {
+        /* the number, then optionally the unit as `pedalsim params` prints it
+         * (no unit starts with a character a number can hold) */
+        char num[sizeof val];
+        const char *ub, *ue = val + strlen(val);
+        size_t n = strspn(val, "0123456789+-.eE");
+        int nrc;
+        memcpy(num, val, n);
+        num[n] = '\0';
+        ub = val + n;
         trim(&ub, &ue);
-        if (ub != end && (size_t)(ue - ub) == strlen(d->unit) &&
-            strncmp(ub, d->unit, (size_t)(ue - ub)) == 0) {
-            end = val + strlen(val);
+        nrc = ps_num_double(num, &v);
+        if (nrc == PS_NUM_NONFINITE || ps_num_double(val, &v) == PS_NUM_NONFINITE) {
+            snprintf(msg, msg_size, "%s:%lu: %s: value is not finite ('%s')", name, lineno, key,
+                     val);
+            return -1;
         }
-    }
-    if (end == val || *end != '\0') {
-        snprintf(msg, msg_size,
-                 "%s:%lu: %s: malformed value '%s' (a number, optionally followed by the unit "
-                 "'%s')",
-                 name, lineno, key, val, d->unit);
-        return -1;
-    }
-    if (!isfinite(v)) {
-        snprintf(msg, msg_size, "%s:%lu: %s: value is not finite ('%s')", name, lineno, key, val);
-        return -1;
+        if (nrc == PS_NUM_TINY) {
+            snprintf(msg, msg_size,
+                     "%s:%lu: %s: '%s' is below the smallest normal double (2.2e-308)", name,
+                     lineno, key, num);
+            return -1;
+        }
+        if (nrc != PS_NUM_OK ||
+            (ub != ue && ((size_t)(ue - ub) != strlen(d->unit) ||
+                          strncmp(ub, d->unit, (size_t)(ue - ub)) != 0))) {
+            snprintf(msg, msg_size,
+                     "%s:%lu: %s: malformed value '%s' (a number, optionally followed by "
+                     "the unit '%s')",
+                     name, lineno, key, val, d->unit);
+            return -1;
+        }
     }
     rc = ps_params_set(p, key, v);
     if (rc == PS_ERR_RANGE) {

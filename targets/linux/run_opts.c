@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "num_parse.h"
 #include "pedalsim/rk.h"
 
 static const char *const model_names[3] = {"ergometer", "track", "trainer"};
@@ -86,13 +87,10 @@ static int bad(const char *opt, const char *val, const char *what)
 
 static int num(const char *opt, const char *s, double lo, double hi, double *out)
 {
-    char *end = NULL;
-    double v;
+    double v = 0.0;
     char what[96];
-    errno = 0;
-    v = strtod(s, &end);
     (void)snprintf(what, sizeof what, "expected a number in %g..%g", lo, hi);
-    if (end == s || *end != '\0' || errno != 0 || !isfinite(v) || v < lo || v > hi) {
+    if (ps_num_double(s, &v) != PS_NUM_OK || v < lo || v > hi) {
         return bad(opt, s, what);
     }
     *out = v;
@@ -101,13 +99,10 @@ static int num(const char *opt, const char *s, double lo, double hi, double *out
 
 static int whole(const char *opt, const char *s, long lo, long hi, long *out)
 {
-    char *end = NULL;
-    long v;
+    long v = 0;
     char what[96];
-    errno = 0;
-    v = strtol(s, &end, 0);
     (void)snprintf(what, sizeof what, "expected a whole number in %ld..%ld", lo, hi);
-    if (end == s || *end != '\0' || errno != 0 || v < lo || v > hi) {
+    if (ps_num_long(s, lo, hi, &v) != PS_NUM_OK) {
         return bad(opt, s, what);
     }
     *out = v;

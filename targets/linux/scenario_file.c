@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "num_parse.h"
 #include "pedalsim/error.h"
 #include "pedalsim/params.h"
 #include "pedalsim/sim.h"
@@ -45,13 +46,10 @@ static int fail(const ctx *c, const char *fmt, ...)
     return PS_ERR_FORMAT;
 }
 
-/* A whole token as a finite number. */
+/* A whole token as a finite decimal number (num_parse.h). */
 static int number(const char *s, double *v)
 {
-    char *end = NULL;
-    errno = 0;
-    *v = strtod(s, &end);
-    return end != s && *end == '\0' && errno == 0 && isfinite(*v);
+    return ps_num_double(s, v) == PS_NUM_OK;
 }
 
 static int value(const ctx *c, const char *what, const char *tok, double lo, double hi,

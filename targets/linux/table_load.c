@@ -12,6 +12,7 @@
 
 #include "pedalsim/error.h"
 #include "pedalsim/rk.h"
+#include "num_parse.h"
 #include "table_io.h"
 
 /* the joint count as a size (the macro multiplies ints) */
@@ -61,19 +62,12 @@ static int fail(const loader *ld, const char *fmt, ...)
     return PS_ERR_FORMAT;
 }
 
-/* Whole-string finite double. */
+/* Whole-string decimal number (num_parse.h): 0; -1 not a number; -2 not
+ * finite (inf, nan, beyond the double range). */
 static int parse_num(const char *s, double *v)
 {
-    char *end;
-    if (*s == '\0') {
-        return -1;
-    }
-    errno = 0;
-    *v = strtod(s, &end);
-    if (end == s || *end != '\0') {
-        return -1;
-    }
-    return 0;
+    const int rc = ps_num_double(s, v);
+    return rc == PS_NUM_OK ? 0 : (rc == PS_NUM_NONFINITE ? -2 : -1);
 }
 
 static int parse_u64(const char *s, int base, uint64_t *v)
@@ -99,6 +93,7 @@ static int header_value(const loader *ld, ps_table_file *tf, int key, const char
 {
     double v;
     uint64_t u;
+    int rc;
     switch (key) {
     case K_MODEL: {
         const int m = ps_model_kind_from_name(val);
@@ -142,11 +137,12 @@ static int header_value(const loader *ld, ps_table_file *tf, int key, const char
     default:
         break;
     }
-    if (parse_num(val, &v) != 0) {
-        return fail(ld, "%s: not a number: '%s'", key_names[key], val);
-    }
-    if (!isfinite(v)) {
+    rc = parse_num(val, &v);
+    if (rc == -2) {
         return fail(ld, "%s: not finite: '%s'", key_names[key], val);
+    }
+    if (rc != 0) {
+        return fail(ld, "%s: not a number: '%s'", key_names[key], val);
     }
     switch (key) {
     case K_DT:
@@ -238,15 +234,17 @@ static int split_row(const loader *ld, char *line, double *v)
     p = line;
     for (;;) {
         char *comma = strchr(p, ',');
+        int rc;
         if (comma != NULL) {
             *comma = '\0';
         }
-        if (parse_num(p, &v[c]) != 0) {
-            return fail(ld, "column %d (%s): not a number: '%.40s'", c + 1,
+        rc = parse_num(p, &v[c]);
+        if (rc == -2) {
+            return fail(ld, "column %d (%s): not finite: '%.40s'", c + 1,
                         ps_table_column_name(c), p);
         }
-        if (!isfinite(v[c])) {
-            return fail(ld, "column %d (%s): not finite: '%.40s'", c + 1,
+        if (rc != 0) {
+            return fail(ld, "column %d (%s): not a number: '%.40s'", c + 1,
                         ps_table_column_name(c), p);
         }
         c++;
