@@ -4,10 +4,13 @@
 #     timestamps = simulated time per step, frames per message exactly per the
 #     DBC cycle times, CRC and alive counters, values decoded with
 #     python3-canmatrix against the CSV log (tests/can/check_fastlog.py);
-#     the same at 500 Hz; log:- on stdout; two runs bit-identical;
+#     the same at 500 Hz; log:- on stdout; two runs bit-identical; the last
+#     frame is the final Status (STOPPED);
+#   - a simulation fault -> exit 1, the final Status says FAULT;
 #   - bad options -> exit 2 with a message naming the option;
 #   - socketcan:nonexistent on this CAN-less kernel -> clear message, exit 1;
-#   - SIGINT / SIGTERM of a paced run -> exit 0, statistics, complete logs;
+#   - SIGINT / SIGTERM of a paced run -> exit 0, statistics, complete logs
+#     ending with the final Status (STOPPED);
 #   - --idle holds the simulation at step 0; unwritable log -> exit 1.
 set -u
 BUILD=${BUILD:-build}
@@ -56,6 +59,14 @@ check 'cmp -s "$tmp/a.log" "$tmp/a2.log" && cmp -s "$tmp/a.csv" "$tmp/a2.csv"' \
     "two identical batch runs give bit-identical candump and CSV logs"
 timeout 60 "$PS" run --fast --duration 3 --log-iface vcan0 --quiet >"$tmp/stdout.log" 2>/dev/null
 check 'cmp -s "$tmp/a.log" "$tmp/stdout.log"' "log:- (the default) writes the same lines on stdout"
+
+# --- a simulation fault: exit 1, the final Status says FAULT (SIM_FAULT flag) -------------------
+timeout 60 "$PS" run --fast --duration 1 --param foot_pedal_x_m=0 --param foot_pedal_z_m=0 \
+    --param kkt_pivot_min=1e-3 --can "log:$tmp/fault.log" >/dev/null 2>"$tmp/fault.err"
+rc=$?
+check '[ $rc -eq 1 ] && grep -q "state FAULT" "$tmp/fault.err" && "$PYTHON" -c "import sys; sys.path.insert(0, \"$here/can\"); import pslog; db = pslog.load_db(); f = pslog.parse_candump(\"$tmp/fault.log\")[-1]; d = pslog.decode(db, f); sys.exit(0 if f.id == 0x118 and int(d[\"State\"]) == 4 and int(d[\"FaultFlags\"]) & 64 and f.t_us == 1001000 else 1)"' \
+    "a simulation fault (singular KKT): exit 1, the final Status says FAULT with SIM_FAULT" \
+    "exit $rc: $(head -n 3 "$tmp/fault.err" | tr '\n' ' ') last: $(tail -n 1 "$tmp/fault.log")"
 
 # --- bad usage: exit 2 with a message naming the option -----------------------------------
 usage_case() {
