@@ -1,10 +1,7 @@
 /*
  * cli_num.c - the option-number parser of the `pedalsim` commands (cli.h).
  */
-#include <errno.h>
-#include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 
 #include "cli.h"
 #include "num_parse.h"

@@ -1,8 +1,6 @@
 /* run_opts.c - option parsing of `pedalsim run` (run_opts.h). */
 #include "run_opts.h"
 
-#include <errno.h>
-#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
