@@ -216,6 +216,9 @@ static void validation_errors(void)
     expect_error(good, ROW2, "\n0.002,abc,", "not a number", 17);
     expect_error(good, ROW2, "\n0.002,0.5x,", "not a number", 17);
     expect_error(good, ROW2, "\n0.002,,", "not a number", 17);
+    expect_error(good, ROW2, "\n0.002,0x1p-1,", "not a number", 17); /* decimal only */
+    expect_error(good, ROW2, "\n0.002, 0.5,", "not a number", 17);
+    expect_error(good, ROW2, "\n0.002,1e999,", "not finite", 17);
     expect_error(good, ROW2, "\n0.002,1.5,", "outside [0, 1]", 17);
     expect_error(good, ROW2, "\n0.002,-0.25,", "outside [0, 1]", 17);
     expect_error(good, ROW2, "\n0.002,0,0,", "34 columns", 17);
