@@ -101,6 +101,7 @@ static void bad_input(void)
     expect_error("0 erg 1e999\n", "bad.scn:1: erg '1e999': not a number");
     expect_error("0 erg nan\n", "bad.scn:1: erg 'nan': not a number");
     expect_error("0 erg 20x\n", "bad.scn:1: erg '20x': not a number");
+    expect_error("0 erg 0x100\n", "bad.scn:1: erg '0x100': not a number"); /* decimal only */
     expect_error("5 start\n3 stop\n",
                  "bad.scn:2: time 3 s is before the previous event's 5 s (times must not "
                  "decrease)");
