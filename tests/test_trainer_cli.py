@@ -124,17 +124,24 @@ def final_answer(db, status, answer, what):
             "BrakeCommand 0 N*m" % what, "Status %s, answer %s" % (st, dec))
 
 
-def stop_restart(db, tmp):
-    scn = os.path.join(tmp, "stop.scn")
+def sim_log(tmp, name, events, what):
+    """The candump log of a --fast run: the trainer model in ERG 300 W at 90 rpm from 0 s,
+    then `events` (scenario lines). Returns (path, bytes)."""
+    scn = os.path.join(tmp, name + ".scn")
     with open(scn, "w") as fh:
         fh.write("0 model trainer\n0 table cruise\n0 cadence 90\n0 reset\n0 start\n"
-                 "0 user 86.2 6.8\n0 erg 300\n2 stop\n3 start\n4 end\n")
-    log = os.path.join(tmp, "stop.log")
+                 "0 user 86.2 6.8\n0 erg 300\n" + events)
+    log = os.path.join(tmp, name + ".log")
     rc, _, err = run([PEDALSIM, "run", "--fast", "--scenario", scn, "--can", "log:" + log,
                       "--quiet"])
-    S.check(rc == 0, "pedalsim run --fast with STOP at 2 s, START at 3 s (exit %d)" % rc, err)
+    S.check(rc == 0, "%s (exit %d)" % (what, rc), err)
     with open(log, "rb") as fh:
-        data = fh.read()
+        return log, fh.read()
+
+
+def stop_restart(db, tmp):
+    log, data = sim_log(tmp, "stop", "2 stop\n3 start\n4 end\n",
+                        "pedalsim run --fast with STOP at 2 s, START at 3 s")
     rc, out, err = run([TRAINER, "--stdio"], stdin=data)
     S.check(rc == 0 and "0 fail-safes, 2 simulator stops (in fail-safe)" in err,
             "ps-trainer: no stale fail-safe, two simulator stops (STOP, the final Status): %s"
@@ -172,16 +179,7 @@ def stop_restart(db, tmp):
 
 
 def replay(db, tmp):
-    scn = os.path.join(tmp, "open.scn")
-    with open(scn, "w") as fh:
-        fh.write("0 model trainer\n0 table cruise\n0 cadence 90\n0 reset\n0 start\n"
-                 "0 user 86.2 6.8\n0 erg 300\n8 end\n")
-    log = os.path.join(tmp, "sim.log")
-    rc, _, err = run([PEDALSIM, "run", "--fast", "--scenario", scn, "--can", "log:" + log,
-                      "--quiet"])
-    S.check(rc == 0, "pedalsim run --fast --scenario writes a log (exit %d)" % rc, err)
-    with open(log, "rb") as fh:
-        data = fh.read()
+    log, data = sim_log(tmp, "sim", "8 end\n", "pedalsim run --fast --scenario writes a log")
     rc, out, err = run([TRAINER, "--stdio", "--log", os.path.join(tmp, "ctl.csv")], stdin=data)
     S.check(rc == 0, "ps-trainer --stdio replays it (exit %d): %s" % (rc, err.strip()))
     inp = pslog.parse_candump(log)
