@@ -180,9 +180,20 @@ static void evaluate_resume_exact(void)
     PS_CHECK_EQ_INT(ps_opt_evaluate_from(&pb, &mod, snap, NULL, &rm, NULL), PS_OK);
     PS_CHECK(memcmp(&fm.score, &rm.score, sizeof(double)) == 0);
     PS_CHECK(fm.distance_m != full.distance_m);
+    /* only the snapshot (no result): the run stops there, and resuming
+     * from it is still the full run */
+    snap->k = 140;
+    PS_CHECK_EQ_INT(ps_opt_evaluate_from(&pb, &mod, NULL, snap, NULL, NULL), PS_OK);
+    PS_CHECK_EQ_INT(snap->k, 140);
+    PS_CHECK_EQ_INT(ps_opt_evaluate_from(&pb, &mod, snap, NULL, &rm, NULL), PS_OK);
+    PS_CHECK(memcmp(&fm.score, &rm.score, sizeof(double)) == 0);
+    PS_CHECK_EQ_INT(ps_opt_evaluate_from(&pb, &pol, NULL, NULL, NULL, NULL), PS_ERR_ARG);
     /* a step the run never reaches */
     snap->k = 100000;
     PS_CHECK_EQ_INT(ps_opt_evaluate_from(&pb, &pol, NULL, snap, &resumed, NULL), PS_OK);
+    PS_CHECK(snap->k == PS_OPT_NO_SNAPSHOT);
+    snap->k = 100000;
+    PS_CHECK_EQ_INT(ps_opt_evaluate_from(&pb, &pol, NULL, snap, NULL, NULL), PS_OK);
     PS_CHECK(snap->k == PS_OPT_NO_SNAPSHOT);
     PS_INFO("track 1.2 s: full %.12f m, resumed at step 140 identical; changed after node 1:"
             " %.12f m both ways",

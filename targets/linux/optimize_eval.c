@@ -140,11 +140,19 @@ int ps_opt_evaluate_from(const ps_opt_problem *pb, const ps_policy *pol,
                          const ps_opt_trace *trace)
 {
     ps_opt_snapshot s;
+    ps_opt_result none;
     ps_inputs in;
     uint32_t k;
     int rc, g;
     const uint32_t save_k = save != NULL ? save->k : 0u;
+    const int stop_at_save = r == NULL; /* only the snapshot is wanted */
 
+    if (r == NULL) {
+        if (save == NULL) {
+            return PS_ERR_ARG;
+        }
+        r = &none;
+    }
     memset(r, 0, sizeof *r);
     if (save != NULL) {
         save->k = PS_OPT_NO_SNAPSHOT; /* until the run gets there */
@@ -172,6 +180,9 @@ int ps_opt_evaluate_from(const ps_opt_problem *pb, const ps_policy *pol,
         if (save != NULL && k == save_k) {
             *save = s; /* the state before step k: what a resumed run starts from */
             save->k = k;
+            if (stop_at_save) {
+                return PS_OK;
+            }
         }
         if (trace != NULL) {
             record(trace, k, &s.o);

@@ -128,8 +128,10 @@ typedef struct {
  * from's state (pb and pol's foot angles must be those it was saved with).
  * save != NULL: the caller sets save->k; the run stores its state before
  * step save->k there, or sets save->k = PS_OPT_NO_SNAPSHOT when it does
- * not get there (it failed earlier, or started later). A trace records
- * only the steps this call runs. */
+ * not get there (it failed earlier, or started later). r == NULL (save
+ * given): only the snapshot is wanted, the run stops once it is taken;
+ * without save that is PS_ERR_ARG. A trace records only the steps this
+ * call runs. */
 int ps_opt_evaluate_from(const ps_opt_problem *pb, const ps_policy *pol,
                          const ps_opt_snapshot *from, ps_opt_snapshot *save, ps_opt_result *r,
                          const ps_opt_trace *trace);

@@ -222,7 +222,6 @@ static int space_init(space *c, const ps_opt_problem *pb, const ps_opt_stage *st
     return 0;
 }
 
-
 /* The start point: the first incumbent. */
 static void eval_start(space *c, ps_pool *pool, const double *z)
 {
@@ -328,7 +327,6 @@ static int run_windows(space *c, const ps_opt_stage *st, ps_pool *pool,
         for (w = 0; w < n_win && c->out->stop != -1; w++) {
             ps_cmaes es;
             ps_cmaes_opts o;
-            ps_opt_result r0;
             size_t off, end, m;
             uint32_t k0;
             window_span(st, w, &off, &end, &k0); /* the stage's problem runs at st->dt_s */
@@ -341,7 +339,7 @@ static int run_windows(space *c, const ps_opt_stage *st, ps_pool *pool,
                 double d2;
                 to_policy(c, base, &inc, &d2);
                 snap->k = k0;
-                (void)ps_opt_evaluate_from(c->pb, &inc, NULL, snap, &r0, NULL);
+                (void)ps_opt_evaluate_from(c->pb, &inc, NULL, snap, NULL, NULL);
                 c->out->evals++;
                 if (snap->k == k0) {
                     c->from = snap;
