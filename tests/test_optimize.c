@@ -268,7 +268,7 @@ static void stage_thread_independent(void)
     ps_opt_stage st;
     ps_params_default(&p);
     ps_opt_problem_init(&pb, &p, PS_MODEL_ERGOMETER, 2e-3, 0.6);
-    ps_opt_plan_make(&plan, PS_MODEL_ERGOMETER, 2e-3, 0.6, 0.02, 7);
+    ps_opt_plan_make(&plan, 2e-3, 0.6, 0.02, 7);
     st = plan.st[1];
     st.max_iter = 4;
     ps_policy_from_params(&st.lay, &p, &start);

@@ -257,7 +257,7 @@ int ps_cmd_optimize(int argc, char **argv)
         o.out = out_default;
     }
     ps_opt_problem_init(&pb, &p, (ps_model_kind)o.model, o.dt_s, o.duration_s);
-    ps_opt_plan_make(&plan, (ps_model_kind)o.model, o.dt_s, o.duration_s, o.budget, o.seed);
+    ps_opt_plan_make(&plan, o.dt_s, o.duration_s, o.budget, o.seed);
     if (ps_pool_init(&pool, o.threads) != 0) {
         fprintf(stderr, "pedalsim optimize: cannot start %d threads\n", o.threads);
         return PS_EXIT_FAIL;

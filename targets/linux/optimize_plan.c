@@ -62,13 +62,12 @@ static ps_opt_stage windows(const char *name, const ps_policy_layout *lay, doubl
     return s;
 }
 
-void ps_opt_plan_make(ps_opt_plan *plan, ps_model_kind model, double dt_s, double duration_s,
+void ps_opt_plan_make(ps_opt_plan *plan, double dt_s, double duration_s,
                       double budget, uint64_t seed)
 {
     ps_policy_layout phased, time3m, time5, time17, time33;
     const double dt_search = dt_s > 0.0025 ? dt_s : 0.0025;
     const double dt_fine = dt_s > 0.002 ? dt_s : 0.002;
-    (void)model; /* one plan for every model (optimize_plan.h) */
     /* seeds of the stages: distinct, derived from the user's */
     const uint64_t s0 = seed * UINT64_C(0x9e3779b97f4a7c15);
     memset(plan, 0, sizeof *plan);

@@ -73,8 +73,9 @@ typedef struct {
     ps_opt_stage check;
 } ps_opt_plan;
 
-/* Fills the plan for a problem of duration_s at step dt_s. */
-void ps_opt_plan_make(ps_opt_plan *plan, ps_model_kind model, double dt_s, double duration_s,
+/* Fills the plan for a problem of duration_s at step dt_s (one plan for
+ * every model). */
+void ps_opt_plan_make(ps_opt_plan *plan, double dt_s, double duration_s,
                       double budget, uint64_t seed);
 
 /* The crank-angle-phased layout of stages 1 and 2. */
