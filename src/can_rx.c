@@ -174,11 +174,19 @@ int ps_can_rx_accept(ps_can_rx *rx, const ps_can_frame *f, uint64_t tick, size_t
     resync = !rx->have_ref[i] || (rx->have[i] && !fresh(rx, i, tick));
     if (!resync) {
         uint8_t delta = ps_can_alive_delta(rx->last_alive[i], alive);
-        if (delta == 0u) {
+        /* 0, or behind the reference (8..15 beyond the tolerated gap): a
+         * repeated or late copy; it must not become the reference, or the
+         * genuine next frame would be rejected and a replayed one accepted */
+        if (delta == 0u || (delta >= PS_CAN_ALIVE_BEHIND && delta > 1u + rx->max_counter_gap)) {
             return reject(rx, i, PS_CAN_RX_REPEATED, reason);
         }
-        rx->last_alive[i] = alive;
         if (delta > 1u + rx->max_counter_gap) {
+            /* the sender advanced past lost frames: the reference moves on,
+             * unless the contents are invalid too (more likely a chance
+             * Crc pass of a corrupt frame than a genuine one) */
+            if (ps_can_db_decode(i, f->data, f->len, phys) == PS_OK) {
+                rx->last_alive[i] = alive;
+            }
             return reject(rx, i, PS_CAN_RX_SKIPPED, reason);
         }
     }

@@ -867,6 +867,43 @@ static void rx_rejects_by_reason(void)
     PS_CHECK_EQ_INT(why, PS_CAN_RX_SKIPPED);
     f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 4);
     PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick++, &m, &q, &why), PS_OK);
+    /* late and replayed copies (counter behind the reference: 4 after 6, 2
+     * after 6 = deltas 14 and 12) are rejected as REPEATED and do not become
+     * the reference: the genuine next frame (7) is accepted, and a copy of
+     * an earlier frame replayed after it is not executed again */
+    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 5);
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick++, &m, &q, &why), PS_OK);
+    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 6);
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick++, &m, &q, &why), PS_OK);
+    for (i = 0; i < 2; i++) {
+        f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, i == 0 ? 4 : 2);
+        PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick++, &m, &q, &why), PS_ERR_STALE);
+        PS_CHECK_EQ_INT(why, PS_CAN_RX_REPEATED);
+    }
+    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 7);
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick++, &m, &q, &why), PS_OK);
+    /* out of order: 9 (one lost: SKIPPED, the reference), then 8 late
+     * (REPEATED), then 10 in sequence with 9 (accepted) */
+    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 9);
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick++, &m, &q, &why), PS_ERR_STALE);
+    PS_CHECK_EQ_INT(why, PS_CAN_RX_SKIPPED);
+    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 8);
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick++, &m, &q, &why), PS_ERR_STALE);
+    PS_CHECK_EQ_INT(why, PS_CAN_RX_REPEATED);
+    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 10);
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick++, &m, &q, &why), PS_OK);
+    /* 8 behind (2 after 10, delta 8) is the oldest a copy can be; 7 ahead
+     * (1 after 10, delta 7) is the largest skip */
+    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 2);
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick++, &m, &q, &why), PS_ERR_STALE);
+    PS_CHECK_EQ_INT(why, PS_CAN_RX_REPEATED);
+    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 1);
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick++, &m, &q, &why), PS_ERR_STALE);
+    PS_CHECK_EQ_INT(why, PS_CAN_RX_SKIPPED);
+    for (i = 2; i <= 4; i++) {
+        f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, (uint8_t)i);
+        PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick++, &m, &q, &why), PS_OK);
+    }
     /* counter roll-over 15 -> 0 is in sequence */
     for (i = 5; i <= 17; i++) {
         f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, (uint8_t)(i % 16));
@@ -901,7 +938,19 @@ static void rx_rejects_by_reason(void)
     f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 3);
     PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick, &m, &q, &why), PS_OK);
     PS_CHECK_EQ_INT(ps_can_rx_rejected(&rx, PS_CAN_RX_OUT_OF_RANGE), 2);
-    PS_CHECK_EQ_INT(rx.rejected_total, 8 + 64 + 1 + 1 + 5 + 2);
+    /* a skip whose contents are out of range too (a corrupt frame that
+     * passed the Crc by chance) is SKIPPED and leaves the reference: 4 after
+     * 3 is still in sequence */
+    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 6);
+    f.data[0] = 0x09;
+    ps_can_frame_seal(&f);
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick, &m, &q, &why), PS_ERR_STALE);
+    PS_CHECK_EQ_INT(why, PS_CAN_RX_SKIPPED);
+    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 4);
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick, &m, &q, &why), PS_OK);
+    PS_CHECK_EQ_INT(ps_can_rx_rejected(&rx, PS_CAN_RX_REPEATED), 1 + 4);
+    PS_CHECK_EQ_INT(ps_can_rx_rejected(&rx, PS_CAN_RX_SKIPPED), 1 + 2 + 1);
+    PS_CHECK_EQ_INT(rx.rejected_total, 8 + 64 + (1 + 4) + (1 + 2 + 1) + 5 + 2);
     for (i = 0; i < PS_CAN_RX_N_REASON; i++) {
         PS_INFO("%-16s %u", ps_can_rx_reason_name((ps_can_rx_reason)i),
                 (unsigned)ps_can_rx_rejected(&rx, (ps_can_rx_reason)i));

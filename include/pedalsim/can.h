@@ -78,4 +78,9 @@ bool ps_can_frame_crc_ok(const ps_can_frame *f);
  * 1 = the next frame, 0 = repeated, k > 1 = k - 1 frames missing. */
 uint8_t ps_can_alive_delta(uint8_t from, uint8_t to);
 
+/* Deltas from this on are read as "behind": the counter of a frame 1..8
+ * older than the reference (a late or replayed copy), not as 7..14 lost
+ * frames (ps_can_rx_accept, can_stream.h). */
+#define PS_CAN_ALIVE_BEHIND 8u
+
 #endif /* PEDALSIM_CAN_H */

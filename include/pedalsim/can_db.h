@@ -139,10 +139,10 @@ extern const ps_can_msg_info ps_can_msg_table[PS_CAN_N_MSG];
 
 /* ---- Control (0x100, APP -> PEDALSIM, 100 ms) -----------------------------
  * Run control of the simulator. Each accepted frame is executed once (the
- * AliveCounter makes a repeated frame a rejected duplicate). Senders repeat
- * the frame every 100 ms as a keep-alive with Command NONE. Model and Table
- * take effect at the next RESET or START from IDLE; EffortLevel and
- * TargetCadence take effect at once.
+ * AliveCounter makes a repeated or late copy of a frame a rejected
+ * duplicate). Senders repeat the frame every 100 ms as a keep-alive with
+ * Command NONE. Model and Table take effect at the next RESET or START from
+ * IDLE; EffortLevel and TargetCadence take effect at once.
  */
 #define PS_CAN_CONTROL_OFFSET 0x000u
 #define PS_CAN_CONTROL_FRAME_ID 0x100u

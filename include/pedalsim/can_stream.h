@@ -63,15 +63,23 @@
  *   2. length: exactly 8, otherwise BAD_DLC;
  *   3. Crc (messages that carry one), otherwise BAD_CRC;
  *   4. AliveCounter against the reference (the counter of the previous
- *      frame that passed steps 1..3): delta 0 -> REPEATED; delta greater
- *      than 1 + max_counter_gap -> SKIPPED; the first frame, and the first
- *      frame after the message went stale, pass with any counter (a
- *      restarted sender resynchronises at once);
+ *      frame that passed steps 1..3), delta = (counter - reference) mod 16:
+ *      0 -> REPEATED; 1 .. 1 + max_counter_gap -> passes; 8..15 beyond
+ *      that (the counter is 1..8 behind: a late or replayed copy of an
+ *      earlier frame) -> REPEATED too; the rest (2..7 with the strict
+ *      default) -> SKIPPED; the first frame, and the first frame after the
+ *      message went stale, pass with any counter (a restarted sender
+ *      resynchronises at once; a sender that jumped 8..15 ahead is such a
+ *      restart: its frames are rejected until the message goes stale);
  *   5. contents: every signal the frame carries within its DBC [min|max],
  *      a defined multiplexer value; otherwise OUT_OF_RANGE.
  *   A frame that passes steps 1..3 and is not REPEATED becomes the counter
  *   reference even when step 4 or 5 rejects it (the sender's sequence did
- *   advance: one lost frame costs one rejected frame, not a cascade). A
+ *   advance: one lost frame costs one rejected frame, not a cascade), except
+ *   a SKIPPED one whose contents fail step 5 as well (more likely a corrupt
+ *   frame that passed the Crc by chance); a REPEATED one never does (a late
+ *   or replayed frame is never executed, and the genuine next frame is
+ *   still accepted). A
  *   rejected frame changes nothing else but the counters; only accepted
  *   frames make a message fresh.
  *   Limits of the protection: a random 8-byte frame on a protected
@@ -220,7 +228,7 @@ typedef enum {
     PS_CAN_RX_UNKNOWN_ID = 0, /* not an 11-bit data frame of an accepted message */
     PS_CAN_RX_BAD_DLC,        /* length other than 8                            */
     PS_CAN_RX_BAD_CRC,        /* Crc mismatch                                   */
-    PS_CAN_RX_REPEATED,       /* alive counter equal to the last accepted one   */
+    PS_CAN_RX_REPEATED,       /* alive counter equal to or behind the reference */
     PS_CAN_RX_SKIPPED,        /* alive counter jumped by more than allowed      */
     PS_CAN_RX_OUT_OF_RANGE,   /* a signal outside [min|max] / undefined mux     */
     PS_CAN_RX_N_REASON
