@@ -4,7 +4,7 @@
  * optional track resistances. Also fills the power integrands of the
  * energy quadratures.
  *
- * Joint torques enter through the joint-angle derivatives (conventions.md):
+ * Joint torques enter through the joint-angle derivatives (docs/conventions.md):
  * hip = a1 - (trunk - pi), knee = a1 - a2, ankle = a3 - a2 - pi/2, so
  * Q_a1 = tau_hip + tau_knee, Q_a2 = -tau_knee - tau_ankle, Q_a3 = tau_ankle.
  */

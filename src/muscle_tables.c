@@ -3,12 +3,12 @@
  * order of ps_exertion (hip ext, hip flex, knee ext, knee flex, plantarflex,
  * dorsiflex). Columns C1..C6 (units in pedalsim/muscle.h).
  *
- * Young male: the transcription in RBDL's muscle addon (model.md section 3).
+ * Young male: the transcription in RBDL's muscle addon (docs/model.md section 3).
  * Two public transcriptions disagree on knee-extension C3 (1.133 vs 1.135)
  * and on the sign of plantarflexion C3; 1.133 and +0.408 are used (+0.408
  * puts the plantarflexion optimum at 23 deg dorsiflexion, where the triceps
  * surae is long; -0.408 would put it at 23 deg plantarflexion).
- * Young female: model.md section 3 (same table). */
+ * Young female: docs/model.md section 3 (same table). */
 #include "pedalsim/muscle.h"
 
 const ps_anderson_coef ps_anderson_young_male[PS_N_EXERTION] = {

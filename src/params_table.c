@@ -1,7 +1,7 @@
 /*
  * params_table.c - the parameter table: every number of the model with its
  * unit, default, valid range and source. The defaults here ARE the defaults
- * (ps_params_default copies them); model.md section 7 is the reference.
+ * (ps_params_default copies them); docs/model.md section 7 is the reference.
  *
  * Sources
  *   [Gardner07]  Gardner et al. 2007, mean of 7 elite male track sprinters.
@@ -12,7 +12,7 @@
  *   [Millard12]  OpenSim Millard2012 activation defaults.
  *   [Martin98]   Martin et al. 1998 (drivetrain efficiency 97.7 %).
  *   [Sireau11]   52x13 gear with 172.5 mm cranks.
- *   est.         engineering estimate (model.md), override by config.
+ *   est.         engineering estimate (docs/model.md), override by config.
  */
 #include <stddef.h>
 
@@ -64,45 +64,45 @@ const ps_param_desc ps_param_table[] = {
     P(foot_mass_frac, "1", 0.0137, 0.001, 0.1, R, "[deLeva96]"),
     P(foot_length_ref_m, "m", 0.2581, 0.05, 0.5, R, "[deLeva96] heel-toe"),
     P(foot_gyr_frac, "1", 0.245, 0.0, 1.0, R, "[deLeva96] transverse axis"),
-    P(foot_pedal_x_m, "m", 0.14, -0.3, 0.3, R, "est. (model.md 7): spindle in the foot frame"),
-    P(foot_pedal_z_m, "m", -0.09, -0.3, 0.3, R, "est. (model.md 7): spindle in the foot frame"),
-    P(foot_com_x_m, "m", 0.068, -0.3, 0.3, R, "est. (model.md 7): COM in the foot frame"),
-    P(foot_com_z_m, "m", -0.04, -0.3, 0.3, R, "est. (model.md 7): COM in the foot frame"),
+    P(foot_pedal_x_m, "m", 0.14, -0.3, 0.3, R, "est. (docs/model.md 7): spindle, foot frame"),
+    P(foot_pedal_z_m, "m", -0.09, -0.3, 0.3, R, "est. (docs/model.md 7): spindle, foot frame"),
+    P(foot_com_x_m, "m", 0.068, -0.3, 0.3, R, "est. (docs/model.md 7): COM in the foot frame"),
+    P(foot_com_z_m, "m", -0.04, -0.3, 0.3, R, "est. (docs/model.md 7): COM in the foot frame"),
     P(trunk_angle_rad, "rad", 0.7853981633974483, 0.0, PI_, R, "[Jansen18] 45 deg lean"),
-    P(hat_com_dist_m, "m", 0.30, 0.0, 1.0, R, "est. (model.md 7)"),
-    P(hat_inertia_kgm2, "kg*m^2", 3.2, 0.0, 20.0, R, "est. (model.md 7)"),
-    P(hip_x_m, "m", -0.17, -0.6, 0.3, R, "est. (model.md 7): behind the bottom bracket"),
-    P(hip_z_m, "m", 0.76, 0.3, 1.2, R, "est. (model.md 7): above the bottom bracket"),
+    P(hat_com_dist_m, "m", 0.30, 0.0, 1.0, R, "est. (docs/model.md 7)"),
+    P(hat_inertia_kgm2, "kg*m^2", 3.2, 0.0, 20.0, R, "est. (docs/model.md 7)"),
+    P(hip_x_m, "m", -0.17, -0.6, 0.3, R, "est. (docs/model.md 7): behind the bottom bracket"),
+    P(hip_z_m, "m", 0.76, 0.3, 1.2, R, "est. (docs/model.md 7): above the bottom bracket"),
 
     P(strength_scale, "1", 1.5, 0.0, 10.0, R, "[Jansen18] Olympic sprinters: C1 x 1.5"),
-    P(velocity_scale, "1", 1.0, 0.1, 10.0, R, "model.md 8: scales C4 and C5"),
+    P(velocity_scale, "1", 1.0, 0.1, 10.0, R, "docs/model.md 8: scales C4 and C5"),
     ANDERSON("hip_ext", 0, 0.161, 0.958, 0.932, 1.578, 3.190, 0.242),
     ANDERSON("hip_flex", 1, 0.113, 0.738, -0.214, 2.095, 4.267, 0.218),
     ANDERSON("knee_ext", 2, 0.163, 1.258, 1.133, 1.517, 3.952, 0.095),
     ANDERSON("knee_flex", 3, 0.087, 0.869, 0.522, 2.008, 5.233, 0.304),
     ANDERSON("ankle_pf", 4, 0.095, 1.391, 0.408, 0.987, 3.558, 0.295),
     ANDERSON("ankle_df", 5, 0.033, 1.510, -0.187, 0.699, 1.940, 0.828),
-    P(tau_act_s, "s", 0.010, 0.001, 1.0, R, "[Millard12] (model.md 4)"),
-    P(tau_deact_s, "s", 0.040, 0.001, 1.0, R, "[Millard12] (model.md 4)"),
+    P(tau_act_s, "s", 0.010, 0.001, 1.0, R, "[Millard12] (docs/model.md 4)"),
+    P(tau_deact_s, "s", 0.040, 0.001, 1.0, R, "[Millard12] (docs/model.md 4)"),
 
     P(gear_ratio, "1", 4.0, 1.0, 8.0, R, "[Jansen18] 4:1 (e.g. 52x13 [Sireau11])"),
     P(crank_length_m, "m", 0.1725, 0.12, 0.2, R, "[Sireau11] 172.5 mm"),
-    P(crank_inertia_kgm2, "kg*m^2", 0.02, 0.0, 1.0, R, "est. (model.md 7): crankset + pedals"),
-    P(wheel_radius_m, "m", 0.334, 0.2, 0.4, R, "est. (model.md 7): 700c x 22 mm rolling radius"),
+    P(crank_inertia_kgm2, "kg*m^2", 0.02, 0.0, 1.0, R, "est. (docs/model.md 7): crankset + pedals"),
+    P(wheel_radius_m, "m", 0.334, 0.2, 0.4, R, "est. (docs/model.md 7): 700c x 22 mm, rolling"),
     P(tyre_free_radius_m, "m", 0.336, 0.2, 0.4, R,
       "est.: unloaded radius, rolling radius + 2/3 of the ~3 mm static deflection"),
-    P(rear_wheel_mass_kg, "kg", 1.2, 0.1, 5.0, R, "est. (model.md 7): disc"),
-    P(rear_wheel_inertia_kgm2, "kg*m^2", 0.10, 0.001, 1.0, R, "est. (model.md 7)"),
-    P(front_wheel_mass_kg, "kg", 0.9, 0.1, 5.0, R, "est. (model.md 7)"),
-    P(front_wheel_inertia_kgm2, "kg*m^2", 0.08, 0.001, 1.0, R, "est. (model.md 7)"),
-    P(frame_mass_kg, "kg", 4.7, 0.5, 30.0, R, "est. (model.md 7): frame+fork+bars+saddle"),
-    P(frame_inertia_kgm2, "kg*m^2", 0.3, 0.0, 10.0, R, "est. (model.md 7): pitch, about its COM"),
-    P(frame_com_x_m, "m", 0.15, -1.0, 1.0, R, "est. (model.md 7)"),
-    P(frame_com_z_m, "m", 0.35, -1.0, 1.5, R, "est. (model.md 7)"),
-    P(rear_axle_x_m, "m", -0.385, -1.0, -0.2, R, "est. (model.md 7)"),
-    P(rear_axle_z_m, "m", 0.06, -0.2, 0.3, R, "est. (model.md 7)"),
-    P(front_axle_x_m, "m", 0.585, 0.2, 1.5, R, "est. (model.md 7)"),
-    P(front_axle_z_m, "m", 0.06, -0.2, 0.3, R, "est. (model.md 7)"),
+    P(rear_wheel_mass_kg, "kg", 1.2, 0.1, 5.0, R, "est. (docs/model.md 7): disc"),
+    P(rear_wheel_inertia_kgm2, "kg*m^2", 0.10, 0.001, 1.0, R, "est. (docs/model.md 7)"),
+    P(front_wheel_mass_kg, "kg", 0.9, 0.1, 5.0, R, "est. (docs/model.md 7)"),
+    P(front_wheel_inertia_kgm2, "kg*m^2", 0.08, 0.001, 1.0, R, "est. (docs/model.md 7)"),
+    P(frame_mass_kg, "kg", 4.7, 0.5, 30.0, R, "est. (docs/model.md 7): frame+fork+bars+saddle"),
+    P(frame_inertia_kgm2, "kg*m^2", 0.3, 0.0, 10.0, R, "est. (docs/model.md 7): pitch, about COM"),
+    P(frame_com_x_m, "m", 0.15, -1.0, 1.0, R, "est. (docs/model.md 7)"),
+    P(frame_com_z_m, "m", 0.35, -1.0, 1.5, R, "est. (docs/model.md 7)"),
+    P(rear_axle_x_m, "m", -0.385, -1.0, -0.2, R, "est. (docs/model.md 7)"),
+    P(rear_axle_z_m, "m", 0.06, -0.2, 0.3, R, "est. (docs/model.md 7)"),
+    P(front_axle_x_m, "m", 0.585, 0.2, 1.5, R, "est. (docs/model.md 7)"),
+    P(front_axle_z_m, "m", 0.06, -0.2, 0.3, R, "est. (docs/model.md 7)"),
     P(drive_efficiency, "1", 0.977, 0.5, 1.0, R, "[Martin98] drivetrain 97.7 %"),
     P(bearing_loss_enable, "1", 0.0, 0.0, 1.0, SW,
       "Dahn (via [Martin98]): P = v (91 + 8.7 v) 1e-3 W; off by default"),
@@ -110,12 +110,12 @@ const ps_param_desc ps_param_table[] = {
     P(air_density_kg_m3, "kg/m^3", 1.2, 0.5, 1.5, R, "sea level, 20 C"),
     P(rolling_crr, "1", 0.0, 0.0, 0.05, R, "rolling resistance; 0 = off as in [Jansen18]"),
 
-    P(tyre_kz_N_m, "N/m", 1.5e5, 1.0e3, 1.0e7, R, "est. (model.md 7)"),
-    P(tyre_cz_Ns_m, "N*s/m", 1000.0, 0.0, 1.0e5, R, "est. (model.md 7)"),
-    P(tyre_mf_b, "1", 10.0, 0.1, 100.0, R, "est. (model.md 7): Magic Formula B"),
-    P(tyre_mf_c, "1", 1.9, 0.1, 3.0, R, "est. (model.md 7): Magic Formula C"),
-    P(tyre_mf_d, "1", 0.9, 0.0, 3.0, R, "est. (model.md 7): Magic Formula D (peak mu)"),
-    P(tyre_mf_e, "1", 0.97, -10.0, 1.0, R, "est. (model.md 7): Magic Formula E"),
+    P(tyre_kz_N_m, "N/m", 1.5e5, 1.0e3, 1.0e7, R, "est. (docs/model.md 7)"),
+    P(tyre_cz_Ns_m, "N*s/m", 1000.0, 0.0, 1.0e5, R, "est. (docs/model.md 7)"),
+    P(tyre_mf_b, "1", 10.0, 0.1, 100.0, R, "est. (docs/model.md 7): Magic Formula B"),
+    P(tyre_mf_c, "1", 1.9, 0.1, 3.0, R, "est. (docs/model.md 7): Magic Formula C"),
+    P(tyre_mf_d, "1", 0.9, 0.0, 3.0, R, "est. (docs/model.md 7): Magic Formula D (peak mu)"),
+    P(tyre_mf_e, "1", 0.97, -10.0, 1.0, R, "est. (docs/model.md 7): Magic Formula E"),
     P(tyre_relax_m, "m", 0.3, 0.01, 2.0, R, "[Jansen18] relaxation length"),
     P(tyre_damp_ramp_m, "m", 1.0e-3, 0.0, 0.05, R,
       "est.: penetration over which the vertical damping ramps in (tyre.h)"),

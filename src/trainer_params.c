@@ -9,7 +9,7 @@
  *   [FE-C]       ANT+ Device Profile Fitness Equipment (FE-C): defaults of
  *                the user-configuration and resistance pages (as the DBC's
  *                GenSigStartValue of AppUser / AppSim).
- *   [model.md]   the project's model reference, section 7.
+ *   [docs/model.md]   the project's model reference, section 7.
  *   est.         engineering estimate, override by --param.
  */
 #include <stddef.h>
@@ -32,14 +32,14 @@ static const ps_trainer_param_desc table[] = {
     P(trainer_brake_tau_s, "s", 0.05, 1.0e-4, 10.0, R,
       "est.: coil L/R and current-driver lag of an eddy-current brake"),
     P(trainer_wheel_radius_m, "m", 0.334, 0.05, 2.0, R,
-      "[model.md] 700c x 22 mm tubular, as ps_params wheel_radius_m"),
+      "[docs/model.md] 700c x 22 mm tubular, as ps_params wheel_radius_m"),
     P(trainer_rider_mass_kg, "kg", 75.0, 1.0, 500.0, R, "[FE-C] default user weight"),
     P(trainer_bike_mass_kg, "kg", 10.0, 0.0, 100.0, R, "[FE-C] default bike weight"),
     P(trainer_crr, "1", 0.004, 0.0, 0.1, R, "[FE-C] default rolling resistance"),
     P(trainer_cda_rho_kg_m, "kg/m", 0.51, 0.0, 10.0, R,
       "[FE-C] default wind resistance coefficient"),
     P(trainer_wheels_inertia_kgm2, "kg*m^2", 0.18, 0.0, 10.0, R,
-      "[model.md] front 0.08 + rear 0.10 (road m_eff)"),
+      "[docs/model.md] front 0.08 + rear 0.10 (road m_eff)"),
     P(trainer_inertia_emulation, "1", 1.0, 0.0, 1.0, SW,
       "switch: SIM adds (m_eff r^2 - I_flywheel) * acceleration"),
     P(trainer_accel_tau_s, "s", 1.0, 1.0e-3, 10.0, R,

@@ -1,7 +1,7 @@
 /* test_model_knee.c - the straight-knee posture.
  *
  * With the foot angle as the independent leg coordinate, knee flexion 0 is
- * a coordinate singularity (model.md section 8). The redundant formulation
+ * a coordinate singularity (docs/model.md section 8). The redundant formulation
  * keeps the loop Jacobian at full rank there (the foot's spindle column
  * stays independent), so a leg driven hard into extension passes through
  * the straight knee, the Riener-Edrich hyperextension moment acts, and the

@@ -1,5 +1,5 @@
 /* test_model_params.c - the parameter table: full coverage of ps_params,
- * defaults, checked access, the derived segment data against model.md
+ * defaults, checked access, the derived segment data against docs/model.md
  * section 7, and agreement with the sub-models' own defaults. */
 #include <math.h>
 #include <stdlib.h>
@@ -114,7 +114,7 @@ static void derived_matches_model_md(void)
     ps_derived d;
     ps_params_default(&p);
     ps_params_derive(&p, &d);
-    /* model.md section 7 (rounded there to the digits given) */
+    /* docs/model.md section 7 (rounded there to the digits given) */
     PS_CHECK_NEAR(d.scale, 1.0339, 5e-5);
     PS_CHECK_NEAR(d.thigh_length_m, 0.4365, 5e-5);
     PS_CHECK_NEAR(d.thigh_mass_kg, 12.21, 5e-3);
@@ -129,7 +129,7 @@ static void derived_matches_model_md(void)
     PS_CHECK_NEAR(d.hat_mass_kg, 52.0, 0.1);
     PS_CHECK_NEAR(d.hat_com_x_m, -0.17 + 0.30 * cos(M_PI / 4), 1e-15);
     PS_CHECK_NEAR(d.total_mass_kg, 86.2 + 4.7 + 1.2 + 0.9, 1e-12);
-    /* model.md section 8: crank-equivalent inertia on 4:1 about 170-180 */
+    /* docs/model.md section 8: crank-equivalent inertia on 4:1 about 170-180 */
     PS_CHECK(d.crank_equiv_inertia_kgm2 > 160.0 && d.crank_equiv_inertia_kgm2 < 185.0);
     PS_INFO("thigh %.4f m %.3f kg COM %.4f m I %.4f; shank %.4f m %.3f kg COM %.4f m I %.4f; "
             "foot %.3f kg I %.5f; HAT %.2f kg; crank-equivalent %.1f kg m^2",

@@ -11,14 +11,14 @@
 #include "pedalsim/muscle.h"
 #include "ps_test.h"
 
-/* Default rider of model.md section 7: 86.2 kg, 1.80 m. */
+/* Default rider of docs/model.md section 7: 86.2 kg, 1.80 m. */
 #define MASS_KG 86.2
 #define STATURE_M 1.80
 static const double mgh = MASS_KG * PS_ANDERSON_G * STATURE_M;
 
 static const ps_anderson_coef *male(int i) { return &ps_anderson_young_male[i]; }
 
-/* Independent transcription of model.md section 3 (no guard rails), for
+/* Independent transcription of docs/model.md section 3 (no guard rails), for
  * comparison inside the region where no clamp is active. */
 static double ref_fv(const ps_anderson_coef *c, double sv, double w)
 {
@@ -158,7 +158,7 @@ static void force_velocity_limits(void)
             PS_INFO("%-21s concentric f_v never 0: tends to %.4f", ps_exertion_name(i), asym);
         }
     }
-    /* model.md: hip-extension omega_max ~ 6.5 rad/s */
+    /* docs/model.md: hip-extension omega_max ~ 6.5 rad/s */
     PS_CHECK_NEAR(ps_anderson_omega_max(male(PS_EX_HIP_EXT), 1.0), 6.52, 0.01);
 }
 

@@ -10,7 +10,7 @@
 #define DEG (M_PI / 180.0)
 
 /* Riener & Edrich in their own variables (degrees, phi_A plantarflexion),
- * written out independently of src/passive.c (model.md section 5). */
+ * written out independently of src/passive.c (docs/model.md section 5). */
 static void ref_moments(double ph, double pk, double pa, double *mh, double *mk, double *ma)
 {
     *mh = exp(1.4655 - 0.0034 * pk - 0.0750 * ph) - exp(1.3403 - 0.0226 * pk + 0.0305 * ph) + 8.072;

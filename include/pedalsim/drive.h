@@ -3,9 +3,9 @@
  *
  * What it does
  *   The crank drives the rear wheel through a fixed ratio G (wheel spin =
- *   G * crank angle, conventions.md) with one lumped efficiency eta (chain +
- *   bearings; default 0.977, Martin et al. 1998; model.md section 7). The
- *   efficiency applies in the direction power flows (model.md):
+ *   G * crank angle, docs/conventions.md) with one lumped efficiency eta (chain +
+ *   bearings; default 0.977, Martin et al. 1998; docs/model.md section 7). The
+ *   efficiency applies in the direction power flows (docs/model.md):
  *     crank -> wheel (legs drive the bike):   P_wheel = eta * P_crank
  *     wheel -> crank (bike back-drives legs): P_crank = eta * P_wheel
  *   so back-driving never creates energy.

@@ -24,7 +24,7 @@
  *   (RK4 at 2 ms), penalising ankle angles beyond +/-40 degrees and knee
  *   flexion below 30 degrees (without the penalty full ankle excitation
  *   slams the foot to -65 degrees plantarflexion in the first 0.2 s, the
- *   unrealistic ankle motion model.md section 8 warns about).
+ *   unrealistic ankle motion docs/model.md section 8 warns about).
  *   Result (right leg, crank degrees): hip ext 350..210 x0.7, hip flex
  *   200..10, knee ext 330..130, knee flex 90..350, plantarflexion 350..170
  *   x0.5, dorsiflexion 160..70.

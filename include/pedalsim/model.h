@@ -13,8 +13,8 @@
 
 /*
  * What it does
- *   Planar model of Jansen & McPhee 2018 (model.md; sign conventions in
- *   notes/conventions.md). Three kinds share one code path:
+ *   Planar model of Jansen & McPhee 2018 (docs/model.md; sign conventions in
+ *   docs/conventions.md). Three kinds share one code path:
  *     PS_MODEL_ERGOMETER  crank fixed in space, flywheel inertia on the crank
  *                         (crank-equivalent, ergo_inertia_kgm2), bearing friction
  *                         and the brake torque input at the crank.       3 DOF
@@ -28,7 +28,7 @@
  *   q = [hub | right leg | left leg]. Hub: track (x, z, pitch, crank, rear,
  *   front), trainer (crank, flywheel), ergometer (crank). Each leg: the
  *   counter-clockwise angles (frame coordinates) of thigh, shank and foot
- *   x axis (alpha_thigh, alpha_shank, alpha_foot of conventions.md).
+ *   x axis (alpha_thigh, alpha_shank, alpha_foot of docs/conventions.md).
  *   Constraints phi(q) = 0: per leg the pedal spindle of the foot equals the
  *   crank's pedal point (2 equations, frame coordinates, so they never
  *   involve x, z, pitch), and for trainer/track the gear
@@ -217,7 +217,7 @@ void ps_model_joints(const ps_model *m, const double *x, double angle_rad[PS_N_J
  * ps_model_ergometer_accel - the ergometer's equations of motion at one
  * state, for validation against independent derivations.
  *
- * State given in minimal coordinates: crank angle crank_rad (conventions.md:
+ * State given in minimal coordinates: crank angle crank_rad (docs/conventions.md:
  * 0 = right crank up, + pedalling/clockwise) and rate crank_rate (rad/s);
  * foot_angle[s] = absolute foot (sole) angle alpha_foot of side s (0 right,
  * 1 left) in frame coordinates (counter-clockwise from +x, rad) and its

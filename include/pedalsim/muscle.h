@@ -19,7 +19,7 @@
  *     concentric, w = omega / s_v >= 0:
  *       f_c(w) = (2*C4*C5 + w*(C5 - 3*C4)) / (2*C4*C5 + w*(2*C5 - 4*C4))
  *     eccentric, omega < 0 (the model as transcribed in RBDL's muscle addon and
- *     in model.md section 3: the concentric curve mirrored, times a linear rise):
+ *     in docs/model.md section 3: the concentric curve mirrored, times a linear rise):
  *       f_v = f_c(|w|) * (1 + C6*|omega|)          [= f_c(-w) * (1 - C6*omega)]
  *     f_v is clamped to [0, PS_ANDERSON_FV_MAX] (= 1.5).
  *
@@ -83,7 +83,7 @@
 #ifndef PEDALSIM_MUSCLE_H
 #define PEDALSIM_MUSCLE_H
 
-/* Clamp of f_v (model.md section 3). */
+/* Clamp of f_v (docs/model.md section 3). */
 #define PS_ANDERSON_FV_MAX 1.5
 /* |omega| beyond this is treated as this (rad/s). */
 #define PS_ANDERSON_OMEGA_CAP 1.0e6
@@ -118,10 +118,10 @@ typedef enum {
 } ps_exertion;
 
 /* Anderson 2007 Table 3 means, indexed by ps_exertion.
- * Young male: the transcription in RBDL's muscle addon (model.md section 3),
+ * Young male: the transcription in RBDL's muscle addon (docs/model.md section 3),
  * knee-extension C3 = 1.133 (another copy has 1.135) and plantarflexion
  * C3 = +0.408 (the physiologically consistent sign; another copy has -0.408).
- * Young female: model.md section 3, same source table. */
+ * Young female: docs/model.md section 3, same source table. */
 extern const ps_anderson_coef ps_anderson_young_male[PS_N_EXERTION];
 extern const ps_anderson_coef ps_anderson_young_female[PS_N_EXERTION];
 
@@ -140,7 +140,7 @@ int ps_anderson_check(const ps_anderson_coef *c, double strength_scale, double v
  *   strength_scale:  multiplies C1 (default PS_ANDERSON_STRENGTH_DEFAULT)
  *   velocity_scale:  multiplies C4 and C5 (default 1)
  *   theta_rad:       joint angle, hip flex +, knee flex +, ankle dorsi +,
- *                    0 at standing posture (conventions.md)
+ *                    0 at standing posture (docs/conventions.md)
  *   omega_rad_s:     joint angular velocity positive in the exertion's own
  *                    direction (hip extension: -d(hip_flexion)/dt, ...).
  * Isometric peak (theta = C3, omega = 0): strength_scale * C1 * mgh_Nm. */
@@ -172,12 +172,12 @@ void ps_anderson_eval(const ps_anderson_coef *c, double mgh_Nm, double strength_
                       double velocity_scale, double theta_rad, double omega_rad_s,
                       ps_anderson_out *out);
 
-/* Activation dynamics (model.md section 4) -----------------------------------
+/* Activation dynamics (docs/model.md section 4) -----------------------------------
  * da/dt = (u - a) / tau, tau = tau_act_s when u > a, else tau_deact_s.
  * u is clamped to [0, 1]. Time constants below PS_ACT_TAU_MIN_S are treated as
  * PS_ACT_TAU_MIN_S (validate them with ps_activation_check).
  * Defaults: PS_ACT_TAU_ACT_DEFAULT_S = 0.010 s, PS_ACT_TAU_DEACT_DEFAULT_S =
- * 0.040 s (OpenSim Millard2012 defaults; model.md section 4). */
+ * 0.040 s (OpenSim Millard2012 defaults; docs/model.md section 4). */
 #define PS_ACT_TAU_MIN_S 1.0e-6
 #define PS_ACT_TAU_ACT_DEFAULT_S 0.010
 #define PS_ACT_TAU_DEACT_DEFAULT_S 0.040

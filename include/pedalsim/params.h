@@ -10,7 +10,7 @@
  *   double, so that one descriptor table (name, unit, default, min, max,
  *   source, offset) describes them all; switches hold 0 or 1 and integer
  *   settings hold whole numbers (the descriptor's kind says which).
- *   ps_params_default() fills the defaults of model.md section 7; a config
+ *   ps_params_default() fills the defaults of docs/model.md section 7; a config
  *   file (targets/linux/config.c) overrides any of them by name.
  *
  *   Derived quantities (segment lengths, masses, COM distances, inertias,
@@ -182,7 +182,7 @@ typedef struct {
     size_t offset;      /* offsetof(ps_derived, field)                     */
 } ps_derived_desc;
 
-/* Fills *p with the defaults (model.md section 7). p not NULL. */
+/* Fills *p with the defaults (docs/model.md section 7). p not NULL. */
 void ps_params_default(ps_params *p);
 
 /* Number of table entries and entry i (NULL when i is out of range). */

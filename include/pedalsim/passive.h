@@ -1,7 +1,7 @@
 /*
  * pedalsim/passive.h - passive (elastic) joint moments of the leg:
  * Riener & Edrich, "Identification of passive elastic joint moments in the
- * lower extremities", J Biomech 32 (1999) 539-544, exactly as model.md
+ * lower extremities", J Biomech 32 (1999) 539-544, exactly as docs/model.md
  * section 5 (0.150 in the last knee term; one public copy's 1.50 is a typo).
  *
  * What it does
@@ -16,7 +16,7 @@
  *     M_A = exp(2.1016 - 0.0843 phi_A - 0.0176 phi_K)
  *         - exp(-7.9763 + 0.1949 phi_A + 0.0008 phi_K) - 1.792
  *   ps_passive_eval takes the model's joint angles in radians (hip flexion +,
- *   knee flexion +, ankle DORSIflexion +; conventions.md) and returns the
+ *   knee flexion +, ankle DORSIflexion +; docs/conventions.md) and returns the
  *   moments in the JOINT convention (positive in the direction of increasing
  *   joint angle): hip = M_H, knee = M_K, ankle = -M_A (phi_A = -dorsiflexion).
  *   Check values (hip 0, ankle 0): knee -4.5 N*m at 60 deg, -16.5 N*m at 130 deg.
@@ -57,7 +57,7 @@
 /* Each angle is clamped to +/- this before evaluation (rad). */
 #define PS_PASSIVE_ANGLE_LIMIT_RAD 3.14159265358979323846
 
-/* Passive moments of one leg, N*m, joint convention (conventions.md). */
+/* Passive moments of one leg, N*m, joint convention (docs/conventions.md). */
 typedef struct {
     double hip_Nm;   /* + flexing the hip          */
     double knee_Nm;  /* + flexing the knee         */

@@ -1,5 +1,5 @@
 /*
- * pedalsim/tyre.h - tyre-road contact of one wheel (model.md section 7):
+ * pedalsim/tyre.h - tyre-road contact of one wheel (docs/model.md section 7):
  * vertical spring-damper, longitudinal Pacejka Magic Formula, transient slip
  * with a constant relaxation length and MF-Tyre style low-speed damping.
  *
@@ -9,7 +9,7 @@
  *   rest of its state (du/dt from ps_tyre_deflection_rate). Planar, no lateral
  *   force, no camber, no combined slip.
  *
- * Sign conventions (match conventions.md: x forward, wheel spin + forward)
+ * Sign conventions (match docs/conventions.md: x forward, wheel spin + forward)
  *   slip_speed_m_s  v_s = r_e*Omega - V_x: + when the tread moves backward
  *                   relative to the ground faster than the hub moves forward
  *                   (driving, wheel spin); - when braking / dragged.
@@ -144,7 +144,7 @@
 #ifndef PEDALSIM_TYRE_H
 #define PEDALSIM_TYRE_H
 
-/* Defaults (model.md section 7; all est., see above). */
+/* Defaults (docs/model.md section 7; all est., see above). */
 #define PS_TYRE_K_DEFAULT_N_M 1.5e5
 #define PS_TYRE_C_DEFAULT_NS_M 1000.0
 #define PS_TYRE_DAMP_RAMP_DEFAULT_M 1.0e-3

@@ -19,13 +19,13 @@
  * Manual Professional Version, "Normal Values for Range of Motion of
  * Joints" (Merck Sharp & Dohme, table 1):
  *   hip: flexion 0..125 deg, hyperextension 15 deg. The model's hip angle is
- *     the thigh's angle to the trunk line (conventions.md), and the trunk is
+ *     the thigh's angle to the trunk line (docs/conventions.md), and the trunk is
  *     fixed at 45 deg forward lean; a seated rider reaches that lean partly
  *     by flexing the lumbar spine, so the thigh-trunk angle includes some
  *     spinal flexion on top of the pelvis-femur (clinical) angle. The upper
  *     bound is therefore 125 + 10 = 135 deg;
  *   knee: flexion 0..130 deg, here from 10 deg (the straight knee is the leg
- *     loop's singular configuration, model.md section 8);
+ *     loop's singular configuration, docs/model.md section 8);
  *   ankle: dorsiflexion 0..20 deg, plantarflexion 0..50 deg. */
 void ps_opt_joint_bounds(double lo_rad[PS_N_JOINT_PER_SIDE], double hi_rad[PS_N_JOINT_PER_SIDE])
 {

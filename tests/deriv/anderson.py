@@ -1,6 +1,6 @@
 """
 anderson.py - maximum voluntary joint torque surfaces of Anderson, Madigan &
-Nussbaum 2007 (J Biomech 40:3105-3113), written here from model.md section 3
+Nussbaum 2007 (J Biomech 40:3105-3113), written here from docs/model.md section 3
 for the reference side of tests/test_derivation.py (independent of
 src/muscle.c).
 

@@ -49,7 +49,7 @@ def probe_params(overrides):
 
 def reference_params(t):
     """The reference's parameters computed from the C side's PRIMARY table
-    (de Leva fractions scaled here, model.md section 6 and 7)."""
+    (de Leva fractions scaled here, docs/model.md section 6 and 7)."""
     s = t["rider_stature_m"] / t["deleva_stature_m"]
     mass = t["rider_mass_kg"]
     l_th, l_sh, l_ft = (t["thigh_length_ref_m"] * s, t["shank_length_ref_m"] * s,

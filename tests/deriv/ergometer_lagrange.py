@@ -29,14 +29,14 @@ Method
   with M 3x3 (crank row/column shared by both legs), solved by numpy.
   Generalised forces come from virtual work of the joint torques,
   Q_i = sum_j tau_j * d(joint_angle_j)/dq_i, with the joint angles defined
-  as in notes/conventions.md (hip = alpha_thigh - alpha_trunk - pi,
+  as in docs/conventions.md (hip = alpha_thigh - alpha_trunk - pi,
   knee = alpha_thigh - alpha_shank, ankle = alpha_foot - alpha_shank - pi/2),
   so no sign of any torque is guessed segment by segment; a crank torque
   tau_c (pedalling direction +) is the generalised force on theta_c.
   Joint accelerations follow from the second-order chain rule of the joint
   angles.
 
-Physics included (ergometer, model.md section 7 and conventions.md): crank
+Physics included (ergometer, docs/model.md section 7 and docs/conventions.md): crank
   at the origin, pedals at L_c (sin theta, cos theta) (left: theta + pi),
   crank inertia = crankset + ergometer flywheel-equivalent inertia; per leg a
   thigh, shank and foot (masses, COM distances, COM inertias from the
@@ -84,7 +84,7 @@ PARAM_KEYS = (
 
 
 def default_params():
-    """The default rider and ergometer from model.md section 7, computed
+    """The default rider and ergometer from docs/model.md section 7, computed
     here from the de Leva fractions (used by the self-checks; the test
     reads the C side's own table)."""
     stature, mass = 1.80, 86.2

@@ -1,12 +1,12 @@
 """
 riener_edrich.py - passive joint moments of Riener & Edrich 1999 (J Biomech
-32:539-544), written here from model.md section 5 for the reference side of
+32:539-544), written here from docs/model.md section 5 for the reference side of
 tests/test_derivation.py (independent of src/passive.c).
 
 Their variables: degrees, phi_H hip flexion +, phi_K knee flexion +,
 phi_A ankle PLANTARflexion + (= -dorsiflexion); M_H, M_K positive in flexion,
 M_A positive in plantarflexion. Returned in the joint convention of
-notes/conventions.md (positive in the direction of increasing joint angle:
+docs/conventions.md (positive in the direction of increasing joint angle:
 hip flexion, knee flexion, ankle dorsiflexion), so the ankle moment is -M_A.
 """
 import math
