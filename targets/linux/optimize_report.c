@@ -252,8 +252,10 @@ void ps_opt_report_print(FILE *f, const ps_opt_report *rep, const char *out_path
     if (rep->have_check) {
         const double g = 100.0 * (rep->check_m - rep->final_r.score) / rep->final_r.score;
         fprintf(f, "finer_parametrisation_m = %.6f\n", rep->check_m);
-        fprintf(f, "finer_parametrisation_gain_pct = %.3f  (criterion < 0.5: %s)\n", g,
-                g < 0.5 ? "met" : "NOT met");
+        fprintf(f,
+                "finer_parametrisation_gain_pct = %.3f  (over the answer's score %.6f m, its "
+                "distance less the joint-bound penalty; criterion < 0.5: %s)\n",
+                g, rep->final_r.score, g < 0.5 ? "met" : "NOT met");
     }
     fprintf(f, "time_to_solution_s = %.1f  (%d thread%s; CPU %.1f s; load average %.2f)\n",
             rep->elapsed_s, rep->threads, rep->threads == 1 ? "" : "s", rep->cpu_s,
