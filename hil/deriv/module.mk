@@ -1,6 +1,7 @@
 # hil/deriv/module.mk - the probe that tests/test_derivation.py asks for the
 # C model's equations of motion at given states, to compare them with the
-# independent Lagrangian derivation in tests/deriv/ergometer_lagrange.py.
+# independent Lagrangian derivations in tests/deriv/ergometer_lagrange.py
+# (ergometer, trainer) and tests/deriv/track_lagrange.py (track).
 #
 #   $(BUILD)/hil/deriv/probe   line protocol on stdin/stdout (see probe.c)
 

@@ -1,7 +1,8 @@
 /*
  * probe.c - $(BUILD)/hil/deriv/probe: the C model's equations of motion at
  * states given on stdin, for tests/test_derivation.py, which compares them
- * with an independent Lagrangian derivation (tests/deriv/ergometer_lagrange.py).
+ * with independent Lagrangian derivations (tests/deriv/ergometer_lagrange.py,
+ * tests/deriv/track_lagrange.py).
  *
  * Protocol: one command per line on stdin, whitespace-separated numbers,
  * one answer line per command on stdout (numbers with %.17g, round-trip
@@ -15,7 +16,7 @@
  *       the model kind of the model and sim commands (default ergometer):
  *       "ok" or "error ...". For the trainer, the model command puts the
  *       flywheel on the gear constraint (angle and rate = gear_ratio times
- *       the crank's); the track model (frame states) is not supported.
+ *       the crank's). The track model has its own command (track, below).
  *   set NAME VALUE
  *       ps_params_set on the probe's parameter set (starts at the defaults):
  *       "ok" or "error <code>".
@@ -40,6 +41,28 @@
  *       CRANK_RATE FOOT_RATE_R FOOT_RATE_L ENERGY ENERGY_RESIDUAL WORK_IN
  *       CONSTRAINT_POS" at the end (angles and rates from the state vector,
  *       the rest from ps_outputs), or "error <code> step <n>".
+ *   track X Z PITCH CRANK FRONT FOOT_R FOOT_L  XD ZD PITCHD CRANKD FRONTD
+ *         FOOTD_R FOOTD_L  U_R U_F  T0..T5 TC
+ *       the TRACK model (whatever `kind` says) at a state given in minimal
+ *       coordinates (tests/deriv/track_lagrange.py): frame x, z, pitch,
+ *       crank angle, front wheel spin (relative to the frame), absolute
+ *       foot angles, their rates, and the tyre deflection states U (rear,
+ *       front; m). The redundant state is built by the model's own leg
+ *       inverse kinematics and loop-velocity solution (ps_model_leg_ik,
+ *       ps_model_leg_rates, knee-forward branch, as
+ *       ps_model_ergometer_accel does), rear wheel = gear_ratio x crank.
+ *       Joint torque commands T, crank torque TC between frame and crank
+ *       (pedalling +, ps_model_deriv_ext), no excitation:
+ *       "track QDD_X QDD_Z QDD_PITCH QDD_CRANK QDD_FRONT QDD_FOOT_R
+ *       QDD_FOOT_L QDD_REAR JACC0..5 FZ_REAR FZ_FRONT FX_REAR FX_FRONT
+ *       ENERGY POS_ERR VEL_ERR DRIVE_BRANCH" (ev.tyre_fz_N, ev.tyre_fx_N:
+ *       the contact forces, world z and x; ps_model_energy;
+ *       ps_model_constraint_error; ev.drive_branch, PS_DRIVE_*).
+ *
+ * The track command needs src/model_internal.h: the leg IK and the crank
+ * torque entry point are internal (the ergometer's counterpart is the
+ * public ps_model_ergometer_accel); this validation tool is the only code
+ * outside src/ that includes it.
  */
 #include <errno.h>
 #include <stdio.h>
@@ -52,11 +75,15 @@
 #include "pedalsim/rk.h"
 #include "pedalsim/sim.h"
 
+#include "../../src/model_internal.h"
+
 #define N_ACCEL_ARGS 13
 #define N_MODEL_Q 7
 #define N_MODEL_ARGS (2 * N_MODEL_Q + PS_N_JOINT)
 #define N_MODEL_ARGS_ACT (N_MODEL_ARGS + PS_N_GEN)
 #define N_SIM_ARGS (3 + PS_N_JOINT)
+#define N_TRACK_Q 7
+#define N_TRACK_ARGS (2 * N_TRACK_Q + 2 + PS_N_JOINT + 1)
 #define SIM_MAX_STEPS 10000000.0
 #define MAX_ARGS 40
 
@@ -219,6 +246,75 @@ static void cmd_model(const ps_params *p, ps_model_kind kind, const double *a, i
     printf("\n");
 }
 
+static void cmd_track(const ps_params *p, const double *a)
+{
+    ps_model m;
+    ps_model_eval ev;
+    ps_inputs in;
+    double x[PS_MODEL_MAX_X];
+    double xdot[PS_MODEL_MAX_X];
+    double pos_err = 0.0;
+    double vel_err = 0.0;
+    const double *qd_min = a + N_TRACK_Q;
+    const double *u_tyre = qd_min + N_TRACK_Q;
+    const double *tau = u_tyre + 2;
+    int rc = ps_model_init(&m, p, PS_MODEL_TRACK);
+    int hub[5];
+    int i;
+    int side;
+    if (rc != PS_OK) {
+        printf("error %d init: %s\n", rc, ps_strerror(rc));
+        return;
+    }
+    hub[0] = m.q_x;
+    hub[1] = m.q_z;
+    hub[2] = m.q_pitch;
+    hub[3] = m.q_crank;
+    hub[4] = m.q_front;
+    memset(x, 0, sizeof x);
+    memset(&in, 0, sizeof in);
+    for (i = 0; i < 5; i++) {
+        x[m.x_q + hub[i]] = a[i];
+        x[m.x_qd + hub[i]] = qd_min[i];
+    }
+    x[m.x_q + m.q_rear] = p->gear_ratio * a[3];
+    x[m.x_qd + m.q_rear] = p->gear_ratio * qd_min[3];
+    for (side = 0; side < PS_N_SIDE; side++) {
+        rc = ps_model_leg_ik(&m, side, a[3], a[5 + side], x + m.x_q + m.q_leg[side]);
+        if (rc == PS_OK) {
+            rc = ps_model_leg_rates(&m, side, x + m.x_q, qd_min[3], qd_min[5 + side],
+                                    x + m.x_qd);
+        }
+        if (rc != PS_OK) {
+            printf("error %d leg %d: %s\n", rc, side, ps_strerror(rc));
+            return;
+        }
+    }
+    x[m.x_tyre] = u_tyre[0];
+    x[m.x_tyre + 1] = u_tyre[1];
+    for (i = 0; i < PS_N_JOINT; i++) {
+        in.joint_torque_Nm[i] = tau[i];
+    }
+    rc = ps_model_deriv_ext(&m, x, &in, a[N_TRACK_ARGS - 1], xdot, &ev); /* TC */
+    if (rc != PS_OK) {
+        printf("error %d deriv: %s\n", rc, ps_strerror(rc));
+        return;
+    }
+    ps_model_constraint_error(&m, x, &pos_err, &vel_err);
+    printf("track");
+    for (i = 0; i < 5; i++) {
+        printf(" %.17g", ev.qdd[hub[i]]);
+    }
+    printf(" %.17g %.17g %.17g", ev.qdd[m.q_leg[PS_SIDE_RIGHT] + 2],
+           ev.qdd[m.q_leg[PS_SIDE_LEFT] + 2], ev.qdd[m.q_rear]);
+    for (i = 0; i < PS_N_JOINT; i++) {
+        printf(" %.17g", ev.joint_accel_rad_s2[i]);
+    }
+    printf(" %.17g %.17g %.17g %.17g %.17g %.17g %.17g %d\n", ev.tyre_fz_N[0], ev.tyre_fz_N[1],
+           ev.tyre_fx_N[0], ev.tyre_fx_N[1], ps_model_energy(&m, x), pos_err, vel_err,
+           ev.drive_branch);
+}
+
 static void cmd_sim(const ps_params *p, ps_model_kind kind, const double *a)
 {
     static ps_sim sim; /* large; one instance reused by this single-threaded tool */
@@ -310,6 +406,14 @@ int main(void)
             }
         } else if (strcmp(cmd, "set") == 0) {
             cmd_set(&p, rest);
+        } else if (strcmp(cmd, "track") == 0) {
+            n = parse_numbers(rest, a, MAX_ARGS);
+            if (n != N_TRACK_ARGS) {
+                fprintf(stderr, "probe: stdin line %ld: track needs %d numbers\n", lineno,
+                        N_TRACK_ARGS);
+                return 2;
+            }
+            cmd_track(&p, a);
         } else if (strcmp(cmd, "accel") == 0 || strcmp(cmd, "model") == 0 ||
                    strcmp(cmd, "sim") == 0) {
             int want = strcmp(cmd, "accel") == 0   ? N_ACCEL_ARGS
