@@ -1,15 +1,23 @@
 """
-test_derivation.py - the ergometer model's equations of motion checked
-against an independent derivation (model issue: "verified against an
-independent derivation, not only self-consistency").
+test_derivation.py - the model's equations of motion (ergometer, trainer,
+track) checked against independent derivations (model issue: "verified
+against an independent derivation, not only self-consistency").
 
-The reference is tests/deriv/ergometer_lagrange.py: Lagrange's equations in
-minimal coordinates (crank angle + two absolute foot angles, thigh and shank
-from closed-form inverse kinematics), derived by sympy (method statement at
-the top of that file). The C side is asked through $BUILD/hil/deriv/probe
-(hil/deriv/probe.c): ps_model_ergometer_accel (the validation entry point),
-and ps_model_deriv / ps_model_energy / ps_model_joints at the same states in
-the model's own redundant coordinates (the code path the simulator steps).
+The references are Lagrange's equations in minimal coordinates, derived by
+sympy (method statements at the top of each file):
+  tests/deriv/ergometer_lagrange.py  crank angle + two absolute foot angles,
+      thigh and shank from closed-form inverse kinematics (3 DOF);
+  tests/deriv/track_lagrange.py  frame x, z, pitch, crank angle, front wheel
+      spin + the two foot angles (7 DOF; the rear wheel eliminated through
+      the gear, the drive ideal), the same IK in the moving, pitching frame,
+      the HAT rigid with the frame, external forces at the wheels' contact
+      points by virtual work.
+The C side is asked through $BUILD/hil/deriv/probe (hil/deriv/probe.c):
+ps_model_ergometer_accel (the validation entry point), ps_model_deriv /
+ps_model_energy / ps_model_joints at the same states in the model's own
+redundant coordinates (the code path the simulator steps), and for the
+track the probe's track command (the model's own IK builds the redundant
+state; ps_model_deriv_ext with a crank torque).
 
 Cases
   ik_closed_form      the reference's IK closes the loop, knee-forward branch,
@@ -37,6 +45,18 @@ Cases
                       HAT's constant potential, which is checked too)
   sim_trajectory      ps_sim (RK4 + projection) end state after 0.4 s vs RK4
                       of the reference equations: 4th-order convergence
+  track_work_energy_rk4  the track reference conserves energy: RK4 with joint
+                      spring-dampers, a crank torque and constant forces at
+                      both contact points (power from numpy kinematics), order 4
+  track_accel_airborne  >= 200 random states, both tyres off the ground (the C
+                      tyre forces checked to be exactly 0), pitch +-0.3 rad,
+                      random rates, joint and crank torques, passive moments
+                      and losses off: 7 minimal + 6 joint accelerations, max
+                      relative error <= 1e-9; rear = G crank; energy
+  track_accel_contact the same with tyres compressed (one or both); the C
+                      model's contact forces (fz, fx per wheel) applied in the
+                      reference wheel_radius below the axle; the case also
+                      shows that the same forces at the axle would not match
 The C cases FAIL (never skip) when the probe is missing.
 Prints `derivation: N passed, M failed`; exit status 1 on any failure.
 """
@@ -52,6 +72,7 @@ import anderson  # noqa: E402
 import ergometer_lagrange as el  # noqa: E402
 import riener_edrich as rie  # noqa: E402
 import selfcheck  # noqa: E402
+import track_cases  # noqa: E402
 from c_probe import (probe_params, probe_run, reference_params, hat_potential,  # noqa: E402
                      set_lines, trainer_crank_inertia)
 from states import (NEAR_STRAIGHT_TOL_FACTOR, fmt_state, redundant_state,  # noqa: E402
@@ -414,6 +435,10 @@ def main():
                   & case_model_deriv([], 18, passive=True, branch=(1, -1))))
     case("energy", lambda: case_energy([], 15))
     case("sim_trajectory", case_sim)
+    print("reference: Lagrange, minimal coordinates, track (tests/deriv/track_lagrange.py)")
+    case("track_work_energy_rk4", lambda: track_cases.case_work_energy(info, check))
+    case("track_accel_airborne", lambda: track_cases.case_accel(info, check, False, 31))
+    case("track_accel_contact", lambda: track_cases.case_accel(info, check, True, 32))
     print("derivation: %d passed, %d failed" % (passed, failed))
     return 0 if failed == 0 else 1
 

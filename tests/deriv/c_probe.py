@@ -86,3 +86,28 @@ def trainer_crank_inertia(t):
     crankset + G^2 * trainer axle inertia (direct-drive trainer: the rear
     wheel is off the bike, model.h)."""
     return t["crank_inertia_kgm2"] + t["gear_ratio"] ** 2 * t["trainer_inertia_kgm2"]
+
+
+def track_reference_params(t):
+    """Parameters of the track reference (track_lagrange.py) from the C
+    side's PRIMARY table: the leg data as reference_params (but the crank
+    inertia is the crankset's alone: no flywheel), the HAT mass as rider
+    minus both legs, and the bicycle as listed."""
+    p = reference_params(t)
+    leg_frac = t["thigh_mass_frac"] + t["shank_mass_frac"] + t["foot_mass_frac"]
+    p.update({
+        "crank_inertia": t["crank_inertia_kgm2"],
+        "gear_ratio": t["gear_ratio"],
+        "wheel_radius": t["wheel_radius_m"],
+        "frame_mass": t["frame_mass_kg"], "frame_inertia": t["frame_inertia_kgm2"],
+        "frame_com_x": t["frame_com_x_m"], "frame_com_z": t["frame_com_z_m"],
+        "hat_mass": t["rider_mass_kg"] * (1.0 - 2.0 * leg_frac),
+        "hat_inertia": t["hat_inertia_kgm2"], "hat_com_dist": t["hat_com_dist_m"],
+        "rear_wheel_mass": t["rear_wheel_mass_kg"],
+        "rear_wheel_inertia": t["rear_wheel_inertia_kgm2"],
+        "rear_axle_x": t["rear_axle_x_m"], "rear_axle_z": t["rear_axle_z_m"],
+        "front_wheel_mass": t["front_wheel_mass_kg"],
+        "front_wheel_inertia": t["front_wheel_inertia_kgm2"],
+        "front_axle_x": t["front_axle_x_m"], "front_axle_z": t["front_axle_z_m"],
+    })
+    return p
