@@ -53,8 +53,11 @@ void ps_brake_ctl_reset(ps_brake_ctl *c)
     c->torque_Nm = 0.0;
 }
 
-static int check_cmd(const ps_brake_cmd *cmd)
+int ps_brake_cmd_check(const ps_brake_cmd *cmd)
 {
+    if (cmd == NULL) {
+        return PS_ERR_ARG;
+    }
     switch (cmd->mode) {
     case PS_BRAKE_OFF:
         return PS_OK;
@@ -110,7 +113,7 @@ int ps_brake_ctl_step(ps_brake_ctl *c, const ps_brake_cmd *cmd, const ps_brake_m
     if (c == NULL || cmd == NULL || meas == NULL || torque_Nm == NULL) {
         return PS_ERR_ARG;
     }
-    rc = check_cmd(cmd);
+    rc = ps_brake_cmd_check(cmd);
     if (rc != PS_OK) {
         return rc;
     }

@@ -48,7 +48,7 @@ static int deliver(size_t msg, const ps_can_db_phys *ph, uint64_t tick)
     }
     rc = ps_can_rx_accept(&rx, &f, tick, &m, &out, NULL);
     if (rc == PS_OK) {
-        ps_run_trainer_frame(&t, m, &out);
+        rc = ps_run_trainer_frame(&t, m, &out, tick);
     }
     return rc;
 }
@@ -169,6 +169,116 @@ static void app_user_and_modes(void)
     }
 }
 
+/* Brake torque after n steps at a crank rate of 9 rad/s (the plant's lag
+ * settles), checking that the control law refuses nothing. */
+static double torque_after(int n)
+{
+    ps_outputs o;
+    double tq = 0.0;
+    int k;
+    memset(&o, 0, sizeof o);
+    o.crank_rate_rad_s = 9.0;
+    for (k = 0; k < n; k++) {
+        tq = ps_run_trainer_brake(&t, &o, 1e-3);
+    }
+    return tq;
+}
+
+/* SimGrade 100.01 % is inside the DBC's +-200 % and passes the receiver,
+ * but the SIM law takes +-100 %: the frame is refused on arrival and
+ * counted, the previous command stays and keeps braking; a controller that
+ * sends nothing else is silent (fallback 51 periods after its last valid
+ * command). AppUser with a zero mass is refused, the masses stay. */
+static void commands_the_law_refuses_are_refused_on_arrival(void)
+{
+    ps_can_db_phys ph;
+    ps_can_status st;
+    ps_outputs o;
+    double tq_valid, tq;
+    uint64_t k, first_fb = 0;
+    setup();
+    PS_CHECK_EQ_INT(brake(PS_BRAKE_SIM, 8.0, 0), PS_OK);
+    ps_run_trainer_supervise(&t, &rx, 0);
+    tq_valid = torque_after(200);
+    PS_CHECK(tq_valid > 0.0);
+    PS_CHECK_EQ_INT(brake(PS_BRAKE_SIM, 100.01, 10), PS_ERR_RANGE);
+    PS_CHECK_EQ_INT(brake(PS_BRAKE_SIM, -150.0, 20), PS_ERR_RANGE);
+    PS_CHECK_EQ_INT((long long)t.rx_refused_cmd, 2);
+    PS_CHECK_EQ_INT((long long)t.brake_frames, 1);
+    PS_CHECK_NEAR(ps_run_trainer_cmd(&t)->road.grade, 0.08, 1e-12);
+    ps_run_trainer_supervise(&t, &rx, 20);
+    PS_CHECK_EQ_INT(ps_run_trainer_mode(&t), PS_BRAKE_SIM);
+    tq = torque_after(200);
+    PS_CHECK_NEAR(tq, tq_valid, 0.05 * tq_valid); /* still the 8 % road (the lag settling) */
+    PS_CHECK_EQ_INT((long long)t.ctl_errors, 0);
+    PS_INFO("SimGrade 100.01 %% refused on arrival: the 8 %% road keeps braking at %.3f N*m",
+            tq);
+    /* only refused frames from now on: silent, fallback at 0 + 51 */
+    for (k = 21; k < 100 && first_fb == 0; k++) {
+        if (k % 10 == 0) {
+            PS_CHECK_EQ_INT(brake(PS_BRAKE_SIM, 150.0, k), PS_ERR_RANGE);
+        }
+        ps_run_trainer_supervise(&t, &rx, k);
+        if (t.fallback) {
+            first_fb = k;
+        }
+    }
+    PS_CHECK_EQ_INT((long long)first_fb, 51);
+    PS_CHECK(ps_can_rx_is_fresh(&rx, PS_CAN_MSG_BRAKE_COMMAND, first_fb)); /* receiver: fresh */
+    PS_CHECK_EQ_INT(ps_run_trainer_mode(&t), PS_BRAKE_FALLBACK);
+    memset(&st, 0, sizeof st);
+    memset(&o, 0, sizeof o);
+    ps_run_trainer_status(&t, &o, &st);
+    PS_CHECK((st.fault_flags & PS_CAN_STATUS_FAULT_FLAGS_BRAKE_FALLBACK_CHOICE) != 0);
+    /* AppUser: a zero rider or bike mass is "not given": refused */
+    memset(&ph, 0, sizeof ph);
+    ph.app_user.rider_mass = 0.0;
+    ph.app_user.bike_mass = 7.0;
+    PS_CHECK_EQ_INT(deliver(PS_CAN_MSG_APP_USER, &ph, 60), PS_ERR_RANGE);
+    ph.app_user.rider_mass = 80.0;
+    ph.app_user.bike_mass = 0.0;
+    PS_CHECK_EQ_INT(deliver(PS_CAN_MSG_APP_USER, &ph, 61), PS_ERR_RANGE);
+    PS_CHECK_EQ_INT((long long)t.rx_refused_user, 2);
+    PS_CHECK(t.mass_kg == 85.0 && t.flat.road.mass_kg == 85.0);
+    ph.app_user.bike_mass = 7.5;
+    PS_CHECK_EQ_INT(deliver(PS_CAN_MSG_APP_USER, &ph, 62), PS_OK);
+    PS_CHECK_NEAR(t.flat.road.mass_kg, 87.5, 1e-9);
+}
+
+/* A command the law refuses when it is applied (here a scenario command
+ * with a 150 % grade) is the documented fallback with its flag, braking,
+ * never 0 N*m behind a claimed mode; a valid command ends it. */
+static void refused_at_run_time_falls_back_visibly(void)
+{
+    ps_brake_cmd bad;
+    ps_can_status st;
+    ps_outputs o;
+    double tq;
+    setup();
+    bad = t.flat;
+    bad.road.grade = 1.5;
+    ps_run_trainer_local(&t, &bad);
+    tq = torque_after(300);
+    PS_CHECK(t.ctl_errors >= 1);
+    PS_CHECK(t.fallback && t.fallbacks == 1);
+    PS_CHECK_EQ_INT(ps_run_trainer_mode(&t), PS_BRAKE_FALLBACK);
+    PS_CHECK(tq > 0.0);
+    memset(&o, 0, sizeof o);
+    o.crank_rate_rad_s = 9.0;
+    memset(&st, 0, sizeof st);
+    ps_run_trainer_status(&t, &o, &st);
+    PS_CHECK(st.brake_mode == PS_BRAKE_FALLBACK);
+    PS_CHECK((st.fault_flags & PS_CAN_STATUS_FAULT_FLAGS_BRAKE_FALLBACK_CHOICE) != 0);
+    ps_run_trainer_supervise(&t, &rx, 400); /* the refusal holds the fallback */
+    PS_CHECK(t.fallback && t.fallbacks == 1);
+    PS_INFO("refused grade 150 %%: fallback (flat road) brakes at %.3f N*m, %llu refusals",
+            tq, (unsigned long long)t.ctl_errors);
+    bad.road.grade = 0.05;
+    ps_run_trainer_local(&t, &bad);
+    (void)torque_after(1);
+    PS_CHECK(!t.fallback && ps_run_trainer_mode(&t) == PS_BRAKE_SIM);
+}
+
 /* The plant closes ERG itself (BrakeCommand ERG) with the trainer model and
  * the long-session rider: about 250 W per revolution after 20 s. */
 static void plant_erg_with_the_model(void)
@@ -232,6 +342,8 @@ int main(void)
 {
     PS_RUN(sources_and_fallback);
     PS_RUN(app_user_and_modes);
+    PS_RUN(commands_the_law_refuses_are_refused_on_arrival);
+    PS_RUN(refused_at_run_time_falls_back_visibly);
     PS_RUN(plant_erg_with_the_model);
     PS_RUN(inactive_for_other_models);
     return ps_test_summary("test_run_trainer");

@@ -169,6 +169,15 @@ void ps_brake_ctl_reset(ps_brake_ctl *c);
 int ps_brake_ctl_step(ps_brake_ctl *c, const ps_brake_cmd *cmd, const ps_brake_meas *meas,
                       double *torque_Nm);
 
+/* Checks a command against what ps_brake_ctl_step accepts, without a
+ * controller: the mode 0..4 and the target of that mode (TORQUE finite and
+ * >= 0, ERG 0..PS_ERG_MAX_W, SIM a road that passes ps_road_check - e.g.
+ * grade within +-1, i.e. +-100 %, and a mass in (0, 1000] kg -, RESISTANCE
+ * 0..100 %; OFF anything). Receivers use it to refuse a command when it
+ * arrives rather than when it is applied. PS_OK, PS_ERR_ARG (NULL, unknown
+ * mode), PS_ERR_RANGE. Pure, a few comparisons. */
+int ps_brake_cmd_check(const ps_brake_cmd *cmd);
+
 /* Flags of the last step. */
 int ps_brake_ctl_guard(const ps_brake_ctl *c);    /* ERG low-cadence guard or release */
 int ps_brake_ctl_released(const ps_brake_ctl *c); /* ERG stall release              */

@@ -9,7 +9,9 @@
  *   1. receive: up to rx_max frames from the backend, each validated by the
  *      core's receiver (pedalsim/can_stream.h ps_can_rx_accept); accepted
  *      Control frames are applied to the run state (run_state.h), other
- *      accepted messages are counted; rejected ones are counted by reason.
+ *      accepted messages are counted; rejected ones are counted by reason
+ *      (a BrakeCommand or AppUser the trainer plant refuses is such a
+ *      rejection, run_trainer.h "Refused frames").
  *      Frames beyond rx_max wait for the next period (a flood cannot stall
  *      the loop: the kernel queue overflows instead, counted by SO_RXQ_OVFL);
  *   2. simulate: the trainer plant's fallback rule (run_trainer.h), then

@@ -25,7 +25,8 @@ uint64_t ps_run_tx_drops(const ps_run *r)
 
 uint64_t ps_run_rx_rejects(const ps_run *r)
 {
-    return (uint64_t)r->rx.rejected_total + r->can.st.rx_rtr;
+    return (uint64_t)r->rx.rejected_total + r->can.st.rx_rtr + r->hil.trainer.rx_refused_cmd +
+           r->hil.trainer.rx_refused_user;
 }
 
 static void window_add(ps_run *r)
@@ -62,6 +63,13 @@ void ps_run_receive(ps_run *r, uint64_t t_us)
         if (ps_can_rx_accept(&r->rx, &f, r->tick, &msg, &phys, NULL) != PS_OK) {
             continue; /* counted by the receiver, by reason and message */
         }
+        /* BrakeCommand, TrainerStatus and AppUser feed the trainer plant
+         * (run_trainer.h), which refuses (and counts) commands its control
+         * law would not take; the other App messages are for the
+         * controller. */
+        if (ps_run_trainer_frame(&r->hil.trainer, msg, &phys, r->tick) != PS_OK) {
+            continue;
+        }
         r->rx_accepted[msg]++;
         if (msg == PS_CAN_MSG_CONTROL) {
             r->control_seen = 1;
@@ -76,9 +84,6 @@ void ps_run_receive(ps_run *r, uint64_t t_us)
                 r->control_results[3]++;
             }
         }
-        /* BrakeCommand, TrainerStatus and AppUser feed the trainer plant
-         * (run_trainer.h); the other App messages are for the controller. */
-        ps_run_trainer_frame(&r->hil.trainer, msg, &phys);
     }
 }
 

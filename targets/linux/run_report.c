@@ -83,7 +83,9 @@ void ps_run_report(const ps_run *r, FILE *f, const char *why)
         fprintf(f, "%s%s %" PRIu32, k > 0 ? ", " : "", ps_can_rx_reason_name((ps_can_rx_reason)k),
                 ps_can_rx_rejected(&r->rx, (ps_can_rx_reason)k));
     }
-    fprintf(f, ", remote frame %" PRIu64 ")\n", cs->rx_rtr);
+    fprintf(f, ", remote frame %" PRIu64 ", brake command refused %" PRIu64
+               ", user mass refused %" PRIu64 ")\n",
+            cs->rx_rtr, r->hil.trainer.rx_refused_cmd, r->hil.trainer.rx_refused_user);
     fprintf(f, "  rx kernel drops: %" PRIu64 " (SO_RXQ_OVFL), receive errors %" PRIu64 "\n",
             cs->rx_overflow, cs->rx_errors);
     fprintf(f, "  error frames: %" PRIu64, cs->err_frames);

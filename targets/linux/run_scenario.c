@@ -189,7 +189,7 @@ static void apply(ps_run *r, const ps_scn_event *e, uint64_t t_us)
         pl->user = ph;
         send_app(r, (int)PS_CAN_MSG_APP_USER, &ph, t_us);
         /* the simulator consumes AppUser itself as well (run_trainer.h) */
-        ps_run_trainer_frame(&r->hil.trainer, PS_CAN_MSG_APP_USER, &ph);
+        (void)ps_run_trainer_frame(&r->hil.trainer, PS_CAN_MSG_APP_USER, &ph, r->tick);
         pl->next_user_tick = r->tick + APP_CYCLE_US / pl->period_us;
         break;
     case PS_SCN_BRAKE:

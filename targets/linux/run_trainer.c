@@ -40,14 +40,19 @@ int ps_run_trainer_init(ps_run_trainer *t, const ps_trainer_params *tp,
     t->local_cmd = t->flat;
     t->can_cmd = t->flat;
     t->source = PS_RUN_BRAKE_DEFAULT;
-    return PS_OK;
+    /* the fallback must be a command the control law always takes */
+    return ps_brake_cmd_check(&t->flat) == PS_OK ? PS_OK : PS_ERR_RANGE;
 }
 
 void ps_run_trainer_reset(ps_run_trainer *t, ps_model_kind model, const ps_params *p)
 {
     t->active = model == PS_MODEL_TRAINER;
     t->p = *p;
+    /* every road takes the new gravity (0..30 m/s^2 both in ps_params and
+     * in ps_road_check: the flat road stays valid) */
     t->flat.road.gravity_m_s2 = p->gravity_m_s2;
+    t->can_cmd.road.gravity_m_s2 = p->gravity_m_s2;
+    t->local_cmd.road.gravity_m_s2 = p->gravity_m_s2;
     /* the parameters passed ps_sim_init: these cannot fail */
     if (ps_trainer_init(&t->plant, &t->tp, p, t->dt_s) != PS_OK ||
         ps_brake_ctl_init(&t->ctl, &t->tp, &t->ep, t->plant.axle_inertia_kgm2) != PS_OK) {
@@ -56,7 +61,8 @@ void ps_run_trainer_reset(ps_run_trainer *t, ps_model_kind model, const ps_param
     ps_rev_meter_reset(&t->meter);
 }
 
-static void brake_from_frame(ps_run_trainer *t, const ps_can_brake_command_phys *b)
+static int brake_from_frame(ps_run_trainer *t, const ps_can_brake_command_phys *b,
+                            uint64_t tick)
 {
     ps_brake_cmd c = t->flat;
     c.mode = (int)b->brake_mode;
@@ -67,27 +73,48 @@ static void brake_from_frame(ps_run_trainer *t, const ps_can_brake_command_phys 
     c.road.cda_rho_kg_m = b->sim_cd_a_rho;
     c.road.wind_m_s = b->sim_wind_speed;
     c.resistance_pct = b->resistance_level;
+    if (ps_brake_cmd_check(&c) != PS_OK) {
+        t->rx_refused_cmd++; /* within the DBC, beyond the law: keep the last one */
+        return PS_ERR_RANGE;
+    }
     t->can_cmd = c;
     t->source = PS_RUN_BRAKE_CAN;
     t->fallback = 0;
+    t->refused = 0;
+    t->have_cmd = 1;
+    t->cmd_tick = tick;
     t->brake_frames++;
+    return PS_OK;
 }
 
-void ps_run_trainer_frame(ps_run_trainer *t, size_t msg, const ps_can_db_phys *phys)
+static int user_from_frame(ps_run_trainer *t, const ps_can_app_user_phys *u)
+{
+    ps_road r = t->flat.road;
+    r.mass_kg = u->rider_mass + u->bike_mass;
+    if (!(u->rider_mass > 0.0 && u->bike_mass > 0.0) || ps_road_check(&r) != PS_OK) {
+        t->rx_refused_user++; /* "not given" or impossible: the masses stay */
+        return PS_ERR_RANGE;
+    }
+    t->mass_kg = r.mass_kg;
+    road_masses(t, &t->flat.road);
+    road_masses(t, &t->local_cmd.road);
+    road_masses(t, &t->can_cmd.road);
+    return PS_OK;
+}
+
+int ps_run_trainer_frame(ps_run_trainer *t, size_t msg, const ps_can_db_phys *phys,
+                         uint64_t tick)
 {
     if (msg == PS_CAN_MSG_BRAKE_COMMAND) {
-        brake_from_frame(t, &phys->brake_command);
-    } else if (msg == PS_CAN_MSG_TRAINER_STATUS) {
-        t->tstatus_seen = 1;
-    } else if (msg == PS_CAN_MSG_APP_USER) {
-        const double m = phys->app_user.rider_mass + phys->app_user.bike_mass;
-        if (m > 0.0) {
-            t->mass_kg = m;
-            road_masses(t, &t->flat.road);
-            road_masses(t, &t->local_cmd.road);
-            road_masses(t, &t->can_cmd.road);
-        }
+        return brake_from_frame(t, &phys->brake_command, tick);
     }
+    if (msg == PS_CAN_MSG_APP_USER) {
+        return user_from_frame(t, &phys->app_user);
+    }
+    if (msg == PS_CAN_MSG_TRAINER_STATUS) {
+        t->tstatus_seen = 1;
+    }
+    return PS_OK;
 }
 
 void ps_run_trainer_local(ps_run_trainer *t, const ps_brake_cmd *cmd)
@@ -97,26 +124,43 @@ void ps_run_trainer_local(ps_run_trainer *t, const ps_brake_cmd *cmd)
     if (t->source == PS_RUN_BRAKE_DEFAULT) {
         t->source = PS_RUN_BRAKE_LOCAL;
     }
+    if (t->source == PS_RUN_BRAKE_LOCAL) { /* a new command in use */
+        t->refused = 0;
+        t->fallback = 0;
+    }
+}
+
+/* BrakeCommand fresh at tick: a command applied within the receiver's
+ * timeout (the rule of ps_can_rx_is_fresh, on applied commands only). */
+static int cmd_fresh(const ps_run_trainer *t, const ps_can_rx *rx, uint64_t tick)
+{
+    const uint64_t to = rx->timeout[PS_CAN_MSG_BRAKE_COMMAND];
+    if (!t->have_cmd) {
+        return 0;
+    }
+    return to == 0u || tick <= t->cmd_tick || tick - t->cmd_tick <= to;
 }
 
 void ps_run_trainer_supervise(ps_run_trainer *t, const ps_can_rx *rx, uint64_t tick)
 {
-    int silent;
-    if (t->source != PS_RUN_BRAKE_CAN) {
-        return;
-    }
-    silent = !ps_can_rx_is_fresh(rx, PS_CAN_MSG_BRAKE_COMMAND, tick) ||
+    int fb = t->refused;
+    if (t->source == PS_RUN_BRAKE_CAN) {
+        fb = fb || !cmd_fresh(t, rx, tick) ||
              (t->tstatus_seen && !ps_can_rx_is_fresh(rx, PS_CAN_MSG_TRAINER_STATUS, tick));
-    if (silent && !t->fallback) {
+    }
+    if (fb && !t->fallback) {
         t->fallbacks++;
     }
-    t->fallback = silent;
+    t->fallback = fb;
 }
 
 const ps_brake_cmd *ps_run_trainer_cmd(const ps_run_trainer *t)
 {
+    if (t->fallback) {
+        return &t->flat;
+    }
     if (t->source == PS_RUN_BRAKE_CAN) {
-        return t->fallback ? &t->flat : &t->can_cmd;
+        return &t->can_cmd;
     }
     return t->source == PS_RUN_BRAKE_LOCAL ? &t->local_cmd : &t->flat;
 }
@@ -126,7 +170,7 @@ int ps_run_trainer_mode(const ps_run_trainer *t)
     if (!t->active) {
         return PS_BRAKE_OFF;
     }
-    if (t->source == PS_RUN_BRAKE_CAN && t->fallback) {
+    if (t->fallback) {
         return PS_BRAKE_FALLBACK;
     }
     return ps_run_trainer_cmd(t)->mode;
@@ -149,8 +193,16 @@ double ps_run_trainer_brake(ps_run_trainer *t, const ps_outputs *now, double dt_
     m.rev_power_W = t->meter.rev_power_W;
     m.rev_time_s = t->meter.rev_time_s;
     if (ps_brake_ctl_step(&t->ctl, ps_run_trainer_cmd(t), &m, &cmd_Nm) != PS_OK) {
-        t->ctl_errors++; /* a value the decoder accepted but the law refuses: brake off */
-        cmd_Nm = 0.0;
+        /* a command the law refuses: the documented fallback, visibly */
+        t->ctl_errors++;
+        t->refused = 1;
+        if (!t->fallback) {
+            t->fallback = 1;
+            t->fallbacks++;
+        }
+        if (ps_brake_ctl_step(&t->ctl, &t->flat, &m, &cmd_Nm) != PS_OK) {
+            cmd_Nm = 0.0; /* cannot happen: the flat road passed the check at init */
+        }
     }
     return ps_trainer_step(&t->plant, cmd_Nm, now);
 }
@@ -172,7 +224,7 @@ void ps_run_trainer_status(const ps_run_trainer *t, const ps_outputs *out, ps_ca
     }
     st->brake_torque_Nm = t->plant.torque_Nm;
     st->brake_limit_Nm = ps_trainer_brake_limit_Nm(&t->tp, w);
-    if (t->fallback && t->source == PS_RUN_BRAKE_CAN) {
+    if (t->fallback) {
         st->fault_flags |= (uint16_t)PS_CAN_STATUS_FAULT_FLAGS_BRAKE_FALLBACK_CHOICE;
     }
 }

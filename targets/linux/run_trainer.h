@@ -23,7 +23,21 @@
  *           CdArho), like a trainer switched on without an application.
  *   AppUser frames (the training application's user data) set the road
  *   masses of the plant's own SIM (BrakeCommand SIM carries no masses),
- *   of the default road and of the fallback.
+ *   of the default road and of the fallback: road mass = RiderMass +
+ *   BikeMass.
+ *
+ * Refused frames (counted receive rejections, Status.RxRejects and the
+ * RX_REJECT fault flag like the receiver's own, reported at exit)
+ *   A BrakeCommand the receiver accepted (its values within the DBC) but
+ *   whose command the control law would refuse (ps_brake_cmd_check: e.g.
+ *   SimGrade beyond +-100 %, which the DBC's +-200 % allows) is refused
+ *   when it arrives: counted in rx_refused_cmd, the previous valid command
+ *   stays in use, and it does not count as a command for the fallback
+ *   rule (a controller that sends only such frames is silent: fallback
+ *   after 50 ms). An AppUser frame with RiderMass or BikeMass 0 (the
+ *   ANT+ / FTMS "not given"), or whose total mass the road check refuses,
+ *   is refused and counted in rx_refused_user; the masses in use stay.
+ *   Neither kind is counted as accepted (run.h).
  *
  * Fallback (the documented rule)
  *   Once a BrakeCommand has been accepted, the controller is considered
@@ -40,6 +54,13 @@
  *   the next Flywheel frame, <= 10 ms later, and the next Status frame,
  *   <= 100 ms later). The next accepted BrakeCommand ends it at once
  *   (the receiver resynchronises a restarted sender's alive counter).
+ *   The same fallback, with the same BrakeMode and flag, replaces any
+ *   command the control law refuses when it is applied (counted in
+ *   ctl_errors; e.g. a scenario `brake` command with an impossible road):
+ *   the flywheel is never left at 0 N*m behind a mode that claims
+ *   otherwise. It lasts until a new command is in use (an accepted
+ *   BrakeCommand, or a scenario `brake` command while no controller is in
+ *   charge).
  *
  * Memory and time
  *   ps_run_trainer is about 1.2 kB, part of ps_run; no allocation. A step
@@ -74,14 +95,20 @@ typedef struct ps_run_trainer {
     ps_brake_cmd flat;         /* default road = fallback                      */
     double mass_kg;            /* road mass (AppUser, else the parameters)      */
     int fallback;              /* 1 while the fallback is applied              */
+    int refused;               /* the command in use was refused by the law   */
     int tstatus_seen;          /* a TrainerStatus frame was accepted           */
+    int have_cmd;              /* a BrakeCommand was applied (cmd_tick valid)  */
+    uint64_t cmd_tick;         /* receiver tick of the last one applied        */
     uint64_t fallbacks;        /* times the fallback began                     */
     uint64_t brake_frames;     /* BrakeCommand frames applied                  */
-    uint64_t ctl_errors;       /* control-law refusals (bad command values)    */
+    uint64_t ctl_errors;       /* control-law refusals at run time (steps)     */
+    uint64_t rx_refused_cmd;   /* BrakeCommand frames refused on arrival       */
+    uint64_t rx_refused_user;  /* AppUser frames refused (zero / bad mass)     */
 } ps_run_trainer;
 
 /* Sets parameters and the default road, source DEFAULT, no fallback.
- * PS_OK or the parameter error (ps_trainer_init, ps_brake_ctl_init). */
+ * PS_OK or the parameter error (ps_trainer_init, ps_brake_ctl_init;
+ * PS_ERR_RANGE when the default road fails ps_brake_cmd_check). */
 int ps_run_trainer_init(ps_run_trainer *t, const ps_trainer_params *tp,
                         const ps_erg_params *ep, const ps_params *p, double dt_s);
 
@@ -91,26 +118,32 @@ int ps_run_trainer_init(ps_run_trainer *t, const ps_trainer_params *tp,
  * sources kept). */
 void ps_run_trainer_reset(ps_run_trainer *t, ps_model_kind model, const ps_params *p);
 
-/* An accepted frame of message index msg (BrakeCommand, AppUser,
- * TrainerStatus; others are ignored). */
-void ps_run_trainer_frame(ps_run_trainer *t, size_t msg, const ps_can_db_phys *phys);
+/* A frame of message index msg accepted by the receiver at its tick `tick`
+ * (BrakeCommand, AppUser, TrainerStatus; others are ignored). Returns PS_OK
+ * (applied or ignored) or PS_ERR_RANGE: refused and counted as described
+ * under "Refused frames" (nothing else changes). */
+int ps_run_trainer_frame(ps_run_trainer *t, size_t msg, const ps_can_db_phys *phys,
+                         uint64_t tick);
 
 /* A scenario `brake` command (its road masses are replaced by the plant's). */
 void ps_run_trainer_local(ps_run_trainer *t, const ps_brake_cmd *cmd);
 
 /* Once per period, after receiving and before the step: the fallback rule
- * from the receiver's staleness at tick. */
+ * at tick: BrakeCommand silent when no command was applied for the
+ * receiver's BrakeCommand timeout (rx->timeout, so refused frames do not
+ * count), TrainerStatus by the receiver's staleness. */
 void ps_run_trainer_supervise(ps_run_trainer *t, const ps_can_rx *rx, uint64_t tick);
 
 /* The brake torque for the next step from the outputs it starts from (0
- * when not active). */
+ * when not active). A command the control law refuses starts the fallback
+ * at once (above). */
 double ps_run_trainer_brake(ps_run_trainer *t, const ps_outputs *now, double dt_s);
 
 /* The command the plant follows now (fallback included). */
 const ps_brake_cmd *ps_run_trainer_cmd(const ps_run_trainer *t);
 
-/* Flywheel.BrakeMode now: the mode in use, PS_BRAKE_FALLBACK, or OFF when
- * not active. */
+/* Flywheel.BrakeMode now: the mode in use, PS_BRAKE_FALLBACK (silent
+ * controller or refused command), or OFF when not active. */
 int ps_run_trainer_mode(const ps_run_trainer *t);
 
 /* Fills the trainer fields of the CAN status from the outputs of the step
