@@ -9,7 +9,10 @@
  *     received 16-byte struct can_frame datagrams are split into data
  *     frames, error frames (counted by class, controller state and error
  *     counters kept) and remote frames; a datagram of another size is a
- *     receive error; an empty queue returns 0 at once.
+ *     receive error; each non-data frame is one call returning
+ *     PS_CANB_RX_OTHER, so a queue of 5000 error / remote frames loses one
+ *     frame per call (one recvmsg), not the whole queue; an empty queue
+ *     returns 0 at once.
  *   - opening socketcan: on this kernel fails with a clear message.
  * (The real kernel paths - filters, CAN_RAW_ERR_FILTER, SO_RXQ_OVFL - are
  * exercised on vcan by tests/test-can-vm.sh.) */
@@ -172,8 +175,11 @@ static void receive_classifies_frames(void)
     put(peer, 0x101, 8, payload);
     (void)send(peer, junk, sizeof junk, 0); /* not a struct can_frame */
     put(peer, 0x1ABCDEF | CAN_EFF_FLAG, 3, payload);
-    /* error and remote frames are counted and skipped: the first return is
-     * the data frame */
+    /* error and remote frames are counted, one call each, and returned as
+     * PS_CANB_RX_OTHER; then the data frame */
+    PS_CHECK_EQ_INT(ps_canb_recv(&b, &f, 0), PS_CANB_RX_OTHER);
+    PS_CHECK_EQ_INT(ps_canb_recv(&b, &f, 0), PS_CANB_RX_OTHER);
+    PS_CHECK_EQ_INT(ps_canb_recv(&b, &f, 0), PS_CANB_RX_OTHER);
     PS_CHECK_EQ_INT(ps_canb_recv(&b, &f, 0), 1);
     PS_CHECK(f.id == 0x101 && f.len == 8 && memcmp(f.data, payload, 8) == 0);
     PS_CHECK_EQ_INT((long long)b.st.err_frames, 2);
@@ -186,12 +192,45 @@ static void receive_classifies_frames(void)
     PS_CHECK_EQ_INT(b.st.last_rx_errcnt, 130);
     PS_CHECK_EQ_INT((long long)b.st.rx_rtr, 1);
     /* the short datagram is a receive error, then the 29-bit frame */
+    PS_CHECK_EQ_INT(ps_canb_recv(&b, &f, 0), PS_CANB_RX_OTHER);
     PS_CHECK_EQ_INT(ps_canb_recv(&b, &f, 0), 1);
     PS_CHECK_EQ_INT((long long)b.st.rx_errors, 1);
     PS_CHECK(f.id == (0x1ABCDEFu | PS_CAN_EFF_FLAG) && f.len == 3);
     PS_CHECK(f.data[2] == 3 && f.data[3] == 0 && f.data[7] == 0); /* beyond len: 0 */
     PS_CHECK_EQ_INT(ps_canb_recv(&b, &f, 0), 0);
     PS_CHECK_EQ_INT((long long)b.st.rx_frames, 2);
+    (void)close(peer);
+    ps_canb_close(&b);
+}
+
+/* A bus-off error flood: one call is one recvmsg (one frame taken from the
+ * queue), not a drain of the socket queue. */
+static void one_call_one_system_call_under_a_flood(void)
+{
+    ps_canb b;
+    ps_can_frame f;
+    struct can_frame cf;
+    int peer = -1, big = 1 << 24, queued = 0, left = 0, i;
+    PS_CHECK_EQ_INT(pair_backend(&b, &peer), 0);
+    (void)setsockopt(peer, SOL_SOCKET, SO_SNDBUF, &big, sizeof big);
+    (void)setsockopt(b.fd, SOL_SOCKET, SO_RCVBUF, &big, sizeof big);
+    memset(&cf, 0, sizeof cf);
+    for (i = 0; i < 5000; i++) {
+        cf.can_id = (i % 2 == 0) ? (CAN_ERR_FLAG | CAN_ERR_BUSOFF) : (0x100u | CAN_RTR_FLAG);
+        cf.len = 8;
+        if (send(peer, &cf, sizeof cf, 0) != (ssize_t)sizeof cf) {
+            break;
+        }
+        queued++;
+    }
+    PS_CHECK(queued >= 1000);
+    PS_CHECK_EQ_INT(ps_canb_recv(&b, &f, 0), PS_CANB_RX_OTHER);
+    PS_CHECK_EQ_INT((long long)(b.st.err_frames + b.st.rx_rtr), 1);
+    while (recv(b.fd, &cf, sizeof cf, MSG_DONTWAIT) == (ssize_t)sizeof cf) {
+        left++;
+    }
+    PS_CHECK_EQ_INT(left, queued - 1);
+    PS_INFO("%d error / remote frames queued: one ps_canb_recv took 1, %d left", queued, left);
     (void)close(peer);
     ps_canb_close(&b);
 }
@@ -221,6 +260,7 @@ int main(void)
     PS_RUN(log_backend);
     PS_RUN(send_full_queue_is_a_counted_drop);
     PS_RUN(receive_classifies_frames);
+    PS_RUN(one_call_one_system_call_under_a_flood);
     PS_RUN(socketcan_open_fails_clearly_here);
     return ps_test_summary("can_backend");
 }

@@ -450,13 +450,16 @@ static int run_bus(ps_tctl *t, meas *m, const opts *o)
         ps_can_frame f, out[PS_TCTL_MAX_OUT];
         size_t n = 0, i;
         int64_t now;
+        int rc;
         pfd.fd = b.fd;
         pfd.events = POLLIN;
         pfd.revents = 0;
         (void)poll(&pfd, 1, 10);
-        while (ps_canb_recv(&b, &f, 0) == 1) {
-            now = mono_ns();
-            (void)feed(t, m, o, &f, now, (double)(now - start) * 1e-9, emit_can, &b);
+        while ((rc = ps_canb_recv(&b, &f, 0)) == 1 || rc == PS_CANB_RX_OTHER) {
+            if (rc == 1) {
+                now = mono_ns();
+                (void)feed(t, m, o, &f, now, (double)(now - start) * 1e-9, emit_can, &b);
+            }
         }
         now = mono_ns();
         (void)ps_tctl_poll(t, now, out, &n);

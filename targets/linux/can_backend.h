@@ -105,10 +105,19 @@ int ps_canb_open(ps_canb *b, const char *spec, const ps_canb_options *opt, char 
  * counted in st.tx_errors). */
 int ps_canb_send(ps_canb *b, const ps_can_frame *f, uint64_t t_us);
 
-/* Receives at most one data frame without blocking. Returns 1 (frame in
- * *f), 0 (nothing waiting) or PS_ERR_STATE (recvmsg failed; counted).
- * Error frames and remote frames are counted in st and not returned (the
- * call goes on to the next frame). t_us stamps tee'd frames. */
+/* ps_canb_recv: one frame was received that is not a data frame - an
+ * error frame (counted in err_frames / err_class), a remote frame (rx_rtr)
+ * or a datagram of another size (rx_errors) - and nothing is in *f. */
+#define PS_CANB_RX_OTHER 2
+
+/* Receives at most one frame, with at most one recvmsg call, without
+ * blocking. Returns 1 (a data frame in *f), PS_CANB_RX_OTHER (a non-data
+ * frame received and counted in st, *f untouched), 0 (nothing waiting) or
+ * PS_ERR_STATE (recvmsg failed; counted). Callers count PS_CANB_RX_OTHER
+ * against their per-period budget like a data frame and call again for
+ * the next one (a bus-off error flood thus costs one call per frame,
+ * bounded by the caller, never a drain of the socket queue). The log
+ * backend always returns 0. t_us stamps tee'd frames. */
 int ps_canb_recv(ps_canb *b, ps_can_frame *f, uint64_t t_us);
 
 /* Closes the socket (the log writer is owned and closed by the caller). */

@@ -182,57 +182,58 @@ static void count_error_frame(ps_canb *b, const struct can_frame *cf)
 
 int ps_canb_socketcan_recv(ps_canb *b, ps_can_frame *f)
 {
-    for (;;) {
-        struct can_frame cf;
-        struct iovec iov;
-        struct msghdr msg;
-        union {
-            char buf[CMSG_SPACE(sizeof(uint32_t))];
-            struct cmsghdr align;
-        } ctl;
-        struct cmsghdr *c;
-        ssize_t r;
+    struct can_frame cf;
+    struct iovec iov;
+    struct msghdr msg;
+    union {
+        char buf[CMSG_SPACE(sizeof(uint32_t))];
+        struct cmsghdr align;
+    } ctl;
+    struct cmsghdr *c;
+    ssize_t r;
 
-        iov.iov_base = &cf;
-        iov.iov_len = sizeof cf;
-        memset(&msg, 0, sizeof msg);
-        msg.msg_iov = &iov;
-        msg.msg_iovlen = 1;
-        msg.msg_control = ctl.buf;
-        msg.msg_controllen = sizeof ctl.buf;
-        r = recvmsg(b->fd, &msg, MSG_DONTWAIT);
-        if (r < 0) {
-            if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) {
-                return 0;
-            }
-            b->st.rx_errors++;
-            return PS_ERR_STATE;
+    iov.iov_base = &cf;
+    iov.iov_len = sizeof cf;
+    memset(&msg, 0, sizeof msg);
+    msg.msg_iov = &iov;
+    msg.msg_iovlen = 1;
+    msg.msg_control = ctl.buf;
+    msg.msg_controllen = sizeof ctl.buf;
+    r = recvmsg(b->fd, &msg, MSG_DONTWAIT);
+    if (r < 0) {
+        if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) {
+            return 0;
         }
-        for (c = CMSG_FIRSTHDR(&msg); c != NULL; c = CMSG_NXTHDR(&msg, c)) {
-            if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_RXQ_OVFL) {
-                uint32_t drops;
-                memcpy(&drops, CMSG_DATA(c), sizeof drops);
-                b->st.rx_overflow = drops; /* the kernel's cumulative count */
-            }
-        }
-        if (r != (ssize_t)CAN_MTU) {
-            b->st.rx_errors++; /* not a classic frame (cannot happen without FD) */
-            continue;
-        }
-        if ((cf.can_id & CAN_ERR_FLAG) != 0) {
-            count_error_frame(b, &cf);
-            continue;
-        }
-        if ((cf.can_id & CAN_RTR_FLAG) != 0) {
-            b->st.rx_rtr++;
-            continue;
-        }
-        f->id = (cf.can_id & CAN_EFF_FLAG) != 0 ? ((cf.can_id & CAN_EFF_MASK) | PS_CAN_EFF_FLAG)
-                                                : (cf.can_id & CAN_SFF_MASK);
-        f->len = cf.len > CAN_MAX_DLEN ? CAN_MAX_DLEN : cf.len;
-        memset(f->data, 0, sizeof f->data);
-        memcpy(f->data, cf.data, f->len);
-        b->st.rx_frames++;
-        return 1;
+        b->st.rx_errors++;
+        return PS_ERR_STATE;
     }
+    for (c = CMSG_FIRSTHDR(&msg); c != NULL; c = CMSG_NXTHDR(&msg, c)) {
+        if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_RXQ_OVFL) {
+            uint32_t drops;
+            memcpy(&drops, CMSG_DATA(c), sizeof drops);
+            b->st.rx_overflow = drops; /* the kernel's cumulative count */
+        }
+    }
+    /* One system call per call, whatever it brought (can_backend.h): a
+     * flood of error or remote frames costs the caller one call each,
+     * bounded by its own budget, never a drain of the whole queue. */
+    if (r != (ssize_t)CAN_MTU) {
+        b->st.rx_errors++; /* not a classic frame (cannot happen without FD) */
+        return PS_CANB_RX_OTHER;
+    }
+    if ((cf.can_id & CAN_ERR_FLAG) != 0) {
+        count_error_frame(b, &cf);
+        return PS_CANB_RX_OTHER;
+    }
+    if ((cf.can_id & CAN_RTR_FLAG) != 0) {
+        b->st.rx_rtr++;
+        return PS_CANB_RX_OTHER;
+    }
+    f->id = (cf.can_id & CAN_EFF_FLAG) != 0 ? ((cf.can_id & CAN_EFF_MASK) | PS_CAN_EFF_FLAG)
+                                            : (cf.can_id & CAN_SFF_MASK);
+    f->len = cf.len > CAN_MAX_DLEN ? CAN_MAX_DLEN : cf.len;
+    memset(f->data, 0, sizeof f->data);
+    memcpy(f->data, cf.data, f->len);
+    b->st.rx_frames++;
+    return 1;
 }

@@ -6,7 +6,8 @@
  * without allocation, formatted output or file I/O:
  *   0. scenario: the events due at this period, rider ramps, App frames
  *      (run_hil.h), when --scenario is given;
- *   1. receive: up to rx_max frames from the backend, each validated by the
+ *   1. receive: up to rx_max frames from the backend (data, error and
+ *      remote frames alike: one receive call each), each data frame validated by the
  *      core's receiver (pedalsim/can_stream.h ps_can_rx_accept); accepted
  *      Control frames are applied to the run state (run_state.h), other
  *      accepted messages are counted; rejected ones are counted by reason

@@ -57,6 +57,9 @@ void ps_run_receive(ps_run *r, uint64_t t_us)
         ps_can_db_phys phys;
         size_t msg = PS_CAN_N_MSG;
         int rc = ps_canb_recv(&r->can, &f, t_us);
+        if (rc == PS_CANB_RX_OTHER) {
+            continue; /* error / remote frame: counted by the backend, in the budget */
+        }
         if (rc != 1) {
             break;
         }

@@ -35,7 +35,8 @@ typedef struct {
     double target_cadence_rpm;/* --cadence RPM, 0..250 (0 = none)             */
     uint32_t can_base;        /* --can-base ID (0x100)                         */
     int sndbuf_bytes;         /* --sndbuf BYTES (0 = backend default)         */
-    int rx_max;               /* --rx-max N frames read per period, 1..1024 (8) */
+    int rx_max;               /* --rx-max N frames (any kind) read per period,
+                                 1..1024 (8)                                 */
     int quiet;                /* --quiet: no statistics at exit               */
     const char *rk_name;      /* --rk euler|heun|rk3|rk4 (rk4)                 */
     int rk_method;            /* its ps_rk_method                              */
