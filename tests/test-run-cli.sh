@@ -7,7 +7,10 @@
 #     the same at 500 Hz; log:- on stdout; two runs bit-identical; the last
 #     frame is the final Status (STOPPED);
 #   - a simulation fault -> exit 1, the final Status says FAULT;
-#   - bad options -> exit 2 with a message naming the option;
+#   - bad options -> exit 2 with a message naming the option (--rate and
+#     --duration ranges as --help states them; --can-base in decimal or hex);
+#   - a refused command line (usage or CAN interface) leaves existing
+#     --csv / candump files untouched;
 #   - socketcan:nonexistent on this CAN-less kernel -> clear message, exit 1;
 #   - SIGINT / SIGTERM of a paced run -> exit 0, statistics, complete logs
 #     ending with the final Status (STOPPED);
@@ -99,6 +102,55 @@ usage_case "--rt" --rt --fast
 usage_case "--candump" --candump x.log --can log:-
 usage_case "--can-base" --can-base 0x800
 usage_case "--can-base" --can-base 0x7F0 --duration 0.01
+usage_case "valid bases 0..0x7CC" --can-base 2000 --duration 0.01
+# --duration 0 is refused (not "forever"); without --duration: until stopped
+usage_case "--duration '0': expected a time 0 < S" --duration 0
+# --rate: message, exit code and --help agree on the accepted rates
+usage_case "--rate '10': expected a number in 500..10000" --rate 10
+usage_case "--rate '40': expected a number in 500..10000" --rate 40
+usage_case "--rate '400': expected a number in 500..10000" --rate 400
+usage_case "valid rates: 500, 1000, 2000, 2500, 4000, 5000, 8000, 10000 Hz" --rate 625 --duration 0.01
+usage_case "--log-iface" --log-iface ''
+usage_case "--table file: this rider source is not available" --table file --duration 0.01
+usage_case "--param: thigh_mass_frac = 0.3" --duration 0.01 --param thigh_mass_frac=0.3 \
+    --param shank_mass_frac=0.15 --param foot_mass_frac=0.1
+help=$(timeout 10 "$PS" run --help 2>&1 | tr -s ' \n' ' ')
+rates_ok=1
+for hz in 500 1000 2000 2500 4000 5000 8000 10000; do
+    timeout 20 "$PS" run --fast --duration 0.01 --rate $hz --can log:/dev/null --quiet || rates_ok=0
+done
+check '[ $rates_ok -eq 1 ] && echo "$help" | grep -q "500, 1000, 2000, 2500, 4000, 5000, 8000 or 10000 Hz" && echo "$help" | grep -q "0 < S <= 1e7 (without --duration: run until stopped"' \
+    "--help lists the 8 loop rates the schedule accepts (each runs) and --duration's range"
+# --can-base takes decimal or 0x hex, like ps-trainer's
+timeout 10 "$PS" run --fast --duration 0.001 --can-base 0x200 --can "log:$tmp/base.log" --quiet
+rc=$?
+timeout 10 "$PS" run --fast --duration 0.001 --can-base 512 --can "log:$tmp/base10.log" --quiet
+rc2=$?
+check '[ $rc -eq 0 ] && [ $rc2 -eq 0 ] && head -n 1 "$tmp/base.log" | grep -q " can0 210#" && cmp -s "$tmp/base.log" "$tmp/base10.log"' \
+    "--can-base 0x200 and 512 accepted, the stream moves to 0x200" "exit $rc/$rc2: $(head -n 1 "$tmp/base.log")"
+
+# --- a refused command line leaves existing logs untouched --------------------------------------
+keep_case() {
+    local want=$1
+    shift
+    local rc
+    echo GOOD >"$tmp/k.csv"
+    echo GOOD >"$tmp/k.log"
+    timeout 10 "$PS" run --fast --duration 0.01 --csv "$tmp/k.csv" "$@" >/dev/null 2>"$tmp/k.err"
+    rc=$?
+    check '[ $rc -eq $want ] && [ "$(cat "$tmp/k.csv")" = GOOD ] && [ "$(cat "$tmp/k.log")" = GOOD ]' \
+        "run $* -> exit $want, existing CSV and candump files unchanged" \
+        "exit $rc, csv $(head -c 40 "$tmp/k.csv"), log $(head -c 40 "$tmp/k.log"): $(head -n 1 "$tmp/k.err")"
+}
+keep_case 2 --rate 50 --can "log:$tmp/k.log"
+keep_case 2 --rate 625 --can "log:$tmp/k.log"
+keep_case 2 --can-base 2000 --can "log:$tmp/k.log"
+keep_case 2 --table file --can "log:$tmp/k.log"
+keep_case 2 --param thigh_mass_frac=0.3 --param shank_mass_frac=0.15 --param foot_mass_frac=0.1 \
+    --can "log:$tmp/k.log"
+keep_case 2 --can "log:$tmp/k.csv"
+keep_case 1 --can socketcan:nosuch0 --candump "$tmp/k.log"
+keep_case 1 --can "log:$tmp/k.log" --csv /nonexistent-dir/x.csv
 
 out=$(timeout 10 "$PS" run --help 2>&1)
 rc=$?

@@ -3,11 +3,17 @@
  * period's work, run_opts.c for the options).
  *
  * Start-up, in order (anything that can fail fails here, before the loop,
- * with a message and exit 1 or 2):
- *   parameters (+ --param), loop period, the log writer (files, thread),
- *   the CAN backend (socketcan checks: kernel support, interface, up), the
- *   frame scheduler and receiver, the simulator and rider source, signal
- *   handlers, then --rt (SCHED_FIFO, mlockall, pre-faulted stack).
+ * with a message and exit 1 or 2). Everything that can be checked is
+ * checked before any output file is created or truncated, so a refused
+ * command line leaves existing logs as they were:
+ *   options; loop period and frame schedule (--rate, --can-base), the
+ *   receiver; parameters (+ --param, each and together), rider source
+ *   (--table), the simulator, trainer plant and scenario; the output paths
+ *   (creatable, --csv not the candump file); a socketcan backend (kernel
+ *   support, interface, up); only then the log writer (files, thread), and
+ *   the log: backend on it; signal handlers, then --rt (SCHED_FIFO,
+ *   mlockall, pre-faulted stack: a refusal of --rt comes after the logs
+ *   were opened).
  * The loop then runs until --duration or SIGINT / SIGTERM. A signal stops it
  * cleanly: the period in progress completes (its frames go out), a last
  * Status frame says STOPPED (run.h ps_run_final_status), the writer
@@ -21,6 +27,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -140,25 +147,62 @@ static int open_logs(ps_run *r, char *err, size_t errlen)
     return 0;
 }
 
-static int open_can(ps_run *r, char *err, size_t errlen)
+/* The loop rates within --rate's range whose period (whole microseconds)
+ * fits the frame schedule - tried, not assumed: the schedule decides - as
+ * "500, 1000, ..." into buf. */
+static void valid_rates(char *buf, size_t len)
+{
+    uint32_t us;
+    size_t n = 0;
+    buf[0] = '\0';
+    for (us = (uint32_t)(1e6 / PS_RUN_RATE_MIN_HZ); us >= (uint32_t)(1e6 / PS_RUN_RATE_MAX_HZ);
+         us--) {
+        ps_can_tx tx;
+        ps_can_tx_config tc;
+        int w;
+        ps_can_tx_config_default(&tc);
+        tc.step_period_us = us;
+        if (ps_can_tx_init(&tx, &tc) != PS_OK) {
+            continue;
+        }
+        w = snprintf(buf + n, len - n, "%s%g", n > 0 ? ", " : "", 1e6 / (double)us);
+        if (w < 0 || (size_t)w >= len - n) {
+            break;
+        }
+        n += (size_t)w;
+    }
+}
+
+/* --rate and --can-base against the frame schedule, and the receiver:
+ * usage errors naming the option and its valid values. */
+static int open_schedule(ps_run *r, char *err, size_t errlen)
 {
     ps_can_tx_config tc;
     ps_can_rx_config rc;
-    ps_canb_filter flt[PS_CANB_MAX_FILTERS];
-    ps_canb_options co;
+    char rates[160];
     int e;
 
+    r->period_ns = (int64_t)llround(1e9 / r->opt.rate_hz);
+    r->period_us = (uint32_t)(r->period_ns / 1000);
     ps_can_tx_config_default(&tc);
-    tc.base_id = r->opt.can_base;
     tc.step_period_us = r->period_us;
+    if (r->period_ns % 1000 != 0 || ps_can_tx_init(&r->tx, &tc) != PS_OK) {
+        valid_rates(rates, sizeof rates);
+        (void)snprintf(err, errlen,
+                       "--rate %g: the loop period (%lld ns) must be a whole number of "
+                       "microseconds dividing every message cycle time; valid rates: %s Hz",
+                       r->opt.rate_hz, (long long)r->period_ns, rates);
+        return PS_EXIT_USAGE;
+    }
+    tc.base_id = r->opt.can_base;
     e = ps_can_tx_init(&r->tx, &tc);
     if (e != PS_OK) {
         (void)snprintf(err, errlen,
-                       "--rate %g / --can-base 0x%03X: the frame schedule cannot be built (%s): "
-                       "the period must be a whole number of microseconds dividing every "
-                       "message cycle time (e.g. 500, 1000, 2000, 5000 Hz) and the message set "
-                       "must fit below 0x7FF",
-                       r->opt.rate_hz, (unsigned)r->opt.can_base, ps_strerror(e));
+                       "--can-base %u (0x%03X): the message set (offsets up to 0x%02X) must fit "
+                       "in 11-bit identifiers: valid bases 0..0x%03X",
+                       (unsigned)r->opt.can_base, (unsigned)r->opt.can_base,
+                       (unsigned)PS_CAN_MAX_OFFSET,
+                       (unsigned)(PS_CAN_SFF_MASK - PS_CAN_MAX_OFFSET));
         return PS_EXIT_USAGE;
     }
     ps_can_rx_config_default(&rc);
@@ -170,9 +214,19 @@ static int open_can(ps_run *r, char *err, size_t errlen)
         (void)snprintf(err, errlen, "receiver set-up failed: %s", ps_strerror(e));
         return PS_EXIT_FAIL;
     }
+    return 0;
+}
+
+/* The CAN backend (the schedule and receiver are set up already). */
+static int open_can(ps_run *r, char *err, size_t errlen)
+{
+    ps_canb_filter flt[PS_CANB_MAX_FILTERS];
+    ps_canb_options co;
+    int e;
+
     memset(&co, 0, sizeof co);
     co.filters = flt;
-    co.n_filters = make_filters(flt, PS_CANB_MAX_FILTERS, r->opt.can_base, rc.accept_mask);
+    co.n_filters = make_filters(flt, PS_CANB_MAX_FILTERS, r->opt.can_base, r->rx.accept_mask);
     co.sndbuf_bytes = r->opt.sndbuf_bytes;
     co.log = &r->log;
     e = ps_canb_open(&r->can, r->opt.can_spec, &co, err, errlen);
@@ -180,6 +234,69 @@ static int open_can(ps_run *r, char *err, size_t errlen)
         return e == PS_ERR_FORMAT ? PS_EXIT_USAGE : PS_EXIT_FAIL;
     }
     return 0;
+}
+
+/* An output path the log writer will create: "-", an existing writable
+ * file, or a new name in a writable directory. Checked without creating or
+ * truncating anything (the writer still reports a later failure). */
+static int output_ok(const char *path, const char *what, char *err, size_t errlen)
+{
+    struct stat st;
+    char dir[4096];
+    const char *slash;
+    int e = 0;
+    if (strcmp(path, "-") == 0) {
+        return 0;
+    }
+    if (stat(path, &st) == 0) {
+        if (S_ISDIR(st.st_mode)) {
+            e = EISDIR;
+        } else if (access(path, W_OK) != 0) {
+            e = errno;
+        }
+    } else if (errno != ENOENT) {
+        e = errno;
+    } else {
+        slash = strrchr(path, '/');
+        if (slash == NULL) {
+            (void)snprintf(dir, sizeof dir, ".");
+        } else if (slash == path) {
+            (void)snprintf(dir, sizeof dir, "/");
+        } else {
+            (void)snprintf(dir, sizeof dir, "%.*s", (int)(slash - path), path);
+        }
+        if (access(dir, W_OK | X_OK) != 0) {
+            e = errno;
+        }
+    }
+    if (e != 0) {
+        (void)snprintf(err, errlen, "cannot create %s '%s': %s", what, path, strerror(e));
+        return PS_EXIT_FAIL;
+    }
+    return 0;
+}
+
+/* The files the log writer will open, before any is. */
+static int check_outputs(const ps_run *r, char *err, size_t errlen)
+{
+    const char *candump = r->opt.candump_path;
+    int rc = 0;
+    if (strncmp(r->opt.can_spec, "log:", 4) == 0) {
+        candump = r->opt.can_spec + 4;
+    }
+    if (candump != NULL && r->opt.csv_path != NULL && strcmp(candump, "-") != 0 &&
+        strcmp(candump, r->opt.csv_path) == 0) {
+        (void)snprintf(err, errlen, "--csv '%s': the same file as the candump log",
+                       r->opt.csv_path);
+        return PS_EXIT_USAGE;
+    }
+    if (candump != NULL) {
+        rc = output_ok(candump, "candump log", err, errlen);
+    }
+    if (rc == 0 && r->opt.csv_path != NULL) {
+        rc = output_ok(r->opt.csv_path, "CSV log", err, errlen);
+    }
+    return rc;
 }
 
 static int open_sim(ps_run *r, ps_rider_builtin_ctx *bctx, char *err, size_t errlen)
@@ -190,6 +307,8 @@ static int open_sim(ps_run *r, ps_rider_builtin_ctx *bctx, char *err, size_t err
     int avail[PS_RIDER_N_SOURCES];
     ps_rider_cmd cmd;
     int e;
+    int table;
+    size_t bad = (size_t)-1;
     ps_params_default(&p);
     ps_trainer_params_default(&tp);
     e = apply_params(&p, &tp, &r->opt);
@@ -197,28 +316,48 @@ static int open_sim(ps_run *r, ps_rider_builtin_ctx *bctx, char *err, size_t err
         err[0] = '\0';
         return e;
     }
+    /* each --param was in its own range; the relations between them
+     * (e.g. the leg mass fractions) are checked here, by name */
+    if (ps_params_check(&p, &bad) != PS_OK) {
+        const ps_param_desc *d = ps_params_desc_at(bad);
+        (void)snprintf(err, errlen,
+                       "--param: %s = %g is refused together with the other parameters "
+                       "(a relation between parameters fails, e.g. the de Leva mass "
+                       "fractions must leave a positive trunk mass; pedalsim/params.h)",
+                       d != NULL ? d->name : "?", d != NULL ? ps_params_get(&p, d) : 0.0);
+        return PS_EXIT_USAGE;
+    }
+    if (ps_trainer_params_check(&tp, &bad) != PS_OK) {
+        const ps_trainer_param_desc *d = ps_trainer_params_desc_at(bad);
+        (void)snprintf(err, errlen,
+                       "--param: %s = %g is refused together with the other trainer "
+                       "parameters (pedalsim/trainer.h)",
+                       d != NULL ? d->name : "?", d != NULL ? ps_trainer_params_get(&tp, d) : 0.0);
+        return PS_EXIT_USAGE;
+    }
     ps_rider_sources(src, avail, bctx);
+    table = r->opt.table >= 0 ? r->opt.table
+            : avail[PS_RIDER_BUILTIN] ? PS_RIDER_BUILTIN
+                                      : PS_RIDER_PASSIVE;
+    if (!avail[table]) {
+        (void)snprintf(err, errlen,
+                       "--table %s: this rider source is not available in this build "
+                       "(available: %s%s%s)",
+                       ps_run_table_name(table), avail[PS_RIDER_BUILTIN] ? "builtin, " : "",
+                       avail[PS_RIDER_CRUISE] ? "cruise, " : "", "passive");
+        return PS_EXIT_USAGE;
+    }
     cmd.effort = r->opt.effort_pct / 100.0;
     cmd.target_cadence_rpm = r->opt.target_cadence_rpm;
     cmd.target_power_W = 0.0;
-    e = ps_run_state_init(&r->rs, &p, r->opt.model,
-                          r->opt.table >= 0 ? r->opt.table
-                          : avail[PS_RIDER_BUILTIN] ? PS_RIDER_BUILTIN
-                                                    : PS_RIDER_PASSIVE,
-                          &cmd,
-                          (double)r->period_ns * 1e-9, r->opt.rk_method, src, avail,
-                          !r->opt.idle);
+    e = ps_run_state_init(&r->rs, &p, r->opt.model, table, &cmd, (double)r->period_ns * 1e-9,
+                          r->opt.rk_method, src, avail, !r->opt.idle);
     if (e != PS_OK) {
-        if (e == PS_ERR_RANGE && r->rs.sim.bad_param != (size_t)-1) {
-            (void)snprintf(err, errlen, "the simulator rejects its parameters (%s, parameter "
-                                        "table index %zu) at step %g s",
-                           ps_strerror(e), r->rs.sim.bad_param, r->rs.dt_s);
-        } else {
-            (void)snprintf(err, errlen,
-                           "the %s model cannot be initialised with a step of %g s "
-                           "(--rate; valid 1e-6..0.02 s): %s",
-                           ps_run_model_name(r->opt.model), r->rs.dt_s, ps_strerror(e));
-        }
+        (void)snprintf(err, errlen,
+                       "the %s model with the %s rider source cannot be initialised with a "
+                       "step of %g s: %s",
+                       ps_run_model_name(r->opt.model), ps_run_table_name(table), r->rs.dt_s,
+                       ps_strerror(e));
         return PS_EXIT_FAIL;
     }
     return ps_run_hil_open(r, &p, &tp, avail, err, errlen); /* trainer, scenario */
@@ -254,7 +393,7 @@ int ps_cmd_run(int argc, char **argv)
     ps_rider_builtin_ctx *bctx;
     char err[512] = "";
     char why[128];
-    int rc, status = PS_EXIT_OK, log_open = 0, can_open = 0;
+    int rc, status = PS_EXIT_OK, log_open = 0, can_open = 0, is_log;
     double periods;
 
     r = (ps_run *)calloc(1, sizeof *r);
@@ -271,29 +410,30 @@ int ps_cmd_run(int argc, char **argv)
         free(bctx);
         return rc < 0 ? PS_EXIT_OK : rc;
     }
-    r->period_ns = (int64_t)llround(1e9 / r->opt.rate_hz);
-    r->period_us = (uint32_t)(r->period_ns / 1000);
-    if (r->period_ns % 1000 != 0) {
-        fprintf(stderr,
-                "pedalsim run: --rate %g: the period (%lld ns) is not a whole number of "
-                "microseconds (e.g. 500, 1000, 2000, 5000 Hz)\n",
-                r->opt.rate_hz, (long long)r->period_ns);
-        free(r);
-        free(bctx);
-        return PS_EXIT_USAGE;
+    rc = open_schedule(r, err, sizeof err);
+    if (rc == 0) {
+        /* --duration > 0 (run_opts.c); not given: until stopped */
+        periods = r->opt.duration_s * 1e9 / (double)r->period_ns;
+        r->max_periods = (uint64_t)ceil(periods - 1e-9);
+        if (r->opt.duration_s > 0.0 && r->max_periods == 0) {
+            r->max_periods = 1;
+        }
+        rc = open_sim(r, bctx, err, sizeof err);
     }
-    periods = r->opt.duration_s * 1e9 / (double)r->period_ns;
-    r->max_periods = (uint64_t)ceil(periods - 1e-9);
-    if (r->opt.duration_s > 0.0 && r->max_periods == 0) {
-        r->max_periods = 1;
+    if (rc == 0) {
+        rc = check_outputs(r, err, sizeof err);
     }
-
-    rc = open_sim(r, bctx, err, sizeof err);
+    /* socketcan before the logs (its checks may fail); log: needs them */
+    is_log = strncmp(r->opt.can_spec, "log:", 4) == 0;
+    if (rc == 0 && !is_log) {
+        rc = open_can(r, err, sizeof err);
+        can_open = rc == 0;
+    }
     if (rc == 0) {
         rc = open_logs(r, err, sizeof err);
         log_open = rc == 0;
     }
-    if (rc == 0) {
+    if (rc == 0 && is_log) {
         rc = open_can(r, err, sizeof err);
         can_open = rc == 0;
     }

@@ -9,11 +9,17 @@
 #include "pedalsim/rk.h"
 
 static const char *const model_names[3] = {"ergometer", "track", "trainer"};
+static const char *const table_names[4] = {"builtin", "file", "cruise", "passive"};
 
 const char *ps_run_model_name(ps_model_kind m)
 {
     unsigned i = (unsigned)m;
     return i < 3u ? model_names[i] : "unknown";
+}
+
+const char *ps_run_table_name(int table)
+{
+    return table >= 0 && table < 4 ? table_names[table] : "unknown";
 }
 
 void ps_run_opts_usage(FILE *f)
@@ -29,9 +35,11 @@ void ps_run_opts_usage(FILE *f)
             "  --can SPEC         socketcan:IFACE, log:FILE or log:- (candump -L lines on\n"
             "                     stdout; default). log: timestamps are the simulated time\n"
             "                     with --fast, the wall-clock time otherwise\n"
-            "  --log-iface NAME   interface name written in log: lines (default can0)\n"
+            "  --log-iface NAME   interface name written in log: lines, 1..15 characters\n"
+            "                     without blanks, '(', ')' or '#' (default can0)\n"
             "  --candump FILE     with socketcan: also record sent and received frames\n"
-            "  --can-base ID      identifier of the first message (default 0x100; the DBC's\n"
+            "  --can-base ID      identifier of the first message, decimal or 0x hex, the\n"
+            "                     whole set within 11 bits (default 0x100; the DBC's\n"
             "                     identifiers move with it)\n"
             "  --sndbuf BYTES     socketcan SO_SNDBUF request (default 4096)\n"
             "  --rx-max N         frames read per period at most, data, error and remote\n"
@@ -40,11 +48,13 @@ void ps_run_opts_usage(FILE *f)
             "                     queue, a flood overflows it, counted)\n"
             "\n"
             "Timing:\n"
-            "  --rate HZ          loop rate = simulator step rate, 10..10000 (default\n"
-            "                     1000); the period must be whole microseconds dividing\n"
-            "                     every message cycle time (500, 1000, 2000, 5000 Hz ...)\n"
-            "  --duration S       stop after S s of simulated time (default: run until\n"
-            "                     stopped)\n"
+            "  --rate HZ          loop rate = simulator step rate (default 1000): the\n"
+            "                     period must be whole microseconds dividing every message\n"
+            "                     cycle time, i.e. 500, 1000, 2000, 2500, 4000, 5000, 8000\n"
+            "                     or 10000 Hz\n"
+            "  --duration S       stop after S s of simulated time, 0 < S <= 1e7 (without\n"
+            "                     --duration: run until stopped by SIGINT / SIGTERM or\n"
+            "                     the scenario's end)\n"
             "  --fast             no pacing: as fast as possible (batch runs)\n"
             "  --rt               SCHED_FIFO, mlockall and a pre-faulted stack; also holds\n"
             "                     /dev/cpu_dma_latency at 0 us where writable (as cyclictest)\n"
@@ -57,7 +67,9 @@ void ps_run_opts_usage(FILE *f)
             "Simulation:\n"
             "  --model NAME       ergometer, track or trainer (default ergometer)\n"
             "  --table NAME       rider source: builtin, cruise (long sessions: effort\n"
-            "                     controller on --cadence), passive (default builtin)\n"
+            "                     controller on --cadence), passive (default builtin);\n"
+            "                     file (the optimal-table replay) is refused: not in this\n"
+            "                     build yet\n"
             "  --scenario FILE    timed session events (hil/scenarios: rider,\n"
             "                     run control, training-app targets, brake commands)\n"
             "  --idle             start idle, waiting for a Control START frame\n"
@@ -75,7 +87,9 @@ void ps_run_opts_usage(FILE *f)
             "\n"
             "Exit status: 0 success (also after SIGINT / SIGTERM), 1 runtime failure\n"
             "(CAN interface missing or down, no SocketCAN in the kernel, log write error,\n"
-            "simulation fault), 2 bad usage.\n");
+            "simulation fault), 2 bad usage. Options, the frame schedule, the parameters\n"
+            "and the CAN interface are checked before any output file is created or\n"
+            "truncated.\n");
 }
 
 static int bad(const char *opt, const char *val, const char *what)
@@ -178,10 +192,11 @@ int ps_run_opts_parse(ps_run_opts *o, int argc, char **argv)
         } else if (strcmp(a, "--csv") == 0) {
             o->csv_path = v;
         } else if (strcmp(a, "--can-base") == 0) {
-            if (whole(a, v, 0, 0x7FF, &l) != 0) {
-                return PS_EXIT_USAGE;
+            unsigned long id = 0;
+            if (ps_num_id(v, 0x7FFul, &id) != PS_NUM_OK) {
+                return bad(a, v, "expected an identifier 0..0x7FF (decimal or 0x hex)");
             }
-            o->can_base = (uint32_t)l;
+            o->can_base = (uint32_t)id;
         } else if (strcmp(a, "--sndbuf") == 0) {
             if (whole(a, v, 1, 1L << 24, &l) != 0) {
                 return PS_EXIT_USAGE;
@@ -193,13 +208,16 @@ int ps_run_opts_parse(ps_run_opts *o, int argc, char **argv)
             }
             o->rx_max = (int)l;
         } else if (strcmp(a, "--rate") == 0) {
-            if (num(a, v, 10.0, 10000.0, &o->rate_hz) != 0) {
+            if (num(a, v, PS_RUN_RATE_MIN_HZ, PS_RUN_RATE_MAX_HZ, &o->rate_hz) != 0) {
                 return PS_EXIT_USAGE;
             }
         } else if (strcmp(a, "--duration") == 0) {
-            if (num(a, v, 0.0, 1e7, &o->duration_s) != 0) {
-                return PS_EXIT_USAGE;
+            double d = 0.0;
+            if (ps_num_double(v, &d) != PS_NUM_OK || !(d > 0.0 && d <= 1e7)) {
+                return bad(a, v, "expected a time 0 < S <= 1e7 s (leave --duration out to run "
+                                 "until stopped)");
             }
+            o->duration_s = d;
         } else if (strcmp(a, "--rt-priority") == 0) {
             if (whole(a, v, 1, 99, &l) != 0) {
                 return PS_EXIT_USAGE;
@@ -238,9 +256,8 @@ int ps_run_opts_parse(ps_run_opts *o, int argc, char **argv)
             }
             o->params[o->n_params++] = v;
         } else if (strcmp(a, "--table") == 0) {
-            static const char *const tables[] = {"builtin", "file", "cruise", "passive"};
             int t;
-            for (t = 0; t < 4 && strcmp(v, tables[t]) != 0; t++) {
+            for (t = 0; t < 4 && strcmp(v, table_names[t]) != 0; t++) {
             }
             if (t == 4) {
                 return bad(a, v, "expected builtin, file, cruise or passive");
@@ -268,6 +285,12 @@ int ps_run_opts_parse(ps_run_opts *o, int argc, char **argv)
     }
     if (o->can_spec[strncmp(o->can_spec, "log:", 4) == 0 ? 4 : 10] == '\0') {
         return bad("--can", o->can_spec, "the interface or file name is missing");
+    }
+    if (strncmp(o->can_spec, "log:", 4) == 0 &&
+        (o->log_iface[0] == '\0' || strlen(o->log_iface) > 15 ||
+         strpbrk(o->log_iface, " \t\n()#") != NULL)) {
+        return bad("--log-iface", o->log_iface,
+                   "expected 1..15 characters without blanks, '(', ')' or '#'");
     }
     if (o->candump_path != NULL && strncmp(o->can_spec, "socketcan:", 10) != 0) {
         return bad("--candump", o->candump_path, "only with --can socketcan:IFACE (log: "

@@ -18,22 +18,31 @@
 
 #define PS_RUN_MAX_PARAMS 64
 
+/* --rate range; within it the frame schedule accepts only the rates whose
+ * period is whole microseconds dividing every message cycle time (2 ms):
+ * 500, 1000, 2000, 2500, 4000, 5000, 8000, 10000 Hz (cmd_run.c checks it
+ * against ps_can_tx_init and lists them in its message). */
+#define PS_RUN_RATE_MIN_HZ 500.0
+#define PS_RUN_RATE_MAX_HZ 10000.0
+
 typedef struct {
     const char *can_spec;     /* --can SPEC (default "log:-")                  */
-    double rate_hz;           /* --rate HZ: loop rate, 10..10000 (1000)        */
-    double duration_s;        /* --duration S: simulated time, 0 = until stop */
+    double rate_hz;           /* --rate HZ: loop rate, 500..10000 (1000)       */
+    double duration_s;        /* --duration S: simulated time, (0, 1e7] s;
+                                 0 = not given: until stopped                 */
     int fast;                 /* --fast: no pacing                             */
     int rt;                   /* --rt                                          */
     int rt_priority;          /* --rt-priority N, 1..99 (80)                   */
     const char *csv_path;     /* --csv FILE|-                                  */
     int csv_every;            /* --csv-every N periods, 1..1000000 (1)        */
     const char *candump_path; /* --candump FILE (socketcan: record frames)     */
-    const char *log_iface;    /* --log-iface NAME (default "can0")            */
+    const char *log_iface;    /* --log-iface NAME (default "can0"), 1..15
+                                 characters, no blanks, '(', ')' or '#'      */
     ps_model_kind model;      /* --model ergometer|track|trainer               */
     int idle;                 /* --idle: wait for a START control frame       */
     double effort_pct;        /* --effort PCT, 0..100 (100)                    */
     double target_cadence_rpm;/* --cadence RPM, 0..250 (0 = none)             */
-    uint32_t can_base;        /* --can-base ID (0x100)                         */
+    uint32_t can_base;        /* --can-base ID, decimal or 0x hex (0x100)      */
     int sndbuf_bytes;         /* --sndbuf BYTES (0 = backend default)         */
     int rx_max;               /* --rx-max N frames (any kind) read per period,
                                  1..1024 (8)                                 */
@@ -55,5 +64,9 @@ void ps_run_opts_usage(FILE *f);
 
 /* Name of a model kind as accepted by --model ("ergometer", ...). */
 const char *ps_run_model_name(ps_model_kind m);
+
+/* Name of a rider source (table value) as accepted by --table
+ * ("builtin", "file", "cruise", "passive"; "unknown" otherwise). */
+const char *ps_run_table_name(int table);
 
 #endif /* PS_RUN_OPTS_H */
