@@ -179,7 +179,6 @@ static int open_schedule(ps_run *r, char *err, size_t errlen)
 {
     ps_can_tx_config tc;
     ps_can_rx_config rc;
-    char rates[160];
     int e;
 
     r->period_ns = (int64_t)llround(1e9 / r->opt.rate_hz);
@@ -187,6 +186,7 @@ static int open_schedule(ps_run *r, char *err, size_t errlen)
     ps_can_tx_config_default(&tc);
     tc.step_period_us = r->period_us;
     if (r->period_ns % 1000 != 0 || ps_can_tx_init(&r->tx, &tc) != PS_OK) {
+        char rates[160];
         valid_rates(rates, sizeof rates);
         (void)snprintf(err, errlen,
                        "--rate %g: the loop period (%lld ns) must be a whole number of "
@@ -394,7 +394,6 @@ int ps_cmd_run(int argc, char **argv)
     char err[512] = "";
     char why[128];
     int rc, status = PS_EXIT_OK, log_open = 0, can_open = 0, is_log;
-    double periods;
 
     r = (ps_run *)calloc(1, sizeof *r);
     bctx = (ps_rider_builtin_ctx *)calloc(1, ps_rider_builtin_ctx_size());
@@ -413,7 +412,7 @@ int ps_cmd_run(int argc, char **argv)
     rc = open_schedule(r, err, sizeof err);
     if (rc == 0) {
         /* --duration > 0 (run_opts.c); not given: until stopped */
-        periods = r->opt.duration_s * 1e9 / (double)r->period_ns;
+        const double periods = r->opt.duration_s * 1e9 / (double)r->period_ns;
         r->max_periods = (uint64_t)ceil(periods - 1e-9);
         if (r->opt.duration_s > 0.0 && r->max_periods == 0) {
             r->max_periods = 1;
