@@ -5,7 +5,7 @@
 #include "pedalsim/trainer_ctl.h"
 
 /* ERG state back to the start of a session (keeps the last revolution's
- * power as the ramp's starting point). */
+ * power as the ramp's starting point, clamped to [0, PS_ERG_MAX_W]). */
 void ps_erg_reset(ps_brake_ctl *c);
 
 /* ERG flywheel torque for target_W (validated) with limit_Nm > 0. */

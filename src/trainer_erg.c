@@ -64,7 +64,13 @@ static double lowpass(double y, double x, double tau, double dt)
 void ps_erg_reset(ps_brake_ctl *c)
 {
     c->target_W = 0.0;
-    c->eff_W = c->have_rev && c->last_rev_W > 0.0 ? c->last_rev_W : 0.0;
+    /* the ramp starts from the last revolution's power, within the ERG range:
+     * an implausible measurement (the caller's to reject) must not seed a
+     * target no command could ask for (NaN fails both tests: 0) */
+    c->eff_W = 0.0;
+    if (c->have_rev && c->last_rev_W > 0.0) {
+        c->eff_W = c->last_rev_W < PS_ERG_MAX_W ? c->last_rev_W : PS_ERG_MAX_W;
+    }
     c->use_W = 0.0;
     c->i_W = 0.0;
     c->e_W = 0.0;

@@ -308,6 +308,46 @@ static void erg_starts_from_measured_power(void)
     PS_CHECK_NEAR(t, 252.0 / 37.7, 1e-9);
 }
 
+/* An implausible revolution power (13 MW: one revolution in 1/1024 s at
+ * 2031 N*m, which the DBC's ranges allow) must not seed the ERG ramp: the
+ * seed is clamped to the ERG range, so the ramp starts at PS_ERG_MAX_W. */
+static void erg_seed_clamped(void)
+{
+    ps_brake_ctl c;
+    ps_brake_cmd cmd;
+    ps_brake_meas m;
+    ps_trainer_params tp;
+    ps_erg_params ep;
+    ps_params p;
+    double t;
+    ps_params_default(&p);
+    ps_trainer_params_default(&tp);
+    ps_erg_params_default(&ep);
+    PS_CHECK_EQ_INT(ps_brake_ctl_init(&c, &tp, &ep, 2.4), PS_OK);
+    memset(&cmd, 0, sizeof cmd);
+    memset(&m, 0, sizeof m);
+    ps_road_from_params(&cmd.road, &tp, &p);
+    m.dt_s = 0.01;
+    m.flywheel_rad_s = 37.7;
+    m.cadence_rpm = 90.0;
+    m.rev_new = 1;
+    m.rev_power_W = 2.0 * M_PI * 2031.0 * 1024.0;
+    m.rev_time_s = 1.0 / 1024.0;
+    cmd.mode = PS_BRAKE_ERG;
+    cmd.erg_power_W = 200.0;
+    PS_CHECK_EQ_INT(ps_brake_ctl_step(&c, &cmd, &m, &t), PS_OK);
+    /* one ramp step of 200 W/s x 10 ms down from the clamped seed */
+    PS_CHECK_NEAR(c.eff_W, PS_ERG_MAX_W - 2.0, 1e-9);
+    PS_CHECK(ps_brake_ctl_erg_target_W(&c) <= PS_ERG_MAX_W);
+    PS_INFO("revolution power %.0f W: the ERG ramp is at %.0f W after one 10-ms step",
+            m.rev_power_W, c.eff_W);
+    /* a NaN power is no seed at all */
+    PS_CHECK_EQ_INT(ps_brake_ctl_init(&c, &tp, &ep, 2.4), PS_OK);
+    m.rev_power_W = NAN;
+    PS_CHECK_EQ_INT(ps_brake_ctl_step(&c, &cmd, &m, &t), PS_OK);
+    PS_CHECK_NEAR(c.eff_W, 2.0, 1e-9);
+}
+
 int main(void)
 {
     PS_RUN(erg_step_200_to_400);
@@ -317,5 +357,6 @@ int main(void)
     PS_RUN(resistance_and_torque);
     PS_RUN(bad_commands);
     PS_RUN(erg_starts_from_measured_power);
+    PS_RUN(erg_seed_clamped);
     return ps_test_summary("test_erg");
 }

@@ -162,7 +162,8 @@ void ps_brake_ctl_reset(ps_brake_ctl *c);
 
 /* One control step: the flywheel torque command for cmd given meas (laws
  * above). A mode change resets the laws' state (the ramp of a new ERG
- * session starts from the power of the last revolution, or 0). Returns
+ * session starts from the power of the last revolution clamped to
+ * [0, PS_ERG_MAX_W], or 0). Returns
  * PS_OK and *torque_Nm in [0, brake_max]; PS_ERR_ARG (NULL, unknown mode),
  * PS_ERR_RANGE (dt not in (0, 1], a target out of range, a road that fails
  * ps_road_check) with *torque_Nm = 0 and the state unchanged. */
