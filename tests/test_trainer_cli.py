@@ -17,6 +17,10 @@
     100-ms keep-alive while stopped although CrankMotion goes on, control
     again after START; the runner's final Status (STOPPED) gets the same
     answer;
+  - crafted CrankEvent frames (valid CRC and counters, in DBC range): a
+    revolution faster than 250 rpm or above 4000 W is a counted rejection
+    that the statistics name, never the ERG ramp's seed; a plausible one is
+    measured; the zeros of a restarted sender only re-base;
   - the ASan + UBSan build gives the same output bytes;
   - pedalsim run: bad --scenario / --table / --lockstep usage, scenario end.
 Run with /usr/bin/python3 (Debian's: canmatrix).
@@ -259,6 +263,79 @@ def failsafe(db, data):
     S.check(after and after[-1]["FailSafe"] == 0, "control resumes after the gap")
 
 
+def crafted(db, frames):
+    """A candump -L log of (t_us, message name, physical values) with valid CRC and alive
+    counters (one sequence per message, from 0)."""
+    alive = {}
+    lines = []
+    for t_us, name, vals in frames:
+        a = alive.get(name, 0)
+        alive[name] = a + 1
+        can_id, data = pslog.encode(db, name, vals, a)
+        lines.append("(%d.%06d) can0 %03X#%s\n" % (t_us // 1000000, t_us % 1000000, can_id,
+                                                   data.hex().upper()))
+    return "".join(lines).encode()
+
+
+FLY = {"FlywheelSpeed": 360.0, "BrakeTorqueActual": 0.0, "BrakeTorqueLimit": 60.0, "BrakeMode": 1}
+MOTION = {"Cadence": 90.0, "CrankPower": 200.0, "CrankAngle": 0.0}
+
+
+def riding(t0_us, seconds):
+    """Flywheel + CrankMotion every 10 ms from t0_us (90 rpm, 360 rpm at the flywheel)."""
+    out = []
+    for k in range(int(seconds * 100)):
+        t = t0_us + k * 10000
+        out += [(t, "Flywheel", FLY), (t + 1, "CrankMotion", MOTION)]
+    return out
+
+
+def crank_events(db, tmp):
+    """Implausible CrankEvent differences are counted rejections, never a measurement."""
+    def ev(t_us, revs, t_s, tq):
+        return (t_us, "CrankEvent", {"CrankRevolutions": revs, "LastCrankEventTime": t_s,
+                                     "AccumTorque": tq})
+    cases = [
+        # one revolution in 1/1024 s at 2031 N*m: 13 MW, 60000 rpm
+        ("one revolution in 1/1024 s, +2031 N*m", [ev(0, 1, 1 / 1024, 1.0), ev(1000, 2, 2 / 1024, 2032.0)],
+         "1 CrankEvent (revolution faster than 250 rpm), 0 CrankEvent (revolution above 4000 W)", None),
+        ("one revolution in 0.5 s (120 rpm), +2000 N*m (25 kW)",
+         [ev(0, 1, 1.0, 1.0), ev(1000, 2, 1.5, 2001.0)],
+         "0 CrankEvent (revolution faster than 250 rpm), 1 CrankEvent (revolution above 4000 W)", None),
+        ("a revolution with a negative mean torque (-1 N*m, wraps to 2047 N*m)",
+         [ev(0, 1, 1.0, 10.0), ev(1000, 2, 1.667, 9.0)],
+         "0 CrankEvent (revolution faster than 250 rpm), 1 CrankEvent (revolution above 4000 W)", None),
+        ("two revolutions in 0.4 s (300 rpm)", [ev(0, 1, 1.0, 10.0), ev(1000, 3, 1.4, 20.0)],
+         "1 CrankEvent (revolution faster than 250 rpm), 0 CrankEvent (revolution above 4000 W)", None),
+        ("one revolution in 0.25 s (240 rpm), +30 N*m (754 W)", [ev(0, 1, 1.0, 10.0), ev(1000, 2, 1.25, 40.0)],
+         None, 2 * 3.141592653589793 * 30 / 0.25),
+        ("zeros (a restarted sender), then its first event", [ev(0, 5, 1.0, 10.0), ev(500, 0, 0.0, 0.0),
+                                                              ev(1000, 1, 0.01, 1000.0)], None, None),
+    ]
+    for what, events, want, power in cases:
+        csv = os.path.join(tmp, "ev.csv")
+        rc, out, err = run([TRAINER, "--stdio", "--log", csv], stdin=crafted(db, events + riding(2000, 10)))
+        head, rows = pslog.load_csv(csv)
+        tgt, rev, tq = (head.index(c) for c in ("erg_target_W", "rev_power_W", "torque_cmd_Nm"))
+        st = [pslog.decode(db, f) for f in decode_out(db, out) if f.id == 0x120]
+        top = power if power is not None else 200.0  # the ramp's start, or ERG 200 W
+        ok = (rc == 0 and rows and max(r[tgt] for r in rows) <= top and rows[-1][tgt] == 200.0 and
+              max(r[tq] for r in rows) < top / 37.7 * 1.01 and
+              all(v["TargetPower"] <= top and v["MeasuredPower"] <= 4000.0 for v in st))
+        if want is not None:
+            ok = ok and ("rejected as implausible: " + want) in err and "1 rejected" in err
+            ok = ok and all(r[rev] == 0.0 for r in rows)
+        elif power is not None:
+            ok = ok and "implausible" not in err and abs(rows[-1][rev] - power) < 1e-9
+        else:
+            ok = ok and "implausible" not in err and all(r[rev] == 0.0 for r in rows)
+        S.check(ok, "CrankEvent, %s: %s; ERG target at most %.0f W, torque at most %.2f N*m"
+                % (what, ("rejected (%s)" % want) if want else
+                   ("measured %.1f W" % rows[-1][rev]) if power else "only re-bases",
+                   max(r[tgt] for r in rows) if rows else -1, max(r[tq] for r in rows) if rows else -1),
+                "exit %d, %s, last row %s" % (rc, err.strip(), rows[-1] if rows else None))
+
+
 def asan_same(data, out):
     if not os.path.exists(ASAN_TRAINER):
         S.check(False, "%s built" % ASAN_TRAINER)
@@ -312,6 +389,7 @@ def main():
         data, out = replay(db, tmp)
         failsafe(db, data)
         stop_restart(db, tmp)
+        crank_events(db, tmp)
         asan_same(data, out)
         pedalsim_options(tmp)
     return S.summary()

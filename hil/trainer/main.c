@@ -361,6 +361,13 @@ static void report(const ps_tctl *t, const meas *m, const opts *o)
             (unsigned long long)t->status_sent, (unsigned long long)t->failsafes,
             (unsigned long long)t->sim_stops,
             t->failsafe ? " (in fail-safe)" : "", mode[t->cmd.mode >= 0 && t->cmd.mode < 5 ? t->cmd.mode : 0]);
+    if (t->ev_too_fast + t->ev_too_strong > 0) {
+        fprintf(stderr,
+                "ps-trainer: rejected as implausible: %llu CrankEvent (revolution faster than "
+                "%.0f rpm), %llu CrankEvent (revolution above %.0f W)\n",
+                (unsigned long long)t->ev_too_fast, PS_TCTL_MAX_CADENCE_RPM,
+                (unsigned long long)t->ev_too_strong, PS_ERG_MAX_W);
+    }
     if (o->have_bench && m->n_first > 0) {
         fprintf(stderr,
                 "ps-trainer: torque steps %llu: first effect in Flywheel.BrakeTorqueActual "

@@ -69,23 +69,36 @@ static uint32_t raw(double phys, double scale)
 }
 
 /* CrankEvent: per-revolution power from the accumulator differences. The
- * first frame is the starting point; when it still carries the zeros of "no
- * event yet", the first event (which closes the partial first revolution)
- * only re-bases. */
+ * first frame is the starting point; when it carries the zeros of "no event
+ * yet" (a sender that starts or restarts), the next event (which closes the
+ * partial first revolution) only re-bases. An implausible difference is a
+ * counted rejection (tctl.h "Measurements"); the frame still re-bases. */
 static void crank_event(ps_tctl *t, const ps_can_crank_event_phys *ev)
 {
     const uint32_t revs = raw(ev->crank_revolutions, 1.0);
     const uint32_t tm = raw(ev->last_crank_event_time, 1024.0);
     const uint32_t tq = raw(ev->accum_torque, 32.0);
-    if (t->have_event == 0) {
-        t->have_event = (revs == 0 && tm == 0 && tq == 0) ? 1 : 2;
+    if (revs == 0 && tm == 0 && tq == 0) {
+        t->have_event = 1;
+    } else if (t->have_event == 0) {
+        t->have_event = 2;
     } else if (revs != t->ev_revs) {
+        const uint32_t dn = (revs - t->ev_revs) & 0xFFFFu;
         const uint32_t dt = (tm - t->ev_time) & 0xFFFFu;
         const uint32_t dq = (tq - t->ev_torque) & 0xFFFFu;
-        if (t->have_event == 2 && dt > 0) {
-            t->rev_time_s = (double)dt / 1024.0;
-            t->rev_power_W = 2.0 * M_PI * ((double)dq / 32.0) / t->rev_time_s;
-            t->rev_new = 1;
+        if (t->have_event == 2) {
+            const double dt_s = (double)dt / 1024.0;
+            if (dt == 0 || 60.0 * (double)dn > PS_TCTL_MAX_CADENCE_RPM * dt_s) {
+                t->ev_too_fast++;
+                t->rejected++;
+            } else if (2.0 * M_PI * ((double)dq / 32.0) > PS_ERG_MAX_W * dt_s) {
+                t->ev_too_strong++;
+                t->rejected++;
+            } else {
+                t->rev_time_s = dt_s;
+                t->rev_power_W = 2.0 * M_PI * ((double)dq / 32.0) / dt_s;
+                t->rev_new = 1;
+            }
         }
         t->have_event = 2;
     }

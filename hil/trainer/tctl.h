@@ -29,7 +29,16 @@
  *   torque limit (Flywheel), per-revolution crank power from the CrankEvent
  *   accumulators: P = 2 pi dAccumTorque / dLastCrankEventTime over the
  *   revolutions completed since the previous control step (roll-over of
- *   each counter handled modulo its range).
+ *   each counter handled modulo its range). A CrankEvent that carries the
+ *   zeros of "no event yet" (a sender that starts or restarts) is only a
+ *   new starting point. An implausible difference is a counted rejection
+ *   (rejected, and ev_too_fast / ev_too_strong), the event becoming the
+ *   new starting point and the last good measurement staying in use:
+ *   revolutions faster than PS_TCTL_MAX_CADENCE_RPM (dRevolutions * 60 s
+ *   over dLastCrankEventTime, a zero time included), or a mean power above
+ *   PS_ERG_MAX_W (no rider holds 4 kW over a revolution; a revolution with
+ *   a negative mean torque, which AccumTorque wraps to nearly 2048 N*m,
+ *   reads as such too).
  *
  * Time
  *   Control time is bus time: each accepted CrankMotion frame advances it by
@@ -71,6 +80,9 @@
 
 #define PS_TCTL_MAX_OUT 2     /* frames one call can produce            */
 #define PS_TCTL_CYCLE_US 10000u /* CrankMotion / BrakeCommand cycle       */
+/* Plausibility of a CrankEvent difference: the highest cadence of a
+ * revolution (TrainerStatus.MeasuredCadence's range, the ERG guard's). */
+#define PS_TCTL_MAX_CADENCE_RPM 250.0
 
 typedef struct {
     uint32_t base_id;           /* identifier base (0x100)                     */
@@ -114,6 +126,8 @@ typedef struct {
     uint8_t alive_brake, alive_status;
     /* counters */
     uint64_t frames_in, rejected, brake_sent, status_sent, app_frames;
+    uint64_t ev_too_fast;       /* CrankEvents rejected: above PS_TCTL_MAX_CADENCE_RPM */
+    uint64_t ev_too_strong;     /* ... a revolution above PS_ERG_MAX_W          */
     uint64_t failsafes;         /* FAILSAFE entries on stale CrankMotion        */
     uint64_t sim_stops;         /* ... on a Status STOPPED / FAULT              */
 } ps_tctl;
