@@ -21,6 +21,8 @@
     revolution faster than 250 rpm or above 4000 W is a counted rejection
     that the statistics name, never the ERG ramp's seed; a plausible one is
     measured; the zeros of a restarted sender only re-base;
+  - AppUser: a rider of 0 kg (or masses outside --rider-mass / --bike-mass's
+    ranges) is a counted rejection that changes nothing;
   - the ASan + UBSan build gives the same output bytes;
   - pedalsim run: bad --scenario / --table / --lockstep usage, scenario end.
 Run with /usr/bin/python3 (Debian's: canmatrix).
@@ -336,6 +338,36 @@ def crank_events(db, tmp):
                 "exit %d, %s, last row %s" % (rc, err.strip(), rows[-1] if rows else None))
 
 
+def app_user(db, tmp):
+    """AppUser sets rider + bike; a rider of 0 kg (or a mass out of range) is a counted
+    rejection that changes nothing, never a partial total. Seen in SIM at 5 %: the torque
+    depends on the mass."""
+    def csv_of(extra_args, user):
+        csv = os.path.join(tmp, "user.csv")
+        frames = riding(0, 2)
+        if user is not None:
+            frames.insert(0, (0, "AppUser", {"RiderMass": user[0], "BikeMass": user[1]}))
+        rc, _, err = run([TRAINER, "--stdio", "--mode", "sim", "--grade", "5", "--log", csv]
+                         + extra_args, stdin=crafted(db, frames))
+        with open(csv, "rb") as fh:
+            return rc, fh.read(), err
+    _, ref, _ = csv_of([], None)                                   # 75 + 10 kg
+    _, ref75, _ = csv_of(["--rider-mass", "75", "--bike-mass", "0"], None)
+    _, ref60, _ = csv_of(["--rider-mass", "50", "--bike-mass", "10"], None)
+    S.check(ref != ref75 and ref != ref60, "SIM 5 %: the torque depends on the road mass")
+    for user, want, same, what in [
+            ((0.0, 10.0), True, ref, "rider 0 kg, bike 10 kg: refused (not a 10-kg total)"),
+            ((0.0, 0.0), True, ref, "rider and bike 0 kg: refused"),
+            ((0.5, 10.0), True, ref, "rider 0.5 kg: refused"),
+            ((600.0, 10.0), True, ref, "rider 600 kg: refused (--rider-mass's 1..500 kg)"),
+            ((75.0, 0.0), False, ref75, "rider 75 kg, no bike mass: 75 kg, as --bike-mass 0"),
+            ((50.0, 10.0), False, ref60, "rider 50 kg, bike 10 kg: 60 kg")]:
+        rc, got, err = csv_of([], user)
+        counted = "1 rejected, 1 App frames" in err and "1 AppUser (rider not 1..500 kg" in err
+        S.check(rc == 0 and got == same and (counted if want else "rejected as implausible" not in err),
+                "AppUser %s" % what, "exit %d, %s" % (rc, err.strip()))
+
+
 def asan_same(data, out):
     if not os.path.exists(ASAN_TRAINER):
         S.check(False, "%s built" % ASAN_TRAINER)
@@ -390,6 +422,7 @@ def main():
         failsafe(db, data)
         stop_restart(db, tmp)
         crank_events(db, tmp)
+        app_user(db, tmp)
         asan_same(data, out)
         pedalsim_options(tmp)
     return S.summary()

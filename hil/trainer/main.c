@@ -59,8 +59,10 @@ static void usage(FILE *f)
             "  --crr C                SIM rolling resistance, 0..0.1 (default 0.004)\n"
             "  --cdarho K             SIM Cd*A*rho, 0..10 kg/m (default 0.51)\n"
             "  --wind V               SIM head wind, -50..50 m/s (default 0)\n"
-            "  --rider-mass KG        SIM rider mass (default 75)\n"
-            "  --bike-mass KG         SIM bike mass (default 10)\n"
+            "  --rider-mass KG        SIM rider mass, 1..500 kg (default 75)\n"
+            "  --bike-mass KG         SIM bike mass, 0..100 kg (default 10); an AppUser\n"
+            "                         frame sets both, and is refused (counted) when\n"
+            "                         either is outside these ranges (a rider of 0 kg)\n"
             "  --resistance PCT       RESISTANCE level, 0..100 %% (default 0)\n"
             "  --torque NM            TORQUE mode flywheel torque, 0..655 N*m (default 0)\n"
             "  --guard RPM            ERG low-cadence guard, 0..250 rpm (default 60)\n"
@@ -202,9 +204,9 @@ static int parse(int argc, char **argv, opts *o)
         } else if (strcmp(a, "--wind") == 0) {
             rc = num(a, v, -50.0, 50.0, &o->cfg.cmd.road.wind_m_s);
         } else if (strcmp(a, "--rider-mass") == 0) {
-            rc = num(a, v, 1.0, 500.0, &o->rider_kg);
+            rc = num(a, v, PS_TCTL_RIDER_MIN_KG, PS_TCTL_RIDER_MAX_KG, &o->rider_kg);
         } else if (strcmp(a, "--bike-mass") == 0) {
-            rc = num(a, v, 0.0, 100.0, &o->bike_kg);
+            rc = num(a, v, 0.0, PS_TCTL_BIKE_MAX_KG, &o->bike_kg);
         } else if (strcmp(a, "--resistance") == 0) {
             rc = num(a, v, 0.0, 100.0, &o->cfg.cmd.resistance_pct);
         } else if (strcmp(a, "--torque") == 0) {
@@ -361,12 +363,15 @@ static void report(const ps_tctl *t, const meas *m, const opts *o)
             (unsigned long long)t->status_sent, (unsigned long long)t->failsafes,
             (unsigned long long)t->sim_stops,
             t->failsafe ? " (in fail-safe)" : "", mode[t->cmd.mode >= 0 && t->cmd.mode < 5 ? t->cmd.mode : 0]);
-    if (t->ev_too_fast + t->ev_too_strong > 0) {
+    if (t->ev_too_fast + t->ev_too_strong + t->user_rejected > 0) {
         fprintf(stderr,
                 "ps-trainer: rejected as implausible: %llu CrankEvent (revolution faster than "
-                "%.0f rpm), %llu CrankEvent (revolution above %.0f W)\n",
+                "%.0f rpm), %llu CrankEvent (revolution above %.0f W), %llu AppUser (rider "
+                "not %.0f..%.0f kg or bike not 0..%.0f kg)\n",
                 (unsigned long long)t->ev_too_fast, PS_TCTL_MAX_CADENCE_RPM,
-                (unsigned long long)t->ev_too_strong, PS_ERG_MAX_W);
+                (unsigned long long)t->ev_too_strong, PS_ERG_MAX_W,
+                (unsigned long long)t->user_rejected, PS_TCTL_RIDER_MIN_KG,
+                PS_TCTL_RIDER_MAX_KG, PS_TCTL_BIKE_MAX_KG);
     }
     if (o->have_bench && m->n_first > 0) {
         fprintf(stderr,

@@ -124,10 +124,14 @@ static void app_frame(ps_tctl *t, size_t msg, const ps_can_db_phys *ph)
         c.mode = PS_BRAKE_RESISTANCE;
         c.resistance_pct = ph->app_resistance.resistance_level;
     } else if (msg == PS_CAN_MSG_APP_USER) {
-        const double m = ph->app_user.rider_mass + ph->app_user.bike_mass;
-        if (m > 0.0) {
-            c.road.mass_kg = m;
+        const double rider = ph->app_user.rider_mass, bike = ph->app_user.bike_mass;
+        if (!(rider >= PS_TCTL_RIDER_MIN_KG && rider <= PS_TCTL_RIDER_MAX_KG && bike >= 0.0 &&
+              bike <= PS_TCTL_BIKE_MAX_KG)) {
+            t->user_rejected++; /* tctl.h: never a partial total */
+            t->rejected++;
+            return;
         }
+        c.road.mass_kg = rider + bike;
     }
     if (ps_road_check(&c.road) == PS_OK) { /* e.g. a grade beyond +-100 % is refused */
         t->cmd = c;

@@ -23,6 +23,10 @@
  *   SIM         grade 0.01 %, Crr, Cd*A*rho, wind, user masses: the road
  *               physics of pedalsim/trainer.h with inertia emulation;
  *   RESISTANCE  fixed level, % of trainer_brake_max_Nm;
+ *   AppUser     road mass = RiderMass + BikeMass, both within the
+ *               PS_TCTL_*_KG ranges below; otherwise the frame is a counted
+ *               rejection (rejected, user_rejected) and changes nothing
+ *               (never a partial total);
  *   TORQUE      a fixed flywheel torque (a test mode);
  *   OFF         0.
  *   Measurements: cadence (CrankMotion), flywheel speed and the plant's
@@ -83,6 +87,12 @@
 /* Plausibility of a CrankEvent difference: the highest cadence of a
  * revolution (TrainerStatus.MeasuredCadence's range, the ERG guard's). */
 #define PS_TCTL_MAX_CADENCE_RPM 250.0
+/* Masses accepted from AppUser and the command line, kg: a rider of
+ * 1..500 kg (0, FE-C's "not set" in practice, is refused), a bike of
+ * 0..100 kg (0: no bike mass, e.g. an ergometer). */
+#define PS_TCTL_RIDER_MIN_KG 1.0
+#define PS_TCTL_RIDER_MAX_KG 500.0
+#define PS_TCTL_BIKE_MAX_KG 100.0
 
 typedef struct {
     uint32_t base_id;           /* identifier base (0x100)                     */
@@ -128,6 +138,7 @@ typedef struct {
     uint64_t frames_in, rejected, brake_sent, status_sent, app_frames;
     uint64_t ev_too_fast;       /* CrankEvents rejected: above PS_TCTL_MAX_CADENCE_RPM */
     uint64_t ev_too_strong;     /* ... a revolution above PS_ERG_MAX_W          */
+    uint64_t user_rejected;     /* AppUser frames with masses out of range      */
     uint64_t failsafes;         /* FAILSAFE entries on stale CrankMotion        */
     uint64_t sim_stops;         /* ... on a Status STOPPED / FAULT              */
 } ps_tctl;
