@@ -23,6 +23,7 @@
     measured; the zeros of a restarted sender only re-base;
   - AppUser: a rider of 0 kg (or masses outside --rider-mass / --bike-mass's
     ranges) is a counted rejection that changes nothing;
+  - standard output that cannot be written (/dev/full): exit 1, the reason;
   - the ASan + UBSan build gives the same output bytes;
   - pedalsim run: bad --scenario / --table / --lockstep usage, scenario end.
 Run with /usr/bin/python3 (Debian's: canmatrix).
@@ -66,6 +67,9 @@ def usage_errors():
         (["--stdio", "--iface", "can 0"], "--iface 'can 0': expected 1..15 characters without spaces"),
         (["--stdio", "--iface", ""], "--iface '': expected 1..15 characters"),
         (["--stdio", "--iface", "x" * 16], "expected 1..15 characters"),
+        (["--stdio", "--ready", "r"], "--ready 'r': only with --can (a replay opens no bus)"),
+        (["--stdio", "--duration", "1"], "--duration '1': only with --can"),
+        (["--can", "socketcan:vcan0", "--iface", "can0"], "--iface 'can0': only with --stdio"),
     ]
     for args, want in cases:
         rc, _, err = run([TRAINER] + args)
@@ -105,6 +109,19 @@ def malformed_lines():
                 "malformed input -> exit 2: %s" % err.strip(), "exit %d, %r" % (rc, err))
     rc, out, err = run([TRAINER, "--stdio", "--quiet"], stdin=good + b"(2.5) can0 1FFFFFFF#\n\n")
     S.check(rc == 0 and out == b"", "29-bit frames and blank lines are accepted and ignored")
+
+
+def write_errors(data):
+    """Standard output that cannot be written: exit 1 and the reason, for a short output
+    (the final flush fails) and a long one (a write fails)."""
+    for what, text in (("60 lines", b"".join(data.splitlines(keepends=True)[:60])), ("the whole log", data)):
+        with open("/dev/full", "wb") as full:
+            p = subprocess.run([TRAINER, "--stdio", "--quiet"], input=text, stdout=full,
+                               stderr=subprocess.PIPE, timeout=60, cwd=REPO)
+        err = p.stderr.decode(errors="replace")
+        S.check(p.returncode == 1 and "ps-trainer: writing standard output: No space left on device"
+                in err, "stdout on /dev/full (%s) -> exit 1: %s" % (what, err.strip()),
+                "exit %d, %r" % (p.returncode, err))
 
 
 def decode_out(db, data):
@@ -420,6 +437,7 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         data, out = replay(db, tmp)
         failsafe(db, data)
+        write_errors(data)
         stop_restart(db, tmp)
         crank_events(db, tmp)
         app_user(db, tmp)

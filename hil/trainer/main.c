@@ -11,7 +11,9 @@
  * On a bus the fail-safe clock is CLOCK_MONOTONIC; with --stdio it is the
  * input lines' timestamps (a gap in a log is silence). SIGINT / SIGTERM stop
  * cleanly with the statistics on stderr (exit 0). Exit 1: the bus cannot be
- * opened; 2: bad usage or a malformed input line (its line number named).
+ * opened, or standard output / the --log file cannot be written (what and
+ * why on stderr); 2: bad usage or a malformed input line (its line number
+ * named).
  * `ps-trainer --help` lists the options.
  */
 #include <errno.h>
@@ -51,7 +53,7 @@ static void usage(FILE *f)
             "  --can socketcan:IFACE  the bus\n"
             "  --stdio                candump -L lines on stdin, frames on stdout\n"
             "  --iface NAME           interface written on --stdio output (default: the\n"
-            "                         input line's)\n"
+            "                         input line's; --stdio only)\n"
             "  --can-base ID          identifier base (default 0x100)\n"
             "  --mode M               erg, sim, resistance, torque or off (default erg)\n"
             "  --power W              ERG target, 0..4000 W (default 200)\n"
@@ -72,8 +74,9 @@ static void usage(FILE *f)
             "  --sim-timeout MS       fail-safe after MS ms without CrankMotion, 1..600000\n"
             "                         (default 100)\n"
             "  --log FILE             CSV, one row per control step\n"
-            "  --ready FILE           create FILE once the bus is open\n"
-            "  --duration S           stop after S s of wall time (bus mode)\n"
+            "  --ready FILE           create FILE once the bus is open (--can only)\n"
+            "  --duration S           stop after S s of wall time (--can only; a replay\n"
+            "                         ends with its input)\n"
             "  --bench-torque L:H:S   TORQUE alternating L and H N*m every S s of bus time;\n"
             "                         reports the latency from each change to its effect\n"
             "                         in the streamed Flywheel.BrakeTorqueActual\n"
@@ -138,7 +141,8 @@ static int parse_bench(const char *v, opts *o)
 static int parse(int argc, char **argv, opts *o)
 {
     static const char *const modes[] = {"off", "torque", "erg", "sim", "resistance"};
-    int i;
+    const char *duration_arg = "";
+    int i, have_duration = 0;
     memset(o, 0, sizeof *o);
     ps_tctl_config_default(&o->cfg);
     o->rider_kg = o->cfg.tp.trainer_rider_mass_kg;
@@ -224,6 +228,8 @@ static int parse(int argc, char **argv, opts *o)
             rc = num(a, v, 1.0, 600000.0, &o->cfg.sim_timeout_ms);
         } else if (strcmp(a, "--duration") == 0) {
             rc = num(a, v, 0.0, 1e7, &o->duration_s);
+            have_duration = 1;
+            duration_arg = v;
         } else if (strcmp(a, "--bench-torque") == 0) {
             rc = parse_bench(v, o);
         } else if (strcmp(a, "--param") == 0) {
@@ -257,6 +263,15 @@ static int parse(int argc, char **argv, opts *o)
     }
     if (o->can_spec != NULL && strncmp(o->can_spec, "socketcan:", 10) != 0) {
         return bad("--can", o->can_spec, "expected socketcan:IFACE");
+    }
+    if (o->stdio && o->ready_path != NULL) {
+        return bad("--ready", o->ready_path, "only with --can (a replay opens no bus)");
+    }
+    if (o->stdio && have_duration) {
+        return bad("--duration", duration_arg, "only with --can (a replay ends with its input)");
+    }
+    if (!o->stdio && o->iface != NULL) {
+        return bad("--iface", o->iface, "only with --stdio (the bus names its interface)");
     }
     o->cfg.cmd.road.mass_kg = o->rider_kg + o->bike_kg;
     return 0;
@@ -498,7 +513,11 @@ static int emit_stdio(void *ctx, const ps_can_frame *f)
     const stdio_ctx *c = (const stdio_ctx *)ctx;
     char buf[96];
     size_t n = ps_candump_format(buf, sizeof buf, c->t_us, c->iface, f);
-    return fwrite(buf, 1, n, stdout) == n ? 0 : -1;
+    if (fwrite(buf, 1, n, stdout) != n) {
+        fprintf(stderr, "ps-trainer: writing standard output: %s\n", strerror(errno));
+        return -1;
+    }
+    return 0;
 }
 
 /* The fail-safe clock of a replay: every 10 ms of log time from the
@@ -557,16 +576,16 @@ static int run_stdio(ps_tctl *t, meas *m, const opts *o)
             return 2;
         }
         c.iface = o->iface != NULL ? o->iface : iface;
-        if (replay_clock(t, &clock_us, t_us, &c) != 0) {
-            fprintf(stderr, "ps-trainer: stdout: %s\n", strerror(errno));
-            return 1;
-        }
-        if (feed(t, m, o, &f, (int64_t)t_us * 1000, (double)t_us * 1e-6, emit_stdio, &c) != 0) {
-            fprintf(stderr, "ps-trainer: stdout: %s\n", strerror(errno));
-            return 1;
+        if (replay_clock(t, &clock_us, t_us, &c) != 0 ||
+            feed(t, m, o, &f, (int64_t)t_us * 1000, (double)t_us * 1e-6, emit_stdio, &c) != 0) {
+            return 1; /* emit_stdio said why */
         }
     }
-    return fflush(stdout) == 0 ? 0 : 1;
+    if (fflush(stdout) != 0) {
+        fprintf(stderr, "ps-trainer: writing standard output: %s\n", strerror(errno));
+        return 1;
+    }
+    return 0;
 }
 
 int main(int argc, char **argv)
