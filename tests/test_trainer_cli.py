@@ -12,6 +12,8 @@
   - the fail-safe: a 1-s gap cut into the log -> TrainerStatus FailSafe = 1
     and BrakeCommand 0 N*m 100 ms after the last CrankMotion, repeated every
     100 ms, control resumes after the gap;
+  - a log that starts at 0.000000 s fails safe on the same schedule as one
+    starting at 1 us;
   - the simulator's Status: STOP (scenario) -> FailSafe = 1, SimStale = 0 and
     BrakeCommand 0 N*m in answer to the first Status STOPPED, only the
     100-ms keep-alive while stopped although CrankMotion goes on, control
@@ -385,6 +387,27 @@ def app_user(db, tmp):
                 "AppUser %s" % what, "exit %d, %s" % (rc, err.strip()))
 
 
+def shifted(db, frames, t0):
+    return [(t + t0, name, vals) for t, name, vals in frames]
+
+
+def replay_start(db):
+    """A log starting at 0.000000 s has the same fail-safe schedule as one starting at
+    1 us: one CrankMotion, silence, one frame 2 s later."""
+    frames = [(0, "CrankMotion", MOTION), (2_000_000, "Flywheel", FLY)]
+    sched = []
+    for t0 in (0, 1):
+        rc, out, err = run([TRAINER, "--stdio", "--quiet"], stdin=crafted(db, shifted(db, frames, t0)))
+        sched.append([(f.t_us - t0, f.id, f.data) for f in decode_out(db, out)])
+    last = max(t for t, name, _ in frames if name == "CrankMotion")
+    fs = [t for t, i, d in sched[0] if i == 0x120 and pslog.decode(db, pslog.Frame(t, "", i, d, 0))["FailSafe"]]
+    S.check(sched[0] == sched[1] and fs and fs[0] - last <= 110_000 and len(fs) == 20,
+            "a log starting at 0 s: the same %d output frames as from 1 us, fail-safe %.0f ms "
+            "after the last CrankMotion, %d keep-alives in 2 s" %
+            (len(sched[0]), (fs[0] - last) / 1e3 if fs else -1, len(fs)),
+            "first fail-safe frames at %s us" % fs[:3])
+
+
 def asan_same(data, out):
     if not os.path.exists(ASAN_TRAINER):
         S.check(False, "%s built" % ASAN_TRAINER)
@@ -439,6 +462,7 @@ def main():
         failsafe(db, data)
         write_errors(data)
         stop_restart(db, tmp)
+        replay_start(db)
         crank_events(db, tmp)
         app_user(db, tmp)
         asan_same(data, out)

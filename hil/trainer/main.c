@@ -504,8 +504,10 @@ static int run_bus(ps_tctl *t, meas *m, const opts *o)
 /* ---- stdin / stdout ------------------------------------------------------------------ */
 
 typedef struct {
-    uint64_t t_us;
+    uint64_t t_us;              /* timestamp of the frames written now           */
     const char *iface;
+    int started;                /* a line has set the replay's clock             */
+    uint64_t clock_us;          /* the replay's fail-safe clock (log time)       */
 } stdio_ctx;
 
 static int emit_stdio(void *ctx, const ps_can_frame *f)
@@ -523,13 +525,15 @@ static int emit_stdio(void *ctx, const ps_can_frame *f)
 /* The fail-safe clock of a replay: every 10 ms of log time from the
  * previous line up to t_us (so a gap in the log fails safe at the time a
  * bus would have), then at t_us. At most 100000 ticks per gap. */
-static int replay_clock(ps_tctl *t, uint64_t *clock_us, uint64_t t_us, stdio_ctx *c)
+static int replay_clock(ps_tctl *t, uint64_t t_us, stdio_ctx *c)
 {
+    uint64_t *clock_us = &c->clock_us;
     ps_can_frame out[PS_TCTL_MAX_OUT];
     size_t n = 0, i;
     int k = 0;
-    if (*clock_us == 0 || t_us < *clock_us) {
-        *clock_us = t_us;
+    if (!c->started || t_us < *clock_us) {
+        *clock_us = t_us; /* the first line starts the clock, whatever its time (0 too) */
+        c->started = 1;
     }
     while (*clock_us + 10000u < t_us && k++ < 100000) {
         *clock_us += 10000u;
@@ -556,8 +560,8 @@ static int run_stdio(ps_tctl *t, meas *m, const opts *o)
 {
     char line[512], iface[16];
     unsigned long lineno = 0;
-    uint64_t clock_us = 0;
     stdio_ctx c;
+    memset(&c, 0, sizeof c);
     while (stop_signal == 0 && fgets(line, sizeof line, stdin) != NULL) {
         ps_can_frame f;
         const char *why = "";
@@ -576,7 +580,7 @@ static int run_stdio(ps_tctl *t, meas *m, const opts *o)
             return 2;
         }
         c.iface = o->iface != NULL ? o->iface : iface;
-        if (replay_clock(t, &clock_us, t_us, &c) != 0 ||
+        if (replay_clock(t, t_us, &c) != 0 ||
             feed(t, m, o, &f, (int64_t)t_us * 1000, (double)t_us * 1e-6, emit_stdio, &c) != 0) {
             return 1; /* emit_stdio said why */
         }
