@@ -3,7 +3,8 @@
 
   - usage errors: exit 2 and a message naming the option;
   - --can socketcan:vcan0 on a kernel without CAN: exit 1, clear message;
-  - --stdio with malformed candump lines: exit 2, the line number and why;
+  - --stdio with malformed candump lines: exit 2, the line number and why
+    (a timestamp earlier than the previous line's too);
   - an open-loop replay of a simulator log (pedalsim run --fast, log:): one
     BrakeCommand per CrankMotion, a TrainerStatus every 10th, valid CRC and
     alive counters (decoded independently with python3-canmatrix), ERG from
@@ -111,6 +112,10 @@ def malformed_lines():
                 "malformed input -> exit 2: %s" % err.strip(), "exit %d, %r" % (rc, err))
     rc, out, err = run([TRAINER, "--stdio", "--quiet"], stdin=good + b"(2.5) can0 1FFFFFFF#\n\n")
     S.check(rc == 0 and out == b"", "29-bit frames and blank lines are accepted and ignored")
+    back = good + b"(1.000000) can0 110#00\n(0.999999) can0 110#00\n"
+    rc, out, err = run([TRAINER, "--stdio", "--quiet"], stdin=back)
+    S.check(rc == 2 and "-:3: timestamp 0.999999 s is earlier than the previous line's 1.000000 s"
+            in err, "a timestamp that goes back -> exit 2: %s" % err.strip(), "exit %d, %r" % (rc, err))
 
 
 def write_errors(data):

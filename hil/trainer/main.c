@@ -51,7 +51,10 @@ static void usage(FILE *f)
             "AppResistance RESISTANCE, AppUser sets the masses).\n"
             "\n"
             "  --can socketcan:IFACE  the bus\n"
-            "  --stdio                candump -L lines on stdin, frames on stdout\n"
+            "  --stdio                candump -L lines on stdin, frames on stdout; the\n"
+            "                         lines' timestamps are the fail-safe clock: each\n"
+            "                         line's may equal the previous one's, never be\n"
+            "                         earlier (exit 2 naming the line)\n"
             "  --iface NAME           interface written on --stdio output (default: the\n"
             "                         input line's; --stdio only)\n"
             "  --can-base ID          identifier base (default 0x100)\n"
@@ -524,14 +527,15 @@ static int emit_stdio(void *ctx, const ps_can_frame *f)
 
 /* The fail-safe clock of a replay: every 10 ms of log time from the
  * previous line up to t_us (so a gap in the log fails safe at the time a
- * bus would have), then at t_us. At most 100000 ticks per gap. */
+ * bus would have), then at t_us (never earlier than the previous line's:
+ * run_stdio refuses a line that goes back). At most 100000 ticks per gap. */
 static int replay_clock(ps_tctl *t, uint64_t t_us, stdio_ctx *c)
 {
     uint64_t *clock_us = &c->clock_us;
     ps_can_frame out[PS_TCTL_MAX_OUT];
     size_t n = 0, i;
     int k = 0;
-    if (!c->started || t_us < *clock_us) {
+    if (!c->started) {
         *clock_us = t_us; /* the first line starts the clock, whatever its time (0 too) */
         c->started = 1;
     }
@@ -577,6 +581,16 @@ static int run_stdio(ps_tctl *t, meas *m, const opts *o)
         }
         if (ps_candump_parse(line, &t_us, iface, sizeof iface, &f, &why) != PS_OK) {
             fprintf(stderr, "ps-trainer: -:%lu: not a candump -L line: %s\n", lineno, why);
+            return 2;
+        }
+        if (c.started && t_us < c.clock_us) {
+            fprintf(stderr,
+                    "ps-trainer: -:%lu: timestamp %llu.%06llu s is earlier than the previous "
+                    "line's %llu.%06llu s (a replay needs its lines in time order)\n",
+                    lineno, (unsigned long long)(t_us / 1000000u),
+                    (unsigned long long)(t_us % 1000000u),
+                    (unsigned long long)(c.clock_us / 1000000u),
+                    (unsigned long long)(c.clock_us % 1000000u));
             return 2;
         }
         c.iface = o->iface != NULL ? o->iface : iface;
