@@ -27,6 +27,7 @@
   - AppUser: a rider of 0 kg (or masses outside --rider-mass / --bike-mass's
     ranges) is a counted rejection that changes nothing;
   - standard output that cannot be written (/dev/full): exit 1, the reason;
+  - timestamps beyond 9e9 s: exit 2 and why, no undefined behaviour (ASan + UBSan);
   - the ASan + UBSan build gives the same output bytes;
   - pedalsim run: bad --scenario / --table / --lockstep usage, scenario end.
 Run with /usr/bin/python3 (Debian's: canmatrix).
@@ -413,6 +414,29 @@ def replay_start(db):
             "first fail-safe frames at %s us" % fs[:3])
 
 
+def large_timestamps(db):
+    """Seconds beyond PS_CANDUMP_MAX_S (9e9, where t_us * 1000 would overflow int64) are a
+    clear error in the ASan + UBSan build; up to 9e9 s itself a log replays, fail-safe included."""
+    env = dict(os.environ, UBSAN_OPTIONS="print_stacktrace=1")
+    cases = [
+        (9_300_000_000, 2, "-:1: not a candump -L line: timestamp: more than 9000000000 seconds"),
+        (99_999_999_999_999, 2, "-:1: not a candump -L line: timestamp: more than 9000000000 seconds"),
+        (8_999_999_999, 0, "1 fail-safes"),  # its last line at 9000000000.000000
+    ]
+    for sec, want_rc, want in cases:
+        log = crafted(db, shifted(db, [(0, "CrankMotion", MOTION), (1_000_000, "Flywheel", FLY)],
+                                  sec * 1_000_000))
+        p = subprocess.run([ASAN_TRAINER, "--stdio"], input=log, capture_output=True, timeout=60,
+                           env=env, cwd=REPO)
+        err = p.stderr.decode(errors="replace")
+        S.check(p.returncode == want_rc and want in err and "runtime error" not in err,
+                "timestamp %d s (ASan + UBSan build) -> exit %d: %s" % (sec, want_rc, err.strip()[:160]),
+                "exit %d, %r" % (p.returncode, err[-600:]))
+    padded = b"(0000000001.000000) can0 110#0000000000000000\n"
+    rc, _, err = run([TRAINER, "--stdio", "--quiet"], stdin=padded)
+    S.check(rc == 0, "a zero-padded timestamp (0000000001.000000) is accepted", err)
+
+
 def asan_same(data, out):
     if not os.path.exists(ASAN_TRAINER):
         S.check(False, "%s built" % ASAN_TRAINER)
@@ -468,6 +492,7 @@ def main():
         write_errors(data)
         stop_restart(db, tmp)
         replay_start(db)
+        large_timestamps(db)
         crank_events(db, tmp)
         app_user(db, tmp)
         asan_same(data, out)

@@ -37,12 +37,18 @@ int ps_candump_parse(const char *line, uint64_t *t_us, char *iface, size_t cap,
     if (*p++ != '(') {
         return bad(why, "expected '(' and a timestamp");
     }
-    while (*p >= '0' && *p <= '9' && nd < 12) {
-        sec = sec * 10u + (uint64_t)(*p++ - '0');
+    while (*p >= '0' && *p <= '9') {
+        if (sec <= PS_CANDUMP_MAX_S) { /* beyond it, the value only grows: no wrap */
+            sec = sec * 10u + (uint64_t)(*p - '0');
+        }
+        p++;
         nd++;
     }
     if (nd == 0 || *p++ != '.') {
         return bad(why, "timestamp: expected SECONDS.FRACTION");
+    }
+    if (sec > PS_CANDUMP_MAX_S) {
+        return bad(why, "timestamp: more than 9000000000 seconds");
     }
     while (*p >= '0' && *p <= '9' && nf < 9) {
         frac = frac * 10u + (uint64_t)(*p++ - '0');

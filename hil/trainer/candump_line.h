@@ -4,7 +4,10 @@
  * pedalsim run's log: backend and of canplayer. For ps-trainer's --stdio
  * mode (hil/trainer).
  *
- * Accepted: a timestamp with 1..9 fraction digits, an interface name of
+ * Accepted: a timestamp of 0..PS_CANDUMP_MAX_S seconds (any number of
+ * digits, candump pads to 10; the consumer's clock is int64_t nanoseconds,
+ * which end at 9.22e9 s), with 1..9
+ * fraction digits (beyond 6 truncated to microseconds), an interface name of
  * 1..15 characters without spaces, a 3-digit (11-bit) or 8-digit (29-bit,
  * flagged PS_CAN_EFF_FLAG) hexadecimal identifier, '#', 0..8 data bytes as
  * pairs of hex digits; trailing white space. Remote ("#R") and CAN FD
@@ -17,6 +20,10 @@
 #include <stdint.h>
 
 #include "pedalsim/can.h"
+
+/* Largest seconds of a timestamp (the year 2255 as Unix time): t_us * 1000
+ * and the controller's fail-safe deadlines stay within int64_t. */
+#define PS_CANDUMP_MAX_S 9000000000ULL
 
 /* Parses line (NUL-terminated, newline allowed at the end). On success
  * returns PS_OK with *t_us, the interface (iface, cap bytes) and *f; else
