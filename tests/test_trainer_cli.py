@@ -15,6 +15,8 @@
     100 ms, control resumes after the gap;
   - a log that starts at 0.000000 s fails safe on the same schedule as one
     starting at 1 us;
+  - a 2000-s gap: every 100-ms keep-alive; beyond a day of gap the rest is
+    not written, and said (line number, statistics);
   - the simulator's Status: STOP (scenario) -> FailSafe = 1, SimStale = 0 and
     BrakeCommand 0 N*m in answer to the first Status STOPPED, only the
     100-ms keep-alive while stopped although CrankMotion goes on, control
@@ -437,6 +439,33 @@ def large_timestamps(db):
     S.check(rc == 0, "a zero-padded timestamp (0000000001.000000) is accepted", err)
 
 
+def long_gaps(db):
+    """A gap in the log gets every 100-ms fail-safe keep-alive of a bus (2000 s: no cap at
+    1000 s any more); beyond one day of gap the rest is not written, said on stderr with the
+    line number and in the statistics."""
+    frames = [(1_000_000, "CrankMotion", MOTION), (2_001_000_000, "Flywheel", FLY)]
+    rc, out, err = run([TRAINER, "--stdio"], stdin=crafted(db, frames))
+    ka = [f.t_us for f in decode_out(db, out) if f.id == 0x101][1:]  # after the first command
+    steps = [b - a for a, b in zip(ka, ka[1:])]
+    S.check(rc == 0 and len(ka) == 20000 and steps and max(steps) == 100_000 and
+            ka[-1] == 2_001_000_000 and "not written" not in err,
+            "a 2000-s gap: %d keep-alives %.0f..%.0f ms apart, up to the next line"
+            % (len(ka), min(steps) / 1e3 if steps else -1, max(steps) / 1e3 if steps else -1),
+            "exit %d, last %s, %s" % (rc, ka[-1:] if ka else None, err.strip()))
+    frames = [(1_000_000, "CrankMotion", MOTION), (1_000_000 + 2 * 86400_000_000, "Flywheel", FLY)]
+    rc, out, err = run([TRAINER, "--stdio"], stdin=crafted(db, frames))
+    lines = out.splitlines()
+    n_brake = sum(1 for ln in lines if b" 101#" in ln)
+    # the command at the CrankMotion, 863999 keep-alives from 1.1 s to 86400.9 s (the day
+    # ticked), one at the next line
+    S.check(rc == 0 and n_brake == 1 + 863999 + 1 and
+            "-:2: a gap of 172800.000000 s before this line: the fail-safe keep-alives after its "
+            "first 86400 s are not written" in err and
+            "keep-alives not written for 86400.000000 s of log time" in err,
+            "a 2-day gap: %d BrakeCommand (the first day's keep-alives, then the next line's), "
+            "the rest reported" % n_brake, "exit %d, %s" % (rc, err.strip()))
+
+
 def asan_same(data, out):
     if not os.path.exists(ASAN_TRAINER):
         S.check(False, "%s built" % ASAN_TRAINER)
@@ -493,6 +522,7 @@ def main():
         stop_restart(db, tmp)
         replay_start(db)
         large_timestamps(db)
+        long_gaps(db)
         crank_events(db, tmp)
         app_user(db, tmp)
         asan_same(data, out)

@@ -9,7 +9,8 @@
  *                                                replays; no bus needed)
  *
  * On a bus the fail-safe clock is CLOCK_MONOTONIC; with --stdio it is the
- * input lines' timestamps (a gap in a log is silence). SIGINT / SIGTERM stop
+ * input lines' timestamps (a gap in a log is silence: every keep-alive of
+ * the first REPLAY_MAX_GAP_US of it is written). SIGINT / SIGTERM stop
  * cleanly with the statistics on stderr (exit 0). Exit 1: the bus cannot be
  * opened, or standard output / the --log file cannot be written (what and
  * why on stderr); 2: bad usage or a malformed input line (its line number
@@ -54,7 +55,9 @@ static void usage(FILE *f)
             "  --stdio                candump -L lines on stdin, frames on stdout; the\n"
             "                         lines' timestamps are the fail-safe clock: each\n"
             "                         line's may equal the previous one's, never be\n"
-            "                         earlier (exit 2 naming the line)\n"
+            "                         earlier (exit 2 naming the line); a gap gets\n"
+            "                         every fail-safe keep-alive a bus would, for its\n"
+            "                         first day (the rest is reported on stderr)\n"
             "  --iface NAME           interface written on --stdio output (default: the\n"
             "                         input line's; --stdio only)\n"
             "  --can-base ID          identifier base (default 0x100)\n"
@@ -282,6 +285,12 @@ static int parse(int argc, char **argv, opts *o)
 
 /* ---- measurements: CSV log and the torque-step benchmark ----------------------- */
 
+/* The longest gap between two lines that a replay ticks through (1 day
+ * of log time: 8.64e6 polls, 864000 keep-alive pairs, about 70 MB of
+ * output); beyond it the keep-alives are not written, which is said on
+ * stderr with the line and in the statistics. */
+#define REPLAY_MAX_GAP_US 86400000000ULL
+
 typedef struct {
     FILE *log;
     int on;                       /* a change is being timed                   */
@@ -292,6 +301,7 @@ typedef struct {
     uint64_t n, n_first, n63;
     double first_sum, first_max, first_min, t63_sum, t63_max, t63_min;
     double first_bus_sum, t63_bus_sum;
+    uint64_t unticked_us;         /* replay: log time without keep-alive ticks */
 } meas;
 
 static void log_header(meas *m)
@@ -390,6 +400,12 @@ static void report(const ps_tctl *t, const meas *m, const opts *o)
                 (unsigned long long)t->ev_too_strong, PS_ERG_MAX_W,
                 (unsigned long long)t->user_rejected, PS_TCTL_RIDER_MIN_KG,
                 PS_TCTL_RIDER_MAX_KG, PS_TCTL_BIKE_MAX_KG);
+    }
+    if (m->unticked_us > 0) {
+        fprintf(stderr,
+                "ps-trainer: fail-safe keep-alives not written for %.6f s of log time (the part "
+                "of gaps beyond %.0f s)\n",
+                (double)m->unticked_us * 1e-6, (double)REPLAY_MAX_GAP_US * 1e-6);
     }
     if (o->have_bench && m->n_first > 0) {
         fprintf(stderr,
@@ -511,6 +527,8 @@ typedef struct {
     const char *iface;
     int started;                /* a line has set the replay's clock             */
     uint64_t clock_us;          /* the replay's fail-safe clock (log time)       */
+    unsigned long lineno;
+    meas *m;                    /* its unticked_us                                */
 } stdio_ctx;
 
 static int emit_stdio(void *ctx, const ps_can_frame *f)
@@ -526,20 +544,31 @@ static int emit_stdio(void *ctx, const ps_can_frame *f)
 }
 
 /* The fail-safe clock of a replay: every 10 ms of log time from the
- * previous line up to t_us (so a gap in the log fails safe at the time a
- * bus would have), then at t_us (never earlier than the previous line's:
- * run_stdio refuses a line that goes back). At most 100000 ticks per gap. */
+ * previous line up to t_us (so a gap in the log fails safe, and sends
+ * every keep-alive, at the times a bus would have), then at t_us (never
+ * earlier than the previous line's: run_stdio refuses a line that goes
+ * back). A gap beyond REPLAY_MAX_GAP_US is ticked through its first
+ * REPLAY_MAX_GAP_US only, and reported. */
 static int replay_clock(ps_tctl *t, uint64_t t_us, stdio_ctx *c)
 {
     uint64_t *clock_us = &c->clock_us;
     ps_can_frame out[PS_TCTL_MAX_OUT];
     size_t n = 0, i;
-    int k = 0;
+    uint64_t end;
     if (!c->started) {
         *clock_us = t_us; /* the first line starts the clock, whatever its time (0 too) */
         c->started = 1;
     }
-    while (*clock_us + 10000u < t_us && k++ < 100000) {
+    end = t_us;
+    if (t_us - *clock_us > REPLAY_MAX_GAP_US) {
+        end = *clock_us + REPLAY_MAX_GAP_US;
+        c->m->unticked_us += t_us - end;
+        fprintf(stderr,
+                "ps-trainer: -:%lu: a gap of %.6f s before this line: the fail-safe "
+                "keep-alives after its first %.0f s are not written\n",
+                c->lineno, (double)(t_us - *clock_us) * 1e-6, (double)REPLAY_MAX_GAP_US * 1e-6);
+    }
+    while (*clock_us + 10000u < end && stop_signal == 0) {
         *clock_us += 10000u;
         c->t_us = *clock_us;
         (void)ps_tctl_poll(t, (int64_t)*clock_us * 1000, out, &n);
@@ -566,6 +595,7 @@ static int run_stdio(ps_tctl *t, meas *m, const opts *o)
     unsigned long lineno = 0;
     stdio_ctx c;
     memset(&c, 0, sizeof c);
+    c.m = m;
     while (stop_signal == 0 && fgets(line, sizeof line, stdin) != NULL) {
         ps_can_frame f;
         const char *why = "";
@@ -594,6 +624,7 @@ static int run_stdio(ps_tctl *t, meas *m, const opts *o)
             return 2;
         }
         c.iface = o->iface != NULL ? o->iface : iface;
+        c.lineno = lineno;
         if (replay_clock(t, t_us, &c) != 0 ||
             feed(t, m, o, &f, (int64_t)t_us * 1000, (double)t_us * 1e-6, emit_stdio, &c) != 0) {
             return 1; /* emit_stdio said why */
