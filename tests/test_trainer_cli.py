@@ -3,7 +3,8 @@
 
   - usage errors: exit 2 and a message naming the option;
   - --can socketcan:vcan0 on a kernel without CAN: exit 1, clear message;
-  - --stdio with malformed candump lines: exit 2, the line number and why
+  - --stdio with malformed candump lines (a NUL byte, more than 510
+    characters included): exit 2, the line number and why
     (a timestamp earlier than the previous line's too);
   - an open-loop replay of a simulator log (pedalsim run --fast, log:): one
     BrakeCommand per CrankMotion, a TrainerStatus every 10th, valid CRC and
@@ -115,6 +116,16 @@ def malformed_lines():
                 "malformed input -> exit 2: %s" % err.strip(), "exit %d, %r" % (rc, err))
     rc, out, err = run([TRAINER, "--stdio", "--quiet"], stdin=good + b"(2.5) can0 1FFFFFFF#\n\n")
     S.check(rc == 0 and out == b"", "29-bit frames and blank lines are accepted and ignored")
+    nul = [(b"(1.000000) can0 111#00\0garbage", 2, 23, "a NUL on a last line without newline"),
+           (b"(1.000000) can0 1\x0011#00" + b" " * 20 + b"\n" + good, 2, 18, "a NUL mid-file")]
+    for text, line, col, what in nul:
+        rc, out, err = run([TRAINER, "--stdio", "--quiet"], stdin=good + text)
+        S.check(rc == 2 and "-:%d: unexpected character (NUL) at column %d" % (line, col) in err,
+                "%s -> exit 2: %s" % (what, err.strip()), "exit %d, %r" % (rc, err))
+    rc, _, err = run([TRAINER, "--stdio", "--quiet"], stdin=good + b"(1.000000) can0 110#00" +
+                     b" " * 488 + b"\n" + b"(1.000000) can0 110#00" + b" " * 489 + b"\n")
+    S.check(rc == 2 and "-:3: line longer than 510 characters" in err,
+            "a line of 510 characters is read, one of 511 -> exit 2: %s" % err.strip())
     back = good + b"(1.000000) can0 110#00\n(0.999999) can0 110#00\n"
     rc, out, err = run([TRAINER, "--stdio", "--quiet"], stdin=back)
     S.check(rc == 2 and "-:3: timestamp 0.999999 s is earlier than the previous line's 1.000000 s"

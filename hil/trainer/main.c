@@ -12,9 +12,10 @@
  * input lines' timestamps (a gap in a log is silence: every keep-alive of
  * the first REPLAY_MAX_GAP_US of it is written). SIGINT / SIGTERM stop
  * cleanly with the statistics on stderr (exit 0). Exit 1: the bus cannot be
- * opened, or standard output / the --log file cannot be written (what and
- * why on stderr); 2: bad usage or a malformed input line (its line number
- * named).
+ * opened, standard input cannot be read, or standard output / the --log
+ * file cannot be written (what and why on stderr); 2: bad usage or a
+ * malformed input line (its line number named: not a candump -L line, a
+ * NUL byte, more than 510 characters, a timestamp going back).
  * `ps-trainer --help` lists the options.
  */
 #include <errno.h>
@@ -589,24 +590,66 @@ static int replay_clock(ps_tctl *t, uint64_t t_us, stdio_ctx *c)
     return 0;
 }
 
+enum { LINE_OK, LINE_EOF, LINE_LONG, LINE_NUL, LINE_ERR };
+
+/* One line of standard input, without its newline, into buf (cap bytes,
+ * NUL-terminated; the last line may lack the newline). LINE_OK; LINE_EOF
+ * (nothing left); LINE_LONG (more than cap - 2 characters); LINE_NUL (a NUL
+ * byte, at column *col from 1: fgets would hide the rest of the line);
+ * LINE_ERR (a read error, errno). */
+static int read_line(char *buf, size_t cap, size_t *col)
+{
+    size_t n = 0;
+    int ch;
+    while ((ch = getc(stdin)) != EOF && ch != '\n') {
+        if (ch == '\0') {
+            *col = n + 1;
+            return LINE_NUL;
+        }
+        if (n + 2 >= cap) {
+            return LINE_LONG;
+        }
+        buf[n++] = (char)ch;
+    }
+    if (ch == EOF && ferror(stdin)) {
+        return LINE_ERR;
+    }
+    if (ch == EOF && n == 0) {
+        return LINE_EOF;
+    }
+    buf[n] = '\0';
+    return LINE_OK;
+}
+
 static int run_stdio(ps_tctl *t, meas *m, const opts *o)
 {
     char line[512], iface[16];
     unsigned long lineno = 0;
     stdio_ctx c;
+    int r;
+    size_t col = 0;
     memset(&c, 0, sizeof c);
     c.m = m;
-    while (stop_signal == 0 && fgets(line, sizeof line, stdin) != NULL) {
+    while (stop_signal == 0 && (r = read_line(line, sizeof line, &col)) != LINE_EOF) {
         ps_can_frame f;
         const char *why = "";
         uint64_t t_us = 0;
         lineno++;
-        if (strchr(line, '\n') == NULL && !feof(stdin)) {
+        if (r == LINE_ERR) {
+            fprintf(stderr, "ps-trainer: reading standard input: %s\n", strerror(errno));
+            return 1;
+        }
+        if (r == LINE_LONG) {
             fprintf(stderr, "ps-trainer: -:%lu: line longer than %zu characters\n", lineno,
                     sizeof line - 2);
             return 2;
         }
-        if (line[0] == '\n' || line[0] == '\0') {
+        if (r == LINE_NUL) {
+            fprintf(stderr, "ps-trainer: -:%lu: unexpected character (NUL) at column %zu\n",
+                    lineno, col);
+            return 2;
+        }
+        if (line[0] == '\0') {
             continue;
         }
         if (ps_candump_parse(line, &t_us, iface, sizeof iface, &f, &why) != PS_OK) {
