@@ -230,16 +230,19 @@ static void commands_the_law_refuses_are_refused_on_arrival(void)
     memset(&o, 0, sizeof o);
     ps_run_trainer_status(&t, &o, &st);
     PS_CHECK((st.fault_flags & PS_CAN_STATUS_FAULT_FLAGS_BRAKE_FALLBACK_CHOICE) != 0);
-    /* AppUser: a zero rider or bike mass is "not given": refused */
+    /* AppUser: a zero rider mass is "not given": refused, twice */
     memset(&ph, 0, sizeof ph);
     ph.app_user.rider_mass = 0.0;
     ph.app_user.bike_mass = 7.0;
     PS_CHECK_EQ_INT(deliver(PS_CAN_MSG_APP_USER, &ph, 60), PS_ERR_RANGE);
-    ph.app_user.rider_mass = 80.0;
     ph.app_user.bike_mass = 0.0;
     PS_CHECK_EQ_INT(deliver(PS_CAN_MSG_APP_USER, &ph, 61), PS_ERR_RANGE);
     PS_CHECK_EQ_INT((long long)t.rx_refused_user, 2);
     PS_CHECK(t.mass_kg == 85.0 && t.flat.road.mass_kg == 85.0);
+    /* a zero bike mass is no bike mass: the rider's is the total */
+    ph.app_user.rider_mass = 80.0;
+    PS_CHECK_EQ_INT(deliver(PS_CAN_MSG_APP_USER, &ph, 61), PS_OK);
+    PS_CHECK(t.mass_kg == 80.0 && t.flat.road.mass_kg == 80.0);
     ph.app_user.bike_mass = 7.5;
     PS_CHECK_EQ_INT(deliver(PS_CAN_MSG_APP_USER, &ph, 62), PS_OK);
     PS_CHECK_NEAR(t.flat.road.mass_kg, 87.5, 1e-9);

@@ -1287,7 +1287,9 @@ bool ps_can_app_resistance_crc_is_in_range(uint8_t raw);
 
 /* ---- AppUser (0x133, APP -> PEDALSIM,TRAINER, 1000 ms) --------------------
  * Training application: user configuration (ANT+ FE-C page 55) for the SIM
- * physics.
+ * physics. RiderMass 0 means not given: the frame is refused and counted, the
+ * masses in use stay; BikeMass 0 means no bike mass (the rider mass includes
+ * it).
  */
 #define PS_CAN_APP_USER_OFFSET 0x033u
 #define PS_CAN_APP_USER_FRAME_ID 0x133u
