@@ -124,6 +124,7 @@ static void bad_input(void)
     expect_error("0 sim 201\n", "bad.scn:1: grade 201: out of range -200..200 %");
     expect_error("0 user 80\n", "bad.scn:1: 'user' needs 2 values");
     expect_error("0 user 80 51\n", "bad.scn:1: user bike mass 51: out of range 0..50 kg");
+    expect_error("0 user 0 7\n", "bad.scn:1: user rider mass 0: out of range 0.01..655.34 kg");
     expect_error("0 brake\n", "bad.scn:1: 'brake' needs a mode: off, torque, erg, sim or "
                               "resistance");
     expect_error("0 brake hard\n", "bad.scn:1: brake 'hard': unknown mode (expected off, "

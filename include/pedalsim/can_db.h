@@ -263,7 +263,11 @@ typedef struct {
     double brake_torque; /* N*m, [0|655.35], multiplexer value 1 */
     /* ERG target power, ANT+ FE-C page 49 resolution (0.25 W, 0..4000 W). */
     double erg_target_power; /* W, [0|4000], multiplexer value 2 */
-    /* SIM grade, ANT+ FE-C page 51 resolution (0.01 %, offset -200 %). */
+    /*
+     * SIM grade, ANT+ FE-C page 51 resolution (0.01 %, offset -200 %). The
+     * simulated plant's road model takes -100..100 %: a frame beyond that is
+     * refused and counted (the previous command stays in use).
+     */
     double sim_grade; /* %, [-200|200], multiplexer value 3 */
     /*
      * SIM rolling resistance coefficient, ANT+ FE-C page 51 resolution

@@ -204,7 +204,7 @@ static int command(const ctx *c, char **a, int na, ps_scn_event *e)
     case PS_SCN_APP_USER:
         rc = want_args(c, cmd, na, 2, 2);
         if (rc == PS_OK) {
-            rc = value(c, "user rider mass", a[0], 0.0, 655.34, "kg", &e->v[0]);
+            rc = value(c, "user rider mass", a[0], 0.01, 655.34, "kg", &e->v[0]);
         }
         return rc == PS_OK ? value(c, "user bike mass", a[1], 0.0, 50.0, "kg", &e->v[1]) : rc;
     case PS_SCN_BRAKE:
