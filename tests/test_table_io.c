@@ -7,6 +7,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "../targets/linux/table_io.h"
@@ -139,6 +141,62 @@ static void spit(const char *path, const char *text)
         fputs(text, f);
         fclose(f);
     }
+}
+
+/* The writer follows a symbolic link (the link stays), writes a FIFO
+ * directly (it stays a FIFO), and never touches a user's <out>.tmp. */
+static void write_targets(void)
+{
+    ps_table_file a, b;
+    char real[300], link[300], fifo[300], tmp[300], msg[512];
+    struct stat st;
+    FILE *f;
+    make_table(&a, 4);
+    path_of(real, sizeof real, "real.csv");
+    path_of(link, sizeof link, "link.csv");
+    path_of(tmp, sizeof tmp, "link.csv.tmp");
+    f = fopen(real, "w");
+    if (f != NULL) {
+        fputs("OLD\n", f);
+        fclose(f);
+    }
+    f = fopen(tmp, "w");
+    if (f != NULL) {
+        fputs("MINE\n", f);
+        fclose(f);
+    }
+    PS_CHECK_EQ_INT(symlink("real.csv", link), 0);
+    PS_CHECK_EQ_INT(ps_table_file_write(link, &a, msg, sizeof msg), 0);
+    PS_CHECK(lstat(link, &st) == 0 && S_ISLNK(st.st_mode));
+    PS_CHECK_EQ_INT(ps_table_file_load(real, &b, msg, sizeof msg), PS_OK);
+    ps_table_file_free(&b);
+    {
+        char *t = slurp(tmp);
+        PS_CHECK(t != NULL && strcmp(t, "MINE\n") == 0);
+        free(t);
+    }
+    path_of(fifo, sizeof fifo, "fifo");
+    PS_CHECK_EQ_INT(mkfifo(fifo, 0600), 0);
+    {
+        /* hold the FIFO open for reading (O_RDWR never blocks on Linux); the
+         * 4-row table fits in the pipe buffer */
+        const int fd = open(fifo, O_RDWR | O_NONBLOCK);
+        char buf[65536];
+        ssize_t got = 0, r;
+        PS_CHECK(fd >= 0);
+        PS_CHECK_EQ_INT(ps_table_file_write(fifo, &a, msg, sizeof msg), 0);
+        while ((r = read(fd, buf + got, sizeof buf - 1 - (size_t)got)) > 0) {
+            got += r;
+        }
+        buf[got] = '\0';
+        PS_CHECK(strncmp(buf, "# pedalsim-table v1\n", 20) == 0);
+        PS_INFO("%zd bytes through the FIFO", got);
+        close(fd);
+        PS_CHECK(lstat(fifo, &st) == 0 && S_ISFIFO(st.st_mode));
+    }
+    PS_CHECK_EQ_INT(ps_table_file_write(dir, &a, msg, sizeof msg), -1);
+    PS_CHECK(strstr(msg, "is a folder") != NULL);
+    ps_table_file_free(&a);
 }
 
 /* Replaces the first occurrence of `from` in the good file's text with `to`,
@@ -311,6 +369,7 @@ int main(void)
     make_dir();
     PS_RUN(round_trip);
     PS_RUN(validation_errors);
+    PS_RUN(write_targets);
     PS_RUN(rounding_counted);
     PS_RUN(model_and_hash);
     snprintf(cmd, sizeof cmd, "rm -rf %s", dir);

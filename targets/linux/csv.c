@@ -3,11 +3,7 @@
  */
 #include "csv.h"
 
-#include <errno.h>
-#include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 static const char *const joint_name[3] = {"hip", "knee", "ankle"};
 static const char *const side_name[2] = {"r", "l"};
@@ -100,45 +96,11 @@ static void emit(FILE *f, int header, const ps_outputs *o, const ps_inputs *in)
 
 int ps_csv_open(ps_csv *c, const char *path, char *msg, size_t msg_size)
 {
-    static const char suffix[] = ".tmp.XXXXXX";
-    const size_t n = strlen(path);
-    int fd;
     memset(c, 0, sizeof *c);
-    c->path = malloc(n + 1);
-    c->tmp = malloc(n + sizeof suffix);
-    if (c->path == NULL || c->tmp == NULL) {
-        snprintf(msg, msg_size, "%s: out of memory", path);
-        free(c->path);
-        free(c->tmp);
+    if (ps_out_open(&c->out, path, msg, msg_size) != 0) {
         return -1;
     }
-    memcpy(c->path, path, n + 1);
-    memcpy(c->tmp, path, n);
-    memcpy(c->tmp + n, suffix, sizeof suffix);
-    fd = mkstemp(c->tmp);
-    if (fd < 0) {
-        snprintf(msg, msg_size, "%s: cannot create: %s", path, strerror(errno));
-        free(c->path);
-        free(c->tmp);
-        c->path = c->tmp = NULL;
-        return -1;
-    }
-    {
-        /* mkstemp makes the file 0600: give it the usual umask-derived mode */
-        const mode_t um = umask(0);
-        umask(um);
-        (void)fchmod(fd, (mode_t)(0666 & ~um));
-    }
-    c->f = fdopen(fd, "w");
-    if (c->f == NULL) {
-        snprintf(msg, msg_size, "%s: cannot open: %s", path, strerror(errno));
-        close(fd);
-        unlink(c->tmp);
-        free(c->path);
-        free(c->tmp);
-        c->path = c->tmp = NULL;
-        return -1;
-    }
+    c->f = c->out.f;
     {
         ps_outputs o;
         ps_inputs in;
@@ -156,42 +118,14 @@ int ps_csv_row(ps_csv *c, const ps_outputs *o, const ps_inputs *in)
     return ferror(c->f) ? -1 : 0;
 }
 
-static void release(ps_csv *c)
-{
-    free(c->path);
-    free(c->tmp);
-    c->path = c->tmp = NULL;
-    c->f = NULL;
-}
-
 int ps_csv_commit(ps_csv *c, char *msg, size_t msg_size)
 {
-    int bad = ferror(c->f);
-    if (fclose(c->f) != 0) {
-        bad = 1;
-    }
-    if (bad) {
-        snprintf(msg, msg_size, "%s: write error: %s", c->path, strerror(errno));
-        unlink(c->tmp);
-        release(c);
-        return -1;
-    }
-    if (rename(c->tmp, c->path) != 0) {
-        snprintf(msg, msg_size, "%s: cannot rename the log into place: %s", c->path,
-                 strerror(errno));
-        unlink(c->tmp);
-        release(c);
-        return -1;
-    }
-    release(c);
-    return 0;
+    c->f = NULL;
+    return ps_out_commit(&c->out, msg, msg_size);
 }
 
 void ps_csv_abort(ps_csv *c)
 {
-    if (c->f != NULL) {
-        fclose(c->f);
-        unlink(c->tmp);
-    }
-    release(c);
+    c->f = NULL;
+    ps_out_abort(&c->out);
 }

@@ -3,9 +3,12 @@
  * column names (cadence_rpm, hip_r_rad, ...), then one row per logged step,
  * every number printed with %.17g so it reads back to the same double.
  *
- * The log is written to a temporary file next to the target
- * (<path>.tmp.XXXXXX) and renamed onto the target by ps_csv_commit(), so a
- * failed or interrupted run leaves no (partial) output file behind.
+ * The log is written as out_file.h says: to a unique temporary file next
+ * to the target (<path>.tmp.XXXXXX) renamed onto it by ps_csv_commit(), so
+ * a failed or interrupted run leaves the old file (or none) and no partial
+ * output behind; a symbolic link is followed (the link is kept); a device
+ * or FIFO (/dev/null, a pipe to a reader) is written directly, never
+ * replaced by a regular file.
  *
  * Columns (see csv.c for the list): time and step; crank angle, cadence,
  * acceleration, per-leg and total crank torque, power; speed and distance;
@@ -21,24 +24,26 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include "out_file.h"
 #include "pedalsim/sim.h"
 
 typedef struct {
-    FILE *f;
-    char *path;  /* target                                 */
-    char *tmp;   /* temporary file being written           */
+    ps_out out;  /* the output file (out_file.h)           */
+    FILE *f;     /* = out.f                                */
     unsigned long rows;
 } ps_csv;
 
-/* Creates the temporary file and writes the header. 0, or -1 with msg. */
+/* Opens the output (ps_out_open: an empty path, a folder, a missing or
+ * unwritable folder are refused here, before any computation) and writes
+ * the header. 0, or -1 with msg. */
 int ps_csv_open(ps_csv *c, const char *path, char *msg, size_t msg_size);
 
 /* One row for the outputs o of a step driven by inputs in. 0 or -1 (write
  * error; check at commit). */
 int ps_csv_row(ps_csv *c, const ps_outputs *o, const ps_inputs *in);
 
-/* Flushes, closes and renames onto the target. 0, or -1 with msg (the
- * temporary file is then removed). */
+/* Flushes, closes and renames onto the target (ps_out_commit). 0, or -1
+ * with msg (the temporary file is then removed, the target untouched). */
 int ps_csv_commit(ps_csv *c, char *msg, size_t msg_size);
 
 /* Closes and removes the temporary file (after an error). */

@@ -5,12 +5,12 @@
  */
 #include "table_io.h"
 
-#include <errno.h>
 #include <inttypes.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "out_file.h"
 #include "pedalsim/error.h"
 #include "pedalsim/rk.h"
 
@@ -95,20 +95,15 @@ void ps_table_file_view(const ps_table_file *tf, ps_table *t)
 
 int ps_table_file_write(const char *path, const ps_table_file *tf, char *msg, size_t msg_size)
 {
-    char tmp[4096];
+    ps_out out;
     FILE *f;
     uint32_t k;
-    int c, ok;
+    int c;
     const ps_rk_tableau *tab = ps_rk_tableau_get(tf->rk_method);
-    if (snprintf(tmp, sizeof tmp, "%s.tmp", path) >= (int)sizeof tmp) {
-        snprintf(msg, msg_size, "%s: path too long", path);
+    if (ps_out_open(&out, path, msg, msg_size) != 0) {
         return -1;
     }
-    f = fopen(tmp, "w");
-    if (f == NULL) {
-        snprintf(msg, msg_size, "%s: %s", tmp, strerror(errno));
-        return -1;
-    }
+    f = out.f;
     fprintf(f, "# pedalsim-table v1\n");
     fprintf(f, "# model: %s\n", ps_table_model_name(tf->model));
     fprintf(f, "# param_hash: 0x%016" PRIx64 "\n", tf->param_hash);
@@ -144,21 +139,7 @@ int ps_table_file_write(const char *path, const ps_table_file *tf, char *msg, si
         }
         fprintf(f, ",%.17g,%.17g\n", tf->crank_rad[r], tf->cadence_rpm[r]);
     }
-    ok = !ferror(f);
-    if (fclose(f) != 0) {
-        ok = 0;
-    }
-    if (!ok) {
-        snprintf(msg, msg_size, "%s: write error", tmp);
-        remove(tmp);
-        return -1;
-    }
-    if (rename(tmp, path) != 0) {
-        snprintf(msg, msg_size, "%s: %s", path, strerror(errno));
-        remove(tmp);
-        return -1;
-    }
-    return 0;
+    return ps_out_commit(&out, msg, msg_size);
 }
 
 int ps_table_file_match(const ps_table_file *tf, ps_model_kind model, ps_params *p, int force,

@@ -105,8 +105,10 @@ void ps_table_file_free(ps_table_file *tf);
 /* The core view of the file's excitations (valid while tf lives). */
 void ps_table_file_view(const ps_table_file *tf, ps_table *t);
 
-/* Writes tf to path (through a temporary file renamed into place, so a
- * failed write leaves no partial table). 0, or -1 with msg set. */
+/* Writes tf to path by the rule of out_file.h (a unique temporary file
+ * renamed into place, so a failed write leaves the old file and no partial
+ * table; a symbolic link followed; a device or FIFO written directly).
+ * 0, or -1 with msg set ("path: what"). */
 int ps_table_file_write(const char *path, const ps_table_file *tf, char *msg, size_t msg_size);
 
 /* Loads and validates path. PS_OK, or PS_ERR_FORMAT with msg =

@@ -1,0 +1,272 @@
+/*
+ * out_file.c - output files of the `pedalsim` commands (rule in
+ * out_file.h).
+ */
+#include "out_file.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#define MAX_LINKS 40
+
+static char *dup_str(const char *s)
+{
+    const size_t n = strlen(s) + 1u;
+    char *d = (char *)malloc(n);
+    if (d != NULL) {
+        memcpy(d, s, n);
+    }
+    return d;
+}
+
+/* The file path names once its symbolic links are followed: *res (heap),
+ * *exists and its lstat in *st. 0, or -1 with msg. */
+static int resolve(const char *path, char **res, int *exists, struct stat *st, char *msg,
+                   size_t msg_size)
+{
+    char *p;
+    int links;
+    if (path[0] == '\0') {
+        snprintf(msg, msg_size, "empty output path");
+        return -1;
+    }
+    p = dup_str(path);
+    for (links = 0; p != NULL; links++) {
+        char *target, *next, *slash;
+        ssize_t len;
+        if (lstat(p, st) != 0) {
+            if (errno == ENOENT) {
+                *exists = 0;
+                *res = p;
+                return 0;
+            }
+            snprintf(msg, msg_size, "%s: %s", p, strerror(errno));
+            free(p);
+            return -1;
+        }
+        if (!S_ISLNK(st->st_mode)) {
+            *exists = 1;
+            *res = p;
+            return 0;
+        }
+        if (links == MAX_LINKS) {
+            snprintf(msg, msg_size, "%s: more than %d symbolic links (a loop?)", path, MAX_LINKS);
+            free(p);
+            return -1;
+        }
+        target = (char *)malloc((size_t)st->st_size + 2u);
+        if (target == NULL) {
+            break;
+        }
+        len = readlink(p, target, (size_t)st->st_size + 1u);
+        if (len < 0 || len > (ssize_t)st->st_size) {
+            snprintf(msg, msg_size, "%s: cannot read the symbolic link: %s", p,
+                     len < 0 ? strerror(errno) : "it changed while being read");
+            free(target);
+            free(p);
+            return -1;
+        }
+        target[len] = '\0';
+        slash = strrchr(p, '/');
+        if (target[0] == '/' || slash == NULL) {
+            next = target; /* absolute, or relative to the current folder (= the link's) */
+        } else {
+            const size_t dir_len = (size_t)(slash - p) + 1u;
+            next = (char *)malloc(dir_len + (size_t)len + 1u);
+            if (next != NULL) {
+                memcpy(next, p, dir_len);
+                memcpy(next + dir_len, target, (size_t)len + 1u);
+            }
+            free(target);
+        }
+        free(p);
+        p = next;
+    }
+    snprintf(msg, msg_size, "%s: out of memory", path);
+    free(p);
+    return -1;
+}
+
+/* Refusals common to open and check: a folder, a socket. */
+static int refuse_kind(const char *path, const struct stat *st, char *msg, size_t msg_size)
+{
+    if (S_ISDIR(st->st_mode)) {
+        snprintf(msg, msg_size, "%s: is a folder, not a file", path);
+        return -1;
+    }
+    if (S_ISSOCK(st->st_mode)) {
+        snprintf(msg, msg_size, "%s: is a socket, cannot be written as a file", path);
+        return -1;
+    }
+    return 0;
+}
+
+/* A new temporary file next to target: its descriptor (name in *tmp, heap)
+ * or -1 with msg. */
+static int make_temp(const char *target, char **tmp, char *msg, size_t msg_size)
+{
+    static const char suffix[] = ".tmp.XXXXXX";
+    const size_t n = strlen(target);
+    int fd;
+    *tmp = (char *)malloc(n + sizeof suffix);
+    if (*tmp == NULL) {
+        snprintf(msg, msg_size, "%s: out of memory", target);
+        return -1;
+    }
+    memcpy(*tmp, target, n);
+    memcpy(*tmp + n, suffix, sizeof suffix);
+    fd = mkstemp(*tmp);
+    if (fd < 0) {
+        snprintf(msg, msg_size, "%s: cannot create a file in its folder: %s", target,
+                 strerror(errno));
+        free(*tmp);
+        *tmp = NULL;
+    }
+    return fd;
+}
+
+int ps_out_open(ps_out *o, const char *path, char *msg, size_t msg_size)
+{
+    struct stat st;
+    int exists, fd;
+    memset(o, 0, sizeof *o);
+    if (resolve(path, &o->path, &exists, &st, msg, msg_size) != 0) {
+        return -1;
+    }
+    if (exists && refuse_kind(o->path, &st, msg, msg_size) != 0) {
+        free(o->path);
+        o->path = NULL;
+        return -1;
+    }
+    if (!exists || S_ISREG(st.st_mode)) {
+        mode_t mode;
+        fd = make_temp(o->path, &o->tmp, msg, msg_size);
+        if (fd < 0) {
+            free(o->path);
+            o->path = NULL;
+            return -1;
+        }
+        if (exists) {
+            mode = st.st_mode & 07777;
+        } else {
+            const mode_t um = umask(0);
+            umask(um);
+            mode = (mode_t)(0666 & ~um);
+        }
+        (void)fchmod(fd, mode); /* mkstemp makes it 0600 */
+    } else {
+        /* a device, FIFO or terminal: write to it, never replace it */
+        fd = open(o->path, O_WRONLY | O_NOCTTY);
+        if (fd < 0) {
+            snprintf(msg, msg_size, "%s: cannot open for writing: %s", o->path,
+                     strerror(errno));
+            free(o->path);
+            o->path = NULL;
+            return -1;
+        }
+    }
+    o->f = fdopen(fd, "w");
+    if (o->f == NULL) {
+        snprintf(msg, msg_size, "%s: cannot open: %s", o->path, strerror(errno));
+        close(fd);
+        ps_out_abort(o);
+        return -1;
+    }
+    return 0;
+}
+
+static void release(ps_out *o)
+{
+    free(o->path);
+    free(o->tmp);
+    o->path = o->tmp = NULL;
+    o->f = NULL;
+}
+
+int ps_out_commit(ps_out *o, char *msg, size_t msg_size)
+{
+    int bad, err;
+    errno = 0;
+    bad = fflush(o->f) != 0 || ferror(o->f);
+    err = errno;
+    if (fclose(o->f) != 0 && !bad) {
+        bad = 1;
+        err = errno;
+    }
+    o->f = NULL;
+    if (bad) {
+        snprintf(msg, msg_size, "%s: write error: %s", o->path,
+                 err != 0 ? strerror(err) : "unknown");
+        ps_out_abort(o);
+        return -1;
+    }
+    if (o->tmp != NULL && rename(o->tmp, o->path) != 0) {
+        snprintf(msg, msg_size, "%s: cannot rename the new file into place: %s", o->path,
+                 strerror(errno));
+        ps_out_abort(o);
+        return -1;
+    }
+    release(o);
+    return 0;
+}
+
+void ps_out_abort(ps_out *o)
+{
+    if (o->f != NULL) {
+        fclose(o->f);
+    }
+    if (o->tmp != NULL) {
+        unlink(o->tmp);
+    }
+    release(o);
+}
+
+int ps_out_check(const char *path, char *msg, size_t msg_size)
+{
+    struct stat st;
+    char *p, *tmp;
+    int exists, fd;
+    if (resolve(path, &p, &exists, &st, msg, msg_size) != 0) {
+        return -1;
+    }
+    if (exists && refuse_kind(p, &st, msg, msg_size) != 0) {
+        free(p);
+        return -1;
+    }
+    if (exists && !S_ISREG(st.st_mode)) {
+        if (access(p, W_OK) != 0) {
+            snprintf(msg, msg_size, "%s: cannot write: %s", p, strerror(errno));
+            free(p);
+            return -1;
+        }
+        free(p);
+        return 0;
+    }
+    fd = make_temp(p, &tmp, msg, msg_size);
+    free(p);
+    if (fd < 0) {
+        return -1;
+    }
+    close(fd);
+    unlink(tmp);
+    free(tmp);
+    return 0;
+}
+
+int ps_out_stdout_status(int rc, const char *cmd)
+{
+    int bad, err;
+    errno = 0;
+    bad = fflush(stdout) != 0 || ferror(stdout);
+    err = errno;
+    if (!bad) {
+        return rc;
+    }
+    fprintf(stderr, "pedalsim %s: standard output: write error: %s\n", cmd,
+            err != 0 ? strerror(err) : "unknown");
+    return rc != 0 ? rc : 1;
+}

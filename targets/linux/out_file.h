@@ -1,0 +1,67 @@
+/*
+ * out_file.h - how every output file of the `pedalsim` commands is written
+ * (the `sim --log` CSV, the tables of `optimize`, the C source of
+ * `table2c`), and the end-of-command check of standard output
+ * (targets/linux).
+ *
+ * The path rule (ps_out_open, ps_out_check)
+ *   - a symbolic link is followed (relative targets against the link's
+ *     folder, at most 40 links) and the rule applies to the file it names;
+ *     the link itself is kept;
+ *   - a regular file, or a name that does not exist yet: the output is
+ *     written to a new temporary file in the same folder,
+ *     <target>.tmp.XXXXXX (unique, mkstemp: it never clobbers a file of the
+ *     user's), and renamed onto the target by ps_out_commit. A failed or
+ *     interrupted write leaves the old file (or no file) in place and
+ *     removes the temporary one. A replaced file keeps its permission
+ *     bits; a new one gets 0666 minus the umask;
+ *   - anything else that can be opened for writing (a character device
+ *     such as /dev/null, a FIFO, a terminal; a block device): written to
+ *     directly, without a temporary file or a rename, so the node stays
+ *     what it was; write errors are still reported (a device that is full
+ *     gives "write error: No space left on device"). A socket cannot be
+ *     opened and is refused;
+ *   - refused before anything is written: an empty path, a folder, a
+ *     folder that does not exist or is not writable, a link loop.
+ *
+ * Memory: ps_out holds two heap copies of the path until commit/abort.
+ * Time: a few system calls; nothing is read back.
+ */
+#ifndef PS_OUT_FILE_H
+#define PS_OUT_FILE_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+typedef struct {
+    FILE *f;    /* the stream to write to                                  */
+    char *path; /* the file written (links followed)                       */
+    char *tmp;  /* the temporary file, NULL when writing directly          */
+} ps_out;
+
+/* Opens path for writing (rule above). 0, or -1 with msg = "path: what"
+ * (nothing created). */
+int ps_out_open(ps_out *o, const char *path, char *msg, size_t msg_size);
+
+/* Flushes and closes the stream, then renames the temporary file onto the
+ * target. 0, or -1 with msg = "path: write error: ..." or "path: cannot
+ * rename ...": the target is then untouched and the temporary file gone. */
+int ps_out_commit(ps_out *o, char *msg, size_t msg_size);
+
+/* Closes the stream and removes the temporary file (after an error). */
+void ps_out_abort(ps_out *o);
+
+/* Whether path could be written by ps_out_open, checked before a long
+ * computation: the same refusals as ps_out_open, and for a new or regular
+ * file a temporary file is created in its folder and removed again. A
+ * device or FIFO is only checked for write permission (opening a FIFO
+ * would wait for a reader). 0, or -1 with msg. */
+int ps_out_check(const char *path, char *msg, size_t msg_size);
+
+/* The end of a command: flushes standard output and checks it for errors
+ * (a full disk, a closed pipe). Returns rc when all went well; otherwise
+ * prints "pedalsim CMD: standard output: write error: ..." on stderr and
+ * returns 1 (or rc if that is already a failure). */
+int ps_out_stdout_status(int rc, const char *cmd);
+
+#endif /* PS_OUT_FILE_H */
