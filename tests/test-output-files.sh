@@ -7,6 +7,8 @@
 #     a regular file; a full device gives a write error and exit 1;
 #   - the temporary file has a unique name: a user's <out>.tmp is untouched,
 #     and nothing is left behind;
+#   - a bad output path (empty, a folder, a missing folder) is refused
+#     before any computation (exit 2, the path named, the old file kept);
 # Device nodes are made inside the temporary folder (mknod, root only);
 # without the privilege those checks are reported as not run.
 # Last line: "output-files: N passed, M failed".
@@ -23,7 +25,44 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 if [ ! -x "$PS" ]; then
     bad "$PS not built"
-    echo "output-files: $pass passed, $fail failed"
+    # --- bad output paths are refused before computing ----------------------------------------
+# (optimize runs short and without --quiet: had it started, a stage line would show)
+expect_early() { # label, fragment, command...
+    local label=$1 frag=$2 t0 t1 rc
+    shift 2
+    t0=$(date +%s%N)
+    "$@" >"$tmp/o" 2>&1
+    rc=$?
+    t1=$(date +%s%N)
+    if [ $rc -eq 2 ] && grep -qF -- "$frag" "$tmp/o" && ! grep -q "^optimize: stage" "$tmp/o"; then
+        ok "$label ($(((t1 - t0) / 1000000)) ms)"
+    else
+        bad "$label: exit $rc, $(((t1 - t0) / 1000000)) ms: $(head -1 "$tmp/o")"
+    fi
+}
+quick_opt="optimize --model track --duration 0.5 --budget 0.01"
+echo OLD >"$tmp/keep.csv"
+expect_early "sim --log '' refused at once" "empty output path" \
+    "$PS" sim --model track --duration 60 --log ""
+expect_early "sim --log FOLDER refused at once" "$tmp: is a folder" \
+    "$PS" sim --model track --duration 60 --log "$tmp"
+# shellcheck disable=SC2086
+expect_early "optimize --out in a missing folder refused at once" \
+    "$tmp/no/such/x.csv: cannot create" "$PS" $quick_opt --out "$tmp/no/such/x.csv"
+# shellcheck disable=SC2086
+expect_early "optimize --out FOLDER refused at once" "is a folder" "$PS" $quick_opt --out "$tmp"
+# shellcheck disable=SC2086
+expect_early "optimize --out '' refused at once" "empty output path" "$PS" $quick_opt --out ""
+expect_early "table2c --out FOLDER refused" "is a folder" \
+    "$PS" table2c --out "$tmp" results/track.csv
+expect_early "plot --out FILE (not a folder) refused at once" "not a folder" \
+    "$PS" plot --table builtin --out "$tmp/keep.csv"
+expect_early "plot --out in a missing folder refused at once" "No such file" \
+    "$PS" plot --table builtin --out "$tmp/no/such"
+check '[ "$(cat "$tmp/keep.csv")" = OLD ] && [ "$(leftovers)" -eq 0 ]' \
+    "the refusals keep the old file and leave no temporary file"
+
+echo "output-files: $pass passed, $fail failed"
     exit 1
 fi
 short="--model track --duration 0.01"
@@ -97,6 +136,43 @@ chmod 0640 "$tmp/out.csv"
 "$PS" sim $short --log "$tmp/out.csv" >"$tmp/o" 2>&1
 check '[ "$(stat -c %a "$tmp/out.csv")" = 640 ]' "a replaced file keeps its permission bits" \
     "mode $(stat -c %a "$tmp/out.csv")"
+
+# --- bad output paths are refused before computing ----------------------------------------
+# (optimize runs short and without --quiet: had it started, a stage line would show)
+expect_early() { # label, fragment, command...
+    local label=$1 frag=$2 t0 t1 rc
+    shift 2
+    t0=$(date +%s%N)
+    "$@" >"$tmp/o" 2>&1
+    rc=$?
+    t1=$(date +%s%N)
+    if [ $rc -eq 2 ] && grep -qF -- "$frag" "$tmp/o" && ! grep -q "^optimize: stage" "$tmp/o"; then
+        ok "$label ($(((t1 - t0) / 1000000)) ms)"
+    else
+        bad "$label: exit $rc, $(((t1 - t0) / 1000000)) ms: $(head -1 "$tmp/o")"
+    fi
+}
+quick_opt="optimize --model track --duration 0.5 --budget 0.01"
+echo OLD >"$tmp/keep.csv"
+expect_early "sim --log '' refused at once" "empty output path" \
+    "$PS" sim --model track --duration 60 --log ""
+expect_early "sim --log FOLDER refused at once" "$tmp: is a folder" \
+    "$PS" sim --model track --duration 60 --log "$tmp"
+# shellcheck disable=SC2086
+expect_early "optimize --out in a missing folder refused at once" \
+    "$tmp/no/such/x.csv: cannot create" "$PS" $quick_opt --out "$tmp/no/such/x.csv"
+# shellcheck disable=SC2086
+expect_early "optimize --out FOLDER refused at once" "is a folder" "$PS" $quick_opt --out "$tmp"
+# shellcheck disable=SC2086
+expect_early "optimize --out '' refused at once" "empty output path" "$PS" $quick_opt --out ""
+expect_early "table2c --out FOLDER refused" "is a folder" \
+    "$PS" table2c --out "$tmp" results/track.csv
+expect_early "plot --out FILE (not a folder) refused at once" "not a folder" \
+    "$PS" plot --table builtin --out "$tmp/keep.csv"
+expect_early "plot --out in a missing folder refused at once" "No such file" \
+    "$PS" plot --table builtin --out "$tmp/no/such"
+check '[ "$(cat "$tmp/keep.csv")" = OLD ] && [ "$(leftovers)" -eq 0 ]' \
+    "the refusals keep the old file and leave no temporary file"
 
 echo "output-files: $pass passed, $fail failed"
     exit 1
@@ -201,6 +277,43 @@ touch "$tmp/plain"
 expect_early "plot --out FILE (not a folder) refused at once" "not a folder" \
     "$PS" plot --table builtin --out "$tmp/plain"
 check '[ "$(leftovers)" -eq 0 ]' "no temporary file left by the refusals"
+
+# --- bad output paths are refused before computing ----------------------------------------
+# (optimize runs short and without --quiet: had it started, a stage line would show)
+expect_early() { # label, fragment, command...
+    local label=$1 frag=$2 t0 t1 rc
+    shift 2
+    t0=$(date +%s%N)
+    "$@" >"$tmp/o" 2>&1
+    rc=$?
+    t1=$(date +%s%N)
+    if [ $rc -eq 2 ] && grep -qF -- "$frag" "$tmp/o" && ! grep -q "^optimize: stage" "$tmp/o"; then
+        ok "$label ($(((t1 - t0) / 1000000)) ms)"
+    else
+        bad "$label: exit $rc, $(((t1 - t0) / 1000000)) ms: $(head -1 "$tmp/o")"
+    fi
+}
+quick_opt="optimize --model track --duration 0.5 --budget 0.01"
+echo OLD >"$tmp/keep.csv"
+expect_early "sim --log '' refused at once" "empty output path" \
+    "$PS" sim --model track --duration 60 --log ""
+expect_early "sim --log FOLDER refused at once" "$tmp: is a folder" \
+    "$PS" sim --model track --duration 60 --log "$tmp"
+# shellcheck disable=SC2086
+expect_early "optimize --out in a missing folder refused at once" \
+    "$tmp/no/such/x.csv: cannot create" "$PS" $quick_opt --out "$tmp/no/such/x.csv"
+# shellcheck disable=SC2086
+expect_early "optimize --out FOLDER refused at once" "is a folder" "$PS" $quick_opt --out "$tmp"
+# shellcheck disable=SC2086
+expect_early "optimize --out '' refused at once" "empty output path" "$PS" $quick_opt --out ""
+expect_early "table2c --out FOLDER refused" "is a folder" \
+    "$PS" table2c --out "$tmp" results/track.csv
+expect_early "plot --out FILE (not a folder) refused at once" "not a folder" \
+    "$PS" plot --table builtin --out "$tmp/keep.csv"
+expect_early "plot --out in a missing folder refused at once" "No such file" \
+    "$PS" plot --table builtin --out "$tmp/no/such"
+check '[ "$(cat "$tmp/keep.csv")" = OLD ] && [ "$(leftovers)" -eq 0 ]' \
+    "the refusals keep the old file and leave no temporary file"
 
 echo "output-files: $pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -23,8 +23,11 @@
  *                            plantarflexion.
  * The summary of each replay goes to stdout.
  *
- * Exit status: 0 written; 1 replay or write failure; 2 bad options or
- * table.
+ * DIR is created if missing; one that cannot be made, is not a folder or
+ * cannot be written is refused before any replay.
+ *
+ * Exit status: 0 written; 1 replay or write failure; 2 bad options (DIR
+ * among them) or table.
  */
 #include <errno.h>
 #include <math.h>
@@ -35,6 +38,7 @@
 
 #include "cli.h"
 #include "config.h"
+#include "out_file.h"
 #include "pedalsim/error.h"
 #include "plot_data.h"
 #include "svg.h"
@@ -292,8 +296,24 @@ int ps_cmd_plot(int argc, char **argv)
         return PS_EXIT_USAGE;
     }
     if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
-        fprintf(stderr, "pedalsim plot: %s: %s\n", dir, strerror(errno));
-        return PS_EXIT_FAIL;
+        fprintf(stderr, "pedalsim plot: --out: %s: %s\n", dir, strerror(errno));
+        return PS_EXIT_USAGE;
+    }
+    {
+        /* the figures must be writable before the replays, not after */
+        struct stat st;
+        char probe[1024];
+        if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode)) {
+            fprintf(stderr, "pedalsim plot: --out: %s: not a folder\n", dir);
+            return PS_EXIT_USAGE;
+        }
+        if (path_in(probe, sizeof probe, dir, "joint_angles.svg") != 0) {
+            return PS_EXIT_USAGE;
+        }
+        if (ps_out_check(probe, msg, sizeof msg) != 0) {
+            fprintf(stderr, "pedalsim plot: --out: %s\n", msg);
+            return PS_EXIT_USAGE;
+        }
     }
     memset(data, 0, sizeof data);
     for (i = 0; i < n && rc == PS_EXIT_OK; i++) {

@@ -23,7 +23,8 @@
  * initial foot angles set): a parameter hash mismatch means the table was
  * optimised for another parameter set, and is refused unless --force.
  *
- * Exit status: 0 written; 1 write error; 2 bad options or a bad table.
+ * Exit status: 0 written; 1 write error; 2 bad options (an --out that
+ * cannot be written: checked before the tables are read) or a bad table.
  */
 #include <inttypes.h>
 #include <math.h>
@@ -256,6 +257,10 @@ int ps_cmd_table2c(int argc, char **argv)
     if (out == NULL) {
         fprintf(stderr, "pedalsim table2c: --out is required\n");
         usage(stderr);
+        return PS_EXIT_USAGE;
+    }
+    if (ps_out_check(out, msg, sizeof msg) != 0) {
+        fprintf(stderr, "pedalsim table2c: --out: %s\n", msg);
         return PS_EXIT_USAGE;
     }
     {

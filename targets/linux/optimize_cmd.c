@@ -14,8 +14,13 @@
  * the best policy so far is rendered and written (the table's solver line
  * says "interrupted"). The result does not depend on --threads.
  *
+ * The output (--out) is checked before the search starts (ps_out_check:
+ * an empty path, a folder, a missing or unwritable folder are refused) and
+ * written as out_file.h says.
+ *
  * Exit status: 0 done (or interrupted, table written); 1 runtime failure
- * (write error, the final trajectory fails); 2 bad options or config.
+ * (write error, the final trajectory fails); 2 bad options, config or
+ * output path.
  */
 #include <inttypes.h>
 #include <math.h>
@@ -28,6 +33,7 @@
 #include "config.h"
 #include "optimize_plan.h"
 #include "optimize_report.h"
+#include "out_file.h"
 #include "pedalsim/error.h"
 #include "table_io.h"
 
@@ -55,7 +61,8 @@ static void usage(FILE *f)
             "  --seed N       seed of the search (default 1); same seed, same result\n"
             "  --threads N    evaluation threads, 1..64 (default 2); the result does not\n"
             "                 depend on it\n"
-            "  --out FILE     table file (default optimal-<model>.csv)\n"
+            "  --out FILE     table file (default optimal-<model>.csv); checked for\n"
+            "                 writability before the search starts\n"
             "  --quiet        no progress on stderr\n"
             "  --config FILE  parameter file (see `pedalsim params`)\n"
             "  --budget F     scales every stage's generation limit (default 1)\n"
@@ -255,6 +262,11 @@ int ps_cmd_optimize(int argc, char **argv)
         snprintf(out_default, sizeof out_default, "optimal-%s.csv",
                  ps_table_model_name((ps_model_kind)o.model));
         o.out = out_default;
+    }
+    /* the output must be writable before hours of search, not after */
+    if (ps_out_check(o.out, msg, sizeof msg) != 0) {
+        fprintf(stderr, "pedalsim optimize: --out: %s\n", msg);
+        return PS_EXIT_USAGE;
     }
     ps_opt_problem_init(&pb, &p, (ps_model_kind)o.model, o.dt_s, o.duration_s);
     ps_opt_plan_make(&plan, o.dt_s, o.duration_s, o.budget, o.seed);
