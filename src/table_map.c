@@ -107,8 +107,13 @@ typedef struct {
     uint32_t n, k;
     double target;
     double next_m; /* next revolution index to test within step k */
+    uint32_t found; /* crossings returned within step k (at most 2) */
 } cross_iter;
 
+/* The next crossing, or 0 at the end. Terminates after at most n steps and
+ * 2 crossings per step whatever the values (ps_table_map_build refuses a
+ * step of more than one revolution, so a step holds at most one crossing,
+ * two with rounding); it does not rely on m + 1 differing from m. */
 static int cross_next(cross_iter *it, crossing *out)
 {
     while (it->k < it->n) {
@@ -120,18 +125,20 @@ static int cross_next(cross_iter *it, crossing *out)
         }
         {
             const double ang = it->target + TWO_PI * m;
-            if (ang >= lo && ang < hi) {
+            if (it->found < 2u && ang >= lo && ang < hi) {
                 const double f = (ang - a) / (b - a);
                 out->cadence = it->cadence[it->k] + f * (it->cadence[it->k + 1u] - it->cadence[it->k]);
                 out->u0 = it->u_q + (size_t)it->k * PS_N_GEN;
                 out->u1 = it->k + 1u < it->n ? out->u0 + PS_N_GEN : out->u0;
                 out->f = f;
-                it->next_m = m + 1.0; /* a step may cross the same column twice */
+                it->next_m = m + 1.0;
+                it->found++;
                 return 1;
             }
         }
         it->k++;
         it->next_m = -1e300;
+        it->found = 0u;
     }
     return 0;
 }
@@ -214,12 +221,19 @@ int ps_table_map_build(const ps_table_map *m, const double *crank_rad, const dou
             return PS_ERR_NONFINITE;
         }
     }
+    for (k = 0; k <= n_steps; k++) {
+        if (!(ps_fabs(crank_rad[k]) <= PS_TABLE_MAX_CRANK_RAD) ||
+            (k > 0u && !(ps_fabs(crank_rad[k] - crank_rad[k - 1u]) <= TWO_PI))) {
+            return PS_ERR_RANGE;
+        }
+    }
     proto.crank = crank_rad;
     proto.cadence = cadence_rpm;
     proto.u_q = u_q;
     proto.n = n_steps;
     proto.k = 0;
     proto.next_m = -1e300;
+    proto.found = 0u;
     for (j = 0; j < m->n_angle; j++) {
         proto.target = (double)j * (TWO_PI / (double)m->n_angle);
         for (i = 0; i < m->n_cadence; i++) {

@@ -212,6 +212,13 @@ static void map_errors(void)
     PS_CHECK_EQ_INT(ps_table_map_build(&m, NULL, cad, uq, N_STEPS, out), PS_ERR_ARG);
     crank[7] = NAN;
     PS_CHECK_EQ_INT(ps_table_map_build(&m, crank, cad, uq, N_STEPS, out), PS_ERR_NONFINITE);
+    /* a huge angle (m + 1 == m in the crossing search) and a step of more
+     * than one revolution: refused at once instead of looping */
+    crank[7] = 1e300;
+    PS_CHECK_EQ_INT(ps_table_map_build(&m, crank, cad, uq, N_STEPS, out), PS_ERR_RANGE);
+    make_trajectory();
+    crank[7] = crank[6] + 6.3;
+    PS_CHECK_EQ_INT(ps_table_map_build(&m, crank, cad, uq, N_STEPS, out), PS_ERR_RANGE);
     make_trajectory();
 }
 

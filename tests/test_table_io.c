@@ -31,6 +31,13 @@ static void path_of(char *out, size_t n, const char *name)
     snprintf(out, n, "%s/%s", dir, name);
 }
 
+/* The crank angle of the test tables at row k: cadence 0.1 k / 3 rpm,
+ * rising linearly, integrated exactly (dt 1 ms). */
+static double crank_at(uint32_t k)
+{
+    return 1.3089969389957472 + (6.283185307179586 / 60.0) * 1e-3 * (0.1 / 3.0) * 0.5 * k * k;
+}
+
 /* A small table with awkward numbers (full 17-digit values). */
 static void make_table(ps_table_file *tf, uint32_t n)
 {
@@ -65,11 +72,11 @@ static void make_table(ps_table_file *tf, uint32_t n)
         for (g = 0; g < PS_N_JOINT; g++) {
             tf->torque_Nm[k * PS_N_JOINT + (uint32_t)g] = sin(0.37 * k + g) * 123.456789;
         }
-        tf->crank_rad[k] = 1.3089969389957472 + 1e-3 * k * k / 7.0;
+        tf->crank_rad[k] = crank_at(k);
         tf->cadence_rpm[k] = 0.1 * k / 3.0;
     }
-    tf->crank_rad[n] = 99.0 / 7.0;
-    tf->cadence_rpm[n] = 61.0 / 3.0;
+    tf->crank_rad[n] = crank_at(n);
+    tf->cadence_rpm[n] = 0.1 * n / 3.0;
     tf->end_crank_rad = tf->crank_rad[n];
     tf->end_cadence_rpm = tf->cadence_rpm[n];
 }
@@ -141,6 +148,51 @@ static void spit(const char *path, const char *text)
         fputs(text, f);
         fclose(f);
     }
+}
+
+/* Writes tf after an edit, loads it and checks the refusal names `want`
+ * at `line`. */
+static void expect_crank_error(ps_table_file *tf, const char *want, int line)
+{
+    char path[300], msg[512], lbuf[32];
+    ps_table_file b;
+    path_of(path, sizeof path, "crank.csv");
+    PS_CHECK_EQ_INT(ps_table_file_write(path, tf, msg, sizeof msg), 0);
+    PS_CHECK_EQ_INT(ps_table_file_load(path, &b, msg, sizeof msg), PS_ERR_FORMAT);
+    snprintf(lbuf, sizeof lbuf, "crank.csv:%d:", line);
+    PS_CHECK(strstr(msg, want) != NULL && strstr(msg, lbuf) != NULL);
+    if (strstr(msg, want) == NULL || strstr(msg, lbuf) == NULL) {
+        printf("    message: %s\n    wanted: '%s' at line %d\n", msg, want, line);
+    }
+}
+
+/* Crank angle and cadence are range- and continuity-checked per row (a
+ * huge angle used to hang the map builder). Row k is line 15 + k. */
+static void crank_checks(void)
+{
+    ps_table_file a;
+    double keep;
+    make_table(&a, 20);
+    keep = a.crank_rad[5];
+    a.crank_rad[5] = 1e300;
+    expect_crank_error(&a, "outside [-1e+09, 1e+09] rad", 20);
+    a.crank_rad[5] = 1e6;
+    expect_crank_error(&a, "moved 999999 rad in one step", 20);
+    a.crank_rad[5] = keep + 0.01; /* a 0.01 rad jump in 1 ms (> 600 rpm) */
+    expect_crank_error(&a, "not continuous", 20);
+    a.crank_rad[5] = keep;
+    keep = a.cadence_rpm[7];
+    a.cadence_rpm[7] = 700.0;
+    expect_crank_error(&a, "column 33 (cadence_rpm): cadence 700 rpm outside [-600, 600]", 22);
+    a.cadence_rpm[7] = 300.0; /* in range, but the angle does not follow it */
+    expect_crank_error(&a, "not continuous", 22);
+    a.cadence_rpm[7] = keep;
+    a.end_crank_rad += 1.0;
+    expect_crank_error(&a, "end_crank_angle_rad: crank angle", 10);
+    a.end_crank_rad -= 1.0;
+    a.end_cadence_rpm = -1e9;
+    expect_crank_error(&a, "end_cadence_rpm: cadence", 11);
+    ps_table_file_free(&a);
 }
 
 /* The writer follows a symbolic link (the link stays), writes a FIFO
@@ -370,6 +422,7 @@ int main(void)
     PS_RUN(round_trip);
     PS_RUN(validation_errors);
     PS_RUN(write_targets);
+    PS_RUN(crank_checks);
     PS_RUN(rounding_counted);
     PS_RUN(model_and_hash);
     snprintf(cmd, sizeof cmd, "rm -rf %s", dir);

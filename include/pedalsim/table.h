@@ -96,6 +96,9 @@
 #define PS_TABLE_MAX_STEPS 10000000u
 #define PS_TABLE_MAX_ANGLE 3600u
 #define PS_TABLE_MAX_CADENCE 1000u
+/* Largest |crank angle| a trajectory given to ps_table_map_build may hold
+ * (1e9 rad: 1.6e8 revolutions; 2 pi m stays exact to 1e-7 rad). */
+#define PS_TABLE_MAX_CRANK_RAD 1e9
 
 typedef struct {
     ps_model_kind model;
@@ -142,8 +145,11 @@ void ps_table_map_u(const ps_table_map *m, double crank_rad, double cadence_rpm,
  * n_steps are the state at the start of step k (index n_steps: the end),
  * u_q[k * PS_N_GEN + g] the step's excitations. The map's n_angle,
  * n_cadence and cadence_step_rpm are taken from *m (its u_q is ignored).
- * PS_OK; PS_ERR_ARG; PS_ERR_RANGE (bad grid, or a column never crossed);
- * PS_ERR_NONFINITE (a non-finite crank angle or cadence). */
+ * PS_OK; PS_ERR_ARG; PS_ERR_RANGE (bad grid, a column never crossed, a
+ * crank angle beyond +-PS_TABLE_MAX_CRANK_RAD, or a step that turns the
+ * crank by more than one revolution); PS_ERR_NONFINITE (a non-finite crank
+ * angle or cadence). Its time is bounded by the data whatever the values
+ * (at most 2 crossings per step and column). */
 int ps_table_map_build(const ps_table_map *m, const double *crank_rad, const double *cadence_rpm,
                        const uint16_t *u_q, uint32_t n_steps, uint16_t *out_q);
 

@@ -45,7 +45,14 @@
  *   number, dt or steps out of range, wrong column names or count, a
  *   non-numeric, NaN or infinite value, an excitation or activation outside
  *   [0, 1], a time that does not increase (non-monotonic) or is not k * dt
- *   (non-uniform, relative tolerance 1e-9), fewer data rows than `steps`
+ *   (non-uniform, relative tolerance 1e-9), a cadence outside [-600, 600]
+ *   rpm, a crank angle beyond +-1e9 rad, a crank angle that is not
+ *   continuous (its change over a step differs from the trapezoid of the
+ *   two rows' cadences, (c_k + c_k+1) / 2 * 2 pi / 60 * dt_s, by more than
+ *   2 pi dt_s rad, a tenth of the travel at 600 rpm; the committed tables
+ *   differ by at most 2.6e-6 rad at dt 1 ms; the header's end state is
+ *   checked as a row after the last, reported at its header line), fewer
+ *   data rows than `steps`
  *   (truncated file) or more, an unreadable file. An excitation that is not
  *   a multiple of 2^-15 is rounded to the nearest one and counted
  *   (rounded_u; the CLI warns).
@@ -71,6 +78,13 @@
 #include "pedalsim/table.h"
 
 #define PS_TABLE_FILE_COLUMNS 33
+/* Crank state limits of a table file (checked on load): |cadence| at most
+ * the optimiser's failure limit (PS_OPT_MAX_CADENCE_RPM), |crank angle| at
+ * most PS_TABLE_MAX_CRANK_RAD (table.h), and the crank angle continuous:
+ * each step's change within PS_TABLE_FILE_CRANK_TOL * dt_s rad of the
+ * trapezoid of the two rows' cadences. */
+#define PS_TABLE_FILE_MAX_CADENCE_RPM 600.0
+#define PS_TABLE_FILE_CRANK_TOL 6.283185307179586 /* rad/s: a tenth of 600 rpm */
 #define PS_TABLE_SOLVER_MAX 2048
 
 typedef struct {

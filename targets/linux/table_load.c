@@ -49,6 +49,7 @@ typedef struct {
     long line;
     char *msg;
     size_t msg_size;
+    long key_line[K_COUNT]; /* the line of each header key seen */
 } loader;
 
 static int fail(const loader *ld, const char *fmt, ...)
@@ -171,7 +172,7 @@ static int header_value(const loader *ld, ps_table_file *tf, int key, const char
 }
 
 /* "# key: value" -> key index and value; 1 for "# note: ...", 0 for a key. */
-static int header_line(const loader *ld, ps_table_file *tf, char *line, int *seen)
+static int header_line(loader *ld, ps_table_file *tf, char *line, int *seen)
 {
     char *colon, *key, *val;
     int k;
@@ -196,6 +197,7 @@ static int header_line(const loader *ld, ps_table_file *tf, char *line, int *see
         return fail(ld, "header key '%s' given twice", key);
     }
     seen[k] = 1;
+    ld->key_line[k] = ld->line;
     return header_value(ld, tf, k, val);
 }
 
@@ -256,6 +258,36 @@ static int split_row(const loader *ld, char *line, double *v)
     return PS_OK;
 }
 
+/* The crank state of a row (or the header's end state): cadence and angle
+ * in range and, after the first row, the angle continuous with the
+ * previous row's (table_io.h). prev = NULL for row 0. */
+static int crank_state(const loader *ld, const ps_table_file *tf, const double *prev,
+                       double crank, double cadence, const char *crank_what,
+                       const char *cadence_what)
+{
+    if (!(fabs(cadence) <= PS_TABLE_FILE_MAX_CADENCE_RPM)) {
+        return fail(ld, "%s: cadence %.17g rpm outside [-%g, %g] rpm", cadence_what, cadence,
+                    PS_TABLE_FILE_MAX_CADENCE_RPM, PS_TABLE_FILE_MAX_CADENCE_RPM);
+    }
+    if (!(fabs(crank) <= PS_TABLE_MAX_CRANK_RAD)) {
+        return fail(ld, "%s: crank angle %.17g rad outside [-%g, %g] rad", crank_what, crank,
+                    PS_TABLE_MAX_CRANK_RAD, PS_TABLE_MAX_CRANK_RAD);
+    }
+    if (prev != NULL) {
+        const double rpm_to_rad_s = 6.283185307179586 / 60.0;
+        const double expect = 0.5 * (prev[1] + cadence) * rpm_to_rad_s * tf->dt_s;
+        const double tol = PS_TABLE_FILE_CRANK_TOL * tf->dt_s;
+        const double step = crank - prev[0];
+        if (!(fabs(step - expect) <= tol)) {
+            return fail(ld, "%s: crank angle %.17g rad is not continuous with the previous "
+                            "row's %.17g: it moved %.6g rad in one step, the cadences give "
+                            "%.6g rad (tolerance %.3g rad)",
+                        crank_what, crank, prev[0], step, expect, tol);
+        }
+    }
+    return PS_OK;
+}
+
 static int data_row(const loader *ld, ps_table_file *tf, uint32_t k, char *line)
 {
     double v[PS_TABLE_FILE_COLUMNS] = {0.0};
@@ -295,6 +327,19 @@ static int data_row(const loader *ld, ps_table_file *tf, uint32_t k, char *line)
     }
     for (g = 0; g < PS_N_JOINT; g++) {
         tf->torque_Nm[r * N_JOINT + (size_t)g] = v[1 + PS_N_GEN + PS_N_GEN + g];
+    }
+    {
+        double prev[2];
+        if (k > 0) {
+            prev[0] = tf->crank_rad[r - 1];
+            prev[1] = tf->cadence_rpm[r - 1];
+        }
+        rc = crank_state(ld, tf, k > 0 ? prev : NULL, v[PS_TABLE_FILE_COLUMNS - 2],
+                         v[PS_TABLE_FILE_COLUMNS - 1], "column 32 (crank_angle_rad)",
+                         "column 33 (cadence_rpm)");
+        if (rc != PS_OK) {
+            return rc;
+        }
     }
     tf->crank_rad[r] = v[PS_TABLE_FILE_COLUMNS - 2];
     tf->cadence_rpm[r] = v[PS_TABLE_FILE_COLUMNS - 1];
@@ -413,6 +458,18 @@ static int load(FILE *f, loader *ld, ps_table_file *tf)
     }
     free(line);
     if (rc == PS_OK) {
+        /* the header's end state continues the last row */
+        const double prev[2] = {tf->crank_rad[tf->n_steps - 1u],
+                                tf->cadence_rpm[tf->n_steps - 1u]};
+        ld->line = ld->key_line[K_END_CADENCE];
+        rc = crank_state(ld, tf, NULL, 0.0, tf->end_cadence_rpm, "", "end_cadence_rpm");
+        if (rc == PS_OK) {
+            ld->line = ld->key_line[K_END_CRANK];
+            rc = crank_state(ld, tf, prev, tf->end_crank_rad, tf->end_cadence_rpm,
+                             "end_crank_angle_rad", "end_cadence_rpm");
+        }
+    }
+    if (rc == PS_OK) {
         tf->crank_rad[tf->n_steps] = tf->end_crank_rad;
         tf->cadence_rpm[tf->n_steps] = tf->end_cadence_rpm;
     }
@@ -429,6 +486,7 @@ int ps_table_file_load(const char *path, ps_table_file *tf, char *msg, size_t ms
     ld.line = 0;
     ld.msg = msg;
     ld.msg_size = msg_size;
+    memset(ld.key_line, 0, sizeof ld.key_line);
     f = fopen(path, "r");
     if (f == NULL) {
         snprintf(msg, msg_size, "%s: %s", path, strerror(errno));
