@@ -41,5 +41,34 @@ else
         fail=$((fail + 1))
     fi
 fi
+
+# table2c's grid options and arguments: refused with exit 2 and a message,
+# nothing written (a step finer than the map's 1000 rows can hold used to
+# clamp the map silently; 1e-300 was undefined behaviour)
+refuse() { # label, message fragment, arguments...
+    local label=$1 frag=$2 rc
+    shift 2
+    rm -f "$tmp/e.c"
+    "$PS" table2c --out "$tmp/e.c" "$@" >"$tmp/out" 2>&1
+    rc=$?
+    if [ $rc -eq 2 ] && grep -qF -- "$frag" "$tmp/out" && [ ! -e "$tmp/e.c" ]; then
+        echo "  ok   $label"
+        pass=$((pass + 1))
+    else
+        echo "  FAIL $label: exit $rc: $(head -n 1 "$tmp/out")"
+        fail=$((fail + 1))
+    fi
+}
+refuse "--cadence-step 1e-300 refused" "expected a number in [0.01, 100]" \
+    --cadence-step 1e-300 results/track.csv
+refuse "--cadence-step 0.001 refused" "expected a number in [0.01, 100]" \
+    --cadence-step 0.001 results/track.csv
+refuse "--cadence-step 0.05: more rows than the map holds, the cadence it could cover named" \
+    "the map holds at most 1000 rows, which cover up to 49.9 rpm" \
+    --cadence-step 0.05 results/track.csv
+refuse "--angle-step 1e-300 refused" "expected a number in [0.1, 180]" \
+    --angle-step 1e-300 results/track.csv
+refuse "--angle-step 7 refused" "does not divide 360" --angle-step 7 results/track.csv
+
 echo "table-builtin: $pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -195,6 +195,30 @@ static void crank_checks(void)
     ps_table_file_free(&a);
 }
 
+/* The map grid of a file: option ranges, and a cadence step needing more
+ * rows than the map holds refused with the cadence it could cover. */
+static void map_grid(void)
+{
+    ps_table_file a;
+    ps_table_map m;
+    char msg[512];
+    make_table(&a, 20); /* highest cadence 2 / 3 rpm */
+    PS_CHECK_EQ_INT(ps_table_file_map_grid(&a, 5.0, 5.0, &m, msg, sizeof msg), PS_OK);
+    PS_CHECK(m.n_angle == 72u && m.n_cadence == 3u && m.cadence_step_rpm == 5.0);
+    PS_CHECK_EQ_INT(ps_table_file_map_grid(&a, 5.0, 0.01, &m, msg, sizeof msg), PS_OK);
+    PS_CHECK_EQ_INT((long long)m.n_cadence, 69); /* ceil(66.67) + 2 */
+    PS_CHECK_EQ_INT(ps_table_file_map_grid(&a, 5.0, 1e-300, &m, msg, sizeof msg), PS_ERR_RANGE);
+    PS_CHECK(strstr(msg, "outside [0.01, 100]") != NULL);
+    PS_CHECK_EQ_INT(ps_table_file_map_grid(&a, 1e-300, 5.0, &m, msg, sizeof msg), PS_ERR_RANGE);
+    PS_CHECK_EQ_INT(ps_table_file_map_grid(&a, 7.0, 5.0, &m, msg, sizeof msg), PS_ERR_RANGE);
+    PS_CHECK(strstr(msg, "does not divide 360") != NULL);
+    a.cadence_rpm[3] = 600.0; /* a map to 600 rpm at 0.5 rpm needs 1202 rows */
+    PS_CHECK_EQ_INT(ps_table_file_map_grid(&a, 5.0, 0.5, &m, msg, sizeof msg), PS_ERR_RANGE);
+    PS_CHECK(strstr(msg, "1202 map rows") != NULL && strstr(msg, "cover up to 499 rpm") != NULL);
+    PS_INFO("%s", msg);
+    ps_table_file_free(&a);
+}
+
 /* The writer follows a symbolic link (the link stays), writes a FIFO
  * directly (it stays a FIFO), and never touches a user's <out>.tmp. */
 static void write_targets(void)
@@ -423,6 +447,7 @@ int main(void)
     PS_RUN(validation_errors);
     PS_RUN(write_targets);
     PS_RUN(crank_checks);
+    PS_RUN(map_grid);
     PS_RUN(rounding_counted);
     PS_RUN(model_and_hash);
     snprintf(cmd, sizeof cmd, "rm -rf %s", dir);

@@ -9,9 +9,11 @@
  * excitations (static const uint16_t, the file's exact values), its
  * metadata (doubles as C99 hexadecimal floating literals, exact), and the
  * crank-angle x cadence map built from its trajectory by
- * ps_table_map_build (grid: --angle-step, default 5 degrees; --cadence-step,
- * default 5 rpm; rows from 0 up to one row above the highest cadence of the
- * trajectory). The output depends only on the input files and options, so
+ * ps_table_map_build (grid, ps_table_file_map_grid: --angle-step in [0.1,
+ * 180] degrees dividing 360, default 5; --cadence-step in [0.01, 100] rpm,
+ * default 5; rows from 0 up to one row above the highest cadence of the
+ * trajectory, at most PS_TABLE_MAX_CADENCE: a step too fine for the table
+ * is refused with the largest cadence it could cover). The output depends only on the input files and options, so
  * regenerating from the committed tables reproduces the committed source
  * byte for byte (tests/test-table-builtin.sh checks it); the input paths
  * are written as given, so run it from the repository root.
@@ -51,8 +53,10 @@ static void usage(FILE *f)
             "  Writes the built-in optimal tables (src/table_builtin.c) from table files\n"
             "  (at most one per model). Run from the repository root.\n"
             "  --out FILE.c         output C source\n"
-            "  --angle-step DEG     map column spacing, divides 360 (default 5)\n"
-            "  --cadence-step RPM   map row spacing (default 5)\n"
+            "  --angle-step DEG     map column spacing in [0.1, 180], divides 360 (default 5)\n"
+            "  --cadence-step RPM   map row spacing in [0.01, 100] (default 5); the map holds\n"
+            "                       at most 1000 rows, so a step must reach the table's\n"
+            "                       highest cadence within 998 rows\n"
             "  --force              accept tables whose parameter hash differs from this\n"
             "                       build's default parameters\n");
 }
@@ -171,39 +175,40 @@ static int write_source(const char *out, entry *e, int n, const char *cmdline, c
     return ps_out_commit(&o, msg, msg_size);
 }
 
-static int parse_pos(const char *opt, const char *val, double hi, double *v)
+static int parse_step(const char *opt, const char *val, double lo, double hi, double *v)
 {
-    if (ps_num_double(val, v) != PS_NUM_OK || !(*v > 0.0 && *v <= hi)) {
-        fprintf(stderr, "pedalsim table2c: %s: expected a number in (0, %g], got '%s'\n", opt, hi,
-                val);
+    if (ps_num_double(val, v) != PS_NUM_OK || !(*v >= lo && *v <= hi)) {
+        fprintf(stderr, "pedalsim table2c: %s: expected a number in [%g, %g], got '%s'\n", opt,
+                lo, hi, val);
         return -1;
     }
     return 0;
 }
 
-/* Builds e->map from the table's trajectory. */
-static int build_map(entry *e, double angle_step_deg, double cadence_step_rpm)
+/* Builds e->map from the table's trajectory; msg on failure. */
+static int build_map(entry *e, double angle_step_deg, double cadence_step_rpm, char *msg,
+                     size_t msg_size)
 {
     const ps_table_file *tf = &e->tf;
-    double cmax = 0.0;
-    uint32_t k;
-    for (k = 0; k <= tf->n_steps; k++) {
-        cmax = fmax(cmax, tf->cadence_rpm[k]);
-    }
-    e->map.n_angle = (uint32_t)floor(360.0 / angle_step_deg + 0.5);
-    e->map.cadence_step_rpm = cadence_step_rpm;
-    e->map.n_cadence = (uint32_t)ceil(cmax / cadence_step_rpm) + 2u;
-    if (e->map.n_cadence > PS_TABLE_MAX_CADENCE) {
-        e->map.n_cadence = PS_TABLE_MAX_CADENCE;
+    int rc = ps_table_file_map_grid(tf, angle_step_deg, cadence_step_rpm, &e->map, msg, msg_size);
+    if (rc != PS_OK) {
+        return rc;
     }
     e->map_q = (uint16_t *)calloc((size_t)e->map.n_angle * e->map.n_cadence * PS_N_GEN,
                                   sizeof(uint16_t));
     if (e->map_q == NULL) {
+        snprintf(msg, msg_size, "out of memory for the map");
         return PS_ERR_ARG;
     }
     e->map.u_q = e->map_q;
-    return ps_table_map_build(&e->map, tf->crank_rad, tf->cadence_rpm, tf->u_q, tf->n_steps,
-                              e->map_q);
+    rc = ps_table_map_build(&e->map, tf->crank_rad, tf->cadence_rpm, tf->u_q, tf->n_steps,
+                            e->map_q);
+    if (rc != PS_OK) {
+        snprintf(msg, msg_size, "cannot build the crank-angle x cadence map: %s%s",
+                 ps_strerror(rc),
+                 rc == PS_ERR_RANGE ? " (the trajectory must complete one revolution)" : "");
+    }
+    return rc;
 }
 
 int ps_cmd_table2c(int argc, char **argv)
@@ -235,10 +240,12 @@ int ps_cmd_table2c(int argc, char **argv)
             if (strcmp(opt, "--out") == 0) {
                 out = argv[a];
             } else if (strcmp(opt, "--angle-step") == 0) {
-                if (parse_pos(opt, argv[a], 180.0, &angle_step) != 0) {
+                if (parse_step(opt, argv[a], PS_TABLE_ANGLE_STEP_MIN_DEG,
+                               PS_TABLE_ANGLE_STEP_MAX_DEG, &angle_step) != 0) {
                     return PS_EXIT_USAGE;
                 }
-            } else if (parse_pos(opt, argv[a], 100.0, &cadence_step) != 0) {
+            } else if (parse_step(opt, argv[a], PS_TABLE_CADENCE_STEP_MIN_RPM,
+                                  PS_TABLE_CADENCE_STEP_MAX_RPM, &cadence_step) != 0) {
                 return PS_EXIT_USAGE;
             }
             continue;
@@ -317,10 +324,9 @@ int ps_cmd_table2c(int argc, char **argv)
         } else if (rc == PS_EXIT_OK && warned) {
             fprintf(stderr, "pedalsim table2c: warning: %s: %s\n", e[i].path, msg);
         }
-        if (rc == PS_EXIT_OK && build_map(&e[i], angle_step, cadence_step) != PS_OK) {
-            fprintf(stderr, "pedalsim table2c: %s: cannot build the crank-angle x cadence map "
-                            "(the trajectory must complete one revolution)\n",
-                    e[i].path);
+        if (rc == PS_EXIT_OK &&
+            build_map(&e[i], angle_step, cadence_step, msg, sizeof msg) != PS_OK) {
+            fprintf(stderr, "pedalsim table2c: %s: %s\n", e[i].path, msg);
             rc = PS_EXIT_USAGE;
         }
     }

@@ -6,6 +6,7 @@
 #include "table_io.h"
 
 #include <inttypes.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -140,6 +141,50 @@ int ps_table_file_write(const char *path, const ps_table_file *tf, char *msg, si
         fprintf(f, ",%.17g,%.17g\n", tf->crank_rad[r], tf->cadence_rpm[r]);
     }
     return ps_out_commit(&out, msg, msg_size);
+}
+
+int ps_table_file_map_grid(const ps_table_file *tf, double angle_step_deg,
+                           double cadence_step_rpm, ps_table_map *m, char *msg, size_t msg_size)
+{
+    double cols, cmax = 0.0, rows;
+    uint32_t k;
+    if (!(angle_step_deg >= PS_TABLE_ANGLE_STEP_MIN_DEG &&
+          angle_step_deg <= PS_TABLE_ANGLE_STEP_MAX_DEG)) {
+        snprintf(msg, msg_size, "angle step %g deg outside [%g, %g]", angle_step_deg,
+                 PS_TABLE_ANGLE_STEP_MIN_DEG, PS_TABLE_ANGLE_STEP_MAX_DEG);
+        return PS_ERR_RANGE;
+    }
+    cols = 360.0 / angle_step_deg;
+    if (fabs(cols - floor(cols + 0.5)) > 1e-9) {
+        snprintf(msg, msg_size, "angle step %g deg does not divide 360", angle_step_deg);
+        return PS_ERR_RANGE;
+    }
+    if (!(cadence_step_rpm >= PS_TABLE_CADENCE_STEP_MIN_RPM &&
+          cadence_step_rpm <= PS_TABLE_CADENCE_STEP_MAX_RPM)) {
+        snprintf(msg, msg_size, "cadence step %g rpm outside [%g, %g]", cadence_step_rpm,
+                 PS_TABLE_CADENCE_STEP_MIN_RPM, PS_TABLE_CADENCE_STEP_MAX_RPM);
+        return PS_ERR_RANGE;
+    }
+    for (k = 0; k <= tf->n_steps; k++) {
+        if (tf->cadence_rpm[k] > cmax) { /* also skips NaN; the loader refuses it */
+            cmax = tf->cadence_rpm[k];
+        }
+    }
+    rows = ceil(cmax / cadence_step_rpm) + 2.0;
+    if (!(rows <= (double)PS_TABLE_MAX_CADENCE)) {
+        snprintf(msg, msg_size,
+                 "cadence step %g rpm needs %.0f map rows to reach the trajectory's highest "
+                 "cadence %.6g rpm; the map holds at most %u rows, which cover up to %g rpm at "
+                 "this step (a step of at least %.6g rpm covers this table)",
+                 cadence_step_rpm, rows, cmax, PS_TABLE_MAX_CADENCE,
+                 (double)(PS_TABLE_MAX_CADENCE - 2u) * cadence_step_rpm,
+                 cmax / (double)(PS_TABLE_MAX_CADENCE - 2u));
+        return PS_ERR_RANGE;
+    }
+    m->n_angle = (uint32_t)floor(cols + 0.5); /* in [2, 3600] */
+    m->n_cadence = (uint32_t)rows;            /* in [2, PS_TABLE_MAX_CADENCE] */
+    m->cadence_step_rpm = cadence_step_rpm;
+    return PS_OK;
 }
 
 int ps_table_file_match(const ps_table_file *tf, ps_model_kind model, ps_params *p, int force,

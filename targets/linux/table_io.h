@@ -136,6 +136,24 @@ int ps_table_file_load(const char *path, ps_table_file *tf, char *msg, size_t ms
 int ps_table_file_match(const ps_table_file *tf, ps_model_kind model, ps_params *p, int force,
                         int *warned, char *msg, size_t msg_size);
 
+/* Grid options of the crank-angle x cadence map made from a table file
+ * (table2c --angle-step / --cadence-step; sim and plot use 5 deg x 5 rpm). */
+#define PS_TABLE_ANGLE_STEP_MIN_DEG 0.1    /* 3600 columns (PS_TABLE_MAX_ANGLE) */
+#define PS_TABLE_ANGLE_STEP_MAX_DEG 180.0  /* 2 columns                        */
+#define PS_TABLE_CADENCE_STEP_MIN_RPM 0.01
+#define PS_TABLE_CADENCE_STEP_MAX_RPM 100.0
+
+/* Sets m's grid (n_angle, n_cadence, cadence_step_rpm; not u_q) for the
+ * trajectory of a loaded tf: n_angle = 360 / angle_step_deg columns
+ * (angle_step_deg in [0.1, 180] and dividing 360 within 1e-9), rows at
+ * 0, step, 2 step, ... up to one row above the highest cadence of the
+ * trajectory (cadence_step_rpm in [0.01, 100]). PS_OK, or PS_ERR_RANGE
+ * with msg: an option out of range, or a step that would need more than
+ * PS_TABLE_MAX_CADENCE rows (the message gives the largest cadence that
+ * step could cover, (PS_TABLE_MAX_CADENCE - 2) * step). */
+int ps_table_file_map_grid(const ps_table_file *tf, double angle_step_deg,
+                           double cadence_step_rpm, ps_table_map *m, char *msg, size_t msg_size);
+
 /* Column name of column c (0 .. PS_TABLE_FILE_COLUMNS - 1). */
 const char *ps_table_column_name(int c);
 

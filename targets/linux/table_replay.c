@@ -13,28 +13,27 @@
 #include "pedalsim/error.h"
 
 /* The map a file's trajectory defines: 5 degrees x 5 rpm (as table2c). */
-static int build_file_map(ps_replay *r)
+static int build_file_map(ps_replay *r, char *msg, size_t msg_size)
 {
     const ps_table_file *tf = &r->tf;
-    double cmax = 0.0;
-    uint32_t k;
-    for (k = 0; k <= tf->n_steps; k++) {
-        cmax = fmax(cmax, tf->cadence_rpm[k]);
-    }
-    r->map.n_angle = 72u;
-    r->map.cadence_step_rpm = 5.0;
-    r->map.n_cadence = (uint32_t)ceil(cmax / 5.0) + 2u;
-    if (r->map.n_cadence > PS_TABLE_MAX_CADENCE) {
-        r->map.n_cadence = PS_TABLE_MAX_CADENCE;
+    int rc = ps_table_file_map_grid(tf, 5.0, 5.0, &r->map, msg, msg_size);
+    if (rc != PS_OK) {
+        return rc;
     }
     r->map_q = (uint16_t *)calloc((size_t)r->map.n_angle * r->map.n_cadence * PS_N_GEN,
                                   sizeof(uint16_t));
     if (r->map_q == NULL) {
+        snprintf(msg, msg_size, "out of memory for the map");
         return PS_ERR_ARG;
     }
     r->map.u_q = r->map_q;
-    return ps_table_map_build(&r->map, tf->crank_rad, tf->cadence_rpm, tf->u_q, tf->n_steps,
-                              r->map_q);
+    rc = ps_table_map_build(&r->map, tf->crank_rad, tf->cadence_rpm, tf->u_q, tf->n_steps,
+                            r->map_q);
+    if (rc != PS_OK) {
+        snprintf(msg, msg_size, "%s%s", ps_strerror(rc),
+                 rc == PS_ERR_RANGE ? " (the trajectory must complete one revolution)" : "");
+    }
+    return rc;
 }
 
 int ps_replay_open(ps_replay *r, const char *spec, ps_model_kind model, ps_params *p, int force,
@@ -91,7 +90,7 @@ int ps_replay_open(ps_replay *r, const char *spec, ps_model_kind model, ps_param
             return rc;
         }
         ps_table_file_view(&r->tf, &r->table);
-        r->have_map = build_file_map(r) == PS_OK;
+        r->have_map = build_file_map(r, m2, sizeof m2) == PS_OK;
     }
     r->player.time = &r->table;
     r->player.map = r->have_map ? &r->map : NULL;
