@@ -69,6 +69,8 @@ refuse "--cadence-step 0.05: more rows than the map holds, the cadence it could 
 refuse "--angle-step 1e-300 refused" "expected a number in [0.1, 180]" \
     --angle-step 1e-300 results/track.csv
 refuse "--angle-step 7 refused" "does not divide 360" --angle-step 7 results/track.csv
+refuse "no table arguments: refused (an empty built-in source would wipe the tables)" \
+    "no table files given"
 
 echo "table-builtin: $pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -5,7 +5,7 @@
  *   pedalsim table2c --out FILE.c [--angle-step DEG] [--cadence-step RPM]
  *                    [--force] TABLE.csv ...
  *
- * At most one table per model kind. For each table the output holds its
+ * At least one table, at most one per model kind. For each table the output holds its
  * excitations (static const uint16_t, the file's exact values), its
  * metadata (doubles as C99 hexadecimal floating literals, exact), and the
  * crank-angle x cadence map built from its trajectory by
@@ -51,7 +51,7 @@ static void usage(FILE *f)
             "usage: pedalsim table2c --out FILE.c [--angle-step DEG] [--cadence-step RPM]\n"
             "                        [--force] TABLE.csv ...\n"
             "  Writes the built-in optimal tables (src/table_builtin.c) from table files\n"
-            "  (at most one per model). Run from the repository root.\n"
+            "  (at least one, at most one per model). Run from the repository root.\n"
             "  --out FILE.c         output C source\n"
             "  --angle-step DEG     map column spacing in [0.1, 180], divides 360 (default 5)\n"
             "  --cadence-step RPM   map row spacing in [0.01, 100] (default 5); the map holds\n"
@@ -263,6 +263,12 @@ int ps_cmd_table2c(int argc, char **argv)
     }
     if (out == NULL) {
         fprintf(stderr, "pedalsim table2c: --out is required\n");
+        usage(stderr);
+        return PS_EXIT_USAGE;
+    }
+    if (n == 0) {
+        /* an empty built-in source would silently drop every built-in table */
+        fprintf(stderr, "pedalsim table2c: no table files given\n");
         usage(stderr);
         return PS_EXIT_USAGE;
     }
