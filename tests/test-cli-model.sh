@@ -21,15 +21,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 if [ ! -x "$PS" ]; then
     bad "$PS not built"
-    # --- sim: a state going non-finite -> exit 1 with the step, nothing written -----------------
-rm -f "$tmp"/out.csv*
-"$PS" sim --model track --method euler --dt 0.02 --log "$tmp/out.csv" >/dev/null 2>"$tmp/u.err"
-rc=$?
-check '[ $rc -eq 1 ] && grep -qE "stopped at step [0-9]+ .*non-finite" "$tmp/u.err" && [ -z "$(ls "$tmp"/out.csv* 2>/dev/null)" ]' \
-    "explicit Euler at 20 ms blows up -> exit 1, step number, no log" \
-    "exit $rc: $(head -1 "$tmp/u.err")"
-
-echo "test-cli-model: $pass passed, $fail failed"
+    echo "test-cli-model: $pass passed, $fail failed"
     exit 1
 fi
 
@@ -174,6 +166,26 @@ rc=$?
 check '[ $rc -eq 1 ] && grep -qE "stopped at step [0-9]+ .*non-finite" "$tmp/u.err" && [ -z "$(ls "$tmp"/out.csv* 2>/dev/null)" ]' \
     "explicit Euler at 20 ms blows up -> exit 1, step number, no log" \
     "exit $rc: $(head -1 "$tmp/u.err")"
+
+# --- sim --table: a table too short for a map ---------------------------------------------
+# 100 steps of the committed track table (end state = row 100): less than one
+# revolution, so no map: a warning at open; a run longer than the table is
+# refused before it starts and the old log is kept, no temporary file left
+R=results/track.csv
+ec=$(sed -n 115p "$R" | cut -d, -f32)
+ed=$(sed -n 115p "$R" | cut -d, -f33)
+head -n 114 "$R" | sed "s/^# steps: 6000/# steps: 100/; s/^# end_crank_angle_rad: .*/# end_crank_angle_rad: $ec/; s/^# end_cadence_rpm: .*/# end_cadence_rpm: $ed/" >"$tmp/short.csv"
+echo GOOD >"$tmp/keep.csv"
+"$PS" sim --model track --table "$tmp/short.csv" --duration 0.2 --log "$tmp/keep.csv" >"$tmp/u.out" 2>"$tmp/u.err"
+rc=$?
+check '[ $rc -eq 2 ] && grep -q "warning: .*short.csv: no crank-angle x cadence map" "$tmp/u.err" && grep -q "longer than the table (100 steps" "$tmp/u.err" && [ "$(cat "$tmp/keep.csv")" = GOOD ] && [ -z "$(ls "$tmp"/keep.csv.* 2>/dev/null)" ]' \
+    "sim --table with no map, run longer than the table: warning, exit 2, old log kept, no temporary" \
+    "exit $rc: $(tail -1 "$tmp/u.err")"
+"$PS" sim --model track --table "$tmp/short.csv" --log "$tmp/keep.csv" >"$tmp/u.out" 2>"$tmp/u.err"
+rc=$?
+check '[ $rc -eq 0 ] && grep -q "warning: .*no crank-angle x cadence map" "$tmp/u.err" && [ "$(wc -l <"$tmp/keep.csv")" -eq 102 ]' \
+    "sim --table with no map, the table's own length: runs with the warning, 101 log rows" \
+    "exit $rc: $(tail -1 "$tmp/u.err")"
 
 echo "test-cli-model: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

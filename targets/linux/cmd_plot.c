@@ -356,6 +356,9 @@ int ps_cmd_plot(int argc, char **argv)
         if (warned) {
             fprintf(stderr, "pedalsim plot: warning: %s\n", msg);
         }
+        if (r.note[0] != '\0') {
+            fprintf(stderr, "pedalsim plot: warning: %s\n", r.note);
+        }
         if (ps_plot_record(&data[i], &r, &p, model, msg, sizeof msg) != 0) {
             fprintf(stderr, "pedalsim plot: %s: %s\n", tables[i], msg);
             ps_replay_close(&r);

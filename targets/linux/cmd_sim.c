@@ -52,7 +52,9 @@ static void usage(FILE *f)
             "                  built-in table): its excitations, dt, method and initial foot\n"
             "                  angles; after its end the crank-angle x cadence map drives.\n"
             "                  Duration defaults to the table's. A table made for other\n"
-            "                  parameters (hash mismatch) is refused unless --force\n");
+            "                  parameters (hash mismatch) is refused unless --force. A table\n"
+            "                  whose map cannot be built (less than one revolution) is\n"
+            "                  replayed with a warning, and no longer than itself\n");
 }
 
 static int known_option(const char *opt)
@@ -223,6 +225,9 @@ int ps_cmd_sim(int argc, char **argv)
         if (warned) {
             fprintf(stderr, "pedalsim sim: warning: %s\n", tmsg);
         }
+        if (rp.note[0] != '\0') {
+            fprintf(stderr, "pedalsim sim: warning: %s\n", rp.note);
+        }
         if ((o.dt_set && o.dt_s != rp.table.dt_s) ||
             (o.method_set && o.method != rp.table.rk_method)) {
             fprintf(stderr, "pedalsim sim: --table: the table was made with dt %g s and %s; "
@@ -235,6 +240,13 @@ int ps_cmd_sim(int argc, char **argv)
         o.method = rp.table.rk_method;
         if (!o.duration_set) {
             o.duration_s = (double)rp.table.n_steps * rp.table.dt_s;
+        }
+        if (!rp.have_map && llround(o.duration_s / o.dt_s) > (long long)rp.table.n_steps) {
+            fprintf(stderr, "pedalsim sim: --table: --duration %g s is longer than the table "
+                            "(%u steps, %g s) and there is no map to continue with\n",
+                    o.duration_s, rp.table.n_steps, (double)rp.table.n_steps * rp.table.dt_s);
+            ps_replay_close(&rp);
+            return PS_EXIT_USAGE;
         }
     }
     rc = ps_sim_init(&sim, &p, (ps_model_kind)o.model, o.dt_s, o.method);
@@ -249,11 +261,17 @@ int ps_cmd_sim(int argc, char **argv)
                                          "and foot angles?)"
                                        : "");
         }
+        if (o.table != NULL) {
+            ps_replay_close(&rp);
+        }
         return PS_EXIT_USAGE;
     }
     if (o.log != NULL) {
         if (ps_csv_open(&csv, o.log, msg, sizeof msg) != 0) {
             fprintf(stderr, "pedalsim sim: --log: %s\n", msg);
+            if (o.table != NULL) {
+                ps_replay_close(&rp);
+            }
             return PS_EXIT_USAGE;
         }
         logging = 1;
@@ -272,6 +290,9 @@ int ps_cmd_sim(int argc, char **argv)
                 fprintf(stderr, "pedalsim sim: --table: no excitations for step %llu: %s\n",
                         i + 1, ps_strerror(rc));
                 ps_replay_close(&rp);
+                if (logging) {
+                    ps_csv_abort(&csv);
+                }
                 return PS_EXIT_FAIL;
             }
         } else if (o.excitation) {
@@ -286,6 +307,9 @@ int ps_cmd_sim(int argc, char **argv)
                                           : "");
             if (logging) {
                 ps_csv_abort(&csv);
+            }
+            if (o.table != NULL) {
+                ps_replay_close(&rp);
             }
             return PS_EXIT_FAIL;
         }
@@ -310,6 +334,9 @@ int ps_cmd_sim(int argc, char **argv)
     }
     if (logging && ps_csv_commit(&csv, msg, sizeof msg) != 0) {
         fprintf(stderr, "pedalsim sim: --log: %s\n", msg);
+        if (o.table != NULL) {
+            ps_replay_close(&rp);
+        }
         return PS_EXIT_FAIL;
     }
     printf("model %s, %s, dt %g s, %llu steps, t = %.6g s\n", model_name(o.model),

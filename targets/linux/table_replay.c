@@ -91,6 +91,12 @@ int ps_replay_open(ps_replay *r, const char *spec, ps_model_kind model, ps_param
         }
         ps_table_file_view(&r->tf, &r->table);
         r->have_map = build_file_map(r, m2, sizeof m2) == PS_OK;
+        if (!r->have_map) {
+            snprintf(r->note, sizeof r->note,
+                     "%.250s: no crank-angle x cadence map: %.150s; the replay ends with the "
+                     "table (%" PRIu32 " steps)",
+                     spec, m2, r->tf.n_steps);
+        }
     }
     r->player.time = &r->table;
     r->player.map = r->have_map ? &r->map : NULL;

@@ -10,7 +10,11 @@
  * the replay runs exactly as the optimisation did. ps_replay_u() then gives
  * the excitations of each step: the time table's row while it lasts, then
  * the crank-angle x cadence map (a file's map is built on load; a run
- * longer than the table continues on its feedback form).
+ * longer than the table continues on its feedback form). A file whose map
+ * cannot be built (a trajectory of less than one revolution) still opens:
+ * r->note says why, have_map = 0, and the replay ends with the table
+ * (ps_replay_u: PS_ERR_RANGE); a front end warns and refuses a run longer
+ * than the table before it starts.
  *
  * Replaying a table on the model, parameters, dt and integrator it was
  * made with reproduces its trajectory bit for bit (same binary) and its
@@ -37,6 +41,8 @@ typedef struct {
     int have_map;
     ps_table_player player;
     const char *name;        /* path or "builtin"                       */
+    char note[512];          /* non-fatal findings to warn about ("" if
+                                none): the map could not be built      */
 } ps_replay;
 
 /* spec: a table file path or "builtin". Returns PS_OK (msg may hold a
