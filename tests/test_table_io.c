@@ -338,11 +338,37 @@ static void validation_errors(void)
     expect_error(good, "# steps: 20", "# steps: 21", "truncated", 34);
     expect_error(good, "# steps: 20", "# steps: 19", "more data rows", 34);
     expect_error(good, "# steps: 20", "# steps: twenty", "steps", 6);
+    expect_error(good, "# steps: 20", "# steps:  20", "steps: expected", 6);
+    expect_error(good, "# steps: 20", "# steps: +20", "steps: expected", 6);
+    expect_error(good, "# steps: 20", "# steps: 0x14", "steps: expected", 6);
+    expect_error(good, "# seed: 42", "# seed:  -1", "seed: expected", 12);
+    expect_error(good, "# seed: 42", "# seed: -1", "seed: expected", 12);
+    expect_error(good, "# seed: 42", "# seed: 18446744073709551616", "seed: expected", 12);
+    expect_error(good, "# seed: 42", "# seed: 0x2a", "seed: expected", 12);
+    {
+        /* the hash: exactly 0x and 16 hex digits (strtoull took blanks,
+         * signs and a second 0x) */
+        char hl[64], bad[64];
+        const char *h = strstr(good, "# param_hash: 0x");
+        memcpy(hl, h, 32);
+        hl[32] = '\0';
+        snprintf(bad, sizeof bad, "# param_hash: 0x %.15s", hl + 17);
+        expect_error(good, hl, bad, "param_hash: expected", 3);
+        snprintf(bad, sizeof bad, "# param_hash: 0x+%.15s", hl + 17);
+        expect_error(good, hl, bad, "param_hash: expected", 3);
+        snprintf(bad, sizeof bad, "# param_hash: 0x0x%.14s", hl + 18);
+        expect_error(good, hl, bad, "param_hash: expected", 3);
+        snprintf(bad, sizeof bad, "# param_hash: 0X%.16s", hl + 16);
+        expect_error(good, hl, bad, "param_hash: expected", 3);
+    }
     expect_error(good, "# seed: 42", "# seed: 42\n# seed: 43", "twice", 13);
     expect_error(good, "# seed: 42", "# colour: red", "unknown header key", 12);
     expect_error(good, "# distance_m: ", "# note: ", "'distance_m' missing", 14);
     expect_error(good, "t_s,u_r_hip_ext", "time,u_r_hip_ext", "column 1 is 'time'", 14);
     expect_error(good, ",cadence_rpm\n", "\n", "32 columns", 14);
+    expect_error(good, "t_s,u_r_hip_ext", "t_s,,u_r_hip_ext", "column 2 is ''", 14);
+    expect_error(good, "t_s,u_r_hip_ext", ",t_s,u_r_hip_ext", "column 1 is ''", 14);
+    expect_error(good, ",cadence_rpm\n", ",cadence_rpm,\n", "more than 33", 14);
     expect_error(good, "\n0.002,", "\n0.0025,", "non-uniform", 17);
     expect_error(good, "\n0.002,", "\n0.0005,", "non-monotonic", 17);
     expect_error(good, ROW2, "\n0.002,nan,", "not finite", 17);
@@ -366,9 +392,36 @@ static void validation_errors(void)
         path_of(p2, sizeof p2, "cut.csv");
         spit(p2, cut);
         PS_CHECK_EQ_INT(ps_table_file_load(p2, &tf, m2, sizeof m2), PS_ERR_FORMAT);
-        PS_CHECK(strstr(m2, "cut.csv:34:") != NULL && strstr(m2, "32 columns") != NULL);
+        PS_CHECK(strstr(m2, "cut.csv:34:") != NULL && strstr(m2, "truncated") != NULL);
         PS_INFO("cut in the last row: %s", m2);
+        /* cut inside the last number (it still parses): the missing final
+         * newline gives it away */
+        strcpy(cut, good);
+        cut[strlen(cut) - 3] = '\0';
+        spit(p2, cut);
+        PS_CHECK_EQ_INT(ps_table_file_load(p2, &tf, m2, sizeof m2), PS_ERR_FORMAT);
+        PS_CHECK(strstr(m2, "cut.csv:34: truncated: the file ends inside this line") != NULL);
+        PS_INFO("cut inside the last number: %s", m2);
         free(cut);
+    }
+    /* a NUL byte inside a data row (it used to end the row silently) */
+    {
+        char p2[300], m2[512];
+        const char *row = strstr(good, ROW2);
+        ps_table_file tf;
+        FILE *f;
+        path_of(p2, sizeof p2, "nul.csv");
+        f = fopen(p2, "wb");
+        if (f != NULL && row != NULL) {
+            const size_t at = (size_t)(row - good) + strlen(ROW2) - 1u;
+            fwrite(good, 1, at, f);
+            fputc('\0', f);
+            fputs(good + at, f);
+            fclose(f);
+        }
+        PS_CHECK_EQ_INT(ps_table_file_load(p2, &tf, m2, sizeof m2), PS_ERR_FORMAT);
+        PS_CHECK(strstr(m2, "nul.csv:17: a NUL byte") != NULL);
+        PS_INFO("NUL byte: %s", m2);
     }
     /* missing and empty files */
     {

@@ -39,10 +39,15 @@
  *
  * Validation on load (each failure: "FILE:LINE: what", PS_ERR_FORMAT;
  * the CLI exits 2)
- *   missing or wrong first line, an unsupported format version, a header
- *   line that is not "# key: value", an unknown or repeated key, a missing
- *   required key, an unknown model or integrator name, a malformed hash or
- *   number, dt or steps out of range, wrong column names or count, a
+ *   missing or wrong first line, an unsupported format version, a line
+ *   that does not end with '\n' (a truncated file: every line, the last
+ *   included, must), a NUL byte in a line, a header line that is not
+ *   "# key: value", an unknown or repeated key, a missing required key, an
+ *   unknown model or integrator name, a malformed hash (exactly 0x and 16
+ *   hex digits) or number (steps and seed: decimal digits only, no blank,
+ *   sign or prefix; seed within 2^64 - 1), dt or steps out of range, wrong
+ *   column names or count (an empty name, ",,", a leading or trailing
+ *   comma included), a
  *   non-numeric, NaN or infinite value, an excitation or activation outside
  *   [0, 1], a time that does not increase (non-monotonic) or is not k * dt
  *   (non-uniform, relative tolerance 1e-9), a cadence outside [-600, 600]

@@ -71,23 +71,50 @@ static int parse_num(const char *s, double *v)
     return rc == PS_NUM_OK ? 0 : (rc == PS_NUM_NONFINITE ? -2 : -1);
 }
 
-static int parse_u64(const char *s, int base, uint64_t *v)
+/* A whole-string unsigned decimal (digits only: no blank, sign or
+ * prefix) within uint64_t: 0, or -1. */
+static int parse_dec_u64(const char *s, uint64_t *v)
 {
-    char *end;
-    if (*s == '\0' || *s == '-' || *s == '+') {
+    uint64_t x = 0;
+    if (*s == '\0') {
         return -1;
     }
-    errno = 0;
-    *v = (uint64_t)strtoull(s, &end, base);
-    return (end == s || *end != '\0' || errno == ERANGE) ? -1 : 0;
+    for (; *s != '\0'; s++) {
+        const uint64_t d = (uint64_t)(*s - '0');
+        if (*s < '0' || *s > '9' || x > (UINT64_MAX - d) / 10u) {
+            return -1;
+        }
+        x = x * 10u + d;
+    }
+    *v = x;
+    return 0;
 }
 
-static void chomp(char *s)
+/* Exactly "0x" and 16 hex digits (as the writer prints %016 PRIx64;
+ * either case of digit): 0, or -1. */
+static int parse_hash(const char *s, uint64_t *v)
 {
-    size_t n = strlen(s);
-    while (n > 0 && (s[n - 1] == '\n' || s[n - 1] == '\r')) {
-        s[--n] = '\0';
+    uint64_t x = 0;
+    int i;
+    if (s[0] != '0' || s[1] != 'x' || strlen(s) != 18) {
+        return -1;
     }
+    for (i = 2; i < 18; i++) {
+        const char c = s[i];
+        unsigned d;
+        if (c >= '0' && c <= '9') {
+            d = (unsigned)(c - '0');
+        } else if (c >= 'a' && c <= 'f') {
+            d = (unsigned)(c - 'a') + 10u;
+        } else if (c >= 'A' && c <= 'F') {
+            d = (unsigned)(c - 'A') + 10u;
+        } else {
+            return -1;
+        }
+        x = (x << 4) | d;
+    }
+    *v = x;
+    return 0;
 }
 
 static int header_value(const loader *ld, ps_table_file *tf, int key, const char *val)
@@ -105,7 +132,7 @@ static int header_value(const loader *ld, ps_table_file *tf, int key, const char
         return PS_OK;
     }
     case K_HASH:
-        if (strncmp(val, "0x", 2) != 0 || strlen(val) != 18 || parse_u64(val + 2, 16, &u) != 0) {
+        if (parse_hash(val, &u) != 0) {
             return fail(ld, "param_hash: expected 0x and 16 hex digits, got '%s'", val);
         }
         tf->param_hash = u;
@@ -119,15 +146,16 @@ static int header_value(const loader *ld, ps_table_file *tf, int key, const char
         return PS_OK;
     }
     case K_STEPS:
-        if (parse_u64(val, 10, &u) != 0 || u < 1u || u > PS_TABLE_MAX_STEPS) {
+        if (parse_dec_u64(val, &u) != 0 || u < 1u || u > PS_TABLE_MAX_STEPS) {
             return fail(ld, "steps: expected a whole number in [1, %u], got '%s'",
                         PS_TABLE_MAX_STEPS, val);
         }
         tf->n_steps = (uint32_t)u;
         return PS_OK;
     case K_SEED:
-        if (parse_u64(val, 10, &u) != 0) {
-            return fail(ld, "seed: expected a whole number, got '%s'", val);
+        if (parse_dec_u64(val, &u) != 0) {
+            return fail(ld, "seed: expected a whole number in [0, 2^64 - 1] (decimal digits "
+                            "only), got '%s'", val);
         }
         tf->seed = u;
         tf->have_seed = 1;
@@ -201,19 +229,29 @@ static int header_line(loader *ld, ps_table_file *tf, char *line, int *seen)
     return header_value(ld, tf, k, val);
 }
 
+/* The column-name line: every name exactly, comma-separated (an empty
+ * name, a leading or trailing comma, ",," are refused). */
 static int column_line(const loader *ld, char *line)
 {
-    char *tok, *save = NULL;
+    char *tok = line;
     int c = 0;
-    for (tok = strtok_r(line, ",", &save); tok != NULL; tok = strtok_r(NULL, ",", &save)) {
+    for (;;) {
+        char *comma = strchr(tok, ',');
+        if (comma != NULL) {
+            *comma = '\0';
+        }
         if (c >= PS_TABLE_FILE_COLUMNS) {
             return fail(ld, "column names: more than %d columns", PS_TABLE_FILE_COLUMNS);
         }
         if (strcmp(tok, ps_table_column_name(c)) != 0) {
-            return fail(ld, "column %d is '%s', expected '%s'", c + 1, tok,
+            return fail(ld, "column %d is '%.40s', expected '%s'", c + 1, tok,
                         ps_table_column_name(c));
         }
         c++;
+        if (comma == NULL) {
+            break;
+        }
+        tok = comma + 1;
     }
     if (c != PS_TABLE_FILE_COLUMNS) {
         return fail(ld, "column names: %d columns, expected %d", c, PS_TABLE_FILE_COLUMNS);
@@ -346,19 +384,46 @@ static int data_row(const loader *ld, ps_table_file *tf, uint32_t k, char *line)
     return PS_OK;
 }
 
-/* Reads one line; 1 = got one, 0 = end of file, -1 = too long. */
+#define LINE_LONG (-1)
+#define LINE_NUL (-2)
+#define LINE_UNENDED (-3)
+
+/* Reads one line without its '\n' (and a '\r' before it): 1 = got one,
+ * 0 = end of file (or a read error: ferror), LINE_LONG, LINE_NUL (a NUL
+ * byte in it), LINE_UNENDED (the file ends without a '\n': truncated). */
 static int read_line(FILE *f, char *buf, size_t size)
 {
-    size_t n;
-    if (fgets(buf, (int)size, f) == NULL) {
-        return 0;
+    size_t n = 0;
+    int c;
+    while ((c = getc(f)) != EOF) {
+        if (c == '\n') {
+            if (n > 0 && buf[n - 1] == '\r') {
+                n--;
+            }
+            buf[n] = '\0';
+            return 1;
+        }
+        if (c == '\0') {
+            return LINE_NUL;
+        }
+        if (n + 1u >= size) {
+            return LINE_LONG;
+        }
+        buf[n++] = (char)c;
     }
-    n = strlen(buf);
-    if (n == size - 1 && buf[n - 1] != '\n' && !feof(f)) {
-        return -1;
+    return n == 0 || ferror(f) ? 0 : LINE_UNENDED;
+}
+
+/* The refusal of a line read_line could not give. */
+static int line_error(const loader *ld, int got)
+{
+    if (got == LINE_NUL) {
+        return fail(ld, "a NUL byte in the line (not a text table)");
     }
-    chomp(buf);
-    return 1;
+    if (got == LINE_UNENDED) {
+        return fail(ld, "truncated: the file ends inside this line (no final newline)");
+    }
+    return fail(ld, "line too long");
 }
 
 static int load(FILE *f, loader *ld, ps_table_file *tf)
@@ -379,8 +444,9 @@ static int load(FILE *f, loader *ld, ps_table_file *tf)
     got = read_line(f, line, LINE_MAX_LEN);
     if (got <= 0) {
         free(line);
-        return fail(ld, got == 0 ? "empty file (expected '# pedalsim-table v1')"
-                                 : "line too long");
+        return got == 0 ? fail(ld, ferror(f) ? "read error"
+                                             : "empty file (expected '# pedalsim-table v1')")
+                        : line_error(ld, got);
     }
     if (strncmp(line, "# pedalsim-table v", 18) != 0) {
         rc = fail(ld, "not a pedalsim table: the first line must be '# pedalsim-table v1'");
@@ -393,11 +459,12 @@ static int load(FILE *f, loader *ld, ps_table_file *tf)
         ld->line++;
         got = read_line(f, line, LINE_MAX_LEN);
         if (got < 0) {
-            rc = fail(ld, "line too long");
+            rc = line_error(ld, got);
             break;
         }
         if (got == 0) {
-            rc = fail(ld, "file ends in the header (no column names, no data)");
+            rc = fail(ld, ferror(f) ? "read error"
+                                    : "file ends in the header (no column names, no data)");
             break;
         }
         if (line[0] != '#') {
@@ -435,7 +502,7 @@ static int load(FILE *f, loader *ld, ps_table_file *tf)
         ld->line++;
         got = read_line(f, line, LINE_MAX_LEN);
         if (got < 0) {
-            rc = fail(ld, "line too long");
+            rc = line_error(ld, got);
             break;
         }
         if (got == 0) {
