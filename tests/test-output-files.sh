@@ -9,6 +9,7 @@
 #     and nothing is left behind;
 #   - a bad output path (empty, a folder, a missing folder) is refused
 #     before any computation (exit 2, the path named, the old file kept);
+#   - a failed write to standard output is an error (exit 1).
 # Device nodes are made inside the temporary folder (mknod, root only);
 # without the privilege those checks are reported as not run.
 # Last line: "output-files: N passed, M failed".
@@ -25,44 +26,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 if [ ! -x "$PS" ]; then
     bad "$PS not built"
-    # --- bad output paths are refused before computing ----------------------------------------
-# (optimize runs short and without --quiet: had it started, a stage line would show)
-expect_early() { # label, fragment, command...
-    local label=$1 frag=$2 t0 t1 rc
-    shift 2
-    t0=$(date +%s%N)
-    "$@" >"$tmp/o" 2>&1
-    rc=$?
-    t1=$(date +%s%N)
-    if [ $rc -eq 2 ] && grep -qF -- "$frag" "$tmp/o" && ! grep -q "^optimize: stage" "$tmp/o"; then
-        ok "$label ($(((t1 - t0) / 1000000)) ms)"
-    else
-        bad "$label: exit $rc, $(((t1 - t0) / 1000000)) ms: $(head -1 "$tmp/o")"
-    fi
-}
-quick_opt="optimize --model track --duration 0.5 --budget 0.01"
-echo OLD >"$tmp/keep.csv"
-expect_early "sim --log '' refused at once" "empty output path" \
-    "$PS" sim --model track --duration 60 --log ""
-expect_early "sim --log FOLDER refused at once" "$tmp: is a folder" \
-    "$PS" sim --model track --duration 60 --log "$tmp"
-# shellcheck disable=SC2086
-expect_early "optimize --out in a missing folder refused at once" \
-    "$tmp/no/such/x.csv: cannot create" "$PS" $quick_opt --out "$tmp/no/such/x.csv"
-# shellcheck disable=SC2086
-expect_early "optimize --out FOLDER refused at once" "is a folder" "$PS" $quick_opt --out "$tmp"
-# shellcheck disable=SC2086
-expect_early "optimize --out '' refused at once" "empty output path" "$PS" $quick_opt --out ""
-expect_early "table2c --out FOLDER refused" "is a folder" \
-    "$PS" table2c --out "$tmp" results/track.csv
-expect_early "plot --out FILE (not a folder) refused at once" "not a folder" \
-    "$PS" plot --table builtin --out "$tmp/keep.csv"
-expect_early "plot --out in a missing folder refused at once" "No such file" \
-    "$PS" plot --table builtin --out "$tmp/no/such"
-check '[ "$(cat "$tmp/keep.csv")" = OLD ] && [ "$(leftovers)" -eq 0 ]' \
-    "the refusals keep the old file and leave no temporary file"
-
-echo "output-files: $pass passed, $fail failed"
+    echo "output-files: $pass passed, $fail failed"
     exit 1
 fi
 short="--model track --duration 0.01"
@@ -118,117 +82,18 @@ if mknod -m 666 "$tmp/nul" c 1 3 2>/dev/null && mknod -m 666 "$tmp/full" c 1 7 2
     check '[ $rc -eq 1 ] && [ -c "$tmp/full" ] && grep -q "full: write error: No space left" "$tmp/o"' \
         "sim --log to a full device: exit 1, write error named, still a device" \
         "exit $rc: $(head -1 "$tmp/o")"
-else
-    echo "  note: mknod not permitted; the device checks did not run"
-fi
-
-# --- unique temporary names, nothing left behind ------------------------------------------
-echo MINE >"$tmp/out.csv.tmp"
-"$PS" sim $short --log "$tmp/out.csv" >"$tmp/o" 2>&1
-rc=$?
-check '[ $rc -eq 0 ] && [ "$(cat "$tmp/out.csv.tmp")" = MINE ] && [ "$(leftovers)" -eq 0 ]' \
-    "sim: a user's out.csv.tmp is untouched, no temporary file left" "exit $rc"
-"$PS" table2c --out "$tmp/out.csv" results/track.csv >"$tmp/o" 2>&1
-rc=$?
-check '[ $rc -eq 0 ] && [ "$(cat "$tmp/out.csv.tmp")" = MINE ] && [ "$(leftovers)" -eq 0 ]' \
-    "table2c: a user's out.csv.tmp is untouched, no temporary file left" "exit $rc"
-chmod 0640 "$tmp/out.csv"
-"$PS" sim $short --log "$tmp/out.csv" >"$tmp/o" 2>&1
-check '[ "$(stat -c %a "$tmp/out.csv")" = 640 ]' "a replaced file keeps its permission bits" \
-    "mode $(stat -c %a "$tmp/out.csv")"
-
-# --- bad output paths are refused before computing ----------------------------------------
-# (optimize runs short and without --quiet: had it started, a stage line would show)
-expect_early() { # label, fragment, command...
-    local label=$1 frag=$2 t0 t1 rc
-    shift 2
-    t0=$(date +%s%N)
-    "$@" >"$tmp/o" 2>&1
+    for cmd in "params" "sim $short" "params --model track"; do
+        # shellcheck disable=SC2086
+        "$PS" $cmd >"$tmp/full" 2>"$tmp/o"
+        rc=$?
+        check '[ $rc -eq 1 ] && grep -q "standard output: write error" "$tmp/o"' \
+            "'$cmd' with standard output on a full device: exit 1 and a message" \
+            "exit $rc: $(head -1 "$tmp/o")"
+    done
+    "$PS" plot --table builtin --out "$tmp/figs" >"$tmp/full" 2>"$tmp/o"
     rc=$?
-    t1=$(date +%s%N)
-    if [ $rc -eq 2 ] && grep -qF -- "$frag" "$tmp/o" && ! grep -q "^optimize: stage" "$tmp/o"; then
-        ok "$label ($(((t1 - t0) / 1000000)) ms)"
-    else
-        bad "$label: exit $rc, $(((t1 - t0) / 1000000)) ms: $(head -1 "$tmp/o")"
-    fi
-}
-quick_opt="optimize --model track --duration 0.5 --budget 0.01"
-echo OLD >"$tmp/keep.csv"
-expect_early "sim --log '' refused at once" "empty output path" \
-    "$PS" sim --model track --duration 60 --log ""
-expect_early "sim --log FOLDER refused at once" "$tmp: is a folder" \
-    "$PS" sim --model track --duration 60 --log "$tmp"
-# shellcheck disable=SC2086
-expect_early "optimize --out in a missing folder refused at once" \
-    "$tmp/no/such/x.csv: cannot create" "$PS" $quick_opt --out "$tmp/no/such/x.csv"
-# shellcheck disable=SC2086
-expect_early "optimize --out FOLDER refused at once" "is a folder" "$PS" $quick_opt --out "$tmp"
-# shellcheck disable=SC2086
-expect_early "optimize --out '' refused at once" "empty output path" "$PS" $quick_opt --out ""
-expect_early "table2c --out FOLDER refused" "is a folder" \
-    "$PS" table2c --out "$tmp" results/track.csv
-expect_early "plot --out FILE (not a folder) refused at once" "not a folder" \
-    "$PS" plot --table builtin --out "$tmp/keep.csv"
-expect_early "plot --out in a missing folder refused at once" "No such file" \
-    "$PS" plot --table builtin --out "$tmp/no/such"
-check '[ "$(cat "$tmp/keep.csv")" = OLD ] && [ "$(leftovers)" -eq 0 ]' \
-    "the refusals keep the old file and leave no temporary file"
-
-echo "output-files: $pass passed, $fail failed"
-    exit 1
-fi
-short="--model track --duration 0.01"
-leftovers() { ls "$tmp"/*.tmp.* 2>/dev/null | wc -l; }
-
-# --- a symbolic link is followed --------------------------------------------------------
-echo OLD >"$tmp/real.csv"
-ln -s real.csv "$tmp/link.csv"
-"$PS" sim $short --log "$tmp/link.csv" >"$tmp/o" 2>&1
-rc=$?
-check '[ $rc -eq 0 ] && [ -L "$tmp/link.csv" ] && grep -q "^t_s,step," "$tmp/real.csv"' \
-    "sim --log LINK writes the linked file and keeps the link" "exit $rc: $(head -1 "$tmp/o")"
-ln -s "$tmp/new.csv" "$tmp/dangling.csv"
-"$PS" sim $short --log "$tmp/dangling.csv" >"$tmp/o" 2>&1
-rc=$?
-check '[ $rc -eq 0 ] && [ -L "$tmp/dangling.csv" ] && grep -q "^t_s,step," "$tmp/new.csv"' \
-    "sim --log to a link to a missing file creates that file" "exit $rc: $(head -1 "$tmp/o")"
-"$PS" table2c --out "$tmp/link.csv" results/track.csv >"$tmp/o" 2>&1
-rc=$?
-check '[ $rc -eq 0 ] && [ -L "$tmp/link.csv" ] && grep -q "GENERATED by" "$tmp/real.csv"' \
-    "table2c --out LINK writes the linked file and keeps the link" "exit $rc: $(head -1 "$tmp/o")"
-
-# --- a FIFO is written directly ---------------------------------------------------------
-mkfifo "$tmp/fifo"
-cat "$tmp/fifo" >"$tmp/fifo.got" &
-reader=$!
-"$PS" sim $short --log "$tmp/fifo" >"$tmp/o" 2>&1
-rc=$?
-wait $reader
-check '[ $rc -eq 0 ] && [ -p "$tmp/fifo" ] && [ "$(wc -l <"$tmp/fifo.got")" -eq 12 ]' \
-    "sim --log FIFO streams 12 lines into the FIFO, which stays a FIFO" \
-    "exit $rc, $(wc -l <"$tmp/fifo.got") lines"
-cat "$tmp/fifo" >"$tmp/fifo.got" &
-reader=$!
-"$PS" table2c --out "$tmp/fifo" results/track.csv >"$tmp/o" 2>&1
-rc=$?
-wait $reader
-check '[ $rc -eq 0 ] && [ -p "$tmp/fifo" ] && grep -q "GENERATED by" "$tmp/fifo.got"' \
-    "table2c --out FIFO writes into the FIFO" "exit $rc: $(head -1 "$tmp/o")"
-
-# --- character devices (made here, never the system's) ------------------------------------
-if mknod -m 666 "$tmp/nul" c 1 3 2>/dev/null && mknod -m 666 "$tmp/full" c 1 7 2>/dev/null; then
-    "$PS" sim $short --log "$tmp/nul" >"$tmp/o" 2>&1
-    rc=$?
-    check '[ $rc -eq 0 ] && [ -c "$tmp/nul" ]' "sim --log to a null device: exit 0, still a device" \
-        "exit $rc: $(head -1 "$tmp/o")"
-    "$PS" table2c --out "$tmp/nul" results/track.csv >"$tmp/o" 2>&1
-    rc=$?
-    check '[ $rc -eq 0 ] && [ -c "$tmp/nul" ]' "table2c --out to a null device: still a device" \
-        "exit $rc: $(head -1 "$tmp/o")"
-    "$PS" sim $short --log "$tmp/full" >"$tmp/o" 2>&1
-    rc=$?
-    check '[ $rc -eq 1 ] && [ -c "$tmp/full" ] && grep -q "full: write error: No space left" "$tmp/o"' \
-        "sim --log to a full device: exit 1, write error named, still a device" \
+    check '[ $rc -eq 1 ] && grep -q "standard output: write error" "$tmp/o"' \
+        "plot with standard output on a full device: exit 1 and a message" \
         "exit $rc: $(head -1 "$tmp/o")"
 else
     echo "  note: mknod not permitted; the device checks did not run"
@@ -248,35 +113,6 @@ chmod 0640 "$tmp/out.csv"
 "$PS" sim $short --log "$tmp/out.csv" >"$tmp/o" 2>&1
 check '[ "$(stat -c %a "$tmp/out.csv")" = 640 ]' "a replaced file keeps its permission bits" \
     "mode $(stat -c %a "$tmp/out.csv")"
-
-# --- bad output paths are refused before computing ----------------------------------------
-expect_early() { # label, fragment, command...
-    local label=$1 frag=$2 t0 t1 rc
-    shift 2
-    t0=$(date +%s%N)
-    "$@" >"$tmp/o" 2>&1
-    rc=$?
-    t1=$(date +%s%N)
-    if [ $rc -eq 2 ] && grep -qF -- "$frag" "$tmp/o" && [ $(((t1 - t0) / 1000000)) -lt 3000 ]; then
-        ok "$label ($(((t1 - t0) / 1000000)) ms)"
-    else
-        bad "$label: exit $rc, $(((t1 - t0) / 1000000)) ms: $(head -1 "$tmp/o")"
-    fi
-}
-expect_early "sim --log '' refused at once" "empty output path" \
-    "$PS" sim --model track --duration 60 --log ""
-expect_early "sim --log FOLDER refused at once" "$tmp: is a folder" \
-    "$PS" sim --model track --duration 60 --log "$tmp"
-expect_early "optimize --out in a missing folder refused at once" "$tmp/no/such/x.csv: cannot create" \
-    "$PS" optimize --model track --quiet --out "$tmp/no/such/x.csv"
-expect_early "optimize --out FOLDER refused at once" "is a folder" \
-    "$PS" optimize --model track --quiet --out "$tmp"
-expect_early "table2c --out FOLDER refused" "is a folder" \
-    "$PS" table2c --out "$tmp" results/track.csv
-touch "$tmp/plain"
-expect_early "plot --out FILE (not a folder) refused at once" "not a folder" \
-    "$PS" plot --table builtin --out "$tmp/plain"
-check '[ "$(leftovers)" -eq 0 ]' "no temporary file left by the refusals"
 
 # --- bad output paths are refused before computing ----------------------------------------
 # (optimize runs short and without --quiet: had it started, a stage line would show)

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "out_file.h"
 
 static int cmd_help(int argc, char **argv);
 int ps_cmd_run(int argc, char **argv); /* cmd_run.c */
@@ -58,7 +59,7 @@ int main(int argc, char **argv)
     }
     for (i = 0; i < n_commands; i++) {
         if (strcmp(argv[1], commands[i].name) == 0) {
-            return commands[i].fn(argc - 1, argv + 1);
+            return ps_out_stdout_status(commands[i].fn(argc - 1, argv + 1), argv[1]);
         }
     }
     fprintf(stderr, "pedalsim: unknown command '%s'\n", argv[1]);
