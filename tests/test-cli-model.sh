@@ -187,5 +187,19 @@ check '[ $rc -eq 0 ] && grep -q "warning: .*no crank-angle x cadence map" "$tmp/
     "sim --table with no map, the table's own length: runs with the warning, 101 log rows" \
     "exit $rc: $(tail -1 "$tmp/u.err")"
 
+# --- table excitation rounding, optimize horizon, plot tables -------------------------------
+# a table excitation that is not a multiple of 2^-15 is rounded, with a warning
+sed '15s/^0,0.998809814453125,/0,0.9988098,/' results/track.csv >"$tmp/round.csv"
+"$PS" sim --model track --table "$tmp/round.csv" --duration 0.01 >"$tmp/u.out" 2>"$tmp/u.err"
+rc=$?
+check '[ $rc -eq 0 ] && grep -q "warning: .*round.csv: 1 excitations were not multiples of 2^-15" "$tmp/u.err"' \
+    "sim --table warns about excitations rounded to 2^-15" "exit $rc: $(tail -1 "$tmp/u.err")"
+expect_usage "optimize --duration 0.1005 (100.5 steps) refused" "not a whole number of --dt" \
+    "$PS" optimize --model track --duration 0.1005 --quiet --out "$tmp/o.csv"
+expect_usage "optimize --dt 0.003 --duration 0.1 (33.3 steps) refused" "not a whole number of --dt" \
+    "$PS" optimize --model track --duration 0.1 --dt 0.003 --quiet --out "$tmp/o.csv"
+expect_usage "plot: two tables of one model refused (same figure names)" "a second track table" \
+    "$PS" plot --table builtin --table builtin --out "$tmp/figs"
+
 echo "test-cli-model: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

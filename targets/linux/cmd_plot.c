@@ -7,7 +7,9 @@
  *
  * Each table is replayed through the simulator (table_replay.h; a file
  * names its model, `builtin:MODEL` is that model's built-in table, plain
- * `builtin` uses --model, default track) and recorded at every step. Figures written to DIR:
+ * `builtin` uses --model, default track; at most one table per model, as
+ * the per-model figures are named after it) and recorded at every step.
+ * Figures written to DIR:
  *   joint_angles.svg         right-leg hip, knee and ankle angles over a
  *                            pedal stroke, averaged over the strokes (mean
  *                            and +- 1 SD band), every table overlaid
@@ -59,7 +61,8 @@ static void usage(FILE *f)
             "                     [--model ergometer|track] [--config FILE] [--force]\n"
             "  Replays optimal tables and writes the figures of Jansen & McPhee 2018 as SVG:\n"
             "  DIR/joint_angles.svg, DIR/crank_<model>.svg, DIR/joint_torque_<model>.svg.\n"
-            "  --table T      a table file, builtin:MODEL, or builtin (the --model's)\n"
+            "  --table T      a table file, builtin:MODEL, or builtin (the --model's);\n"
+            "                 at most one per model\n"
             "  --model M      model of plain `builtin` tables (default track)\n"
             "  --config FILE  parameter file (see `pedalsim params`)\n"
             "  --force        replay tables made for other parameters (warning)\n");
@@ -249,6 +252,7 @@ int ps_cmd_plot(int argc, char **argv)
     char labels[MAX_TABLES][96];
     const char *label_ptr[MAX_TABLES];
     ps_plot_data data[MAX_TABLES];
+    ps_model_kind models[MAX_TABLES];
     int n = 0, a, i, force = 0, builtin_model = PS_MODEL_TRACK, rc = PS_EXIT_OK, recorded = 0;
     char msg[1024];
     for (a = 1; a < argc; a++) {
@@ -347,6 +351,21 @@ int ps_cmd_plot(int argc, char **argv)
             }
             model = tf.model;
             ps_table_file_free(&tf);
+        }
+        {
+            /* the per-model figures are named after the model */
+            int j, dup = 0;
+            for (j = 0; j < i; j++) {
+                dup = dup || models[j] == model;
+            }
+            if (dup) {
+                fprintf(stderr, "pedalsim plot: --table %s: a second %s table (its figures "
+                                "would overwrite the first's); one table per model\n",
+                        tables[i], ps_table_model_name(model));
+                rc = PS_EXIT_USAGE;
+                break;
+            }
+            models[i] = model;
         }
         if (ps_replay_open(&r, spec, model, &p, force, &warned, msg, sizeof msg) != PS_OK) {
             fprintf(stderr, "pedalsim plot: %s\n", msg);

@@ -56,7 +56,7 @@ static void usage(FILE *f)
             "  Finds the excitations that carry the rider furthest in --duration from rest\n"
             "  (track: bike distance; ergometer: crank-equivalent distance) and writes them\n"
             "  as an optimal table (README \"Optimal tables\").\n"
-            "  --duration S   time horizon, s (default 6)\n"
+            "  --duration S   time horizon, s (default 6), a whole number of --dt steps\n"
             "  --dt S         simulation step of the table, s (default 0.001)\n"
             "  --seed N       seed of the search (default 1); same seed, same result\n"
             "  --threads N    evaluation threads, 1..64 (default 2); the result does not\n"
@@ -163,6 +163,17 @@ static int parse_opts(int argc, char **argv, opt_opts *o)
     if (o->model < 0) {
         fprintf(stderr, "pedalsim optimize: --model is required (ergometer or track)\n");
         return -1;
+    }
+    {
+        /* the table has n whole steps: a horizon between two steps would be
+         * rounded silently (0.1005 s at 1 ms gave 101 steps) */
+        const double steps = o->duration_s / o->dt_s;
+        if (fabs(steps - floor(steps + 0.5)) > 1e-9 * steps) {
+            fprintf(stderr, "pedalsim optimize: --duration %g s is not a whole number of "
+                            "--dt %g s steps (%.6g)\n",
+                    o->duration_s, o->dt_s, steps);
+            return -1;
+        }
     }
     return 0;
 }

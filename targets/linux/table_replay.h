@@ -41,8 +41,9 @@ typedef struct {
     int have_map;
     ps_table_player player;
     const char *name;        /* path or "builtin"                       */
-    char note[512];          /* non-fatal findings to warn about ("" if
-                                none): the map could not be built      */
+    char note[1024];         /* non-fatal findings to warn about ("" if
+                                none): excitations rounded to 2^-15,
+                                the map could not be built             */
 } ps_replay;
 
 /* spec: a table file path or "builtin". Returns PS_OK (msg may hold a
