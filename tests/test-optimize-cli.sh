@@ -40,6 +40,16 @@ check "another seed gives another table" "! cmp -s '$tmp/a1.csv' '$tmp/b.csv'"
 check "the summary reports distance, refinement gain, time" \
     "grep -q '^distance_m = ' '$tmp/a1.out' && grep -q '^refinement_gain_pct = ' '$tmp/a1.out' && grep -q '^time_to_solution_s = ' '$tmp/a1.out'"
 check "--quiet: no progress lines" "! grep -q '^optimize: stage' '$tmp/a1.out'"
+# a seed beyond 2^53 is kept exactly (no rounding through a double); a
+# seed that is not a whole decimal number is refused
+$PS optimize --model ergometer --duration 0.5 --budget 0.001 --quiet --seed 9007199254740993 \
+    --out "$tmp/s53.csv" >/dev/null 2>&1
+check "--seed 2^53 + 1 is recorded exactly" "grep -qx '# seed: 9007199254740993' '$tmp/s53.csv'"
+for s in -1 1.5 1e3 0x10 9223372036854775808; do
+    $PS optimize --model ergometer --duration 0.5 --budget 0.001 --quiet --seed "$s" \
+        --out "$tmp/sbad.csv" >/dev/null 2>"$tmp/sbad.err"
+    check "--seed $s refused (exit 2)" "[ $? -eq 2 ] && grep -q -- \"--seed: '$s'\" '$tmp/sbad.err' && [ ! -e '$tmp/sbad.csv' ]"
+done
 
 # 2. replay reproduces the distance exactly
 $PS sim --model ergometer --table "$tmp/a1.csv" >"$tmp/sim.out" 2>&1

@@ -23,6 +23,7 @@
  * output path.
  */
 #include <inttypes.h>
+#include <limits.h>
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
@@ -31,6 +32,7 @@
 
 #include "cli.h"
 #include "config.h"
+#include "num_parse.h"
 #include "optimize_plan.h"
 #include "optimize_report.h"
 #include "out_file.h"
@@ -136,14 +138,15 @@ static int parse_opts(int argc, char **argv, opt_opts *o)
                 return -1;
             }
         } else if (strcmp(opt, "--seed") == 0) {
-            if (ps_cli_number("pedalsim optimize", opt, val, 0.0, 9007199254740992.0, &v) != 0) {
+            long sv = 0;
+            if (ps_num_long(val, 0, LONG_MAX, &sv) != PS_NUM_OK) {
+                fprintf(stderr,
+                        "pedalsim optimize: --seed: '%s': expected a whole decimal number in "
+                        "0..%ld\n",
+                        val, LONG_MAX);
                 return -1;
             }
-            if (floor(v) != v) {
-                fprintf(stderr, "pedalsim optimize: --seed: '%s' is not a whole number\n", val);
-                return -1;
-            }
-            o->seed = (uint64_t)v;
+            o->seed = (uint64_t)sv;
         } else if (strcmp(opt, "--threads") == 0) {
             if (ps_cli_number("pedalsim optimize", opt, val, 1.0, (double)PS_POOL_MAX_THREADS, &v) != 0) {
                 return -1;
