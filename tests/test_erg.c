@@ -275,29 +275,37 @@ static void bad_commands(void)
     PS_CHECK_EQ_INT(ps_brake_ctl_init(&c, &tp, &ep, -1.0), PS_ERR_RANGE);
 }
 
+/* A controller on the defaults, a SIM command on the default road and one
+ * new revolution of rev_power_W in rev_time_s at 90 rpm (10-ms steps). */
+static void seed_setup(ps_brake_ctl *c, ps_brake_cmd *cmd, ps_brake_meas *m, double rev_power_W,
+                       double rev_time_s)
+{
+    ps_trainer_params tp;
+    ps_erg_params ep;
+    ps_params p;
+    ps_params_default(&p);
+    ps_trainer_params_default(&tp);
+    ps_erg_params_default(&ep);
+    PS_CHECK_EQ_INT(ps_brake_ctl_init(c, &tp, &ep, 2.4), PS_OK);
+    memset(cmd, 0, sizeof *cmd);
+    memset(m, 0, sizeof *m);
+    ps_road_from_params(&cmd->road, &tp, &p);
+    cmd->mode = PS_BRAKE_SIM;
+    m->dt_s = 0.01;
+    m->flywheel_rad_s = 37.7;
+    m->cadence_rpm = 90.0;
+    m->rev_new = 1;
+    m->rev_power_W = rev_power_W;
+    m->rev_time_s = rev_time_s;
+}
+
 static void erg_starts_from_measured_power(void)
 {
     ps_brake_ctl c;
     ps_brake_cmd cmd;
     ps_brake_meas m;
-    ps_trainer_params tp;
-    ps_erg_params ep;
-    ps_params p;
     double t;
-    ps_params_default(&p);
-    ps_trainer_params_default(&tp);
-    ps_erg_params_default(&ep);
-    PS_CHECK_EQ_INT(ps_brake_ctl_init(&c, &tp, &ep, 2.4), PS_OK);
-    memset(&cmd, 0, sizeof cmd);
-    memset(&m, 0, sizeof m);
-    ps_road_from_params(&cmd.road, &tp, &p);
-    m.dt_s = 0.01;
-    m.flywheel_rad_s = 37.7;
-    m.cadence_rpm = 90.0;
-    m.rev_new = 1;
-    m.rev_power_W = 250.0;
-    m.rev_time_s = 0.667;
-    cmd.mode = PS_BRAKE_SIM;
+    seed_setup(&c, &cmd, &m, 250.0, 0.667);
     PS_CHECK_EQ_INT(ps_brake_ctl_step(&c, &cmd, &m, &t), PS_OK);
     m.rev_new = 0;
     cmd.mode = PS_BRAKE_ERG;
@@ -318,21 +326,10 @@ static void erg_seed_clamped(void)
     ps_brake_meas m;
     ps_trainer_params tp;
     ps_erg_params ep;
-    ps_params p;
     double t;
-    ps_params_default(&p);
     ps_trainer_params_default(&tp);
     ps_erg_params_default(&ep);
-    PS_CHECK_EQ_INT(ps_brake_ctl_init(&c, &tp, &ep, 2.4), PS_OK);
-    memset(&cmd, 0, sizeof cmd);
-    memset(&m, 0, sizeof m);
-    ps_road_from_params(&cmd.road, &tp, &p);
-    m.dt_s = 0.01;
-    m.flywheel_rad_s = 37.7;
-    m.cadence_rpm = 90.0;
-    m.rev_new = 1;
-    m.rev_power_W = 2.0 * M_PI * 2031.0 * 1024.0;
-    m.rev_time_s = 1.0 / 1024.0;
+    seed_setup(&c, &cmd, &m, 2.0 * M_PI * 2031.0 * 1024.0, 1.0 / 1024.0);
     cmd.mode = PS_BRAKE_ERG;
     cmd.erg_power_W = 200.0;
     PS_CHECK_EQ_INT(ps_brake_ctl_step(&c, &cmd, &m, &t), PS_OK);

@@ -172,25 +172,7 @@ def _derive():
     rest = [sum(sp.diff(lag, qd[i], q[j]) * qd[j] for j in range(2)) - sp.diff(lag, q[i])
             for i in range(2)]
 
-    ik_syms = sp.symbols("a1 a1_t a1_p a1_tt a1_tp a1_pp a2 a2_t a2_p a2_tt a2_tp a2_pp",
-                         real=True)
-    rep = []
-    for f, b in ((fa1, 0), (fa2, 6)):
-        rep += [(sp.Derivative(f, th, th), ik_syms[b + 3]),
-                (sp.Derivative(f, th, ph), ik_syms[b + 4]),
-                (sp.Derivative(f, ph, th), ik_syms[b + 4]),
-                (sp.Derivative(f, ph, ph), ik_syms[b + 5]),
-                (sp.Derivative(f, th), ik_syms[b + 1]),
-                (sp.Derivative(f, ph), ik_syms[b + 2]),
-                (f, ik_syms[b])]
-
-    def sub(e):
-        e = e.doit()
-        for k, v in rep:  # highest derivatives first
-            e = e.subs(k, v)
-        left = [a for a in e.atoms(sp.Function, sp.Derivative) if a.has(fa1) or a.has(fa2)]
-        assert not left, left
-        return e
+    ik_syms, sub = ik_substitution(fa1, fa2, th, ph)
 
     eom_exprs = [sub(mass[0][0]), sub(mass[0][1]), sub(mass[1][1]), sub(rest[0]), sub(rest[1])]
     assert sp.simplify(sub(mass[1][0]) - eom_exprs[1]) == 0
@@ -341,3 +323,31 @@ if __name__ == "__main__":
     import selfcheck
 
     selfcheck.main()
+
+
+def ik_substitution(fa1, fa2, th, ph):
+    """The symbols standing for the two closed-form leg angles fa1, fa2 (undefined
+    functions of the crank angle th and the foot angle ph) and their first and
+    second partials (stage 1's values are passed in for them), and sub(e):
+    e with every such function and derivative replaced by its symbol."""
+    ik_syms = sp.symbols("a1 a1_t a1_p a1_tt a1_tp a1_pp a2 a2_t a2_p a2_tt a2_tp a2_pp",
+                         real=True)
+    rep = []
+    for f, b in ((fa1, 0), (fa2, 6)):
+        rep += [(sp.Derivative(f, th, th), ik_syms[b + 3]),
+                (sp.Derivative(f, th, ph), ik_syms[b + 4]),
+                (sp.Derivative(f, ph, th), ik_syms[b + 4]),
+                (sp.Derivative(f, ph, ph), ik_syms[b + 5]),
+                (sp.Derivative(f, th), ik_syms[b + 1]),
+                (sp.Derivative(f, ph), ik_syms[b + 2]),
+                (f, ik_syms[b])]
+
+    def sub(e):
+        e = e.doit()
+        for k, v in rep:  # highest derivatives first
+            e = e.subs(k, v)
+        left = [a for a in e.atoms(sp.Function, sp.Derivative) if a.has(fa1) or a.has(fa2)]
+        assert not left, left
+        return e
+
+    return ik_syms, sub

@@ -133,25 +133,7 @@ def _derive_leg():
     rest = [sum(sp.diff(lag, qd[i], q[j]) * qd[j] for j in range(5)) - sp.diff(lag, q[i])
             for i in range(5)]
 
-    ik_syms = sp.symbols("a1 a1_t a1_p a1_tt a1_tp a1_pp a2 a2_t a2_p a2_tt a2_tp a2_pp",
-                         real=True)
-    rep = []
-    for f, b in ((fa1, 0), (fa2, 6)):
-        rep += [(sp.Derivative(f, th, th), ik_syms[b + 3]),
-                (sp.Derivative(f, th, ph), ik_syms[b + 4]),
-                (sp.Derivative(f, ph, th), ik_syms[b + 4]),
-                (sp.Derivative(f, ph, ph), ik_syms[b + 5]),
-                (sp.Derivative(f, th), ik_syms[b + 1]),
-                (sp.Derivative(f, ph), ik_syms[b + 2]),
-                (f, ik_syms[b])]
-
-    def sub(e):
-        e = e.doit()
-        for k, v in rep:  # highest derivatives first
-            e = e.subs(k, v)
-        left = [a for a in e.atoms(sp.Function, sp.Derivative) if a.has(fa1) or a.has(fa2)]
-        assert not left, left
-        return e
+    ik_syms, sub = el.ik_substitution(fa1, fa2, th, ph)
 
     args = q + qd + (sg,) + tuple(ik_syms) + params
     eom = sp.lambdify(args, [sub(e) for e in mass + rest], "numpy", cse=True)
