@@ -80,7 +80,7 @@ static int path_in(char *buf, size_t n, const char *dir, const char *name)
 static int finish(ps_svg *s, const char *path)
 {
     if (ps_svg_close(s) != 0) {
-        fprintf(stderr, "pedalsim plot: %s: write error\n", path);
+        fprintf(stderr, "pedalsim plot: %s\n", s->msg);
         return -1;
     }
     printf("figure: %s\n", path);
@@ -109,9 +109,11 @@ static int fig_joint_angles(const char *dir, ps_plot_data *d, const char *const 
     char path[1024];
     ps_svg s;
     int j, t;
-    if (path_in(path, sizeof path, dir, "joint_angles.svg") != 0 ||
-        ps_svg_open(&s, path, 820.0, 880.0) != 0) {
-        fprintf(stderr, "pedalsim plot: %s: %s\n", path, strerror(errno));
+    if (path_in(path, sizeof path, dir, "joint_angles.svg") != 0) {
+        return -1;
+    }
+    if (ps_svg_open(&s, path, 820.0, 880.0) != 0) {
+        fprintf(stderr, "pedalsim plot: %s\n", s.msg);
         return -1;
     }
     ps_svg_text(&s, 410.0, 24.0, 16.0, "middle", 0.0,
@@ -164,8 +166,11 @@ static int fig_crank(const char *dir, const ps_plot_data *d, const char *label)
     ys[1] = d->crank_torque_Nm;
     ys[2] = d->power_W;
     snprintf(name, sizeof name, "crank_%s.svg", ps_table_model_name(d->model));
-    if (path_in(path, sizeof path, dir, name) != 0 || ps_svg_open(&s, path, 820.0, 880.0) != 0) {
-        fprintf(stderr, "pedalsim plot: %s: %s\n", path, strerror(errno));
+    if (path_in(path, sizeof path, dir, name) != 0) {
+        return -1;
+    }
+    if (ps_svg_open(&s, path, 820.0, 880.0) != 0) {
+        fprintf(stderr, "pedalsim plot: %s\n", s.msg);
         return -1;
     }
     {
@@ -201,9 +206,16 @@ static int fig_joint_torque(const char *dir, const ps_plot_data *d, const char *
     leg_cols[0] = colors[0];
     leg_cols[1] = colors[1];
     snprintf(name, sizeof name, "joint_torque_%s.svg", ps_table_model_name(d->model));
-    if (y == NULL || path_in(path, sizeof path, dir, name) != 0 ||
-        ps_svg_open(&s, path, 820.0, 880.0) != 0) {
-        fprintf(stderr, "pedalsim plot: %s: %s\n", name, strerror(errno));
+    if (y == NULL) {
+        fprintf(stderr, "pedalsim plot: %s: out of memory\n", name);
+        return -1;
+    }
+    if (path_in(path, sizeof path, dir, name) != 0) {
+        free(y);
+        return -1;
+    }
+    if (ps_svg_open(&s, path, 820.0, 880.0) != 0) {
+        fprintf(stderr, "pedalsim plot: %s\n", s.msg);
         free(y);
         return -1;
     }

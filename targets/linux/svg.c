@@ -74,10 +74,10 @@ static void dash_attr(ps_svg *s, const char *dash)
 int ps_svg_open(ps_svg *s, const char *path, double width, double height)
 {
     memset(s, 0, sizeof *s);
-    s->f = fopen(path, "w");
-    if (s->f == NULL) {
+    if (ps_out_open(&s->out, path, s->msg, sizeof s->msg) != 0) {
         return -1;
     }
+    s->f = s->out.f;
     s->width = width;
     s->height = height;
     out(s, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
@@ -99,11 +99,13 @@ int ps_svg_close(ps_svg *s)
 {
     int rc;
     out(s, "</svg>\n");
-    rc = s->error ? -1 : 0;
-    if (fclose(s->f) != 0) {
-        rc = -1;
-    }
     s->f = NULL;
+    if (s->error) {
+        (void)snprintf(s->msg, sizeof s->msg, "%s: write error", s->out.path);
+        ps_out_abort(&s->out);
+        return -1;
+    }
+    rc = ps_out_commit(&s->out, s->msg, sizeof s->msg);
     return rc;
 }
 

@@ -13,8 +13,12 @@
  * polylines clipped to the panel's data range, and a legend lists series
  * names with their colours and dash patterns.
  *
+ * Files: written by the rule of out_file.h (a new or regular file through a
+ * temporary file renamed by ps_svg_close, so a failed figure leaves the old
+ * one; a link is followed; a device or FIFO is written directly).
  * Errors: the file's write errors are collected and reported by
- * ps_svg_close (0 ok, -1 error). Not thread-safe per document.
+ * ps_svg_close (0 ok, -1 error, with the reason in msg). Not thread-safe
+ * per document.
  */
 #ifndef PS_SVG_H
 #define PS_SVG_H
@@ -22,16 +26,21 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include "out_file.h"
+
 typedef struct {
     FILE *f;
+    ps_out out;
     double width, height;
     int error;
+    char msg[320]; /* "path: what" after a failed open or close */
 } ps_svg;
 
-/* Opens path and writes the SVG header. 0, or -1 (errno set). */
+/* Opens path and writes the SVG header. 0, or -1 (reason in s->msg). */
 int ps_svg_open(ps_svg *s, const char *path, double width, double height);
 
-/* Writes the end tag and closes; 0, or -1 if any write failed. */
+/* Writes the end tag, closes and puts the file in place; 0, or -1 if any
+ * write failed (reason in s->msg; the target is then untouched). */
 int ps_svg_close(ps_svg *s);
 
 /* dash: NULL for solid, else an SVG dash array such as "4,3". */
