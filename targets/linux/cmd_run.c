@@ -9,11 +9,12 @@
  *   options; loop period and frame schedule (--rate, --can-base), the
  *   receiver; parameters (+ --param, each and together), rider source
  *   (--table), the simulator, trainer plant and scenario; the output paths
- *   (creatable, --csv not the candump file); a socketcan backend (kernel
- *   support, interface, up); only then the log writer (files, thread), and
- *   the log: backend on it; signal handlers, then --rt (SCHED_FIFO,
- *   mlockall, pre-faulted stack: a refusal of --rt comes after the logs
- *   were opened).
+ *   (creatable, --csv not the candump file); --rt tried (SCHED_FIFO and
+ *   back, mlockall and back); a socketcan backend (kernel support,
+ *   interface, up); only then the log writer (files, thread), and the log:
+ *   backend on it;
+ *   signal handlers, then --rt for good (SCHED_FIFO, mlockall,
+ *   pre-faulted stack).
  * The loop then runs until --duration or SIGINT / SIGTERM. A signal stops it
  * cleanly: the period in progress completes (its frames go out), a last
  * Status frame says STOPPED (run.h ps_run_final_status), the writer
@@ -421,6 +422,9 @@ int ps_cmd_run(int argc, char **argv)
     }
     if (rc == 0) {
         rc = check_outputs(r, err, sizeof err);
+    }
+    if (rc == 0 && r->opt.rt && ps_rt_check_rt(r->opt.rt_priority, err, sizeof err) != PS_OK) {
+        rc = PS_EXIT_FAIL;
     }
     /* socketcan before the logs (its checks may fail); log: needs them */
     is_log = strncmp(r->opt.can_spec, "log:", 4) == 0;

@@ -109,7 +109,7 @@ static __attribute__((noinline)) void prefault_stack(void)
     }
 }
 
-int ps_rt_setup_rt(int priority, char *err, size_t errlen)
+static int set_fifo(int priority, char *err, size_t errlen)
 {
     struct sched_param sp;
     int rc;
@@ -131,7 +131,12 @@ int ps_rt_setup_rt(int priority, char *err, size_t errlen)
                        priority, strerror(rc));
         return PS_ERR_STATE;
     }
-    if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
+    return PS_OK;
+}
+
+static int lock_memory(int flags, char *err, size_t errlen)
+{
+    if (mlockall(flags) != 0) {
         int e = errno;
         (void)snprintf(err, errlen,
                        "--rt: mlockall(MCL_CURRENT|MCL_FUTURE) failed: %s (needs root, "
@@ -139,6 +144,38 @@ int ps_rt_setup_rt(int priority, char *err, size_t errlen)
                        "see ulimit -l)",
                        strerror(e));
         return PS_ERR_STATE;
+    }
+    return PS_OK;
+}
+
+int ps_rt_check_rt(int priority, char *err, size_t errlen)
+{
+    struct sched_param old;
+    int policy, rc;
+    if (pthread_getschedparam(pthread_self(), &policy, &old) != 0) {
+        (void)snprintf(err, errlen, "--rt: cannot read the scheduling policy");
+        return PS_ERR_STATE;
+    }
+    rc = set_fifo(priority, err, errlen);
+    if (rc != PS_OK) {
+        return rc;
+    }
+    (void)pthread_setschedparam(pthread_self(), policy, &old);
+    rc = lock_memory(MCL_CURRENT, err, errlen);
+    if (rc == PS_OK) {
+        (void)munlockall();
+    }
+    return rc;
+}
+
+int ps_rt_setup_rt(int priority, char *err, size_t errlen)
+{
+    int rc = set_fifo(priority, err, errlen);
+    if (rc == PS_OK) {
+        rc = lock_memory(MCL_CURRENT | MCL_FUTURE, err, errlen);
+    }
+    if (rc != PS_OK) {
+        return rc;
     }
     prefault_stack();
     return PS_OK;

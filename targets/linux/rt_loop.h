@@ -95,6 +95,13 @@ void ps_rt_loop_step_done(ps_rt_loop *l);
  * PS_ERR_* code; nothing is rolled back (the process is expected to exit). */
 int ps_rt_setup_rt(int priority, char *err, size_t errlen);
 
+/* Whether ps_rt_setup_rt(priority) would be permitted, checked before any
+ * output is opened: the priority range, a trial switch of the calling
+ * thread to SCHED_FIFO and back to its policy, a trial
+ * mlockall(MCL_CURRENT) undone by munlockall. PS_OK, or the message and
+ * code ps_rt_setup_rt would give. */
+int ps_rt_check_rt(int priority, char *err, size_t errlen);
+
 /* PM QoS: asks the kernel to keep every CPU's exit latency from idle at
  * most us microseconds (0 = no deep idle states) by writing it to
  * /dev/cpu_dma_latency and keeping the file open; the request ends when
