@@ -165,5 +165,35 @@ expect_early "plot --out in a missing folder refused at once" "No such file" \
 check '[ "$(cat "$tmp/keep.csv")" = OLD ] && [ "$(leftovers)" -eq 0 ]' \
     "the refusals keep the old file and leave no temporary file"
 
+# --- a closed pipe on standard output: a write error (exit 1), not SIGPIPE ------------------
+# The pipe's read end is closed before the command starts (no race with a reader);
+# the child gets the default SIGPIPE disposition (subprocess restores it).
+PYTHON=${PYTHON:-/usr/bin/python3}
+closed_pipe() { # errfile, command... -> the command's exit status (-13: killed by SIGPIPE)
+    "$PYTHON" -c '
+import os, subprocess, sys
+r, w = os.pipe()
+os.close(r)
+with open(sys.argv[1], "wb") as err:
+    p = subprocess.run(sys.argv[2:], stdout=w, stderr=err)
+print(p.returncode)' "$@"
+}
+pipe_case() { # label, command...
+    local label=$1 rc
+    shift
+    rc=$(closed_pipe "$tmp/pipe.err" "$@")
+    check '[ "$rc" = 1 ] && grep -q "Broken pipe" "$tmp/pipe.err"' \
+        "$label into a closed pipe: exit 1 and a message" "exit $rc: $(head -1 "$tmp/pipe.err")"
+}
+pipe_case "params" "$PS" params
+# shellcheck disable=SC2086
+pipe_case "sim" "$PS" sim $short
+pipe_case "run --fast --can log:-" "$PS" run --fast --duration 0.5 --quiet
+rm -f "$tmp/opt.csv"
+# shellcheck disable=SC2086
+pipe_case "optimize" "$PS" $quick_opt --out "$tmp/opt.csv"
+check '[ -s "$tmp/opt.csv" ] && head -1 "$tmp/opt.csv" | grep -q "^# pedalsim-table"' \
+    "optimize into a closed pipe still writes its table" "$(ls -l "$tmp/opt.csv" 2>&1)"
+
 echo "output-files: $pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -686,7 +686,10 @@ int main(int argc, char **argv)
     opts o;
     meas m;
     struct sigaction sa;
-    int rc = parse(argc, argv, &o);
+    int rc;
+    /* A closed pipe is a write error (EPIPE) the code reports, not a silent death. */
+    (void)signal(SIGPIPE, SIG_IGN);
+    rc = parse(argc, argv, &o);
     if (rc != 0) {
         return rc < 0 ? 0 : rc;
     }

@@ -2,6 +2,7 @@
  * main.c - `pedalsim`, the Linux command-line front end of the core.
  * Dispatches to the ps_cmd_* functions declared in cli.h.
  */
+#include <signal.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -49,6 +50,8 @@ static int cmd_help(int argc, char **argv)
 int main(int argc, char **argv)
 {
     size_t i;
+    /* A closed pipe is a write error (EPIPE) the commands report, not a silent death. */
+    (void)signal(SIGPIPE, SIG_IGN);
     if (argc < 2) {
         usage(stderr);
         return PS_EXIT_USAGE;
