@@ -260,5 +260,31 @@ else
     echo "  note: not root or no setpriv: the unprivileged --rt case did not run"
 fi
 
+# --- SIGINT then SIGTERM: the first signal is the one reported ---------------------------------
+# Both sent back to back (often pending together: the kernel would run the
+# second handler first); three rounds, each must say SIGINT.
+first_ok=0
+for round in 1 2 3; do
+    "$PS" run --can "log:$tmp/it.log" 2>"$tmp/it.err" &
+    pid=$!
+    sleep 0.5
+    kill -INT "$pid"
+    kill -TERM "$pid"
+    waited=0
+    while kill -0 "$pid" 2>/dev/null && [ $waited -lt 100 ]; do
+        sleep 0.1
+        waited=$((waited + 1))
+    done
+    kill -0 "$pid" 2>/dev/null && kill -KILL "$pid"
+    wait "$pid"
+    rc=$?
+    if [ $rc -eq 0 ] && grep -q "stopped by SIGINT" "$tmp/it.err"; then
+        first_ok=$((first_ok + 1))
+    else
+        echo "    round $round: exit $rc: $(head -1 "$tmp/it.err")"
+    fi
+done
+check '[ $first_ok -eq 3 ]' "SIGINT then SIGTERM: reported as stopped by SIGINT, exit 0 ($first_ok of 3 rounds)"
+
 echo "test-run-cli: $pass passed, $fail failed"
 [ $fail -eq 0 ]

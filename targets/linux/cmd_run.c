@@ -16,7 +16,7 @@
  *   signal handlers, then --rt for good (SCHED_FIFO, mlockall,
  *   pre-faulted stack).
  * The loop then runs until --duration or SIGINT / SIGTERM. A signal stops it
- * cleanly: the period in progress completes (its frames go out), a last
+ * cleanly (the first one is reported; a later one changes nothing): the period in progress completes (its frames go out), a last
  * Status frame says STOPPED (run.h ps_run_final_status), the writer
  * drains the rings and closes the files, the statistics are printed on
  * stderr, and the exit status is 0 (1 when the simulation ended in FAULT or
@@ -42,9 +42,13 @@ int ps_cmd_run(int argc, char **argv);
 
 static volatile sig_atomic_t stop_signal;
 
+/* The first signal is the one that stopped the run (and is reported); a
+ * second one (SIGTERM after SIGINT) changes nothing. */
 static void on_signal(int sig)
 {
-    stop_signal = sig;
+    if (stop_signal == 0) {
+        stop_signal = sig;
+    }
 }
 
 static int install_signals(void)
@@ -52,7 +56,12 @@ static int install_signals(void)
     struct sigaction sa;
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_signal;
+    /* Each handler blocks the other signal: when both are pending at once
+     * the kernel would otherwise run the second handler on top of the
+     * first, before the first has recorded its signal. */
     (void)sigemptyset(&sa.sa_mask);
+    (void)sigaddset(&sa.sa_mask, SIGINT);
+    (void)sigaddset(&sa.sa_mask, SIGTERM);
     sa.sa_flags = 0; /* no SA_RESTART: clock_nanosleep returns EINTR at once */
     if (sigaction(SIGINT, &sa, NULL) != 0 || sigaction(SIGTERM, &sa, NULL) != 0) {
         return -1;
