@@ -186,11 +186,15 @@ out=$(timeout 10 "$PS" run --fast --duration 0.1 --can log:/dev/null --csv /none
 rc=$?
 check '[ $rc -eq 1 ] && echo "$out" | grep -q "/nonexistent-dir/x.csv"' \
     "unwritable CSV log -> message naming the file, exit 1" "exit $rc: $out"
-if [ -w /dev/full ]; then
-    out=$(timeout 10 "$PS" run --fast --duration 1 --can log:/dev/full 2>&1)
+# a full disk: a "full" character device (1,7) made in the temporary folder
+if mknod "$tmp/full" c 1 7 2>/dev/null; then
+    out=$(timeout 10 "$PS" run --fast --duration 1 --can "log:$tmp/full" 2>&1)
     rc=$?
-    check '[ $rc -eq 1 ] && echo "$out" | grep -q "writing the logs failed"' \
-        "a full disk (/dev/full) is reported, exit 1" "exit $rc: $(echo "$out" | head -n 2)"
+    check '[ $rc -eq 1 ] && echo "$out" | grep -q "candump log .$tmp/full.: write error: No space left on device (0 lines written" && echo "$out" | grep -q "stopped by a log write error" && echo "$out" | grep -q "logs: 0 candump lines"' \
+        "a full disk is reported naming the file, the --fast run stops, 0 lines claimed, exit 1" \
+        "exit $rc: $(echo "$out" | head -n 2)"
+else
+    echo "  note: mknod not permitted; the full-device case did not run"
 fi
 
 # --- signals: clean stop of a paced run ---------------------------------------------------------
@@ -285,6 +289,76 @@ for round in 1 2 3; do
     fi
 done
 check '[ $first_ok -eq 3 ]' "SIGINT then SIGTERM: reported as stopped by SIGINT, exit 0 ($first_ok of 3 rounds)"
+
+# --- a closed pipe on stdout (log:-): EPIPE stops a --fast run at once, exit 1 -----------------
+rc=$(timeout 30 "$PYTHON" -c '
+import os, subprocess, sys
+r, w = os.pipe()
+os.close(r)
+with open(sys.argv[1], "wb") as err:
+    p = subprocess.run(sys.argv[2:], stdout=w, stderr=err)
+print(p.returncode)' "$tmp/epipe.err" "$PS" run --fast --duration 3600 --can log:-)
+check '[ "$rc" = 1 ] && grep -q "candump log .standard output.: write error: Broken pipe (0 lines written" "$tmp/epipe.err" && grep -q "stopped by a log write error" "$tmp/epipe.err"' \
+    "log:- into a closed pipe: --fast run of 3600 s stops at once, names standard output, exit 1" \
+    "exit $rc: $(head -2 "$tmp/epipe.err" | tr '\n' ' ')"
+
+# --- a stalled log reader does not hold up SIGINT / SIGTERM ----------------------------------------
+# The CSV goes into a FIFO whose reader sleeps 4 s before reading anything.
+stall_case() { # label, first signal, second signal or "", extra options...
+    local label=$1 s1=$2 s2=$3 pid rdr waited rc rows
+    shift 3
+    rm -f "$tmp/st.fifo" && mkfifo "$tmp/st.fifo"
+    (sleep 4; cat) <"$tmp/st.fifo" >"$tmp/st.csv" &
+    rdr=$!
+    "$PS" run "$@" --can "log:$tmp/st.log" --csv "$tmp/st.fifo" 2>"$tmp/st.err" &
+    pid=$!
+    sleep 1
+    kill "-$s1" "$pid"
+    if [ -n "$s2" ]; then sleep 0.2; kill "-$s2" "$pid" 2>/dev/null; fi
+    waited=0
+    while kill -0 "$pid" 2>/dev/null && [ $waited -lt 50 ]; do
+        sleep 0.1
+        waited=$((waited + 1))
+    done
+    if kill -0 "$pid" 2>/dev/null; then
+        kill -KILL "$pid"
+        wait "$pid"
+        wait "$rdr"
+        bad "$label: still running 5 s after SIG$s1 (killed)"
+        return
+    fi
+    wait "$pid"
+    rc=$?
+    wait "$rdr"
+    rows=$(sed -n 's/^  logs: [0-9]* candump lines, \([0-9]*\) csv rows.*/\1/p' "$tmp/st.err")
+    check '[ $rc -eq 0 ] && grep -q "stopped by SIG$s1" "$tmp/st.err" && grep -q "CSV log .$tmp/st.fifo.: the reader stalled" "$tmp/st.err" && grep -q "tx frames:" "$tmp/st.err"' \
+        "$label: stops within $((waited / 10)).$((waited % 10)) s, stopped by SIG$s1, statistics, exit 0" \
+        "exit $rc: $(grep -E "stopped|stalled" "$tmp/st.err" | tr '\n' ' ')"
+    check '[ -n "$rows" ] && [ "$(($(wc -l <"$tmp/st.csv") - 1))" -eq "$rows" ] && awk -F, "NR == 1 {n = NF} NF != n {bad = 1} END {exit bad}" "$tmp/st.csv" && [ "$(tail -c 1 "$tmp/st.csv" | od -An -c | tr -d " ")" = "\n" ]' \
+        "$label: the CSV has whole lines only, as many rows as reported ($rows)" \
+        "$(wc -l <"$tmp/st.csv") lines"
+    check '"$PYTHON" -c "import sys; sys.path.insert(0, \"$here/can\"); import pslog; db = pslog.load_db(); f = pslog.parse_candump(\"$tmp/st.log\")[-1]; d = pslog.decode(db, f); sys.exit(0 if f.id == 0x118 and int(d[\"State\"]) == 3 else 1)"' \
+        "$label: the candump log ends with the final Status (STOPPED)"
+}
+stall_case "--fast, stalled CSV reader, SIGINT" INT "" --fast
+stall_case "paced, stalled CSV reader, SIGINT then SIGTERM 0.2 s later" INT TERM
+
+# --- two runs on the same log file: the second is refused, the first's file untouched ----------------
+"$PS" run --duration 3 --can "log:$tmp/lk.log" --csv "$tmp/lk.csv" 2>"$tmp/lk1.err" &
+pid=$!
+sleep 1
+out=$(timeout 10 "$PS" run --fast --duration 1 --can "log:$tmp/lk2.log" --csv "$tmp/lk.csv" 2>&1)
+rc=$?
+out2=$(timeout 10 "$PS" run --fast --duration 1 --can "log:$tmp/lk.log" 2>&1)
+rc2=$?
+wait "$pid"
+rc1=$?
+periods=$(sed -n 's/^  periods: \([0-9]*\) of.*/\1/p' "$tmp/lk1.err")
+check '[ $rc -eq 1 ] && echo "$out" | grep -q "CSV log .$tmp/lk.csv. is being written by another process" && [ $rc2 -eq 1 ] && echo "$out2" | grep -q "candump log .$tmp/lk.log. is being written by another process"' \
+    "a second run on a log file being written: refused naming the file, exit 1" "exit $rc/$rc2: $out $out2"
+check '[ $rc1 -eq 0 ] && [ "$periods" = 3000 ] && [ "$(($(wc -l <"$tmp/lk.csv") - 1))" -eq 3000 ] && awk -F, "NR == 1 {n = NF} NF != n {bad = 1} END {exit bad}" "$tmp/lk.csv"' \
+    "the first run's CSV is untouched by the refused one (3000 whole rows)" \
+    "exit $rc1, periods $periods, $(wc -l <"$tmp/lk.csv") lines"
 
 echo "test-run-cli: $pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -20,7 +20,15 @@
  * Status frame says STOPPED (run.h ps_run_final_status), the writer
  * drains the rings and closes the files, the statistics are printed on
  * stderr, and the exit status is 0 (1 when the simulation ended in FAULT or
- * a log could not be written).
+ * a log could not be written). A log reader that has stalled does not hold
+ * the stop up: the writer abandons it (logwriter.h), says so, and the exit
+ * status stays 0.
+ * A log write error (EPIPE, ENOSPC) stops a --fast run at once (exit 1: a
+ * batch run exists for its logs); a paced run keeps streaming on the bus,
+ * its primary output, loses the rest of that log, and exits 1 at the end.
+ * Either way the message names the file and the lines written and lost. A
+ * log file another run is writing (flock) is refused before the loop
+ * starts, exit 1, the file untouched.
  */
 #include <errno.h>
 #include <math.h>
@@ -151,6 +159,7 @@ static int open_logs(ps_run *r, char *err, size_t errlen)
     c.csv_cols = ps_run_csv_cols;
     c.n_cols = PS_RUN_CSV_COLS;
     c.wait_when_full = r->opt.fast;
+    c.stop_request = &stop_signal;
     if (ps_logwriter_open(&r->log, &c, err, errlen) != PS_OK) {
         return PS_EXIT_FAIL;
     }
@@ -388,6 +397,9 @@ static int run_loop(ps_run *r)
     }
     r->realtime_offset_ns = realtime_offset_ns();
     while (stop_signal == 0 && (r->max_periods == 0 || r->tick < r->max_periods)) {
+        if (r->opt.fast && ps_logwriter_failed(&r->log)) {
+            return 1; /* a batch run without its log is worthless: stop */
+        }
         if (ps_rt_loop_wait(&r->loop) != PS_OK) {
             continue; /* interrupted by a signal: the condition decides */
         }
@@ -403,7 +415,7 @@ int ps_cmd_run(int argc, char **argv)
     ps_rider_builtin_ctx *bctx;
     char err[512] = "";
     char why[128];
-    int rc, status = PS_EXIT_OK, log_open = 0, can_open = 0, is_log;
+    int rc, status = PS_EXIT_OK, log_open = 0, can_open = 0, is_log, log_failed;
 
     r = (ps_run *)calloc(1, sizeof *r);
     bctx = (ps_rider_builtin_ctx *)calloc(1, ps_rider_builtin_ctx_size());
@@ -478,18 +490,22 @@ int ps_cmd_run(int argc, char **argv)
         return rc;
     }
 
-    (void)run_loop(r);
+    log_failed = run_loop(r) == 1;
     ps_run_final_status(r);
 
     if (r->pmqos_fd >= 0) {
         (void)close(r->pmqos_fd);
     }
     ps_canb_close(&r->can);
-    if (ps_logwriter_close(&r->log, err, sizeof err) != PS_OK) {
+    rc = ps_logwriter_close(&r->log, err, sizeof err);
+    if (rc != PS_OK) {
+        /* a reader that stalled after a signal: reported, the stop is still clean */
         fprintf(stderr, "pedalsim run: %s\n", err);
-        status = PS_EXIT_FAIL;
+        status = rc == PS_ERR_STALE ? status : PS_EXIT_FAIL;
     }
-    if (stop_signal != 0) {
+    if (log_failed) {
+        (void)snprintf(why, sizeof why, "stopped by a log write error (--fast)");
+    } else if (stop_signal != 0) {
         (void)snprintf(why, sizeof why, "stopped by %s",
                        stop_signal == SIGINT ? "SIGINT" : "SIGTERM");
     } else if (r->hil.end_tick != 0 && r->tick == r->hil.end_tick) {

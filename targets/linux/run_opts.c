@@ -84,12 +84,22 @@ void ps_run_opts_usage(FILE *f)
             "  --csv FILE|-       CSV log, one row per logged period\n"
             "  --csv-every N      log every N-th period (default 1)\n"
             "  --quiet            no statistics on stderr at exit\n"
+            "\n");
+    fprintf(f,
+            "Logs: a --fast run waits for its log writer (no frame or row lost); a\n"
+            "paced run never waits: a full ring drops records, counted at exit. A log\n"
+            "write error (closed pipe, full disk) stops a --fast run at once (exit 1); a\n"
+            "paced run keeps streaming on the bus (its primary output), loses the rest\n"
+            "of that log and exits 1 at the end; the message names the file. A log file\n"
+            "another run is writing (locked) is refused before the run starts (exit 1,\n"
+            "the file untouched). SIGINT / SIGTERM end a run even when a log reader has\n"
+            "stalled: that log is abandoned after 0.5 s, said so, exit 0.\n"
             "\n"
             "Exit status: 0 success (also after SIGINT / SIGTERM), 1 runtime failure\n"
             "(CAN interface missing or down, no SocketCAN in the kernel, log write error,\n"
-            "simulation fault), 2 bad usage. Options, the frame schedule, the parameters\n"
-            "and the CAN interface are checked before any output file is created or\n"
-            "truncated.\n");
+            "log file locked by another run, simulation fault), 2 bad usage. Options, the\n"
+            "frame schedule, the parameters and the CAN interface are checked before any\n"
+            "output file is created or truncated.\n");
 }
 
 static int bad(const char *opt, const char *val, const char *what)

@@ -100,8 +100,13 @@ void ps_run_report(const ps_run *r, FILE *f, const char *why)
                 (unsigned)cs->last_rx_errcnt);
     }
     fprintf(f, "\n");
-    fprintf(f, "  logs: %" PRIu64 " candump lines, %" PRIu64 " csv rows, dropped %" PRIu64
-               " frames + %" PRIu64 " rows\n",
+    fprintf(f, "  logs: %" PRIu64 " candump lines, %" PRIu64 " csv rows written, dropped %" PRIu64
+               " frames + %" PRIu64 " rows (ring full)",
             r->log.frames_written, r->log.rows_written, r->log.frames_dropped,
             r->log.rows_dropped);
+    if (r->log.frames_lost + r->log.rows_lost > 0) {
+        fprintf(f, ", lost %" PRIu64 " frames + %" PRIu64 " rows (write error or stalled reader)",
+                r->log.frames_lost, r->log.rows_lost);
+    }
+    fprintf(f, "\n");
 }
