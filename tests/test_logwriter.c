@@ -182,11 +182,42 @@ static void bad_configurations(void)
     PS_CHECK(strstr(err, "power") != NULL);
 }
 
+static void second_writer_refused(void)
+{
+    char dpath[] = "/tmp/ps_logwriter_XXXXXX";
+    char err[256] = "", err2[256] = "";
+    ps_logwriter w, w2;
+    ps_logwriter_config c;
+    ps_logframe f;
+    long lines;
+    int fd = mkstemp(dpath);
+    PS_CHECK(fd >= 0);
+    (void)close(fd);
+    memset(&c, 0, sizeof c);
+    memset(&f, 0, sizeof f);
+    c.candump_path = dpath;
+    c.candump_iface = "can0";
+    c.wait_when_full = 1;
+    f.id = 0x100;
+    f.len = 1;
+    PS_CHECK_EQ_INT(ps_logwriter_open(&w, &c, err, sizeof err), PS_OK);
+    PS_CHECK_EQ_INT(ps_logwriter_frame(&w, &f), PS_OK);
+    PS_CHECK_EQ_INT(ps_logwriter_open(&w2, &c, err2, sizeof err2), PS_ERR_STATE);
+    PS_CHECK(strstr(err2, dpath) != NULL && strstr(err2, "locked") != NULL);
+    PS_CHECK_EQ_INT(ps_logwriter_frame(&w, &f), PS_OK);
+    PS_CHECK_EQ_INT(ps_logwriter_close(&w, err, sizeof err), PS_OK);
+    lines = count_lines(dpath, NULL, 0, NULL, 0);
+    PS_CHECK_EQ_INT(lines, 2); /* the refused writer truncated nothing */
+    PS_INFO("second writer: \"%s\"; first writer's lines: %ld", err2, lines);
+    (void)unlink(dpath);
+}
+
 int main(void)
 {
     PS_RUN(candump_line_format);
     PS_RUN(complete_logs_when_waiting);
     PS_RUN(drops_counted_without_waiting);
     PS_RUN(bad_configurations);
+    PS_RUN(second_writer_refused);
     return ps_test_summary("logwriter");
 }
