@@ -89,7 +89,6 @@ static void complete_logs_when_waiting(void)
     PS_CHECK_EQ_INT(ps_logwriter_open(&w, &c, err, sizeof err), PS_OK);
     for (i = 0; i < 5000; i++) {
         ps_logframe f;
-        double row[3];
         memset(&f, 0, sizeof f);
         f.t_us = (uint64_t)i * 1000u;
         f.id = 0x110u + (i % 3u);
@@ -97,6 +96,7 @@ static void complete_logs_when_waiting(void)
         f.data[0] = (uint8_t)i;
         PS_CHECK_EQ_INT(ps_logwriter_frame(&w, &f), PS_OK);
         if (i % 10u == 0) {
+            double row[3];
             row[0] = i;
             row[1] = i * 1e-3;
             row[2] = 0.1 * i;
