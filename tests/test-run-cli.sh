@@ -31,21 +31,7 @@ trap 'rm -rf "$tmp"' EXIT
 
 if [ ! -x "$PS" ]; then
     bad "$PS not built"
-    # --rt refused (an unprivileged user: no SCHED_FIFO) is found before any
-# log is opened: the old logs survive
-if [ "$(id -u)" -eq 0 ] && command -v setpriv >/dev/null; then
-    mkdir -p "$tmp/rtu" && chmod 777 "$tmp/rtu" && chmod o+x "$tmp"
-    echo GOOD >"$tmp/rtu/k.csv" && echo GOOD >"$tmp/rtu/k.log" && chmod 666 "$tmp/rtu"/k.*
-    out=$(timeout 20 setpriv --reuid=65534 --regid=65534 --clear-groups \
-        "$PS" run --rt --duration 0.1 --csv "$tmp/rtu/k.csv" --can "log:$tmp/rtu/k.log" 2>&1)
-    rc=$?
-    check '[ $rc -eq 1 ] && echo "$out" | grep -q -- "--rt: cannot switch to SCHED_FIFO" && grep -qx GOOD "$tmp/rtu/k.csv" && grep -qx GOOD "$tmp/rtu/k.log"' \
-        "--rt refused for an unprivileged user before any log is opened (old logs kept)" "exit $rc: $out"
-else
-    echo "  note: not root or no setpriv: the unprivileged --rt case did not run"
-fi
-
-echo "test-run-cli: $pass passed, $fail failed"
+    echo "test-run-cli: $pass passed, $fail failed"
     exit 1
 fi
 
