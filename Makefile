@@ -44,7 +44,7 @@ HOST_LDLIBS := -lm -lpthread
 # Tests are hosted code too, with the harness' own include folder.
 TEST_CFLAGS := $(HOST_CFLAGS) -Itests -Wno-missing-prototypes -Wno-missing-declarations
 
-SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+SAN := -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer
 
 CORE_SRC := $(sort $(wildcard src/*.c src/*/*.c))
 HOSTLIB_SRC := $(sort $(filter-out targets/linux/main.c,$(wildcard targets/linux/*.c)))
