@@ -68,13 +68,49 @@ static void rebase(ps_can_tx *tx, const ps_outputs *out)
     }
 }
 
+/* Crank events passed going from prev_angle_rad to angle (both within
+ * +-PS_CAN_MAX_CRANK_RAD, angle >= next_event_angle_rad): counted by
+ * division, so the cost is O(1) whatever the jump. The events lie at
+ * next + i 2 pi, i = 0 .. n; the quotient below is within one of the
+ * exact count at these magnitudes (ulp(1e12) = 1.2e-4 rad, 5e4 times
+ * smaller than 2 pi), so one correction each way makes it exact. For one
+ * event per step (every real run) this is the arithmetic of stepping the
+ * event angle by 2 pi, bit for bit. */
+static void crank_events(ps_can_tx *tx, double angle, double dtheta, double dt, double dtorque)
+{
+    const double next = tx->next_event_angle_rad;
+    double n = ps_floor((angle - next) / PS_CAN_TWO_PI); /* >= 0: angle >= next */
+    double last = next + n * PS_CAN_TWO_PI;
+    double f;
+    if (last > angle) { /* n >= 1 here: n = 0 gives last = next <= angle */
+        n -= 1.0;
+        last = next + n * PS_CAN_TWO_PI;
+    }
+    if (last + PS_CAN_TWO_PI <= angle) {
+        n += 1.0;
+        last += PS_CAN_TWO_PI;
+    }
+    /* dtheta > 0 here: prev angle < next event <= last <= angle */
+    f = (last - tx->prev_angle_rad) / dtheta;
+    if (!(f >= 0.0)) {
+        f = 0.0;
+    } else if (f > 1.0) {
+        f = 1.0;
+    }
+    tx->crank_revs += ps_can_wrap_floor(n + 1.0, 4294967296.0); /* mod 2^32 */
+    tx->last_event_t_s = tx->prev_t_s + f * dt;
+    tx->event_torque_Nm = wrap_span(tx->accum_torque_Nm + f * dtorque, TORQUE_SPAN_NM);
+    tx->next_event_angle_rad = last + PS_CAN_TWO_PI;
+}
+
 bool ps_can_accum_update(ps_can_tx *tx, const ps_outputs *out)
 {
-    double dtheta, dt, dtorque;
+    double dtheta, dt, dtorque, energy, distance;
     if (!ps_isfinite(out->t_s) || !ps_isfinite(out->crank_angle_rad) ||
         !ps_isfinite(out->crank_torque_total_Nm) || !ps_isfinite(out->crank_power_W) ||
-        !ps_isfinite(out->distance_m)) {
-        return true; /* nothing integrated; the next finite step re-bases */
+        !ps_isfinite(out->distance_m) ||
+        !(ps_fabs(out->crank_angle_rad) <= PS_CAN_MAX_CRANK_RAD)) {
+        return true; /* nothing integrated; the next step in range re-bases */
     }
     if (tx->have_prev && out->step == tx->prev_step) {
         return false; /* stopped: no progress */
@@ -87,17 +123,18 @@ bool ps_can_accum_update(ps_can_tx *tx, const ps_outputs *out)
     dt = out->t_s - tx->prev_t_s;
     /* sum of mean torque per revolution = integral of torque d(theta) / 2 pi */
     dtorque = 0.5 * (tx->prev_torque_Nm + out->crank_torque_total_Nm) * dtheta / PS_CAN_TWO_PI;
-    while (out->crank_angle_rad >= tx->next_event_angle_rad) {
-        /* dtheta > 0 here: prev angle < next event <= angle */
-        double f = (tx->next_event_angle_rad - tx->prev_angle_rad) / dtheta;
-        tx->crank_revs++;
-        tx->last_event_t_s = tx->prev_t_s + f * dt;
-        tx->event_torque_Nm = wrap_span(tx->accum_torque_Nm + f * dtorque, TORQUE_SPAN_NM);
-        tx->next_event_angle_rad += PS_CAN_TWO_PI;
+    energy = tx->energy_J + 0.5 * (tx->prev_power_W + out->crank_power_W) * dt;
+    distance = tx->distance_m + (out->distance_m - tx->prev_distance_m);
+    if (!ps_isfinite(dt) || !ps_isfinite(dtorque) || !ps_isfinite(energy) ||
+        !ps_isfinite(distance)) {
+        return true; /* an overflow: nothing integrated, the next step re-bases */
+    }
+    if (out->crank_angle_rad >= tx->next_event_angle_rad) {
+        crank_events(tx, out->crank_angle_rad, dtheta, dt, dtorque);
     }
     tx->accum_torque_Nm = wrap_span(tx->accum_torque_Nm + dtorque, TORQUE_SPAN_NM);
-    tx->energy_J += 0.5 * (tx->prev_power_W + out->crank_power_W) * dt;
-    tx->distance_m += out->distance_m - tx->prev_distance_m;
+    tx->energy_J = energy;
+    tx->distance_m = distance;
     tx->prev_step = out->step;
     tx->prev_t_s = out->t_s;
     tx->prev_angle_rad = out->crank_angle_rad;

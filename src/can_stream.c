@@ -26,6 +26,7 @@ void ps_can_tx_config_default(ps_can_tx_config *cfg)
 
 int ps_can_tx_init(ps_can_tx *tx, const ps_can_tx_config *cfg)
 {
+    uint32_t period[PS_CAN_N_MSG], phase[PS_CAN_N_MSG];
     size_t i;
     if (tx == NULL || cfg == NULL) {
         return PS_ERR_ARG;
@@ -34,6 +35,8 @@ int ps_can_tx_init(ps_can_tx *tx, const ps_can_tx_config *cfg)
         cfg->step_period_us > MAX_STEP_US || (cfg->msg_mask & ~PS_CAN_TX_MASK_PEDALSIM) != 0u) {
         return PS_ERR_RANGE;
     }
+    /* the whole configuration is checked before anything is written: a
+     * refused init leaves a running transmitter as it was */
     for (i = 0; i < PS_CAN_N_MSG; i++) {
         uint32_t cycle_us = (uint32_t)ps_can_msg_table[i].cycle_ms * 1000u;
         int32_t phase_ms = cfg->phase_ms[i];
@@ -43,24 +46,25 @@ int ps_can_tx_init(ps_can_tx *tx, const ps_can_tx_config *cfg)
         if (phase_ms < 0 || phase_ms > MAX_PHASE_MS) {
             return PS_ERR_RANGE;
         }
-        tx->period[i] = 0;
-        tx->phase[i] = 0;
-        tx->due_in[i] = 0;
+        period[i] = 0;
+        phase[i] = 0;
         if ((cfg->msg_mask & (1u << i)) == 0u) {
             continue;
         }
         if (cycle_us % cfg->step_period_us != 0u) {
             return PS_ERR_RANGE; /* the cycle time is not a whole number of steps */
         }
-        tx->period[i] = cycle_us / cfg->step_period_us;
-        tx->phase[i] = ((uint32_t)phase_ms * 1000u / cfg->step_period_us) % tx->period[i];
-        tx->due_in[i] = tx->phase[i]; /* tick k is due when k mod period == phase */
+        period[i] = cycle_us / cfg->step_period_us;
+        phase[i] = ((uint32_t)phase_ms * 1000u / cfg->step_period_us) % period[i];
+    }
+    for (i = 0; i < PS_CAN_N_MSG; i++) {
+        tx->period[i] = period[i];
+        tx->phase[i] = phase[i];
+        tx->due_in[i] = phase[i]; /* tick k is due when k mod period == phase */
+        tx->alive[i] = 0;
     }
     tx->base_id = cfg->base_id;
     tx->msg_mask = cfg->msg_mask;
-    for (i = 0; i < PS_CAN_N_MSG; i++) {
-        tx->alive[i] = 0;
-    }
     tx->tick = 0;
     tx->frames_sent = 0;
     tx->saturations = 0;
@@ -92,20 +96,29 @@ static int fill_crank_motion(uint8_t *d, const ps_outputs *out, uint8_t alive)
     ps_can_crank_motion_phys p;
     ps_can_crank_motion_t r;
     int flags;
-    double deg = out->crank_angle_rad * PS_CAN_DEG_PER_RAD;
     p.cadence = out->cadence_rpm;
     p.crank_power = out->crank_power_W;
     p.crank_angle = 0.0;
     ps_can_crank_motion_init(&r);
     flags = ps_can_crank_motion_encode(&r, &p);
-    /* the angle wraps (0..359.99 deg), it never saturates */
-    if (ps_isfinite(deg)) {
-        double a = ps_round((deg - 360.0 * ps_floor(deg / 360.0)) * 100.0);
+    /* the angle wraps (0..359.99 deg), it never saturates: every finite
+     * angle is reduced exactly (ps_fmod), whatever its size */
+    if (ps_isfinite(out->crank_angle_rad)) {
+        double deg = out->crank_angle_rad * PS_CAN_DEG_PER_RAD;
+        double a;
+        if (!ps_isfinite(deg)) { /* |angle| > 3.1e306 rad: reduce in radians first */
+            deg = ps_fmod(out->crank_angle_rad, PS_CAN_TWO_PI) * PS_CAN_DEG_PER_RAD;
+        }
+        a = ps_fmod(deg, 360.0); /* exact, in (-360, 360) */
+        if (a < 0.0) {
+            a += 360.0; /* [0, 360]: 360 only by the rounding of a tiny negative */
+        }
+        a = ps_round(a * 100.0); /* [0, 36000] */
         if (a >= 36000.0) {
             a -= 36000.0;
         }
-        if (a < 0.0) {
-            a = 0.0;
+        if (!(a >= 0.0 && a < 36000.0)) {
+            a = 0.0; /* unreachable; keeps the conversion below defined */
         }
         r.crank_angle = (uint16_t)a;
     } else {

@@ -9,11 +9,13 @@
  * writes the synthetic run as a candump -L log plus, per frame and signal,
  * the physical value handed to the encoder; tests/test_dbc_canmatrix.py
  * decodes the log with canmatrix and compares. */
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "pedalsim/can_stream.h"
 #include "pedalsim/error.h"
@@ -725,6 +727,168 @@ static void crank_angle_wraps_never_reads_360(void)
             PS_CHECK_NEAR(p.crank_motion.crank_angle, want[c], 0.005 + 1e-9);
         }
     }
+}
+
+/* A refused init on a running transmitter changes nothing: the whole
+ * configuration is checked before anything is written. */
+static void failed_init_leaves_transmitter_unchanged(void)
+{
+    ps_can_tx_config cfg;
+    ps_can_tx tx, before;
+    ps_can_frame fr[PS_CAN_TX_MAX_FRAMES];
+    ps_outputs o;
+    ps_can_status st;
+    size_t n;
+    uint64_t t;
+    ps_can_tx_config_default(&cfg);
+    PS_CHECK_EQ_INT(ps_can_tx_init(&tx, &cfg), PS_OK);
+    for (t = 0; t < 777; t++) {
+        rider(t, &o);
+        status_of(t, &st);
+        (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+    }
+    memcpy(&before, &tx, sizeof tx);
+    cfg.phase_ms[PS_CAN_MSG_JOINTS] = 70000; /* the last message: all others pass */
+    PS_CHECK_EQ_INT(ps_can_tx_init(&tx, &cfg), PS_ERR_RANGE);
+    PS_CHECK(memcmp(&before, &tx, sizeof tx) == 0);
+    ps_can_tx_config_default(&cfg);
+    cfg.phase_ms[PS_CAN_MSG_COUNTERS] = -2;
+    cfg.step_period_us = 500;
+    PS_CHECK_EQ_INT(ps_can_tx_init(&tx, &cfg), PS_ERR_RANGE);
+    PS_CHECK(memcmp(&before, &tx, sizeof tx) == 0);
+    ps_can_tx_config_default(&cfg);
+    cfg.step_period_us = 5000; /* divides 10, 20, 50, 100 ms, not Joints' 16 ms (last) */
+    PS_CHECK_EQ_INT(ps_can_tx_init(&tx, &cfg), PS_ERR_RANGE);
+    PS_CHECK(memcmp(&before, &tx, sizeof tx) == 0);
+    PS_INFO("tick %llu, frames %llu kept through 3 refused inits",
+            (unsigned long long)tx.tick, (unsigned long long)tx.frames_sent);
+}
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Crank events are counted by division: a jump of 1.6e11 revolutions in one
+ * step costs what one revolution costs; an angle beyond PS_CAN_MAX_CRANK_RAD
+ * (where adding 2 pi no longer changes a double above ~1.4e17) is skipped
+ * and the stream keeps going. */
+static void crank_events_cost_constant_time(void)
+{
+    ps_can_tx_config cfg;
+    ps_can_tx tx;
+    ps_can_frame fr[PS_CAN_TX_MAX_FRAMES];
+    ps_outputs o;
+    ps_can_status st;
+    size_t n;
+    uint32_t revs;
+    uint64_t sat;
+    double t0, el, want;
+    int rc, k;
+    ps_can_tx_config_default(&cfg);
+    (void)ps_can_tx_init(&tx, &cfg);
+    status_of(0, &st);
+    rider(0, &o);
+    o.crank_angle_rad = 0.5;
+    t0 = now_s();
+    rc = ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+    rider(1, &o);
+    o.crank_angle_rad = 1e12;
+    rc |= ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+    el = now_s() - t0;
+    PS_CHECK_EQ_INT(rc, PS_OK);
+    PS_CHECK_LE(el, 0.05);
+    want = floor(1e12 / TWO_PI); /* multiples of 2 pi in (0.5, 1e12] */
+    PS_CHECK_EQ_INT(tx.crank_revs, (uint32_t)fmod(want, 4294967296.0));
+    PS_CHECK(tx.next_event_angle_rad > 1e12 && tx.next_event_angle_rad <= 1e12 + TWO_PI);
+    PS_CHECK_LE(tx.last_event_t_s, 0.001);
+    PS_CHECK_LE(0.0, tx.last_event_t_s);
+    PS_INFO("0.5 -> 1e12 rad in one step: %u events (mod 2^32), %.3g s", tx.crank_revs, el);
+    /* the ergometer's 1.13e18 rad (one step of 6.6e11 N*m) and beyond */
+    revs = tx.crank_revs;
+    sat = tx.saturations;
+    t0 = now_s();
+    for (k = 2; k < 6; k++) {
+        static const double big[] = {1.13e18, 1.7e308, -9e99, 4e18};
+        rider((uint64_t)k, &o);
+        o.crank_angle_rad = big[k - 2];
+        rc = ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+        PS_CHECK_EQ_INT(rc, PS_OK);
+    }
+    el = now_s() - t0;
+    PS_CHECK_LE(el, 0.05);
+    PS_CHECK_EQ_INT(tx.crank_revs, revs);
+    PS_CHECK_EQ_INT(tx.saturations - sat, 4);
+    PS_CHECK(isfinite(tx.energy_J) && isfinite(tx.accum_torque_Nm));
+    /* back in range: one re-basing step, then events as usual */
+    for (k = 6; k < 2006; k++) {
+        rider((uint64_t)k, &o);
+        rc = ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+        PS_CHECK_EQ_INT(rc, PS_OK);
+    }
+    want = floor(theta_at(2005 * DT) / TWO_PI) - floor(theta_at(6 * DT) / TWO_PI);
+    PS_CHECK_EQ_INT(tx.crank_revs - revs, (long long)want);
+    /* a huge torque at an angle in range: the overflowing increment is
+     * skipped, the accumulators stay finite */
+    rider(2006, &o);
+    o.crank_torque_total_Nm = 1.7e308;
+    (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+    rider(2007, &o);
+    o.crank_torque_total_Nm = 1.7e308;
+    o.crank_power_W = 1.7e308;
+    (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+    PS_CHECK(isfinite(tx.energy_J) && isfinite(tx.accum_torque_Nm) &&
+             isfinite(tx.event_torque_Nm));
+    PS_INFO("huge angles skipped in %.3g s; %llu saturations", el,
+            (unsigned long long)tx.saturations);
+}
+
+/* CrankMotion.CrankAngle for angles far beyond any run: reduced exactly,
+ * in [0, 360), never a saturation of the angle (and no undefined
+ * float-to-integer conversion, which the sanitised build traps). */
+static void huge_crank_angles_wrap_exactly(void)
+{
+    ps_can_tx_config cfg;
+    ps_can_tx tx;
+    ps_can_frame fr[PS_CAN_TX_MAX_FRAMES];
+    ps_outputs o;
+    ps_can_status st;
+    const double cases[] = {4e18, -4e18, 9e99, 6.2097244310190562e25, 1e300, 1.7e308, -1.7e308,
+                            DBL_MAX, 2.5e15};
+    size_t c, n, m;
+    ps_can_db_phys p;
+    double worst = 0.0;
+    status_of(0, &st);
+    for (c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+        double deg = cases[c] * 57.29577951308232, want, d;
+        if (!isfinite(deg)) {
+            deg = fmod(cases[c], TWO_PI) * 57.29577951308232;
+        }
+        want = fmod(deg, 360.0);
+        if (want < 0.0) {
+            want += 360.0;
+        }
+        ps_can_tx_config_default(&cfg);
+        cfg.msg_mask = 1u << PS_CAN_MSG_CRANK_MOTION;
+        (void)ps_can_tx_init(&tx, &cfg);
+        rider(0, &o);
+        o.crank_angle_rad = cases[c];
+        (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+        PS_CHECK_EQ_INT(n, 1);
+        if (n != 1) {
+            continue;
+        }
+        decode(&fr[0], &m, &p);
+        PS_CHECK(p.crank_motion.crank_angle >= 0.0 && p.crank_motion.crank_angle < 360.0);
+        d = mod_diff(p.crank_motion.crank_angle, want, 360.0);
+        d = d > 180.0 ? 360.0 - d : d;
+        PS_CHECK_LE(d, 0.005 + 1e-9);
+        worst = d > worst ? d : worst;
+    }
+    PS_INFO("worst |sent - exact residue| %.3g deg over %zu huge angles", worst,
+            sizeof cases / sizeof cases[0]);
 }
 
 static void joints_round_robin(void)
@@ -1442,6 +1606,9 @@ int main(int argc, char **argv)
     PS_RUN(counter_roll_overs);
     PS_RUN(saturation_is_flagged_not_wrapped);
     PS_RUN(crank_angle_wraps_never_reads_360);
+    PS_RUN(failed_init_leaves_transmitter_unchanged);
+    PS_RUN(crank_events_cost_constant_time);
+    PS_RUN(huge_crank_angles_wrap_exactly);
     PS_RUN(joints_round_robin);
     PS_RUN(rx_accepts_and_decodes);
     PS_RUN(rx_rejects_by_reason);

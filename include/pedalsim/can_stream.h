@@ -56,6 +56,13 @@
  *   dead centre), and until it CrankEvent carries zeros; receivers take the
  *   first crank event as their starting point, as Bluetooth and ANT+
  *   receivers do with their first two events.
+ *   Any number of revolutions in one step counts at once (by division, not
+ *   one by one). An output with a non-finite value among the ones
+ *   integrated (time, crank angle, torque, power, distance), a crank angle
+ *   beyond +-PS_CAN_MAX_CRANK_RAD (where 2 pi would no longer be resolved
+ *   well), or an increment that overflows is skipped: nothing is
+ *   integrated, it counts as a saturation (SATURATED bit), and the next
+ *   step in range re-bases the accumulators as after a skipped step.
  *
  * Receive validation (ps_can_rx_accept), in this order
  *   1. identifier: an 11-bit data frame whose identifier is base + offset of
@@ -100,7 +107,9 @@
  * Memory and time
  *   Both objects are caller-owned, fixed size (ps_can_tx 392 bytes,
  *   ps_can_rx 872 bytes on x86-64), no heap, no statics. ps_can_tx_step costs
- *   O(number of messages) plus the packing of the due frames;
+ *   O(number of messages) plus the packing of the due frames, whatever the
+ *   values (a crank angle is reduced exactly: at most ~2100 shift-subtract
+ *   steps of ps_fmod for the largest doubles, a few for real angles);
  *   ps_can_rx_accept one table scan, one CRC and one unpack.
  *
  * Threading
@@ -125,6 +134,12 @@
 
 /* Phase value meaning "use the DBC's GenMsgStartDelayTime". */
 #define PS_CAN_PHASE_DBC (-1)
+
+/* Largest |crank angle| (rad, unwrapped) the accumulators follow: 1e12 rad
+ * = 1.6e11 revolutions (3000 years at 100 rpm), where a double still
+ * resolves the angle to 1.2e-4 rad. Beyond it the step is skipped
+ * ("Accumulators"); CrankMotion.CrankAngle still wraps exactly. */
+#define PS_CAN_MAX_CRANK_RAD 1e12
 
 typedef struct {
     uint32_t base_id;        /* identifier of offset 0; 0 .. 0x7FF - PS_CAN_MAX_OFFSET;
@@ -194,7 +209,10 @@ void ps_can_tx_config_default(ps_can_tx_config *cfg);
  * Returns PS_OK; PS_ERR_ARG for NULL pointers; PS_ERR_RANGE for a base
  * identifier that does not fit 11 bits with the whole message set, a step
  * period out of range or not dividing a sent message's cycle time, a phase
- * out of range, or a mask bit of a message the simulator does not send. */
+ * out of range, or a mask bit of a message the simulator does not send.
+ * The whole configuration is checked before anything is written: on an
+ * error *tx is left as it was (a running transmitter keeps its schedule,
+ * counters and accumulators). */
 int ps_can_tx_init(ps_can_tx *tx, const ps_can_tx_config *cfg);
 
 /* One loop period: integrates the accumulators from out, then writes the
@@ -205,7 +223,9 @@ int ps_can_tx_init(ps_can_tx *tx, const ps_can_tx_config *cfg);
  * changes). Non-finite outputs are sent as the signal's start value and
  * saturated ones as the nearest limit; both raise the SATURATED fault bit of
  * the next Status frame and count in tx->saturations - never an error, the
- * stream keeps going. */
+ * stream keeps going. The crank angle (CrankMotion.CrankAngle) wraps
+ * modulo 360 degrees for every finite value, reduced exactly (it is never
+ * saturated); a non-finite angle sends 0 and counts as non-finite. */
 int ps_can_tx_step(ps_can_tx *tx, const ps_outputs *out, const ps_can_status *st,
                    ps_can_frame *frames, size_t capacity, size_t *n_frames);
 
