@@ -42,10 +42,21 @@ void ps_table_map_u(const ps_table_map *m, double crank_rad, double cadence_rpm,
     double a, x, fa, c, y, fc;
     uint32_t j0, j1, i0, i1;
     int g;
-    a = ps_isfinite(crank_rad) ? crank_rad - TWO_PI * ps_floor(crank_rad / TWO_PI) : 0.0;
+    if (!ps_isfinite(crank_rad)) {
+        a = 0.0; /* column 0 (header) */
+    } else if (ps_fabs(crank_rad) <= PS_TABLE_MAX_CRANK_RAD) {
+        a = crank_rad - TWO_PI * ps_floor(crank_rad / TWO_PI); /* within 1e-7 rad */
+    } else {
+        /* beyond it the product above loses the residue: exact reduction
+         * (by the double nearest 2 pi; at most ~1000 shift-subtract steps) */
+        a = ps_fmod(crank_rad, TWO_PI);
+        if (a < 0.0) {
+            a += TWO_PI;
+        }
+    }
     x = a * (na / TWO_PI);
-    if (!(x >= 0.0)) {
-        x = 0.0;
+    if (!(x >= 0.0 && x <= na)) {
+        x = 0.0; /* unreachable: a in [0, 2 pi]; keeps the conversion defined */
     }
     j0 = (uint32_t)x; /* x in [0, na] */
     fa = x - (double)j0;
@@ -149,15 +160,15 @@ static void fill_cell(uint16_t *cell, const crossing *a, const crossing *b, doub
     double w = 0.0;
     if (b != NULL && b->cadence != a->cadence) {
         w = (c - a->cadence) / (b->cadence - a->cadence);
-        w = w < 0.0 ? 0.0 : (w > 1.0 ? 1.0 : w);
+        w = !(w >= 0.0) ? 0.0 : (w > 1.0 ? 1.0 : w); /* NaN: 0 */
     }
     for (g = 0; g < PS_N_GEN; g++) {
         const double qa = (double)a->u0[g] + a->f * ((double)a->u1[g] - (double)a->u0[g]);
         const double qb =
             b != NULL ? (double)b->u0[g] + b->f * ((double)b->u1[g] - (double)b->u0[g]) : qa;
         double v = ps_floor(qa + w * (qb - qa) + 0.5);
-        if (v < 0.0) {
-            v = 0.0;
+        if (!(v >= 0.0)) {
+            v = 0.0; /* also NaN: the conversion below stays defined */
         } else if (v > (double)PS_TABLE_U_QMAX) {
             v = (double)PS_TABLE_U_QMAX;
         }
@@ -223,6 +234,7 @@ int ps_table_map_build(const ps_table_map *m, const double *crank_rad, const dou
     }
     for (k = 0; k <= n_steps; k++) {
         if (!(ps_fabs(crank_rad[k]) <= PS_TABLE_MAX_CRANK_RAD) ||
+            !(ps_fabs(cadence_rpm[k]) <= PS_TABLE_MAX_TRAJ_RPM) ||
             (k > 0u && !(ps_fabs(crank_rad[k] - crank_rad[k - 1u]) <= TWO_PI))) {
             return PS_ERR_RANGE;
         }

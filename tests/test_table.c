@@ -3,12 +3,14 @@
  * the crank-angle x cadence map (fill rule, lookup), the replay player and
  * the parameter hash.
  */
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "pedalsim/error.h"
+#include "pedalsim/rider.h"
 #include "pedalsim/table.h"
 #include "ps_test.h"
 
@@ -222,6 +224,94 @@ static void map_errors(void)
     make_trajectory();
 }
 
+/* Finite cadences near +-DBL_MAX made the interpolated cadences infinite
+ * and the cell weight inf / inf (NaN, converted to uint16_t): PS_OK with a
+ * wrong map. Now refused; cadences at the documented bound give exact
+ * cells. */
+static void map_refuses_huge_cadences(void)
+{
+    static uint16_t out[2 * 2 * PS_N_GEN];
+    static double cr[9], cd[9];
+    static uint16_t u[8 * PS_N_GEN];
+    ps_table_map m = {2, 2, 1.0, NULL};
+    int k, all = 1;
+    for (k = 0; k < 8 * PS_N_GEN; k++) {
+        u[k] = 1000;
+    }
+    for (k = 0; k <= 8; k++) {
+        cr[k] = 2.0 * k;
+        cd[k] = (k % 2) ? -1.7e308 : 1.7e308;
+    }
+    PS_CHECK_EQ_INT(ps_table_map_build(&m, cr, cd, u, 8, out), PS_ERR_RANGE);
+    for (k = 0; k <= 8; k++) {
+        cd[k] = (k % 2) ? -PS_TABLE_MAX_TRAJ_RPM : PS_TABLE_MAX_TRAJ_RPM;
+    }
+    cd[5] = 1.0000001 * PS_TABLE_MAX_TRAJ_RPM;
+    PS_CHECK_EQ_INT(ps_table_map_build(&m, cr, cd, u, 8, out), PS_ERR_RANGE);
+    cd[5] = -PS_TABLE_MAX_TRAJ_RPM;
+    memset(out, 0xFF, sizeof out);
+    PS_CHECK_EQ_INT(ps_table_map_build(&m, cr, cd, u, 8, out), PS_OK);
+    for (k = 0; k < 2 * 2 * PS_N_GEN; k++) {
+        all = all && out[k] == 1000;
+    }
+    PS_CHECK(all);
+}
+
+/* Any finite angle is taken mod 2 pi (exactly beyond PS_TABLE_MAX_CRANK_RAD,
+ * where crank - 2 pi floor(crank / 2 pi) was ~1e10 for 6.2e25 and its
+ * uint32_t conversion undefined); non-finite angles read as column 0. */
+static void map_lookup_any_angle(void)
+{
+    static uint16_t out[4 * 72 * PS_N_GEN];
+    const double big[] = {6.2097244310190562e25, -6.2097244310190562e25, 1.0000001e9, 4e18,
+                          9e99, 1.7e308, -1.7e308, DBL_MAX, -DBL_MAX, 0x1p60};
+    const double bad[] = {INFINITY, -INFINITY, NAN};
+    ps_table_map m;
+    ps_table_player pl;
+    ps_outputs now;
+    double u[PS_N_GEN], v[PS_N_GEN], w[PS_N_GEN];
+    size_t c;
+    int g, same = 1;
+    make_trajectory();
+    m.n_angle = 72;
+    m.n_cadence = 4;
+    m.cadence_step_rpm = 5.0;
+    m.u_q = out;
+    PS_CHECK_EQ_INT(ps_table_map_build(&m, crank, cad, uq, N_STEPS, out), PS_OK);
+    pl.time = NULL;
+    pl.map = &m;
+    memset(&now, 0, sizeof now);
+    now.cadence_rpm = 7.0;
+    for (c = 0; c < sizeof big / sizeof big[0]; c++) {
+        double r = fmod(big[c], 6.28318530717958647692);
+        if (r < 0.0) {
+            r += 6.28318530717958647692;
+        }
+        ps_table_map_u(&m, big[c], 7.0, u);
+        ps_table_map_u(&m, r, 7.0, v);
+        now.crank_angle_rad = big[c];
+        PS_CHECK_EQ_INT(ps_table_player_u(&pl, &now, w), PS_OK);
+        for (g = 0; g < PS_N_GEN; g++) {
+            same = same && u[g] == v[g] && w[g] == v[g];
+        }
+        ps_rider_pattern_map(&m, big[c], 7.0, w);
+        for (g = 0; g < PS_N_GEN; g++) {
+            same = same && w[g] == v[g];
+        }
+    }
+    PS_CHECK(same);
+    ps_table_map_u(&m, 0.0, 7.0, v);
+    for (c = 0; c < sizeof bad / sizeof bad[0]; c++) {
+        ps_table_map_u(&m, bad[c], 7.0, u);
+        for (g = 0; g < PS_N_GEN; g++) {
+            same = same && u[g] == v[g];
+        }
+    }
+    PS_CHECK(same);
+    PS_INFO("%zu huge angles looked up as their exact residue, %zu non-finite as 0",
+            sizeof big / sizeof big[0], sizeof bad / sizeof bad[0]);
+}
+
 static void player(void)
 {
     static uint16_t out[4 * 72 * PS_N_GEN];
@@ -309,6 +399,8 @@ int main(void)
     PS_RUN(map_fill_and_lookup);
     PS_RUN(map_fill_outside_trajectory);
     PS_RUN(map_errors);
+    PS_RUN(map_refuses_huge_cadences);
+    PS_RUN(map_lookup_any_angle);
     PS_RUN(player);
     PS_RUN(params_hash);
     PS_RUN(builtin_tables);

@@ -99,6 +99,10 @@
 /* Largest |crank angle| a trajectory given to ps_table_map_build may hold
  * (1e9 rad: 1.6e8 revolutions; 2 pi m stays exact to 1e-7 rad). */
 #define PS_TABLE_MAX_CRANK_RAD 1e9
+/* Largest |cadence| a trajectory given to ps_table_map_build may hold
+ * (1e6 rpm, above the largest grid row, 999 x 1000 rpm): keeps every
+ * interpolated cadence and weight finite. */
+#define PS_TABLE_MAX_TRAJ_RPM 1e6
 
 typedef struct {
     ps_model_kind model;
@@ -134,9 +138,13 @@ int ps_table_u(const ps_table *t, uint64_t step, double u[PS_N_GEN]);
  * PS_TABLE_MAX_CADENCE, step in (0, 1000] rpm, q <= PS_TABLE_U_QMAX. */
 int ps_table_map_check(const ps_table_map *m);
 
-/* Map lookup at right crank angle crank_rad (any value, taken mod 2 pi)
- * and cadence_rpm (clamped to the grid; NaN reads as 0). Cannot fail for a
- * map that passes ps_table_map_check. */
+/* Map lookup at right crank angle crank_rad and cadence_rpm (clamped to
+ * the grid; NaN reads as 0). Every finite angle is taken mod 2 pi: within
+ * +-PS_TABLE_MAX_CRANK_RAD as crank - 2 pi floor(crank / 2 pi) (error
+ * < 1e-7 rad), beyond it exactly (ps_fmod by the double nearest 2 pi, at
+ * most ~1000 shift-subtract steps for the largest doubles); a non-finite
+ * angle reads as 0 (column 0). Cannot fail for a map that passes
+ * ps_table_map_check. */
 void ps_table_map_u(const ps_table_map *m, double crank_rad, double cadence_rpm,
                     double u[PS_N_GEN]);
 
@@ -146,8 +154,10 @@ void ps_table_map_u(const ps_table_map *m, double crank_rad, double cadence_rpm,
  * u_q[k * PS_N_GEN + g] the step's excitations. The map's n_angle,
  * n_cadence and cadence_step_rpm are taken from *m (its u_q is ignored).
  * PS_OK; PS_ERR_ARG; PS_ERR_RANGE (bad grid, a column never crossed, a
- * crank angle beyond +-PS_TABLE_MAX_CRANK_RAD, or a step that turns the
- * crank by more than one revolution); PS_ERR_NONFINITE (a non-finite crank
+ * crank angle beyond +-PS_TABLE_MAX_CRANK_RAD, a cadence beyond
+ * +-PS_TABLE_MAX_TRAJ_RPM, or a step that turns the crank by more than one
+ * revolution: refused before out_q is written; a column never crossed
+ * leaves out_q partly written); PS_ERR_NONFINITE (a non-finite crank
  * angle or cadence). Its time is bounded by the data whatever the values
  * (at most 2 crossings per step and column). */
 int ps_table_map_build(const ps_table_map *m, const double *crank_rad, const double *cadence_rpm,
