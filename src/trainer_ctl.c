@@ -79,6 +79,34 @@ int ps_brake_cmd_check(const ps_brake_cmd *cmd)
     }
 }
 
+/* 1 when v is a number (not NaN: a missing reading) outside +-max_abs,
+ * infinities included. */
+static int beyond(double v, double max_abs)
+{
+    return !ps_isnan(v) && !(ps_fabs(v) <= max_abs);
+}
+
+/* The measurement ranges of pedalsim/trainer_ctl.h: within them every
+ * filter and the integrator stay finite (bounded inputs, convex low-pass
+ * updates, dt >= PS_BRAKE_MIN_DT_S). */
+static int meas_check(const ps_brake_meas *m)
+{
+    if (!(m->dt_s >= PS_BRAKE_MIN_DT_S && m->dt_s <= PS_BRAKE_MAX_DT_S)) {
+        return PS_ERR_RANGE;
+    }
+    if (beyond(m->cadence_rpm, PS_BRAKE_MAX_CADENCE_RPM) ||
+        beyond(m->flywheel_rad_s, PS_BRAKE_MAX_FLYWHEEL_RAD_S)) {
+        return PS_ERR_RANGE;
+    }
+    if (m->rev_new &&
+        (beyond(m->rev_power_W, PS_BRAKE_MAX_REV_POWER_W) ||
+         (!ps_isnan(m->rev_time_s) &&
+          !(m->rev_time_s > 0.0 && m->rev_time_s <= PS_BRAKE_MAX_REV_TIME_S)))) {
+        return PS_ERR_RANGE;
+    }
+    return PS_OK;
+}
+
 /* Axle acceleration estimate from successive flywheel speeds (any mode, so
  * a switch to SIM starts with a settled filter). */
 static void track_accel(ps_brake_ctl *c, double w_axle, double dt)
@@ -117,14 +145,16 @@ int ps_brake_ctl_step(ps_brake_ctl *c, const ps_brake_cmd *cmd, const ps_brake_m
     if (rc != PS_OK) {
         return rc;
     }
-    if (!(meas->dt_s > 0.0 && meas->dt_s <= 1.0)) {
-        return PS_ERR_RANGE;
+    rc = meas_check(meas);
+    if (rc != PS_OK) {
+        return rc;
     }
     limit = c->tp.trainer_brake_max_Nm;
     if (meas->limit_Nm > 0.0 && meas->limit_Nm < limit) { /* NaN: unknown */
         limit = meas->limit_Nm;
     }
-    w = ps_isfinite(meas->flywheel_rad_s) ? meas->flywheel_rad_s : 0.0;
+    w = ps_isfinite(meas->flywheel_rad_s) ? meas->flywheel_rad_s : 0.0; /* NaN: 0 */
+    /* a revolution with a NaN power or time is ignored (NaN fails both) */
     if (meas->rev_new && meas->rev_time_s > 0.0 && ps_isfinite(meas->rev_power_W)) {
         c->last_rev_W = meas->rev_power_W;
         c->have_rev = 1;

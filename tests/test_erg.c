@@ -345,6 +345,153 @@ static void erg_seed_clamped(void)
     PS_CHECK_NEAR(c.eff_W, 2.0, 1e-9);
 }
 
+/* A controller on the defaults with cmd in mode and meas at 90 rpm, 30 rad/s,
+ * 1-ms steps. */
+static void meas_setup(ps_brake_ctl *c, ps_brake_cmd *cmd, ps_brake_meas *m, int mode)
+{
+    ps_trainer_params tp;
+    ps_erg_params ep;
+    ps_params p;
+    ps_params_default(&p);
+    ps_trainer_params_default(&tp);
+    ps_erg_params_default(&ep);
+    PS_CHECK_EQ_INT(ps_brake_ctl_init(c, &tp, &ep, 2.4), PS_OK);
+    memset(cmd, 0, sizeof *cmd);
+    memset(m, 0, sizeof *m);
+    ps_road_from_params(&cmd->road, &tp, &p);
+    cmd->mode = mode;
+    cmd->erg_power_W = 200.0;
+    m->dt_s = 1e-3;
+    m->flywheel_rad_s = 30.0;
+    m->cadence_rpm = 90.0;
+}
+
+/* One refused measurement: PS_ERR_RANGE, torque 0, the controller byte for
+ * byte as before. */
+static int refused_unchanged(ps_brake_ctl *c, const ps_brake_cmd *cmd, const ps_brake_meas *m)
+{
+    ps_brake_ctl before;
+    double t = 1.0;
+    int rc;
+    memcpy(&before, c, sizeof before);
+    rc = ps_brake_ctl_step(c, cmd, m, &t);
+    return rc == PS_ERR_RANGE && t == 0.0 && memcmp(&before, c, sizeof before) == 0;
+}
+
+/* Finite extreme readings used to poison the filters for good: ERG's w_f
+ * became NaN after 1.7e308 then -1.7e308 (brake maximum, 60 N*m, for the
+ * rest of the session), SIM's accel_f inf then NaN after one dt of
+ * 4.9e-324 s (0 N*m forever, across mode changes). Now refused, and the
+ * controllers carry on exactly as one that never saw them. */
+static void extreme_measurements_refused(void)
+{
+    ps_brake_ctl c, ref;
+    ps_brake_cmd cmd;
+    ps_brake_meas m, bad;
+    double t = 0.0, tr = 0.0;
+    int k, ok = 1, same = 1, mode;
+    for (mode = PS_BRAKE_ERG; mode <= PS_BRAKE_SIM; mode++) {
+        meas_setup(&c, &cmd, &m, mode);
+        meas_setup(&ref, &cmd, &m, mode);
+        for (k = 0; k < 3000; k++) {
+            m.flywheel_rad_s = 30.0 + 0.5 * sin(0.01 * k);
+            ok = ok && ps_brake_ctl_step(&c, &cmd, &m, &t) == PS_OK;
+            ok = ok && ps_brake_ctl_step(&ref, &cmd, &m, &tr) == PS_OK;
+            if (k == 1000) {
+                bad = m;
+                bad.flywheel_rad_s = 1.7e308;
+                PS_CHECK(refused_unchanged(&c, &cmd, &bad));
+                bad.flywheel_rad_s = -1.7e308;
+                PS_CHECK(refused_unchanged(&c, &cmd, &bad));
+                bad.flywheel_rad_s = INFINITY;
+                PS_CHECK(refused_unchanged(&c, &cmd, &bad));
+                bad.flywheel_rad_s = 1.0001e4;
+                PS_CHECK(refused_unchanged(&c, &cmd, &bad));
+                bad = m;
+                bad.cadence_rpm = -1e300;
+                PS_CHECK(refused_unchanged(&c, &cmd, &bad));
+                bad = m;
+                bad.dt_s = 4.9e-324;
+                PS_CHECK(refused_unchanged(&c, &cmd, &bad));
+                bad.dt_s = 0.9e-6;
+                PS_CHECK(refused_unchanged(&c, &cmd, &bad));
+                bad.dt_s = NAN;
+                PS_CHECK(refused_unchanged(&c, &cmd, &bad));
+                bad = m;
+                bad.rev_new = 1;
+                bad.rev_time_s = 0.6;
+                bad.rev_power_W = -1.0000001e8;
+                PS_CHECK(refused_unchanged(&c, &cmd, &bad));
+            }
+            same = same && t == tr;
+        }
+        PS_CHECK(ok && same);
+        PS_CHECK(isfinite(c.w_f) && isfinite(c.accel_f) && isfinite(c.i_W));
+        PS_INFO("%s: %.4f N*m after 9 refused readings (reference %.4f)",
+                mode == PS_BRAKE_ERG ? "ERG 200 W" : "SIM flat", t, tr);
+        if (mode == PS_BRAKE_ERG) {
+            PS_CHECK_NEAR(t, 200.0 / 30.0, 0.1);
+        } else {
+            PS_CHECK(t > 0.0);
+        }
+    }
+    /* range limits themselves are accepted; NaN still reads as 0 */
+    meas_setup(&c, &cmd, &m, PS_BRAKE_SIM);
+    m.dt_s = PS_BRAKE_MIN_DT_S;
+    m.flywheel_rad_s = PS_BRAKE_MAX_FLYWHEEL_RAD_S;
+    m.cadence_rpm = -PS_BRAKE_MAX_CADENCE_RPM;
+    PS_CHECK_EQ_INT(ps_brake_ctl_step(&c, &cmd, &m, &t), PS_OK);
+    m.flywheel_rad_s = -PS_BRAKE_MAX_FLYWHEEL_RAD_S;
+    PS_CHECK_EQ_INT(ps_brake_ctl_step(&c, &cmd, &m, &t), PS_OK);
+    PS_CHECK(isfinite(c.accel_f));
+    m.flywheel_rad_s = NAN;
+    m.dt_s = PS_BRAKE_MAX_DT_S;
+    PS_CHECK_EQ_INT(ps_brake_ctl_step(&c, &cmd, &m, &t), PS_OK);
+    PS_CHECK(isfinite(c.accel_f) && isfinite(t));
+    PS_INFO("extreme accepted readings: accel_f %.3g rad/s^2, finite", c.accel_f);
+}
+
+/* rev_time_s = +inf passed the old "> 0" test: with a 0 W target (i_max 0)
+ * ki * 0 * inf made the integrator NaN for good (then 0 N*m at 200 W). */
+static void erg_revolution_must_be_in_range(void)
+{
+    ps_brake_ctl c;
+    ps_brake_cmd cmd;
+    ps_brake_meas m, bad;
+    double t = 0.0;
+    int k, ok = 1;
+    meas_setup(&c, &cmd, &m, PS_BRAKE_ERG);
+    cmd.erg_power_W = 0.0;
+    PS_CHECK_EQ_INT(ps_brake_ctl_step(&c, &cmd, &m, &t), PS_OK);
+    bad = m;
+    bad.rev_new = 1;
+    bad.rev_power_W = 0.0;
+    bad.rev_time_s = INFINITY;
+    PS_CHECK(refused_unchanged(&c, &cmd, &bad));
+    bad.rev_time_s = 0.0;
+    PS_CHECK(refused_unchanged(&c, &cmd, &bad));
+    bad.rev_time_s = 2e6;
+    PS_CHECK(refused_unchanged(&c, &cmd, &bad));
+    bad.rev_time_s = 0.7;
+    bad.rev_power_W = -INFINITY;
+    PS_CHECK(refused_unchanged(&c, &cmd, &bad));
+    bad.rev_power_W = 0.0;
+    bad.rev_time_s = NAN; /* missing: the revolution is ignored */
+    PS_CHECK_EQ_INT(ps_brake_ctl_step(&c, &cmd, &bad, &t), PS_OK);
+    cmd.erg_power_W = 200.0;
+    for (k = 0; k < 2000; k++) {
+        m.rev_new = k % 667 == 666;
+        m.rev_power_W = 190.0;
+        m.rev_time_s = 0.667;
+        ok = ok && ps_brake_ctl_step(&c, &cmd, &m, &t) == PS_OK;
+    }
+    PS_CHECK(ok);
+    PS_CHECK(isfinite(c.i_W));
+    PS_CHECK_NEAR(t, (200.0 + c.i_W) / 30.0, 1e-9);
+    PS_CHECK(t > 6.0);
+    PS_INFO("after the refused revolution: %.4f N*m at 200 W, integrator %.3f W", t, c.i_W);
+}
+
 int main(void)
 {
     PS_RUN(erg_step_200_to_400);
@@ -355,5 +502,7 @@ int main(void)
     PS_RUN(bad_commands);
     PS_RUN(erg_starts_from_measured_power);
     PS_RUN(erg_seed_clamped);
+    PS_RUN(extreme_measurements_refused);
+    PS_RUN(erg_revolution_must_be_in_range);
     return ps_test_summary("test_erg");
 }

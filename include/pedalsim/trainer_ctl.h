@@ -118,15 +118,32 @@ void ps_erg_params_default(ps_erg_params *ep);
 /* PS_OK, PS_ERR_ARG, PS_ERR_NONFINITE, PS_ERR_RANGE (ranges above). */
 int ps_erg_params_check(const ps_erg_params *ep);
 
-/* Measurements of one call. */
+/* Measurement ranges (physical, with a wide margin). A NaN is a missing
+ * reading: cadence and flywheel speed read as 0, a revolution with a NaN
+ * power or time is ignored. Any other value outside its range (an
+ * infinity included) is refused: ps_brake_ctl_step returns PS_ERR_RANGE
+ * and changes nothing. Within the ranges every filter (cadence, flywheel
+ * speed, axle acceleration) and the ERG integrator stay finite: the
+ * low-pass updates are convex combinations of bounded values, and the
+ * acceleration estimate is bounded by 2 * PS_BRAKE_MAX_FLYWHEEL_RAD_S /
+ * (flywheel_ratio * PS_BRAKE_MIN_DT_S). */
+#define PS_BRAKE_MIN_DT_S 1e-6             /* dt_s in [1e-6, 1] s                 */
+#define PS_BRAKE_MAX_DT_S 1.0
+#define PS_BRAKE_MAX_CADENCE_RPM 1e4       /* |cadence| <= 1e4 rpm                */
+#define PS_BRAKE_MAX_FLYWHEEL_RAD_S 1e4    /* |flywheel speed| <= 1e4 rad/s       */
+#define PS_BRAKE_MAX_REV_POWER_W 1e8       /* |revolution power| <= 1e8 W (above
+                                              the 1.3e7 W CrankEvent can encode) */
+#define PS_BRAKE_MAX_REV_TIME_S 1e6        /* revolution time in (0, 1e6] s       */
+
+/* Measurements of one call (ranges above). */
 typedef struct {
-    double dt_s;           /* time since the previous call, (0, 1] s           */
-    double cadence_rpm;    /* latest cadence (NaN reads as 0)                  */
-    double flywheel_rad_s; /* latest flywheel speed (NaN reads as 0)           */
+    double dt_s;           /* time since the previous call, [1e-6, 1] s        */
+    double cadence_rpm;    /* latest cadence, |.| <= 1e4 (NaN reads as 0)      */
+    double flywheel_rad_s; /* latest flywheel speed, |.| <= 1e4 (NaN reads as 0) */
     double limit_Nm;       /* brake limit at this speed; <= 0 or NaN = unknown */
     int rev_new;           /* 1: a revolution completed since the last call    */
-    double rev_power_W;    /* its mean crank power                             */
-    double rev_time_s;     /* its duration, > 0                                */
+    double rev_power_W;    /* its mean crank power, |.| <= 1e8 (rev_new only)  */
+    double rev_time_s;     /* its duration, (0, 1e6] s (rev_new only)          */
 } ps_brake_meas;
 
 typedef struct {
@@ -165,8 +182,13 @@ void ps_brake_ctl_reset(ps_brake_ctl *c);
  * session starts from the power of the last revolution clamped to
  * [0, PS_ERG_MAX_W], or 0). Returns
  * PS_OK and *torque_Nm in [0, brake_max]; PS_ERR_ARG (NULL, unknown mode),
- * PS_ERR_RANGE (dt not in (0, 1], a target out of range, a road that fails
- * ps_road_check) with *torque_Nm = 0 and the state unchanged. */
+ * PS_ERR_RANGE (a measurement outside its range above - dt not in
+ * [1e-6, 1] s included -, a target out of range, a road that fails
+ * ps_road_check) with *torque_Nm = 0 and the state unchanged. A mode
+ * change resets the ERG state (ramp, integrator, stall timer, cadence and
+ * flywheel-speed filters); the axle-acceleration filter of SIM runs in
+ * every mode and is not reset, so a switch to SIM starts with a settled
+ * estimate (it is bounded by the measurement ranges). */
 int ps_brake_ctl_step(ps_brake_ctl *c, const ps_brake_cmd *cmd, const ps_brake_meas *meas,
                       double *torque_Nm);
 
