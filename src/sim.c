@@ -39,18 +39,20 @@ static double u64_to_double(uint64_t v)
     return (double)(uint32_t)(v >> 32) * 4294967296.0 + (double)(uint32_t)(v & 0xffffffffu);
 }
 
-static void fill_outputs(ps_sim *sim, const ps_model_eval *ev, double drift)
+/* The outputs of step number `step` from the current state and its
+ * end-of-step evaluation ev into *o. */
+static void fill_outputs(const ps_sim *sim, const ps_model_eval *ev, double drift, uint64_t step,
+                         ps_outputs *o)
 {
     const ps_model *m = &sim->model;
     const double *x = sim->x, *q = x + m->x_q, *qd = x + m->x_qd, *quad = x + m->x_quad;
-    ps_outputs *o = &sim->out;
     const double w = qd[m->q_crank];
     const double vscale = m->p.gear_ratio * m->p.wheel_radius_m;
     double e, loss, win, wc;
     int i;
 
-    o->step = sim->step;
-    o->t_s = u64_to_double(sim->step) * sim->dt_s;
+    o->step = step;
+    o->t_s = u64_to_double(step) * sim->dt_s;
     o->crank_angle_rad = q[m->q_crank];
     o->crank_rate_rad_s = w;
     o->cadence_rpm = w * (60.0 / (2.0 * 3.14159265358979323846));
@@ -108,6 +110,81 @@ static void fill_outputs(ps_sim *sim, const ps_model_eval *ev, double drift)
     o->kkt_min_pivot = ev->min_pivot;
 }
 
+/* Every double of ps_outputs is scanned by outputs_scan: the struct holds
+ * the step counter, drive_branch and this many doubles (a field added to
+ * ps_outputs must be added to outputs_scan; the build fails until then). */
+#define N_OUT_DOUBLES 75
+typedef char ps_outputs_scan_complete
+    [(sizeof(ps_outputs) - sizeof(uint64_t) - sizeof(int)) / sizeof(double) == N_OUT_DOUBLES
+         ? 1
+         : -1];
+
+/* Adds v[0 .. n-1] to *sum; with exact, also counts the non-finite ones. */
+static void scan(const double *v, int n, int exact, double *sum, int *bad)
+{
+    int i;
+    for (i = 0; i < n; i++) {
+        *sum += v[i];
+        if (exact && !ps_isfinite(v[i])) {
+            (*bad)++;
+        }
+    }
+}
+
+static int outputs_scan(const ps_outputs *o, int exact, double *sum)
+{
+    int bad = 0;
+    scan(&o->t_s, 1, exact, sum, &bad);
+    scan(&o->crank_angle_rad, 1, exact, sum, &bad);
+    scan(&o->cadence_rpm, 1, exact, sum, &bad);
+    scan(&o->crank_accel_rad_s2, 1, exact, sum, &bad);
+    scan(o->crank_torque_Nm, PS_N_SIDE, exact, sum, &bad);
+    scan(&o->crank_torque_total_Nm, 1, exact, sum, &bad);
+    scan(&o->crank_power_W, 1, exact, sum, &bad);
+    scan(&o->speed_m_s, 1, exact, sum, &bad);
+    scan(&o->distance_m, 1, exact, sum, &bad);
+    scan(o->joint_angle_rad, PS_N_JOINT, exact, sum, &bad);
+    scan(o->joint_rate_rad_s, PS_N_JOINT, exact, sum, &bad);
+    scan(o->joint_accel_rad_s2, PS_N_JOINT, exact, sum, &bad);
+    scan(o->active_torque_Nm, PS_N_JOINT, exact, sum, &bad);
+    scan(o->passive_torque_Nm, PS_N_JOINT, exact, sum, &bad);
+    scan(o->activation, PS_N_GEN, exact, sum, &bad);
+    scan(o->tyre_fz_N, 2, exact, sum, &bad);
+    scan(o->tyre_fx_N, 2, exact, sum, &bad);
+    scan(o->tyre_slip, 2, exact, sum, &bad);
+    scan(&o->frame_pitch_rad, 1, exact, sum, &bad);
+    scan(&o->frame_heave_m, 1, exact, sum, &bad);
+    scan(&o->constraint_pos_m, 1, exact, sum, &bad);
+    scan(&o->constraint_vel_m_s, 1, exact, sum, &bad);
+    scan(&o->energy_J, 1, exact, sum, &bad);
+    scan(&o->work_in_J, 1, exact, sum, &bad);
+    scan(&o->work_loss_J, 1, exact, sum, &bad);
+    scan(&o->energy_residual_J, 1, exact, sum, &bad);
+    scan(&o->work_constraint_J, 1, exact, sum, &bad);
+    scan(&o->loss_drive_J, 1, exact, sum, &bad);
+    scan(&o->loss_tyre_J, 1, exact, sum, &bad);
+    scan(&o->loss_friction_J, 1, exact, sum, &bad);
+    scan(&o->loss_brake_J, 1, exact, sum, &bad);
+    scan(&o->constraint_drift_m, 1, exact, sum, &bad);
+    scan(&o->crank_rate_rad_s, 1, exact, sum, &bad);
+    scan(&o->frame_x_m, 1, exact, sum, &bad);
+    scan(&o->kkt_min_pivot, 1, exact, sum, &bad);
+    return bad;
+}
+
+/* 1 when every double of *o is finite: one sum (a NaN or infinity makes it
+ * non-finite), and only when that overflowed a test of each value. */
+static int outputs_finite(const ps_outputs *o)
+{
+    double sum = 0.0;
+    (void)outputs_scan(o, 0, &sum);
+    if (ps_isfinite(sum)) {
+        return 1;
+    }
+    sum = 0.0;
+    return outputs_scan(o, 1, &sum) == 0;
+}
+
 static int check_inputs(const ps_inputs *in)
 {
     int i;
@@ -123,11 +200,14 @@ static int check_inputs(const ps_inputs *in)
         if (!ps_isfinite(in->joint_torque_Nm[i])) {
             return PS_ERR_NONFINITE;
         }
+        if (!(ps_fabs(in->joint_torque_Nm[i]) <= PS_SIM_MAX_TORQUE_NM)) {
+            return PS_ERR_RANGE;
+        }
     }
     if (!ps_isfinite(in->brake_torque_Nm)) {
         return PS_ERR_NONFINITE;
     }
-    if (!(in->brake_torque_Nm >= 0.0)) {
+    if (!(in->brake_torque_Nm >= 0.0 && in->brake_torque_Nm <= PS_SIM_MAX_TORQUE_NM)) {
         return PS_ERR_RANGE;
     }
     return PS_OK;
@@ -204,7 +284,10 @@ int ps_sim_init(ps_sim *sim, const ps_params *p, ps_model_kind model, double dt_
         return rc;
     }
     sim->energy0_J = ev.energy_J;
-    fill_outputs(sim, &ev, 0.0);
+    fill_outputs(sim, &ev, 0.0, 0u, &sim->out);
+    if (!outputs_finite(&sim->out)) {
+        return PS_ERR_NONFINITE;
+    }
     sim->state = STATE_RUN;
     return PS_OK;
 }
@@ -233,6 +316,7 @@ int ps_sim_step(ps_sim *sim, const ps_inputs *in, ps_outputs *out)
     ps_model *m;
     rhs_ctx ctx;
     ps_model_eval ev;
+    ps_outputs o;
     const double *k1 = NULL;
     double e_before, drift;
     int rc, i;
@@ -280,8 +364,15 @@ int ps_sim_step(ps_sim *sim, const ps_inputs *in, ps_outputs *out)
         return fail(sim, rc);
     }
     sim->proj_energy_J += ev.energy_J - e_before;
+    /* a finite state can still give non-finite outputs (an energy or a
+     * distance that overflows): the step fails there, the outputs of the
+     * previous step stay in sim->out */
+    fill_outputs(sim, &ev, drift, sim->step + 1u, &o);
+    if (!outputs_finite(&o)) {
+        return fail(sim, PS_ERR_NONFINITE);
+    }
     sim->step++;
-    fill_outputs(sim, &ev, drift);
+    sim->out = o;
     if (out != NULL) {
         *out = sim->out;
     }

@@ -79,6 +79,70 @@ static void bad_inputs_change_nothing(void)
     PS_CHECK_EQ_INT(ps_sim_step(&a, &in, &o), PS_ERR_STATE);
 }
 
+/* Command torques beyond PS_SIM_MAX_TORQUE_NM are refused before the step
+ * (state unchanged): one step of 1e20 N*m used to return PS_OK with the
+ * crank at -7e50 rad and an infinite crank power, and 6.6e11 N*m put the
+ * crank at 1.1e18 rad (where adding 2 pi no longer changes a double). */
+static void command_torques_bounded(void)
+{
+    ps_params p;
+    ps_inputs in = {{0.0}, {0.0}, 0.0};
+    ps_outputs o;
+    double x0[PS_MODEL_MAX_X];
+    const double bad[] = {1e20, 6.5684083557128906e11, -1.0000001e5, 1.7e308};
+    size_t c;
+    int j;
+    ps_params_default(&p);
+    PS_CHECK_EQ_INT(ps_sim_init(&a, &p, PS_MODEL_ERGOMETER, 1e-3, PS_RK_RK4), PS_OK);
+    memcpy(x0, a.x, sizeof x0);
+    for (c = 0; c < sizeof bad / sizeof bad[0]; c++) {
+        for (j = 0; j < PS_N_JOINT; j++) {
+            memset(&in, 0, sizeof in);
+            in.joint_torque_Nm[j] = bad[c];
+            PS_CHECK_EQ_INT(ps_sim_step(&a, &in, &o), PS_ERR_RANGE);
+        }
+    }
+    memset(&in, 0, sizeof in);
+    in.brake_torque_Nm = 1.0000001e5;
+    PS_CHECK_EQ_INT(ps_sim_step(&a, &in, &o), PS_ERR_RANGE);
+    PS_CHECK(memcmp(x0, a.x, sizeof x0) == 0 && a.step == 0);
+    /* the bound itself is a valid command: finite outputs */
+    in.brake_torque_Nm = 0.0;
+    in.joint_torque_Nm[0] = PS_SIM_MAX_TORQUE_NM;
+    PS_CHECK_EQ_INT(ps_sim_step(&a, &in, &o), PS_OK);
+    PS_CHECK(isfinite(o.crank_angle_rad) && isfinite(o.crank_power_W) && isfinite(o.energy_J));
+    PS_INFO("one step of %.0e N*m at the right hip: crank %.4g rad, %.4g rad/s, %.4g W",
+            PS_SIM_MAX_TORQUE_NM, o.crank_angle_rad, o.crank_rate_rad_s, o.crank_power_W);
+}
+
+/* A finite state whose derived outputs overflow fails on that very step
+ * (PS_ERR_NONFINITE, the instance stops, *out not written): here a crank
+ * angle near DBL_MAX whose virtual distance (angle x gear ratio x wheel
+ * radius) is infinite; the state sum stays finite. */
+static void nonfinite_output_fails_that_step(void)
+{
+    ps_params p;
+    ps_inputs in = {{0.0}, {0.0}, 0.0};
+    ps_outputs o, last;
+    int rc;
+    ps_params_default(&p);
+    PS_CHECK_EQ_INT(ps_sim_init(&a, &p, PS_MODEL_ERGOMETER, 1e-3, PS_RK_RK4), PS_OK);
+    PS_CHECK_EQ_INT(ps_sim_step(&a, &in, &o), PS_OK);
+    last = *ps_sim_outputs(&a);
+    a.x[a.model.x_q + a.model.q_crank] = 1.7e308;
+    memset(&o, 0x5A, sizeof o);
+    rc = ps_sim_step(&a, &in, &o);
+    PS_INFO("crank at 1.7e308 rad: rc %d, fail_step %llu", rc,
+            (unsigned long long)a.fail_step);
+    PS_CHECK_EQ_INT(rc, PS_ERR_NONFINITE);
+    PS_CHECK_EQ_INT(a.fail_step, 2);
+    PS_CHECK_EQ_INT(a.fail_code, PS_ERR_NONFINITE);
+    PS_CHECK(a.step == 1);
+    PS_CHECK(((const unsigned char *)&o)[0] == 0x5A); /* not written */
+    PS_CHECK(memcmp(&last, ps_sim_outputs(&a), sizeof last) == 0);
+    PS_CHECK_EQ_INT(ps_sim_step(&a, &in, &o), PS_ERR_STATE);
+}
+
 /* Identical inputs give identical bits; changing the command torques every
  * step (no first-stage reuse) gives the same result as computing it. */
 static void deterministic_and_reuse_exact(void)
@@ -114,6 +178,8 @@ int main(void)
     PS_RUN(init_errors);
     PS_RUN(initial_outputs);
     PS_RUN(bad_inputs_change_nothing);
+    PS_RUN(command_torques_bounded);
+    PS_RUN(nonfinite_output_fails_that_step);
     PS_RUN(deterministic_and_reuse_exact);
     return ps_test_summary("model_sim_api");
 }

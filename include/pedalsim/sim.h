@@ -13,7 +13,7 @@
  *   A step costs the RK method's stage count in model evaluations (the
  *   end-of-step evaluation doubles as the next first stage; one more when
  *   the command torques or the brake change), one projection and one energy
- *   evaluation; RK4 on the track model ~4.8 us, ~4.1 kB of stack on x86-64
+ *   evaluation; RK4 on the track model ~4.8 us, ~4.7 kB of stack on x86-64
  *   (`make bench`). The cost does not depend on the inputs' values.
  *
  * Purity
@@ -65,13 +65,20 @@ typedef enum {
     PS_MODEL_TRAINER = 2    /* ergometer rider driving a trainer flywheel with a brake */
 } ps_model_kind;
 
+/* Largest |command torque| ps_sim_step accepts (joint torques, brake):
+ * 1e5 N*m, some 200 times a rider's strongest joint torque and 1000 times
+ * the trainer brake's; keeps one step's motion finite. */
+#define PS_SIM_MAX_TORQUE_NM 1e5
+
 /* Inputs, held constant over one step. */
 typedef struct {
     double u[PS_N_GEN];              /* excitations, each in [0, 1]                  */
     double joint_torque_Nm[PS_N_JOINT]; /* extra joint torque commands, added to the
-                                        active torques (0 = none), joint convention */
+                                        active torques (0 = none), joint convention,
+                                        |.| <= PS_SIM_MAX_TORQUE_NM                  */
     double brake_torque_Nm;          /* ergometer/trainer: commanded resisting torque
-                                        at the crank/flywheel, >= 0 (0 = none)       */
+                                        at the crank/flywheel, 0 .. PS_SIM_MAX_TORQUE_NM
+                                        (0 = none)                                   */
 } ps_inputs;
 
 /* Outputs at the end of a step. Per-joint arrays are indexed side*3 + joint. */
@@ -138,15 +145,20 @@ typedef struct {
  *   parameter: see ps_params_check; sim->bad_param is then the table index,
  *   else (size_t)-1), PS_ERR_NONFINITE, PS_ERR_SINGULAR.
  * ps_sim_step(sim, in, out)
- *   Validates *in (u in [0, 1], brake >= 0, all finite: else PS_ERR_RANGE /
+ *   Validates *in (u in [0, 1], |joint torques| <= PS_SIM_MAX_TORQUE_NM,
+ *   brake in [0, PS_SIM_MAX_TORQUE_NM], all finite: else PS_ERR_RANGE /
  *   PS_ERR_NONFINITE, nothing changes), advances one RK step with *in held,
  *   projects q and q' back onto the constraints, evaluates the model at the
  *   end state (the accelerations and forces in *out are that evaluation, the
  *   same one reused as the first stage of the next step when the next
  *   step's command torques and brake are bit-identical) and fills every
- *   field of *out. On PS_ERR_SINGULAR / PS_ERR_NONFINITE the instance stops:
+ *   field of *out. The state and then every double of the outputs are
+ *   checked: a non-finite value (also a derived output that overflows while
+ *   the state is finite, e.g. an energy) is PS_ERR_NONFINITE on that step.
+ *   On PS_ERR_SINGULAR / PS_ERR_NONFINITE the instance stops:
  *   sim->fail_step is the number of the failing step (1-based), sim->fail_code
- *   the error, and every further step returns PS_ERR_STATE. out may be NULL.
+ *   the error, every further step returns PS_ERR_STATE, and *out is not
+ *   written (ps_sim_outputs keeps the last good step's). out may be NULL.
  * ps_sim_terminate(sim)
  *   Marks the instance unusable (steps return PS_ERR_STATE); nothing to free.
  * ---------------------------------------------------------------------------
