@@ -4,7 +4,8 @@
 #    (and again with the same seed), a different table with another seed;
 #  - `sim --table` replays it and reproduces the table's distance exactly;
 #  - bad tables and mismatches are refused with file:line messages, exit 2;
-#  - Ctrl-C (SIGINT) during a search still writes the best table so far;
+#  - Ctrl-C (SIGINT) during a search still writes the best table so far,
+#    also early in the opening chains (a clean summary of the stages run);
 #  - `plot` writes well-formed SVG figures with titles, axis labels, legends;
 #  - `table2c` output compiles with the core's flags.
 # Last line: "optimize-cli: N passed, M failed".
@@ -101,6 +102,33 @@ check "SIGINT: the table says interrupted" "grep -q '^# solver: pedalsim optimiz
 $PS sim --model ergometer --table "$tmp/int.csv" >"$tmp/int.sim" 2>&1
 check "SIGINT: the interrupted table replays exactly" \
     "grep -q '^table_distance_reproduced = exactly' '$tmp/int.sim'"
+
+# 4b. an early interrupt (during the opening chains; at 0.05 s in their first
+#     stage): the summary covers only the stages that ran, says "interrupted",
+#     holds no garbage, and the table written replays to the distance the
+#     summary gives
+for d in 0.05 0.3 1.0; do
+    $PS optimize --model track --duration 0.5 --budget 0.3 --threads 1 \
+        --out "$tmp/early$d.csv" >"$tmp/early$d.out" 2>"$tmp/early$d.err" &
+    pid=$!
+    sleep $d
+    kill -INT $pid
+    wait $pid
+    rc=$?
+    check "SIGINT after $d s: exit 0, a table, the summary says interrupted" \
+        "[ $rc -eq 0 ] && [ -s '$tmp/early$d.csv' ] && grep -q '^model = track  (interrupted' '$tmp/early$d.out'"
+    check "SIGINT after $d s: no (null), inf or nan in the summary and progress" \
+        "! grep -qiE '\\(null\\)|(^|[^a-z])-?(inf|nan)([^a-z]|$)' '$tmp/early$d.out' '$tmp/early$d.err'"
+    check "SIGINT after $d s: every stage listed ran (gens > 0 or the interrupted one)" \
+        "! grep -E '^stage_' '$tmp/early$d.out' | grep -vE 'stop interrupted' | grep -qE ':  +0 gens'"
+    want=$(sed -n 's/^distance_m = \([^ ]*\) .*/\1/p' "$tmp/early$d.out")
+    $PS sim --model track --table "$tmp/early$d.csv" >"$tmp/early$d.sim" 2>&1
+    got=$(sed -n 's/^distance_m = \([^ ]*\)$/\1/p' "$tmp/early$d.sim")
+    check "SIGINT after $d s: the table replays exactly to the summary's $want m" \
+        "[ -n '$want' ] && [ '$want' = '$got' ] && grep -q '^table_distance_reproduced = exactly' '$tmp/early$d.sim'"
+    phased=$(sed -n 's/^phased_solution_m = \([^ ]*\) .*/\1/p' "$tmp/early$d.out")
+    echo "  info SIGINT after $d s: $(grep -c '^stage_' "$tmp/early$d.out") stage(s), distance $want m, phased $phased m"
+done
 
 # 5. figures: well-formed SVG with the expected content
 $PS plot --table "$tmp/a1.csv" --out "$tmp/fig" >"$tmp/plot.out" 2>&1

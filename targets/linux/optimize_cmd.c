@@ -12,7 +12,14 @@
  * Progress on stderr (stage, generation, best distance, elapsed, ETA)
  * unless --quiet; SIGINT/SIGTERM stop the search between generations and
  * the best policy so far is rendered and written (the table's solver line
- * says "interrupted"). The result does not depend on --threads.
+ * and the summary say "interrupted"; the summary lists exactly the stages
+ * that ran). "Best so far" is: during the opening chains (run_chains), the
+ * best complete chain's policy, or the interrupted chain's or the starting
+ * policy when it scores higher at the table's conditions
+ * (ps_opt_table_score); after them, the best policy of the interrupted
+ * stage (at that stage's step and penalty; each stage starts from the one
+ * before's best, so it is never worse there). The result does not depend
+ * on --threads.
  *
  * The output (--out) is checked before the search starts (ps_out_check:
  * an empty path, a folder, a missing or unwritable folder are refused) and
@@ -242,6 +249,106 @@ static int run_stage(const ps_opt_problem *pb, const ps_opt_stage *st, const ps_
     return 0;
 }
 
+/* Adds the counters of one chain's run of a stage to the stage's totals. */
+static void add_counts(ps_opt_stage_result *sum, const ps_opt_stage_result *r)
+{
+    sum->iters += r->iters;
+    sum->evals += r->evals;
+    sum->elapsed_s += r->elapsed_s;
+    sum->failed += r->failed;
+}
+
+/* Takes the kept chain's stage result into *dst, keeping dst's counters
+ * (the totals over every chain). */
+static void take_result(ps_opt_stage_result *dst, const ps_opt_stage_result *kept)
+{
+    const long it = dst->iters, ev = dst->evals, fl = dst->failed;
+    const double el = dst->elapsed_s;
+    *dst = *kept;
+    dst->iters = it;
+    dst->evals = ev;
+    dst->elapsed_s = el;
+    dst->failed = fl;
+}
+
+/* The opening chain: stages 1 .. plan->chain_len run plan->chains times
+ * from *best with seeds + 1000 c. A chain that ran all its stages is
+ * ranked by its last stage's score (same stage, same conditions for every
+ * chain); the best such chain continues. A chain cut short by an
+ * interrupt before its last stage is ranked against the kept policy (the
+ * best complete chain, else the start) by ps_opt_table_score, since its
+ * stage's score is under another penalty. On return *best is the kept
+ * policy and res[0 .. *n_run - 1] every stage that ran: the counters
+ * summed over the chains, the rest from the kept chain where it ran that
+ * stage, else from the first chain. 0, or -1 (a stage could not start). */
+static int run_chains(const ps_opt_problem *pb, const ps_opt_plan *plan, ps_pool *pool,
+                      progress_state *prog, int quiet, ps_policy *best,
+                      ps_opt_stage_result *res, int *n_run, int *interrupted)
+{
+    ps_opt_stage_result chain_res[PS_PLAN_MAX_STAGES];
+    const ps_policy start = *best;
+    double best_score = -HUGE_VAL; /* the kept complete chain's last-stage score */
+    int c, j, best_c = -1, best_partial = 0, n_complete = 0;
+    *n_run = 0;
+    for (c = 0; c < plan->chains && !*interrupted; c++) {
+        ps_policy pol = start;
+        for (j = 0; j < plan->chain_len && !*interrupted; j++) {
+            ps_opt_stage sj = plan->st[j];
+            sj.seed += 1000u * (uint64_t)c;
+            if (run_stage(pb, &sj, &pol, pool, prog, j + 1, c, plan->chains, quiet,
+                          &chain_res[j]) != 0) {
+                return -1;
+            }
+            *interrupted = chain_res[j].stop == -1;
+            pol = chain_res[j].best;
+            if (j >= *n_run) { /* the first run of this stage */
+                res[j] = chain_res[j];
+                *n_run = j + 1;
+            } else {
+                add_counts(&res[j], &chain_res[j]);
+            }
+        }
+        if (j == plan->chain_len) {
+            n_complete++;
+            if (chain_res[j - 1].best_r.score > best_score) {
+                best_score = chain_res[j - 1].best_r.score;
+                best_c = c;
+                *best = pol;
+                for (j = 0; j < plan->chain_len; j++) {
+                    take_result(&res[j], &chain_res[j]);
+                }
+            }
+        } else if (ps_opt_table_score(pb, &pol) > ps_opt_table_score(pb, best)) {
+            /* interrupted before the chain's end, and better than the kept */
+            const int ran = j;
+            best_c = c;
+            best_partial = ran;
+            *best = pol;
+            for (j = 0; j < ran; j++) {
+                take_result(&res[j], &chain_res[j]);
+            }
+        }
+    }
+    if (!quiet) {
+        if (best_partial > 0) {
+            fprintf(stderr,
+                    "optimize: opening chains interrupted: kept chain %d, stopped in stage %d "
+                    "(%.4f m at the table's dt)\n",
+                    best_c + 1, best_partial, ps_opt_table_score(pb, best));
+        } else if (best_c < 0) {
+            fprintf(stderr,
+                    "optimize: opening chains interrupted: kept the starting policy "
+                    "(%.4f m at the table's dt)\n",
+                    ps_opt_table_score(pb, best));
+        } else {
+            fprintf(stderr, "optimize: best of %d opening chains%s: chain %d (%.4f m)\n",
+                    n_complete, *interrupted ? " run (interrupted)" : "", best_c + 1,
+                    best_score);
+        }
+    }
+    return 0;
+}
+
 int ps_cmd_optimize(int argc, char **argv)
 {
     opt_opts o;
@@ -256,9 +363,16 @@ int ps_cmd_optimize(int argc, char **argv)
     ps_opt_report rep;
     char msg[1024], out_default[64];
     struct sigaction sa;
-    int rc, i, n_run = 0, interrupted = 0;
+    int rc, i, n_run = 0, interrupted = 0, pool_threads;
     double cost_all = 0.0, t_solution = 0.0, cpu_solution = 0.0;
 
+    /* from the start: a signal before the search makes it stop at once
+     * (the starting policy's table), never kills the command */
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
     rc = parse_opts(argc, argv, &o);
     if (rc != 0) {
         if (rc < 0) {
@@ -288,13 +402,15 @@ int ps_cmd_optimize(int argc, char **argv)
         fprintf(stderr, "pedalsim optimize: cannot start %d threads\n", o.threads);
         return PS_EXIT_FAIL;
     }
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
+    if (pool.n_threads < o.threads) {
+        fprintf(stderr,
+                "pedalsim optimize: warning: only %d of %d threads could be started (a "
+                "process limit?); running on %d\n",
+                pool.n_threads, o.threads, pool.n_threads);
+    }
 
     /* the start: the built-in excitation windows */
+    memset(res, 0, sizeof res);
     ps_opt_layout_phased(&phased);
     ps_policy_from_params(&phased, &p, &best);
     memset(&prog, 0, sizeof prog);
@@ -312,52 +428,11 @@ int ps_cmd_optimize(int argc, char **argv)
     for (i = 0; i < plan.n + (o.check ? 1 : 0) && !interrupted; i++) {
         const ps_opt_stage *st = i < plan.n ? &plan.st[i] : &plan.check;
         if (i == 0 && plan.chains > 1 && plan.chain_len > 0) {
-            /* the opening chain, several times; the best chain continues */
-            int c, j, best_c = 0;
-            ps_opt_stage_result chain_res[PS_PLAN_MAX_STAGES];
-            ps_policy start = best;
-            double best_score = -HUGE_VAL;
-            for (c = 0; c < plan.chains && !interrupted; c++) {
-                ps_policy pol = start;
-                for (j = 0; j < plan.chain_len && !interrupted; j++) {
-                    ps_opt_stage sj = plan.st[j];
-                    sj.seed += 1000u * (uint64_t)c;
-                    if (run_stage(&pb, &sj, &pol, &pool, &prog, j + 1, c, plan.chains, o.quiet,
-                                  &chain_res[j]) != 0) {
-                        ps_pool_free(&pool);
-                        return PS_EXIT_FAIL;
-                    }
-                    interrupted = chain_res[j].stop == -1;
-                    pol = chain_res[j].best;
-                    if (c == 0) {
-                        res[j] = chain_res[j];
-                    } else {
-                        res[j].iters += chain_res[j].iters;
-                        res[j].evals += chain_res[j].evals;
-                        res[j].elapsed_s += chain_res[j].elapsed_s;
-                        res[j].failed += chain_res[j].failed;
-                    }
-                }
-                if (j == plan.chain_len && chain_res[j - 1].best_r.score > best_score) {
-                    best_score = chain_res[j - 1].best_r.score;
-                    best_c = c;
-                    best = pol;
-                    for (j = 0; j < plan.chain_len; j++) { /* the winner's stage results */
-                        const long it = res[j].iters, ev = res[j].evals, fl = res[j].failed;
-                        const double el = res[j].elapsed_s;
-                        res[j] = chain_res[j];
-                        res[j].iters = it;
-                        res[j].evals = ev;
-                        res[j].elapsed_s = el;
-                        res[j].failed = fl;
-                    }
-                }
+            if (run_chains(&pb, &plan, &pool, &prog, o.quiet, &best, res, &n_run,
+                           &interrupted) != 0) {
+                ps_pool_free(&pool);
+                return PS_EXIT_FAIL;
             }
-            if (!o.quiet) {
-                fprintf(stderr, "optimize: best of %d opening chains: chain %d (%.4f m)\n",
-                        plan.chains, best_c + 1, best_score);
-            }
-            n_run = plan.chain_len;
             i = plan.chain_len - 1;
             t_solution = ps_opt_now_s() - prog.t_start;
             cpu_solution = ps_opt_cpu_s();
@@ -377,12 +452,13 @@ int ps_cmd_optimize(int argc, char **argv)
             cpu_solution = ps_opt_cpu_s();
         }
     }
+    pool_threads = pool.n_threads;
     ps_pool_free(&pool);
 
     /* the table: the best policy at dt, excitations rounded to the table's
      * resolution; then the report */
     rc = ps_opt_report_make(&rep, &pb, &best, &plan, res, n_run, o.check && n_run > plan.n,
-                            interrupted, o.seed, o.threads, t_solution, cpu_solution, msg,
+                            interrupted, o.seed, pool_threads, t_solution, cpu_solution, msg,
                             sizeof msg);
     if (rc != 0) {
         fprintf(stderr, "pedalsim optimize: %s\n", msg);

@@ -40,9 +40,11 @@ typedef struct {
 } ps_pool;
 
 /* Starts n_threads - 1 helpers (n_threads in 1..PS_POOL_MAX_THREADS).
- * Returns 0, or -1 (bad count, or thread creation failed: the pool then
- * runs with the threads it got, n_threads reflecting them, and still
- * returns 0 if at least the caller remains). */
+ * Returns -1 for a bad count. Otherwise 0, also when a thread could not
+ * be created (a process or memory limit): the pool then runs with the
+ * helpers it got, and pool->n_threads (the caller plus the helpers
+ * started, 1..n_threads) is what the caller must report, not the count
+ * asked for. */
 int ps_pool_init(ps_pool *pool, int n_threads);
 
 /* Runs fn(ctx, i) for i = 0 .. count - 1 and waits for all of them. */

@@ -112,8 +112,7 @@ done:
     return rc;
 }
 
-/* Distance of a policy at pb's dt with rounded excitations. */
-static double distance_at(const ps_opt_problem *pb0, const ps_policy *pol)
+double ps_opt_table_score(const ps_opt_problem *pb0, const ps_policy *pol)
 {
     ps_opt_problem pb = *pb0;
     ps_opt_result r;
@@ -163,19 +162,24 @@ int ps_opt_report_make(ps_opt_report *rep, const ps_opt_problem *pb, const ps_po
         rep->stage_dt[i] = st->dt_s;
     }
     /* the best of the phased parametrisation (the last stage searching the
-     * phased layout) at the table's conditions */
+     * phased layout) at the table's conditions; the answer itself when no
+     * later stage ran (an interrupt: the answer is then the phased
+     * policy kept, which may be another chain's or the start) */
     {
-        int last = -1;
+        int last = -1, last_search = -1;
         for (i = 0; i < n_run && i < plan->n; i++) {
+            last_search = i;
             if (plan->st[i].lay.n_nodes == 1 && plan->st[i].lay.mirrored) {
                 last = i;
             }
         }
-        rep->phased_m = last >= 0 ? distance_at(pb, &res[last].best) : rep->final_r.score;
+        rep->phased_m = last >= 0 && last < last_search
+                            ? ps_opt_table_score(pb, &res[last].best)
+                            : rep->final_r.score;
     }
     rep->have_check = have_check;
     if (have_check) {
-        rep->check_m = distance_at(pb, &res[n_run - 1].best);
+        rep->check_m = ps_opt_table_score(pb, &res[n_run - 1].best);
     }
     /* the solver line: settings only (deterministic for a seed) */
     rep->table.have_seed = 1;
@@ -243,7 +247,8 @@ void ps_opt_report_print(FILE *f, const ps_opt_report *rep, const char *out_path
                 "stage_%d = %-11s %3d vars, dt %.4g s: %4ld gens, %6ld evaluations (%ld failed), "
                 "%6.1f s, stop %-9s best %.4f m (score at the stage's dt)\n",
                 i + 1, rep->stage_names[i], rep->stage_dims[i], rep->stage_dt[i], r->iters,
-                r->evals, r->failed, r->elapsed_s, r->stop_name, r->best_r.score);
+                r->evals, r->failed, r->elapsed_s, r->stop_name != NULL ? r->stop_name : "-",
+                r->best_r.score);
     }
     fprintf(f, "phased_solution_m = %.6f  (the phased parametrisation's best at dt %g s)\n",
             rep->phased_m, rep->table.dt_s);

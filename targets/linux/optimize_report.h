@@ -38,13 +38,20 @@ typedef struct {
 } ps_opt_report;
 
 /* Renders best on pb (at pb's dt) into rep->table and fills the summary.
- * res[0 .. n_run - 1] are the stages run (the last is the check stage when
- * have_check). Returns 0, or -1 with msg (out of memory, the final
- * simulation failed). */
+ * res[0 .. n_run - 1] are the stages run, every one filled in (the last is
+ * the check stage when have_check; after an interrupt, the last is the
+ * interrupted one). threads: the threads that actually ran. Returns 0,
+ * or -1 with msg (out of memory, the final simulation failed). */
 int ps_opt_report_make(ps_opt_report *rep, const ps_opt_problem *pb, const ps_policy *best,
                        const ps_opt_plan *plan, const ps_opt_stage_result *res, int n_run,
                        int have_check, int interrupted, uint64_t seed, int threads,
                        double elapsed_s, double cpu_s, char *msg, size_t msg_size);
+
+/* The score (distance less the joint-bound penalty, table.h's objective)
+ * of pol under the table's conditions: pb's dt and full penalty, the
+ * excitations rounded to the table resolution; what the table rendered
+ * from pol would score. One simulation of pb->n_steps steps, no heap. */
+double ps_opt_table_score(const ps_opt_problem *pb, const ps_policy *pol);
 
 /* Prints the summary (key = value lines) to f. */
 void ps_opt_report_print(FILE *f, const ps_opt_report *rep, const char *out_path);
