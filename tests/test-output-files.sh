@@ -10,7 +10,10 @@
 #     and nothing is left behind;
 #   - a bad output path (empty, a folder, a missing folder) is refused
 #     before any computation (exit 2, the path named, the old file kept);
-#   - a failed write to standard output is an error (exit 1).
+#   - a failed write to standard output is an error (exit 1);
+#   - another user's file in a sticky folder (not replaceable by a rename)
+#     and an output that is one of the command's inputs are refused up
+#     front (exit 2).
 # Device nodes are made inside the temporary folder (mknod, root only);
 # without the privilege those checks are reported as not run.
 # Last line: "output-files: N passed, M failed".
@@ -194,6 +197,80 @@ rm -f "$tmp/opt.csv"
 pipe_case "optimize" "$PS" $quick_opt --out "$tmp/opt.csv"
 check '[ -s "$tmp/opt.csv" ] && head -1 "$tmp/opt.csv" | grep -q "^# pedalsim-table"' \
     "optimize into a closed pipe still writes its table" "$(ls -l "$tmp/opt.csv" 2>&1)"
+
+# --- sticky folders, outputs naming inputs ------------------------------------------------
+# A file of another user in a sticky folder (like /tmp) cannot be replaced by
+# a rename: refused up front, exit 2, before any computation. Run as nobody
+# (setpriv, root only); without the privilege these checks are not run.
+nobody() { setpriv --reuid=65534 --regid=65534 --clear-groups "$@"; }
+if [ "$(id -u)" -eq 0 ] && command -v setpriv >/dev/null 2>&1 &&
+    chmod o+x "$tmp" && nobody "$PS" --help >"$tmp/nobody.out" 2>&1; then
+    mkdir "$tmp/sticky"
+    chmod 1777 "$tmp/sticky"
+    echo OLD >"$tmp/sticky/other.csv"
+    chmod 666 "$tmp/sticky/other.csv" # writable by all: only the rename is refused
+    t0=$(date +%s%N)
+    nobody "$PS" sim --model track --duration 60 --log "$tmp/sticky/other.csv" >"$tmp/o" 2>&1
+    rc=$?
+    t1=$(date +%s%N)
+    check '[ $rc -eq 2 ] && grep -q "other.csv: cannot be replaced: it belongs to another user (uid 0) in the sticky folder" "$tmp/o" && [ $(((t1 - t0) / 1000000)) -lt 2000 ]' \
+        "sim --log: another user's file in a sticky folder refused up front ($(((t1 - t0) / 1000000)) ms)" "exit $rc: $(head -1 "$tmp/o")"
+    # shellcheck disable=SC2086
+    nobody "$PS" $quick_opt --out "$tmp/sticky/other.csv" >"$tmp/o" 2>&1
+    rc=$?
+    check '[ $rc -eq 2 ] && grep -q "cannot be replaced" "$tmp/o" && ! grep -q "^optimize: stage" "$tmp/o"' \
+        "optimize --out: another user's file in a sticky folder refused before the search" "exit $rc: $(head -1 "$tmp/o")"
+    nobody "$PS" table2c --out "$tmp/sticky/other.csv" results/track.csv >"$tmp/o" 2>&1
+    rc=$?
+    check '[ $rc -eq 2 ] && grep -q "cannot be replaced" "$tmp/o"' \
+        "table2c --out: another user's file in a sticky folder refused" "exit $rc: $(head -1 "$tmp/o")"
+    check '[ "$(cat "$tmp/sticky/other.csv")" = OLD ] && [ -z "$(ls "$tmp/sticky" | grep tmp)" ]' \
+        "the refusals keep the other user's file and leave no temporary file"
+    nobody "$PS" sim $short --log "$tmp/sticky/own.csv" >"$tmp/o" 2>&1 &&
+        nobody "$PS" sim $short --log "$tmp/sticky/own.csv" >"$tmp/o" 2>&1
+    check '[ $? -eq 0 ] && [ -s "$tmp/sticky/own.csv" ]' \
+        "a new file, and the user's own file, in a sticky folder are written" "$(head -1 "$tmp/o")"
+    "$PS" sim $short --log "$tmp/sticky/own.csv" >"$tmp/o" 2>&1
+    check '[ $? -eq 0 ] && [ "$(stat -c %u "$tmp/sticky/own.csv")" -eq 0 ]' \
+        "root (CAP_FOWNER) replaces another user's file in a sticky folder" "$(head -1 "$tmp/o")"
+else
+    echo "  not run: sticky-folder checks (need root and setpriv)"
+fi
+
+# An output that is one of the command's inputs (also through a link) is
+# refused up front, exit 2, naming both; the input is kept.
+cp results/track.csv "$tmp/in.csv"
+ln -s in.csv "$tmp/inlink.csv"
+printf 'gear_ratio = 3.5\n' >"$tmp/in.cfg"
+cp "$tmp/in.csv" "$tmp/in.ref"
+cp "$tmp/in.cfg" "$tmp/cfg.ref"
+same_refused() { # label, input path, command...
+    local label=$1 input=$2 rc
+    shift 2
+    "$@" >"$tmp/o" 2>&1
+    rc=$?
+    if [ $rc -eq 2 ] && grep -q "is the .*$(basename "$input") (the same file)" "$tmp/o" &&
+        cmp -s "$tmp/in.csv" "$tmp/in.ref" && cmp -s "$tmp/in.cfg" "$tmp/cfg.ref"; then
+        ok "$label"
+    else
+        bad "$label: exit $rc: $(head -1 "$tmp/o")"
+    fi
+}
+same_refused "sim --table X --log X refused" in.csv \
+    "$PS" sim --model track --table "$tmp/in.csv" --log "$tmp/in.csv"
+same_refused "sim --table X --log LINK-TO-X refused" in.csv \
+    "$PS" sim --model track --table "$tmp/in.csv" --log "$tmp/inlink.csv"
+same_refused "sim --config C --log C refused" in.cfg \
+    "$PS" sim $short --config "$tmp/in.cfg" --log "$tmp/in.cfg"
+same_refused "table2c --out X X refused" in.csv \
+    "$PS" table2c --out "$tmp/in.csv" "$tmp/in.csv"
+same_refused "table2c --out LINK-TO-X X refused" in.csv \
+    "$PS" table2c --out "$tmp/inlink.csv" "$tmp/in.csv"
+# shellcheck disable=SC2086
+same_refused "optimize --config C --out C refused" in.cfg \
+    "$PS" $quick_opt --config "$tmp/in.cfg" --out "$tmp/in.cfg"
+"$PS" sim --model track --table "$tmp/in.csv" --log "$tmp/other-log.csv" >"$tmp/o" 2>&1
+check '[ $? -eq 0 ] && [ -s "$tmp/other-log.csv" ]' "sim --table X --log Y (another file) still runs"
 
 echo "output-files: $pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -13,8 +13,9 @@
  *
  * Exit status: 0 done; 1 the run failed (non-finite state or singular KKT
  * system: message with the step number; the log is not written); 2 bad
- * options, config file or parameters (message names option/file/line/key;
- * nothing is written).
+ * options, config file or parameters (message names option/file/line/key),
+ * a --log naming the --config or --table file (also through a link):
+ * nothing is written.
  */
 #include <math.h>
 #include <stdio.h>
@@ -24,6 +25,7 @@
 #include "cli.h"
 #include "config.h"
 #include "csv.h"
+#include "out_file.h"
 #include "pedalsim/error.h"
 #include "pedalsim/excitation.h"
 #include "pedalsim/sim.h"
@@ -208,6 +210,23 @@ int ps_cmd_sim(int argc, char **argv)
             return PS_EXIT_USAGE;
         }
         return PS_EXIT_OK;
+    }
+    if (o.log != NULL) {
+        const char *input = NULL, *what = NULL;
+        if (ps_out_same_file(o.log, o.config)) {
+            input = o.config;
+            what = "--config";
+        } else if (o.table != NULL && strcmp(o.table, "builtin") != 0 &&
+                   ps_out_same_file(o.log, o.table)) {
+            input = o.table;
+            what = "--table";
+        }
+        if (input != NULL) {
+            fprintf(stderr, "pedalsim sim: --log %s is the %s file %s (the same file): "
+                            "refusing to overwrite an input\n",
+                    o.log, what, input);
+            return PS_EXIT_USAGE;
+        }
     }
     ps_params_default(&p);
     if (o.config != NULL && ps_config_load(o.config, &p, msg, sizeof msg) != 0) {

@@ -26,7 +26,8 @@
  * optimised for another parameter set, and is refused unless --force.
  *
  * Exit status: 0 written; 1 write error; 2 bad options (an --out that
- * cannot be written: checked before the tables are read) or a bad table.
+ * cannot be written, or that is one of the input tables, also through a
+ * link: checked before the tables are read) or a bad table.
  */
 #include <inttypes.h>
 #include <math.h>
@@ -271,6 +272,14 @@ int ps_cmd_table2c(int argc, char **argv)
         fprintf(stderr, "pedalsim table2c: no table files given\n");
         usage(stderr);
         return PS_EXIT_USAGE;
+    }
+    for (i = 0; i < n; i++) {
+        if (ps_out_same_file(out, e[i].path)) {
+            fprintf(stderr, "pedalsim table2c: --out %s is the input table %s (the same "
+                            "file): refusing to overwrite an input\n",
+                    out, e[i].path);
+            return PS_EXIT_USAGE;
+        }
     }
     if (ps_out_check(out, msg, sizeof msg) != 0) {
         fprintf(stderr, "pedalsim table2c: --out: %s\n", msg);

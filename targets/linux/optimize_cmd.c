@@ -22,8 +22,9 @@
  * on --threads.
  *
  * The output (--out) is checked before the search starts (ps_out_check:
- * an empty path, a folder, a missing or unwritable folder are refused) and
- * written as out_file.h says.
+ * an empty path, a folder, a missing or unwritable folder, a file the
+ * final rename could not replace are refused; so is the --config file,
+ * also through a link) and written as out_file.h says.
  *
  * Exit status: 0 done (or interrupted, table written); 1 runtime failure
  * (write error, the final trajectory fails); 2 bad options, config or
@@ -390,6 +391,12 @@ int ps_cmd_optimize(int argc, char **argv)
         snprintf(out_default, sizeof out_default, "optimal-%s.csv",
                  ps_table_model_name((ps_model_kind)o.model));
         o.out = out_default;
+    }
+    if (ps_out_same_file(o.out, o.config)) {
+        fprintf(stderr, "pedalsim optimize: --out %s is the --config file %s (the same file): "
+                        "refusing to overwrite an input\n",
+                o.out, o.config);
+        return PS_EXIT_USAGE;
     }
     /* the output must be writable before hours of search, not after */
     if (ps_out_check(o.out, msg, sizeof msg) != 0) {

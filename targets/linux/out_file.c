@@ -6,6 +6,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -105,6 +106,68 @@ static int refuse_kind(const char *path, const struct stat *st, char *msg, size_
     return 0;
 }
 
+/* Whether the process has CAP_FOWNER in its effective set (bit 3 of
+ * CapEff in /proc/self/status); without /proc, whether it runs as root. */
+static int have_cap_fowner(void)
+{
+    FILE *f = fopen("/proc/self/status", "r");
+    int known = 0, have = 0;
+    if (f != NULL) {
+        char line[256];
+        while (fgets(line, sizeof line, f) != NULL) {
+            if (strncmp(line, "CapEff:", 7) == 0) {
+                char *end;
+                const unsigned long long caps = strtoull(line + 7, &end, 16);
+                if (end != line + 7) {
+                    known = 1;
+                    have = ((caps >> 3) & 1u) != 0u; /* CAP_FOWNER = 3 */
+                }
+                break;
+            }
+        }
+        fclose(f);
+    }
+    return known ? have : geteuid() == 0;
+}
+
+/* The rename of a temporary file onto the existing target (lstat in *st)
+ * is refused by the kernel when its folder is sticky (S_ISVTX, like /tmp)
+ * and neither the folder nor the target belongs to the effective user,
+ * unless the process has CAP_FOWNER. 0, or -1 with msg. */
+static int refuse_sticky(const char *target, const struct stat *st, char *msg, size_t msg_size)
+{
+    struct stat dst;
+    const char *slash = strrchr(target, '/');
+    char *dir;
+    uid_t me;
+    int rc = 0;
+    if (slash == NULL) {
+        dir = dup_str(".");
+    } else {
+        const size_t n = slash == target ? 1u : (size_t)(slash - target);
+        dir = (char *)malloc(n + 1u);
+        if (dir != NULL) {
+            memcpy(dir, target, n);
+            dir[n] = '\0';
+        }
+    }
+    if (dir == NULL) {
+        snprintf(msg, msg_size, "%s: out of memory", target);
+        return -1;
+    }
+    me = geteuid();
+    if (stat(dir, &dst) == 0 && (dst.st_mode & S_ISVTX) != 0 && dst.st_uid != me &&
+        st->st_uid != me && !have_cap_fowner()) {
+        snprintf(msg, msg_size,
+                 "%s: cannot be replaced: it belongs to another user (uid %ju) in the sticky "
+                 "folder %s (only its owner, the folder's owner or root may replace it)",
+                 target, (uintmax_t)st->st_uid, dir);
+        rc = -1;
+    }
+    free(dir);
+    return rc;
+}
+
 /* A new temporary file next to target: its descriptor (name in *tmp, heap)
  * or -1 with msg. */
 static int make_temp(const char *target, char **tmp, char *msg, size_t msg_size)
@@ -137,7 +200,8 @@ int ps_out_open(ps_out *o, const char *path, char *msg, size_t msg_size)
     if (resolve(path, &o->path, &exists, &st, msg, msg_size) != 0) {
         return -1;
     }
-    if (exists && refuse_kind(o->path, &st, msg, msg_size) != 0) {
+    if (exists && (refuse_kind(o->path, &st, msg, msg_size) != 0 ||
+                   (S_ISREG(st.st_mode) && refuse_sticky(o->path, &st, msg, msg_size) != 0))) {
         free(o->path);
         o->path = NULL;
         return -1;
@@ -233,7 +297,8 @@ int ps_out_check(const char *path, char *msg, size_t msg_size)
     if (resolve(path, &p, &exists, &st, msg, msg_size) != 0) {
         return -1;
     }
-    if (exists && refuse_kind(p, &st, msg, msg_size) != 0) {
+    if (exists && (refuse_kind(p, &st, msg, msg_size) != 0 ||
+                   (S_ISREG(st.st_mode) && refuse_sticky(p, &st, msg, msg_size) != 0))) {
         free(p);
         return -1;
     }
@@ -255,6 +320,22 @@ int ps_out_check(const char *path, char *msg, size_t msg_size)
     unlink(tmp);
     free(tmp);
     return 0;
+}
+
+int ps_out_same_file(const char *out_path, const char *in_path)
+{
+    struct stat in_st, out_st;
+    char *p, msg[16];
+    int exists, same;
+    if (in_path == NULL || stat(in_path, &in_st) != 0) {
+        return 0;
+    }
+    if (resolve(out_path, &p, &exists, &out_st, msg, sizeof msg) != 0) {
+        return 0;
+    }
+    same = exists && out_st.st_dev == in_st.st_dev && out_st.st_ino == in_st.st_ino;
+    free(p);
+    return same;
 }
 
 int ps_out_stdout_status(int rc, const char *cmd)

@@ -22,7 +22,13 @@
  *     gives "write error: No space left on device"). A socket cannot be
  *     opened and is refused;
  *   - refused before anything is written: an empty path, a folder, a
- *     folder that does not exist or is not writable, a link loop.
+ *     folder that does not exist or is not writable, a link loop, and an
+ *     existing file the final rename could not replace: one of another
+ *     user in a sticky folder (S_ISVTX, like /tmp) not owned by the
+ *     effective user either, unless the process has CAP_FOWNER (the
+ *     kernel's rule for rename in a sticky folder);
+ *   - an output that is also one of the command's inputs is the caller's
+ *     to refuse, with ps_out_same_file, before opening either.
  *
  * Memory: ps_out holds two heap copies of the path until commit/abort.
  * Time: a few system calls; nothing is read back.
@@ -57,6 +63,13 @@ void ps_out_abort(ps_out *o);
  * device or FIFO is only checked for write permission (opening a FIFO
  * would wait for a reader). 0, or -1 with msg. */
 int ps_out_check(const char *path, char *msg, size_t msg_size);
+
+/* Whether writing out_path (links followed, as ps_out_open would) would
+ * write the existing file in_path names (same device and inode; in_path's
+ * links followed too). 1 or 0; 0 also when either does not exist or
+ * cannot be examined (the open of the input or output then reports it).
+ * A few system calls. */
+int ps_out_same_file(const char *out_path, const char *in_path);
 
 /* The end of a command: flushes standard output and checks it for errors
  * (a full disk, a closed pipe). Returns rc when all went well; otherwise
