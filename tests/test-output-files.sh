@@ -13,7 +13,7 @@
 #   - a failed write to standard output is an error (exit 1);
 #   - another user's file in a sticky folder (not replaceable by a rename)
 #     and an output that is one of the command's inputs are refused up
-#     front (exit 2).
+#     front (exit 2); an interrupted sim --log leaves no temporary file.
 # Device nodes are made inside the temporary folder (mknod, root only);
 # without the privilege those checks are reported as not run.
 # Last line: "output-files: N passed, M failed".
@@ -198,7 +198,7 @@ pipe_case "optimize" "$PS" $quick_opt --out "$tmp/opt.csv"
 check '[ -s "$tmp/opt.csv" ] && head -1 "$tmp/opt.csv" | grep -q "^# pedalsim-table"' \
     "optimize into a closed pipe still writes its table" "$(ls -l "$tmp/opt.csv" 2>&1)"
 
-# --- sticky folders, outputs naming inputs ------------------------------------------------
+# --- sticky folders, outputs naming inputs, an interrupted sim --log ----------------------
 # A file of another user in a sticky folder (like /tmp) cannot be replaced by
 # a rename: refused up front, exit 2, before any computation. Run as nobody
 # (setpriv, root only); without the privilege these checks are not run.
@@ -271,6 +271,18 @@ same_refused "optimize --config C --out C refused" in.cfg \
     "$PS" $quick_opt --config "$tmp/in.cfg" --out "$tmp/in.cfg"
 "$PS" sim --model track --table "$tmp/in.csv" --log "$tmp/other-log.csv" >"$tmp/o" 2>&1
 check '[ $? -eq 0 ] && [ -s "$tmp/other-log.csv" ]' "sim --table X --log Y (another file) still runs"
+
+# SIGINT during a long sim --log: the temporary file is removed, the old
+# file kept, exit 130
+echo OLD >"$tmp/long.csv"
+"$PS" sim --model track --duration 1000 --log "$tmp/long.csv" >"$tmp/o" 2>"$tmp/e" &
+pid=$!
+sleep 0.5
+kill -INT $pid
+wait $pid
+rc=$?
+check '[ $rc -eq 130 ] && grep -q "interrupted at step .*the log was not written" "$tmp/e" && [ "$(cat "$tmp/long.csv")" = OLD ] && [ "$(leftovers)" -eq 0 ]' \
+    "sim --log: SIGINT removes the temporary file, keeps the old one (exit 130)" "exit $rc: $(head -1 "$tmp/e"), $(leftovers) temporary"
 
 echo "output-files: $pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -11,12 +11,21 @@
  * integrator and initial foot angles; the run's distance then equals the
  * table's exactly (printed as a check).
  *
+ * At most SIM_MAX_STEPS steps (--duration / --dt): a longer run is refused
+ * before it starts. SIGINT/SIGTERM stop the run at the next step: the log
+ * is abandoned (its temporary file removed, an old file at the path kept),
+ * no summary is printed.
+ *
  * Exit status: 0 done; 1 the run failed (non-finite state or singular KKT
- * system: message with the step number; the log is not written); 2 bad
- * options, config file or parameters (message names option/file/line/key),
- * a --log naming the --config or --table file (also through a link):
- * nothing is written.
+ * system: message with the step number; the log is not written) or the log
+ * could not be written; 2 bad options, config file or parameters (message
+ * names option/file/line/key), an unusable --log path (checked before the
+ * run: a folder, a missing or unwritable folder, a file the final rename
+ * could not replace, the --config or --table file itself, also through a
+ * link), more than SIM_MAX_STEPS steps: nothing is written; 130 interrupted
+ * (SIGINT or SIGTERM; the log is not written).
  */
+#include <signal.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -32,6 +41,21 @@
 #include "table_replay.h"
 
 int ps_cmd_sim(int argc, char **argv);
+
+/* the longest run accepted: at about 30 us a step (track, logging every
+ * step, measured) some 9 hours, and a --log of every step hundreds of GB */
+#define SIM_MAX_STEPS 1000000000.0
+
+/* the exit status of an interrupted run (128 + SIGINT, the shell's) */
+#define SIM_EXIT_INTERRUPTED 130
+
+static volatile sig_atomic_t g_interrupt;
+
+static void on_signal(int sig)
+{
+    (void)sig;
+    g_interrupt = 1;
+}
 
 static void usage(FILE *f)
 {
@@ -56,7 +80,13 @@ static void usage(FILE *f)
             "                  Duration defaults to the table's. A table made for other\n"
             "                  parameters (hash mismatch) is refused unless --force. A table\n"
             "                  whose map cannot be built (less than one revolution) is\n"
-            "                  replayed with a warning, and no longer than itself\n");
+            "                  replayed with a warning, and no longer than itself\n"
+            "  At most 1e9 steps (--duration / --dt). Ctrl-C (SIGINT) or SIGTERM stops the\n"
+            "  run: the log is not written (an old file at its path is kept).\n"
+            "  Exit status: 0 done; 1 the run failed or the log could not be written;\n"
+            "  2 bad options, config, table or --log path (also a --log naming the\n"
+            "  --config or --table file), or more than 1e9 steps: nothing written;\n"
+            "  130 interrupted.\n");
 }
 
 static int known_option(const char *opt)
@@ -268,6 +298,15 @@ int ps_cmd_sim(int argc, char **argv)
             return PS_EXIT_USAGE;
         }
     }
+    if (o.duration_s / o.dt_s > SIM_MAX_STEPS) {
+        fprintf(stderr, "pedalsim sim: --duration %g s at --dt %g s is %.3g steps, more than "
+                        "the limit of %.0e steps\n",
+                o.duration_s, o.dt_s, o.duration_s / o.dt_s, SIM_MAX_STEPS);
+        if (o.table != NULL) {
+            ps_replay_close(&rp);
+        }
+        return PS_EXIT_USAGE;
+    }
     rc = ps_sim_init(&sim, &p, (ps_model_kind)o.model, o.dt_s, o.method);
     if (rc != PS_OK) {
         if (sim.bad_param != (size_t)-1 && ps_params_desc_at(sim.bad_param) != NULL) {
@@ -295,6 +334,14 @@ int ps_cmd_sim(int argc, char **argv)
         }
         logging = 1;
     }
+    {
+        struct sigaction sa;
+        memset(&sa, 0, sizeof sa);
+        sa.sa_handler = on_signal;
+        sigemptyset(&sa.sa_mask);
+        sigaction(SIGINT, &sa, NULL);
+        sigaction(SIGTERM, &sa, NULL);
+    }
     memset(&in, 0, sizeof in);
     in.brake_torque_Nm = o.brake_Nm;
     out = *ps_sim_outputs(&sim);
@@ -303,6 +350,17 @@ int ps_cmd_sim(int argc, char **argv)
         ps_csv_row(&csv, &out, &in);
     }
     for (i = 0; i < n; i++) {
+        if (g_interrupt) {
+            fprintf(stderr, "pedalsim sim: interrupted at step %llu of %llu (t = %.6g s)%s\n", i,
+                    n, out.t_s, logging ? "; the log was not written" : "");
+            if (logging) {
+                ps_csv_abort(&csv);
+            }
+            if (o.table != NULL) {
+                ps_replay_close(&rp);
+            }
+            return SIM_EXIT_INTERRUPTED;
+        }
         if (o.table != NULL) {
             rc = ps_replay_u(&rp, &out, in.u);
             if (rc != PS_OK) {
