@@ -6,6 +6,7 @@
 #  - bad tables and mismatches are refused with file:line messages, exit 2;
 #  - Ctrl-C (SIGINT) during a search still writes the best table so far,
 #    also early in the opening chains (a clean summary of the stages run);
+#  - the summary reports the threads that actually started;
 #  - `plot` writes well-formed SVG figures with titles, axis labels, legends;
 #  - `table2c` output compiles with the core's flags.
 # Last line: "optimize-cli: N passed, M failed".
@@ -129,6 +130,23 @@ for d in 0.05 0.3 1.0; do
     phased=$(sed -n 's/^phased_solution_m = \([^ ]*\) .*/\1/p' "$tmp/early$d.out")
     echo "  info SIGINT after $d s: $(grep -c '^stage_' "$tmp/early$d.out") stage(s), distance $want m, phased $phased m"
 done
+
+# 4c. a process limit that lets only 2 threads start: --threads 8 runs on 2
+#     and says so (a warning, and "2 threads" in the summary); run as nobody
+#     (root ignores RLIMIT_NPROC), root and setpriv/prlimit only
+if [ "$(id -u)" -eq 0 ] && command -v setpriv >/dev/null 2>&1 && command -v prlimit >/dev/null 2>&1 &&
+    [ "$(ps -u 65534 -o pid= | wc -l)" -eq 0 ]; then
+    mkdir "$tmp/thr" && chmod 777 "$tmp/thr" && chmod o+x "$tmp"
+    setpriv --reuid=65534 --regid=65534 --clear-groups prlimit --nproc=2 \
+        $PS optimize --model track --duration 0.5 --budget 0.01 --threads 8 --quiet \
+        --out "$tmp/thr/t.csv" >"$tmp/thr.out" 2>"$tmp/thr.err"
+    rc=$?
+    check "--threads 8 under a 2-process limit: exit 0, runs and reports 2 threads" \
+        "[ $rc -eq 0 ] && grep -q 'only 2 of 8 threads could be started' '$tmp/thr.err' && grep -q '^time_to_solution_s = .*(2 threads;' '$tmp/thr.out'"
+    echo "  info $(grep '^time_to_solution_s' "$tmp/thr.out")"
+else
+    echo "  not run: the thread-limit check (needs root, setpriv, prlimit, no process of uid 65534)"
+fi
 
 # 5. figures: well-formed SVG with the expected content
 $PS plot --table "$tmp/a1.csv" --out "$tmp/fig" >"$tmp/plot.out" 2>&1
