@@ -21,35 +21,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 if [ ! -x "$PS" ]; then
     bad "$PS not built"
-    # --- sim: the step limit, an interrupt, the documented exit codes --------------------------
-"$PS" sim --model track --duration 1e6 --dt 1e-6 --log "$tmp/huge.csv" >"$tmp/huge.out" 2>&1
-rc=$?
-check '[ $rc -eq 2 ] && grep -q "more than the limit of 1e+09 steps" "$tmp/huge.out" && [ ! -e "$tmp/huge.csv" ] && [ -z "$(ls "$tmp" | grep "huge.csv.tmp")" ]' \
-    "sim: 1e12 steps refused up front naming the limit (exit 2, no file)" "exit $rc: $(head -c 300 "$tmp/huge.out")"
-"$PS" sim --model track --duration 1000 --dt 1 >"$tmp/dtbig.out" 2>&1
-check '[ $? -eq 2 ]' "sim: --dt above its range still refused"
-"$PS" sim --model track --duration 1000 --dt 1e-6 --excitation none >"$tmp/lim.out" 2>&1 &
-pid=$!
-sleep 0.5
-kill -INT $pid
-wait $pid
-rc=$?
-check '[ $rc -eq 130 ] && grep -q "interrupted at step .* of 1000000000 " "$tmp/lim.out"' \
-    "sim: exactly 1e9 steps accepted (runs until SIGINT: exit 130)" "exit $rc: $(head -c 300 "$tmp/lim.out")"
-"$PS" sim --model track --duration 10000 >"$tmp/sint.out" 2>"$tmp/sint.err" &
-pid=$!
-sleep 0.5
-kill -TERM $pid
-wait $pid
-rc=$?
-check '[ $rc -eq 130 ] && grep -q "interrupted at step" "$tmp/sint.err" && ! grep -q "^distance_m" "$tmp/sint.out"' \
-    "sim: SIGTERM stops the run: exit 130, 'interrupted', no summary" "exit $rc: $(cat "$tmp/sint.err")"
-echo "  info $(cat "$tmp/sint.err")"
-"$PS" sim --help >"$tmp/shelp.out" 2>&1
-check 'grep -q "Exit status: 0 done; 1 " "$tmp/shelp.out" && grep -q "130 interrupted" "$tmp/shelp.out" && grep -q "At most 1e9 steps" "$tmp/shelp.out"' \
-    "sim --help documents the exit codes and the step limit"
-
-echo "test-cli-model: $pass passed, $fail failed"
+    echo "test-cli-model: $pass passed, $fail failed"
     exit 1
 fi
 
