@@ -1020,53 +1020,29 @@ static void rx_rejects_by_reason(void)
         }
     }
     PS_CHECK_EQ_INT(ps_can_rx_rejected(&rx, PS_CAN_RX_BAD_CRC), 64);
-    /* sequence: 0 ok, 0 repeated, 1 ok, 3 skipped (becomes the reference), 4 ok */
-    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick++, &m, &q, &why), PS_OK);
-    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick++, &m, &q, &why), PS_ERR_STALE);
-    PS_CHECK_EQ_INT(why, PS_CAN_RX_REPEATED);
-    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 1);
-    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick++, &m, &q, &why), PS_OK);
-    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 3);
-    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick++, &m, &q, &why), PS_ERR_STALE);
-    PS_CHECK_EQ_INT(why, PS_CAN_RX_SKIPPED);
-    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 4);
-    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick++, &m, &q, &why), PS_OK);
-    /* late and replayed copies (counter behind the reference: 4 after 6, 2
-     * after 6 = deltas 14 and 12) are rejected as REPEATED and do not become
-     * the reference: the genuine next frame (7) is accepted, and a copy of
-     * an earlier frame replayed after it is not executed again */
-    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 5);
-    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick++, &m, &q, &why), PS_OK);
-    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 6);
-    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick++, &m, &q, &why), PS_OK);
-    for (i = 0; i < 2; i++) {
-        f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, i == 0 ? 4 : 2);
-        PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick++, &m, &q, &why), PS_ERR_STALE);
-        PS_CHECK_EQ_INT(why, PS_CAN_RX_REPEATED);
-    }
-    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 7);
-    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick++, &m, &q, &why), PS_OK);
-    /* out of order: 9 (one lost: SKIPPED, the reference), then 8 late
-     * (REPEATED), then 10 in sequence with 9 (accepted) */
-    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 9);
-    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick++, &m, &q, &why), PS_ERR_STALE);
-    PS_CHECK_EQ_INT(why, PS_CAN_RX_SKIPPED);
-    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 8);
-    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick++, &m, &q, &why), PS_ERR_STALE);
-    PS_CHECK_EQ_INT(why, PS_CAN_RX_REPEATED);
-    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 10);
-    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick++, &m, &q, &why), PS_OK);
-    /* 8 behind (2 after 10, delta 8) is the oldest a copy can be; 7 ahead
-     * (1 after 10, delta 7) is the largest skip */
-    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 2);
-    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick++, &m, &q, &why), PS_ERR_STALE);
-    PS_CHECK_EQ_INT(why, PS_CAN_RX_REPEATED);
-    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 1);
-    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick++, &m, &q, &why), PS_ERR_STALE);
-    PS_CHECK_EQ_INT(why, PS_CAN_RX_SKIPPED);
-    for (i = 2; i <= 4; i++) {
-        f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, (uint8_t)i);
-        PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick++, &m, &q, &why), PS_OK);
+    /* the counter sequence, frame by frame (OK = accepted, REP = REPEATED,
+     * SKIP = SKIPPED):
+     *   0 OK, 0 REP, 1 OK, 3 SKIP (becomes the reference), 4 OK;
+     *   late and replayed copies (behind the reference: 4 and 2 after 6,
+     *   deltas 14 and 12) are REP and do not become the reference, so the
+     *   genuine 7 is accepted and a replayed copy is never executed again;
+     *   out of order: 9 SKIP (one lost: the reference), 8 late REP, 10 OK;
+     *   8 behind (2 after 10, delta 8) is the oldest a copy can be, 7 ahead
+     *   (1 after 10) the largest skip; then 2, 3, 4 in sequence */
+    {
+        enum { OK = 0, REP = 1, SKIP = 2 };
+        static const int seq[][2] = {{0, OK},  {0, REP}, {1, OK},  {3, SKIP}, {4, OK},  {5, OK},
+                                     {6, OK},  {4, REP}, {2, REP}, {7, OK},   {9, SKIP}, {8, REP},
+                                     {10, OK}, {2, REP}, {1, SKIP}, {2, OK},  {3, OK},  {4, OK}};
+        size_t k;
+        for (k = 0; k < sizeof seq / sizeof seq[0]; k++) {
+            const int rc_want = seq[k][1] == OK ? PS_OK : PS_ERR_STALE;
+            f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, (uint8_t)seq[k][0]);
+            PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick++, &m, &q, &why), rc_want);
+            if (seq[k][1] != OK) {
+                PS_CHECK_EQ_INT(why, seq[k][1] == REP ? PS_CAN_RX_REPEATED : PS_CAN_RX_SKIPPED);
+            }
+        }
     }
     /* counter roll-over 15 -> 0 is in sequence */
     for (i = 5; i <= 17; i++) {
