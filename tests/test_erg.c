@@ -275,10 +275,9 @@ static void bad_commands(void)
     PS_CHECK_EQ_INT(ps_brake_ctl_init(&c, &tp, &ep, -1.0), PS_ERR_RANGE);
 }
 
-/* A controller on the defaults, a SIM command on the default road and one
- * new revolution of rev_power_W in rev_time_s at 90 rpm (10-ms steps). */
-static void seed_setup(ps_brake_ctl *c, ps_brake_cmd *cmd, ps_brake_meas *m, double rev_power_W,
-                       double rev_time_s)
+/* A controller on the defaults with cmd in mode and meas at 90 rpm, 30 rad/s,
+ * 1-ms steps. */
+static void meas_setup(ps_brake_ctl *c, ps_brake_cmd *cmd, ps_brake_meas *m, int mode)
 {
     ps_trainer_params tp;
     ps_erg_params ep;
@@ -290,10 +289,22 @@ static void seed_setup(ps_brake_ctl *c, ps_brake_cmd *cmd, ps_brake_meas *m, dou
     memset(cmd, 0, sizeof *cmd);
     memset(m, 0, sizeof *m);
     ps_road_from_params(&cmd->road, &tp, &p);
-    cmd->mode = PS_BRAKE_SIM;
+    cmd->mode = mode;
+    cmd->erg_power_W = 200.0;
+    m->dt_s = 1e-3;
+    m->flywheel_rad_s = 30.0;
+    m->cadence_rpm = 90.0;
+}
+
+/* As meas_setup in SIM, with 10-ms steps at 37.7 rad/s and one new
+ * revolution of rev_power_W in rev_time_s. */
+static void seed_setup(ps_brake_ctl *c, ps_brake_cmd *cmd, ps_brake_meas *m, double rev_power_W,
+                       double rev_time_s)
+{
+    meas_setup(c, cmd, m, PS_BRAKE_SIM);
+    cmd->erg_power_W = 0.0;
     m->dt_s = 0.01;
     m->flywheel_rad_s = 37.7;
-    m->cadence_rpm = 90.0;
     m->rev_new = 1;
     m->rev_power_W = rev_power_W;
     m->rev_time_s = rev_time_s;
@@ -343,27 +354,6 @@ static void erg_seed_clamped(void)
     m.rev_power_W = NAN;
     PS_CHECK_EQ_INT(ps_brake_ctl_step(&c, &cmd, &m, &t), PS_OK);
     PS_CHECK_NEAR(c.eff_W, 2.0, 1e-9);
-}
-
-/* A controller on the defaults with cmd in mode and meas at 90 rpm, 30 rad/s,
- * 1-ms steps. */
-static void meas_setup(ps_brake_ctl *c, ps_brake_cmd *cmd, ps_brake_meas *m, int mode)
-{
-    ps_trainer_params tp;
-    ps_erg_params ep;
-    ps_params p;
-    ps_params_default(&p);
-    ps_trainer_params_default(&tp);
-    ps_erg_params_default(&ep);
-    PS_CHECK_EQ_INT(ps_brake_ctl_init(c, &tp, &ep, 2.4), PS_OK);
-    memset(cmd, 0, sizeof *cmd);
-    memset(m, 0, sizeof *m);
-    ps_road_from_params(&cmd->road, &tp, &p);
-    cmd->mode = mode;
-    cmd->erg_power_W = 200.0;
-    m->dt_s = 1e-3;
-    m->flywheel_rad_s = 30.0;
-    m->cadence_rpm = 90.0;
 }
 
 /* One refused measurement: PS_ERR_RANGE, torque 0, the controller byte for
