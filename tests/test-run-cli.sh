@@ -14,7 +14,7 @@
 #   - socketcan:nonexistent on this CAN-less kernel -> clear message, exit 1;
 #   - SIGINT / SIGTERM of a paced run -> exit 0, statistics, complete logs
 #     ending with the final Status (STOPPED);
-#   - --idle holds the simulation at step 0; unwritable log -> exit 1.
+#   - --idle holds the simulation at step 0; uncreatable log -> exit 2.
 set -u
 BUILD=${BUILD:-build}
 PYTHON=${PYTHON:-/usr/bin/python3}
@@ -150,7 +150,7 @@ keep_case 2 --param thigh_mass_frac=0.3 --param shank_mass_frac=0.15 --param foo
     --can "log:$tmp/k.log"
 keep_case 2 --can "log:$tmp/k.csv"
 keep_case 1 --can socketcan:nosuch0 --candump "$tmp/k.log"
-keep_case 1 --can "log:$tmp/k.log" --csv /nonexistent-dir/x.csv
+keep_case 2 --can "log:$tmp/k.log" --csv /nonexistent-dir/x.csv
 
 out=$(timeout 10 "$PS" run --help 2>&1)
 rc=$?
@@ -166,12 +166,12 @@ check '[ $rc -eq 1 ] && echo "$out" | grep -q "socketcan:nonexistent: "' \
 # --- unwritable logs ---------------------------------------------------------------------------
 out=$(timeout 10 "$PS" run --fast --duration 0.1 --can log:/nonexistent-dir/x.log 2>&1)
 rc=$?
-check '[ $rc -eq 1 ] && echo "$out" | grep -q "/nonexistent-dir/x.log"' \
-    "unwritable candump log -> message naming the file, exit 1" "exit $rc: $out"
-out=$(timeout 10 "$PS" run --fast --duration 0.1 --can log:/dev/null --csv /nonexistent-dir/x.csv 2>&1)
+check '[ $rc -eq 2 ] && echo "$out" | grep -q "/nonexistent-dir/x.log"' \
+    "uncreatable candump log -> message naming the file, exit 2 (a bad path)" "exit $rc: $out"
+out=$(timeout 10 "$PS" run --fast --duration 0.1 --can "log:$tmp/u.log" --csv /nonexistent-dir/x.csv 2>&1)
 rc=$?
-check '[ $rc -eq 1 ] && echo "$out" | grep -q "/nonexistent-dir/x.csv"' \
-    "unwritable CSV log -> message naming the file, exit 1" "exit $rc: $out"
+check '[ $rc -eq 2 ] && echo "$out" | grep -q "/nonexistent-dir/x.csv" && [ ! -e "$tmp/u.log" ]' \
+    "uncreatable CSV log -> message naming the file, exit 2, the candump log not created" "exit $rc: $out"
 # a full disk: a "full" character device (1,7) made in the temporary folder
 if mknod "$tmp/full" c 1 7 2>/dev/null; then
     out=$(timeout 10 "$PS" run --fast --duration 1 --can "log:$tmp/full" 2>&1)

@@ -9,7 +9,7 @@
  *   options; loop period and frame schedule (--rate, --can-base), the
  *   receiver; parameters (+ --param, each and together), rider source
  *   (--table), the simulator, trainer plant and scenario; the output paths
- *   (creatable, --csv not the candump file); --rt tried (SCHED_FIFO and
+ *   (creatable, --csv not the candump file: exit 2 otherwise); --rt tried (SCHED_FIFO and
  *   back, mlockall and back); a socketcan backend (kernel support,
  *   interface, up); only then the log writer (files, thread), and the log:
  *   backend on it;
@@ -290,7 +290,7 @@ static int output_ok(const char *path, const char *what, char *err, size_t errle
     }
     if (e != 0) {
         (void)snprintf(err, errlen, "cannot create %s '%s': %s", what, path, strerror(e));
-        return PS_EXIT_FAIL;
+        return PS_EXIT_USAGE; /* a bad path, as with sim --log */
     }
     return 0;
 }

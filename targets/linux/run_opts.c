@@ -97,9 +97,10 @@ void ps_run_opts_usage(FILE *f)
             "\n"
             "Exit status: 0 success (also after SIGINT / SIGTERM), 1 runtime failure\n"
             "(CAN interface missing or down, no SocketCAN in the kernel, log write error,\n"
-            "log file locked by another run, simulation fault), 2 bad usage. Options, the\n"
-            "frame schedule, the parameters and the CAN interface are checked before any\n"
-            "output file is created or truncated.\n");
+            "log file locked by another run, simulation fault), 2 bad usage (a log path\n"
+            "that cannot be created included). Options, the frame schedule, the\n"
+            "parameters and the CAN interface are checked before any output file is\n"
+            "created or truncated.\n");
 }
 
 static int bad(const char *opt, const char *val, const char *what)
