@@ -282,6 +282,30 @@ static void refused_at_run_time_falls_back_visibly(void)
     PS_CHECK(!t.fallback && ps_run_trainer_mode(&t) == PS_BRAKE_SIM);
 }
 
+/* A measurement the law refuses (a step of 2 s, beyond its 1-s range) is
+ * not the command's fault: the step holds the law's last output, the
+ * command stays in use, no fallback; the next sound step goes on. */
+static void refused_measurement_is_not_a_refused_command(void)
+{
+    ps_outputs o;
+    double before, held, after;
+    setup();
+    before = torque_after(300);
+    PS_CHECK(before > 0.0 && !t.fallback);
+    memset(&o, 0, sizeof o);
+    o.crank_rate_rad_s = 9.0;
+    held = ps_run_trainer_brake(&t, &o, 2.0);
+    PS_CHECK_EQ_INT((long long)t.meas_errors, 1);
+    PS_CHECK_EQ_INT((long long)t.ctl_errors, 0);
+    PS_CHECK(!t.fallback && !t.refused && t.fallbacks == 0);
+    PS_CHECK(ps_run_trainer_mode(&t) == PS_BRAKE_SIM);
+    PS_CHECK(held > 0.0);
+    after = torque_after(1);
+    PS_CHECK(!t.fallback && after > 0.0);
+    PS_INFO("a 2-s step: measurement refused, brake held (%.3f -> %.3f -> %.3f N*m), no fallback",
+            before, held, after);
+}
+
 /* The plant closes ERG itself (BrakeCommand ERG) with the trainer model and
  * the long-session rider: about 250 W per revolution after 20 s. */
 static void plant_erg_with_the_model(void)
@@ -347,6 +371,7 @@ int main(void)
     PS_RUN(app_user_and_modes);
     PS_RUN(commands_the_law_refuses_are_refused_on_arrival);
     PS_RUN(refused_at_run_time_falls_back_visibly);
+    PS_RUN(refused_measurement_is_not_a_refused_command);
     PS_RUN(plant_erg_with_the_model);
     PS_RUN(inactive_for_other_models);
     return ps_test_summary("test_run_trainer");

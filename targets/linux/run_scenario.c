@@ -287,10 +287,10 @@ void ps_run_hil_report(const ps_run *r, FILE *f)
         const int m = ps_run_trainer_mode(t);
         fprintf(f,
                 "  trainer: brake %s from the %s, %" PRIu64 " BrakeCommand frames, %" PRIu64
-                " fallbacks%s, %" PRIu64 " refused commands\n",
+                " fallbacks%s, %" PRIu64 " refused commands, %" PRIu64 " refused measurements\n",
                 mode[m >= 0 && m < 6 ? m : 0], src[t->source >= 0 && t->source < 3 ? t->source : 0],
                 t->brake_frames, t->fallbacks, t->fallback ? " (active at the end)" : "",
-                t->ctl_errors);
+                t->ctl_errors, t->meas_errors);
     }
     if (h->player.scn != NULL) {
         fprintf(f,

@@ -179,6 +179,7 @@ int ps_run_trainer_mode(const ps_run_trainer *t)
 double ps_run_trainer_brake(ps_run_trainer *t, const ps_outputs *now, double dt_s)
 {
     ps_brake_meas m;
+    const ps_brake_cmd *cmd = ps_run_trainer_cmd(t);
     double cmd_Nm = 0.0;
     int rev;
     if (!t->active) {
@@ -192,16 +193,24 @@ double ps_run_trainer_brake(ps_run_trainer *t, const ps_outputs *now, double dt_
     m.rev_new = rev;
     m.rev_power_W = t->meter.rev_power_W;
     m.rev_time_s = t->meter.rev_time_s;
-    if (ps_brake_ctl_step(&t->ctl, ps_run_trainer_cmd(t), &m, &cmd_Nm) != PS_OK) {
-        /* a command the law refuses: the documented fallback, visibly */
-        t->ctl_errors++;
-        t->refused = 1;
-        if (!t->fallback) {
-            t->fallback = 1;
-            t->fallbacks++;
-        }
-        if (ps_brake_ctl_step(&t->ctl, &t->flat, &m, &cmd_Nm) != PS_OK) {
-            cmd_Nm = 0.0; /* cannot happen: the flat road passed the check at init */
+    if (ps_brake_ctl_step(&t->ctl, cmd, &m, &cmd_Nm) != PS_OK) {
+        if (ps_brake_cmd_check(cmd) == PS_OK) {
+            /* a sound command, a measurement out of range: the law changed
+             * nothing; its last output holds for this step and the
+             * command stays in use */
+            t->meas_errors++;
+            cmd_Nm = t->ctl.torque_Nm;
+        } else {
+            /* a command the law refuses: the documented fallback, visibly */
+            t->ctl_errors++;
+            t->refused = 1;
+            if (!t->fallback) {
+                t->fallback = 1;
+                t->fallbacks++;
+            }
+            if (ps_brake_ctl_step(&t->ctl, &t->flat, &m, &cmd_Nm) != PS_OK) {
+                cmd_Nm = 0.0; /* the flat road passed the check at init */
+            }
         }
     }
     return ps_trainer_step(&t->plant, cmd_Nm, now);

@@ -61,7 +61,10 @@
  *   the flywheel is never left at 0 N*m behind a mode that claims
  *   otherwise. It lasts until a new command is in use (an accepted
  *   BrakeCommand, or a scenario `brake` command while no controller is in
- *   charge).
+ *   charge). A measurement the law refuses (trainer_ctl.h ranges, e.g. a
+ *   step of more than 1 s) is not the command's fault: that step holds
+ *   the law's last output, the command stays in use, counted in
+ *   meas_errors.
  *
  * Memory and time
  *   ps_run_trainer is about 1.2 kB, part of ps_run; no allocation. A step
@@ -103,6 +106,7 @@ typedef struct ps_run_trainer {
     uint64_t fallbacks;        /* times the fallback began                     */
     uint64_t brake_frames;     /* BrakeCommand frames applied                  */
     uint64_t ctl_errors;       /* control-law refusals at run time (steps)     */
+    uint64_t meas_errors;      /* steps whose measurement the law refused      */
     uint64_t rx_refused_cmd;   /* BrakeCommand frames refused on arrival       */
     uint64_t rx_refused_user;  /* AppUser frames refused (zero / bad mass)     */
 } ps_run_trainer;
