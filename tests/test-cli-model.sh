@@ -7,7 +7,8 @@
 #   - bad options / config files / parameters: exit 2, a message naming the
 #     option or file:line: key, and no output file (not even a temporary);
 #   - a run that hits a singular KKT system: exit 1 with the step number and
-#     no output file.
+#     no output file;
+#   - plot on tables shorter than a revolution: figures without NaN.
 set -u
 BUILD=${BUILD:-build}
 PS=$BUILD/pedalsim
@@ -200,6 +201,13 @@ expect_usage "optimize --dt 0.003 --duration 0.1 (33.3 steps) refused" "not a wh
     "$PS" optimize --model track --duration 0.1 --dt 0.003 --quiet --out "$tmp/o.csv"
 expect_usage "plot: two tables of one model refused (same figure names)" "a second track table" \
     "$PS" plot --table builtin --table builtin --out "$tmp/figs"
+# a table shorter than a revolution: most stroke bins have no data; the
+# joint-angle bands leave gaps there, no NaN in a coordinate
+"$PS" plot --table "$tmp/short.csv" --out "$tmp/sfig" >"$tmp/u.out" 2>"$tmp/u.err"
+rc=$?
+check '[ $rc -eq 0 ] && [ -s "$tmp/sfig/joint_angles.svg" ] && ! grep -qiE "nan|inf" "$tmp"/sfig/*.svg' \
+    "plot of a table shorter than a revolution: exit 0, no NaN or inf in the figures" \
+    "exit $rc: $(grep -oiE ".{30}(nan|inf).{10}" "$tmp"/sfig/*.svg | head -1)"
 
 # --- sim: the step limit, an interrupt, the documented exit codes --------------------------
 "$PS" sim --model track --duration 1e6 --dt 1e-6 --log "$tmp/huge.csv" >"$tmp/huge.out" 2>&1

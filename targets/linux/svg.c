@@ -211,6 +211,11 @@ void ps_svg_text(ps_svg *s, double x, double y, double size, const char *anchor,
 void ps_plot_nice(double lo, double hi, int n, double *nlo, double *nhi, double *step)
 {
     double range, raw, mag, f;
+    if (!isfinite(lo) || !isfinite(hi) || !isfinite(hi - lo)) {
+        /* no data, or a span beyond the doubles: a unit range */
+        lo = 0.0;
+        hi = 1.0;
+    }
     if (!(hi > lo)) {
         lo -= 0.5;
         hi += 0.5;
@@ -250,6 +255,15 @@ static void tick_label(char *buf, size_t n, double v, double step)
     snprintf(buf, n, "%.*f", dec, v);
 }
 
+/* Ticks from lo to hi at step (at most PLOT_TICKS_MAX; 0 when the range is
+ * not usable), so a degenerate range never converts a NaN to an integer. */
+#define PLOT_TICKS_MAX 1000.0
+static long tick_count(double lo, double hi, double step)
+{
+    const double t = floor((hi - lo) / step + 0.5);
+    return t >= 0.0 && t <= PLOT_TICKS_MAX ? (long)t : 0;
+}
+
 void ps_plot_begin(ps_plot *pl, ps_svg *s, double px, double py, double pw, double ph,
                    double xmin, double xmax, double xstep, double ymin, double ymax,
                    const char *title, const char *xlabel, const char *ylabel)
@@ -272,7 +286,7 @@ void ps_plot_begin(ps_plot *pl, ps_svg *s, double px, double py, double pw, doub
     ps_plot_nice(ymin, ymax, 5, &pl->ymin, &pl->ymax, &pl->ystep);
     ps_svg_rect(s, px, py, pw, ph, "none", "#fbfbfb");
     /* grid and ticks */
-    nt = (long)floor((pl->xmax - pl->xmin) / pl->xstep + 0.5);
+    nt = tick_count(pl->xmin, pl->xmax, pl->xstep);
     for (i = 0; i <= nt; i++) {
         const double x = ps_plot_x(pl, pl->xmin + (double)i * pl->xstep);
         v = pl->xmin + (double)i * pl->xstep;
@@ -281,7 +295,7 @@ void ps_plot_begin(ps_plot *pl, ps_svg *s, double px, double py, double pw, doub
         tick_label(buf, sizeof buf, v, pl->xstep);
         ps_svg_text(s, x, py + ph + 18.0, 11.0, "middle", 0.0, buf);
     }
-    nt = (long)floor((pl->ymax - pl->ymin) / pl->ystep + 0.5);
+    nt = tick_count(pl->ymin, pl->ymax, pl->ystep);
     for (i = 0; i <= nt; i++) {
         const double y = ps_plot_y(pl, pl->ymin + (double)i * pl->ystep);
         v = pl->ymin + (double)i * pl->ystep;
@@ -341,6 +355,8 @@ static void chunk_add(chunk *c, double x, double y)
  * minimum and maximum in time order: the envelope (every peak) is kept at
  * a fraction of the file size. */
 #define PLOT_BUCKETS ((size_t)1500)
+/* Points of a band drawn at most (the rest is dropped). */
+#define PLOT_BAND_MAX ((size_t)512)
 
 void ps_plot_series(const ps_plot *pl, const double *x, const double *y, size_t n,
                     const char *color, double width, const char *dash)
@@ -385,25 +401,41 @@ void ps_plot_series(const ps_plot *pl, const double *x, const double *y, size_t 
     chunk_flush(&c);
 }
 
-void ps_plot_band(const ps_plot *pl, const double *x, const double *lo, const double *hi,
-                  size_t n, const char *fill, double opacity)
+/* One polygon over points first .. last - 1 (all finite): hi forwards, lo
+ * back. */
+static void band_run(const ps_plot *pl, const double *x, const double *lo, const double *hi,
+                     size_t first, size_t last, const char *fill, double opacity)
 {
-    double bx[1024], by[1024];
+    double bx[2 * PLOT_BAND_MAX], by[2 * PLOT_BAND_MAX];
     size_t i, m = 0;
-    if (n > 512) {
-        n = 512;
-    }
-    for (i = 0; i < n; i++) {
+    for (i = first; i < last; i++) {
         bx[m] = ps_plot_x(pl, clamp(x[i], pl->xmin, pl->xmax));
         by[m] = ps_plot_y(pl, clamp(hi[i], pl->ymin, pl->ymax));
         m++;
     }
-    for (i = n; i-- > 0;) {
+    for (i = last; i-- > first;) {
         bx[m] = ps_plot_x(pl, clamp(x[i], pl->xmin, pl->xmax));
         by[m] = ps_plot_y(pl, clamp(lo[i], pl->ymin, pl->ymax));
         m++;
     }
     ps_svg_polygon(pl->svg, bx, by, m, fill, opacity);
+}
+
+void ps_plot_band(const ps_plot *pl, const double *x, const double *lo, const double *hi,
+                  size_t n, const char *fill, double opacity)
+{
+    size_t i, first = 0;
+    if (n > PLOT_BAND_MAX) {
+        n = PLOT_BAND_MAX;
+    }
+    for (i = 0; i <= n; i++) {
+        if (i == n || !isfinite(x[i]) || !isfinite(lo[i]) || !isfinite(hi[i])) {
+            if (i > first) {
+                band_run(pl, x, lo, hi, first, i, fill, opacity);
+            }
+            first = i + 1u;
+        }
+    }
 }
 
 void ps_plot_vline(const ps_plot *pl, double x, const char *color, const char *dash)

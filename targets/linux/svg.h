@@ -65,12 +65,15 @@ typedef struct {
 } ps_plot;
 
 /* "Nice" axis range covering [lo, hi] with about n ticks: *step is 1, 2 or
- * 5 x 10^k, *nlo / *nhi multiples of it. lo == hi gets a unit-wide range. */
+ * 5 x 10^k, *nlo / *nhi multiples of it. lo == hi gets a unit-wide range;
+ * a non-finite bound (no data: lo = +inf, hi = -inf) or a span beyond the
+ * doubles gets [0, 1]. */
 void ps_plot_nice(double lo, double hi, int n, double *nlo, double *nhi, double *step);
 
 /* Sets up a panel at (px, py, pw, ph) for data [xmin, xmax] x [ymin, ymax]
  * (made nice, unless the x range is given exactly with xstep > 0), draws
- * its grid, frame, ticks, labels and title. */
+ * its grid, frame, ticks (at most 1000 per axis, none for an unusable
+ * range), labels and title. */
 void ps_plot_begin(ps_plot *pl, ps_svg *s, double px, double py, double pw, double ph,
                    double xmin, double xmax, double xstep, double ymin, double ymax,
                    const char *title, const char *xlabel, const char *ylabel);
@@ -83,7 +86,10 @@ double ps_plot_y(const ps_plot *pl, double y);
 void ps_plot_series(const ps_plot *pl, const double *x, const double *y, size_t n,
                     const char *color, double width, const char *dash);
 
-/* A band between lo[i] and hi[i] (e.g. +- one standard deviation). */
+/* A band between lo[i] and hi[i] (e.g. +- one standard deviation), the
+ * first 512 points at most. A point with a non-finite x, lo or hi (a bin
+ * with no data) leaves a gap: the band is drawn as one polygon per run of
+ * finite points (a run of one point draws nothing). */
 void ps_plot_band(const ps_plot *pl, const double *x, const double *lo, const double *hi,
                   size_t n, const char *fill, double opacity);
 

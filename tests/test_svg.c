@@ -1,0 +1,131 @@
+/*
+ * test_svg.c - the SVG writer and plot panels of targets/linux/svg.h on
+ * inputs the figures can meet: a band with bins no stroke reached (NaN),
+ * a panel with no finite data or a span beyond the doubles. Each document
+ * is written to a temporary folder, read back and searched: no "nan" or
+ * "inf" may reach a coordinate.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "ps_test.h"
+#include "../targets/linux/svg.h"
+
+static char dir[64];
+
+/* Writes one document with draw(), returns its text (malloc'd) or NULL. */
+static char *render(void (*draw)(ps_svg *s))
+{
+    char path[128];
+    ps_svg s;
+    FILE *f;
+    long n;
+    char *text;
+    snprintf(path, sizeof path, "%s/t.svg", dir);
+    if (ps_svg_open(&s, path, 400.0, 300.0) != 0) {
+        printf("  open: %s\n", s.msg);
+        return NULL;
+    }
+    draw(&s);
+    if (ps_svg_close(&s) != 0) {
+        printf("  close: %s\n", s.msg);
+        return NULL;
+    }
+    f = fopen(path, "rb");
+    if (f == NULL || fseek(f, 0, SEEK_END) != 0 || (n = ftell(f)) < 0 ||
+        fseek(f, 0, SEEK_SET) != 0) {
+        if (f != NULL) {
+            fclose(f);
+        }
+        return NULL;
+    }
+    text = (char *)calloc((size_t)n + 1u, 1);
+    if (text != NULL && fread(text, 1, (size_t)n, f) != (size_t)n) {
+        free(text);
+        text = NULL;
+    }
+    fclose(f);
+    remove(path);
+    return text;
+}
+
+static int has_non_finite(const char *text)
+{
+    return strstr(text, "nan") != NULL || strstr(text, "inf") != NULL;
+}
+
+static void draw_band_gaps(ps_svg *s)
+{
+    double x[8], lo[8], hi[8];
+    ps_plot pl;
+    int i;
+    for (i = 0; i < 8; i++) {
+        x[i] = 45.0 * (double)i;
+        lo[i] = (i == 2 || i == 5) ? (double)NAN : -1.0;
+        hi[i] = (i == 2 || i == 5) ? (double)NAN : 1.0;
+    }
+    ps_plot_begin(&pl, s, 40.0, 20.0, 300.0, 200.0, 0.0, 360.0, 45.0, -2.0, 2.0, "t", "x", "y");
+    ps_plot_band(&pl, x, lo, hi, 8, "#1f77b4", 0.2);
+}
+
+static void band_skips_empty_bins(void)
+{
+    char *t = render(draw_band_gaps);
+    const char *p;
+    int polygons = 0;
+    PS_CHECK(t != NULL);
+    if (t == NULL) {
+        return;
+    }
+    PS_CHECK(!has_non_finite(t));
+    for (p = t; (p = strstr(p, "<polygon")) != NULL; p++) {
+        polygons++;
+    }
+    /* runs 0-1 and 3-4 and 6-7: three polygons */
+    PS_CHECK_EQ_INT(polygons, 3);
+    free(t);
+}
+
+static void draw_no_data(ps_svg *s)
+{
+    ps_plot pl;
+    ps_plot_begin(&pl, s, 40.0, 20.0, 300.0, 200.0, 0.0, 1.0, 0.0, HUGE_VAL, -HUGE_VAL, "t",
+                  "x", "y");
+}
+
+static void draw_huge_span(ps_svg *s)
+{
+    ps_plot pl;
+    ps_plot_begin(&pl, s, 40.0, 20.0, 300.0, 200.0, 0.0, 1.0, 0.0, -1e308, 1e308, "t", "x",
+                  "y");
+}
+
+static void panel_without_finite_range(void)
+{
+    char *a = render(draw_no_data), *b = render(draw_huge_span);
+    double lo, hi, step;
+    PS_CHECK(a != NULL && !has_non_finite(a));
+    PS_CHECK(b != NULL && !has_non_finite(b));
+    ps_plot_nice((double)NAN, 1.0, 5, &lo, &hi, &step);
+    PS_CHECK(lo == 0.0 && hi == 1.0 && step > 0.0);
+    ps_plot_nice(3.0, 3.0, 5, &lo, &hi, &step);
+    PS_CHECK(lo <= 2.5 && hi >= 3.5 && step > 0.0);
+    free(a);
+    free(b);
+}
+
+int main(void)
+{
+    snprintf(dir, sizeof dir, "/tmp/ps-test-svg.XXXXXX");
+    if (mkdtemp(dir) == NULL) {
+        perror("mkdtemp");
+        return 1;
+    }
+    PS_RUN(band_skips_empty_bins);
+    PS_RUN(panel_without_finite_range);
+    rmdir(dir);
+    return ps_test_summary("svg");
+}
