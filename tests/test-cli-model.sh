@@ -8,7 +8,8 @@
 #     option or file:line: key, and no output file (not even a temporary);
 #   - a run that hits a singular KKT system: exit 1 with the step number and
 #     no output file;
-#   - plot on tables shorter than a revolution: figures without NaN.
+#   - plot on tables shorter than a revolution: figures without NaN; file
+#     names of any bytes in titles and legends: well-formed XML.
 set -u
 BUILD=${BUILD:-build}
 PS=$BUILD/pedalsim
@@ -208,6 +209,25 @@ rc=$?
 check '[ $rc -eq 0 ] && [ -s "$tmp/sfig/joint_angles.svg" ] && ! grep -qiE "nan|inf" "$tmp"/sfig/*.svg' \
     "plot of a table shorter than a revolution: exit 0, no NaN or inf in the figures" \
     "exit $rc: $(grep -oiE ".{30}(nan|inf).{10}" "$tmp"/sfig/*.svg | head -1)"
+# file names go into titles and legends: markup characters, a control
+# character, bytes that are not UTF-8, a long non-ASCII name cut by the
+# legend: every figure stays well-formed XML
+PYTHON=${PYTHON:-/usr/bin/python3}
+for name in "a&b<c>'\"$(printf '\001')x.csv" "$(printf 'ab\377\376').csv" \
+    "x$("$PYTHON" -c 'print("\u00e9" * 40, end="")').csv"; do
+    rm -rf "$tmp/nfig"
+    cp "$tmp/short.csv" "$tmp/$name"
+    "$PS" plot --table "$tmp/$name" --out "$tmp/nfig" >"$tmp/u.out" 2>"$tmp/u.err"
+    rc=$?
+    "$PYTHON" -c '
+import sys, xml.etree.ElementTree as ET
+for p in sys.argv[1:]:
+    ET.parse(p)' "$tmp"/nfig/*.svg >"$tmp/x.err" 2>&1
+    xrc=$?
+    check '[ $rc -eq 0 ] && [ $xrc -eq 0 ] && [ "$(ls "$tmp"/nfig/*.svg | wc -l)" -eq 3 ]' \
+        "plot --table $(printf '%q' "$name" | LC_ALL=C tr -c '[:print:]' '?' | cut -c1-24): the figures are well-formed XML" \
+        "exit $rc: $(tail -1 "$tmp/x.err")"
+done
 
 # --- sim: the step limit, an interrupt, the documented exit codes --------------------------
 "$PS" sim --model track --duration 1e6 --dt 1e-6 --log "$tmp/huge.csv" >"$tmp/huge.out" 2>&1

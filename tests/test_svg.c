@@ -1,9 +1,11 @@
 /*
  * test_svg.c - the SVG writer and plot panels of targets/linux/svg.h on
  * inputs the figures can meet: a band with bins no stroke reached (NaN),
- * a panel with no finite data or a span beyond the doubles. Each document
- * is written to a temporary folder, read back and searched: no "nan" or
- * "inf" may reach a coordinate.
+ * a panel with no finite data or a span beyond the doubles, text from file
+ * names (markup characters, control characters, invalid UTF-8). Each
+ * document is written to a temporary folder, read back and searched: no
+ * "nan" or "inf" may reach a coordinate, and the text must stay
+ * well-formed XML in UTF-8.
  */
 #include <math.h>
 #include <stdio.h>
@@ -117,6 +119,52 @@ static void panel_without_finite_range(void)
     free(b);
 }
 
+static void draw_hostile_text(ps_svg *s)
+{
+    /* markup, a control character, stray and truncated UTF-8, a surrogate,
+     * then valid two- and four-byte characters */
+    ps_svg_text(s, 10.0, 20.0, 12.0, "start", 0.0,
+                "a&b<c>\"d'\001e\377\376f\303g\355\240\200h\303\251\360\237\232\262");
+}
+
+/* Whether text is valid UTF-8 without control characters other than tab,
+ * newline and carriage return (what XML 1.0 allows). */
+static int xml_clean(const char *text)
+{
+    const unsigned char *p = (const unsigned char *)text;
+    while (*p != 0) {
+        size_t n = *p < 0x80u ? 1u : *p >= 0xF0u ? 4u : *p >= 0xE0u ? 3u : *p >= 0xC2u ? 2u : 0u;
+        size_t i;
+        if (n == 0 || (*p < 0x20u && *p != '\t' && *p != '\n' && *p != '\r')) {
+            return 0;
+        }
+        for (i = 1; i < n; i++) {
+            if ((p[i] & 0xC0u) != 0x80u) {
+                return 0;
+            }
+        }
+        if (n == 3 && p[0] == 0xEDu && p[1] >= 0xA0u) {
+            return 0; /* a surrogate */
+        }
+        p += n;
+    }
+    return 1;
+}
+
+static void text_is_escaped_and_well_formed(void)
+{
+    char *t = render(draw_hostile_text);
+    PS_CHECK(t != NULL);
+    if (t == NULL) {
+        return;
+    }
+    PS_CHECK(strstr(t, ">a&amp;b&lt;c&gt;&quot;d&apos;\357\277\275e\357\277\275\357\277\275f"
+                       "\357\277\275g\357\277\275\357\277\275\357\277\275h\303\251"
+                       "\360\237\232\262</text>") != NULL);
+    PS_CHECK(xml_clean(t));
+    free(t);
+}
+
 int main(void)
 {
     snprintf(dir, sizeof dir, "/tmp/ps-test-svg.XXXXXX");
@@ -126,6 +174,7 @@ int main(void)
     }
     PS_RUN(band_skips_empty_bins);
     PS_RUN(panel_without_finite_range);
+    PS_RUN(text_is_escaped_and_well_formed);
     rmdir(dir);
     return ps_test_summary("svg");
 }

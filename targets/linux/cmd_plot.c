@@ -77,6 +77,24 @@ static int path_in(char *buf, size_t n, const char *dir, const char *name)
     return 0;
 }
 
+/* The legend label of a table file: "MODEL, NAME" with the file's base
+ * name cut to at most LABEL_NAME_MAX bytes, never inside a UTF-8
+ * sequence. */
+#define LABEL_NAME_MAX 60
+static void file_label(char *buf, size_t n, ps_model_kind model, const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    const char *base = slash != NULL ? slash + 1 : path;
+    size_t len = strlen(base);
+    if (len > LABEL_NAME_MAX) {
+        len = LABEL_NAME_MAX;
+        while (len > 0 && ((unsigned char)base[len] & 0xC0u) == 0x80u) {
+            len--; /* base[len] continues a sequence: cut before its start */
+        }
+    }
+    snprintf(buf, n, "%s, %.*s", ps_table_model_name(model), (int)len, base);
+}
+
 static int finish(ps_svg *s, const char *path)
 {
     if (ps_svg_close(s) != 0) {
@@ -402,9 +420,7 @@ int ps_cmd_plot(int argc, char **argv)
             snprintf(labels[i], sizeof labels[i], "%s, built-in table",
                      ps_table_model_name(model));
         } else {
-            const char *base = strrchr(tables[i], '/');
-            snprintf(labels[i], sizeof labels[i], "%s, %.60s", ps_table_model_name(model),
-                     base != NULL ? base + 1 : tables[i]);
+            file_label(labels[i], sizeof labels[i], model, tables[i]);
         }
         label_ptr[i] = labels[i];
         printf("table %s (%s): distance %.6f m (table: %.6f m, %s), cadence at the end %.2f rpm, "

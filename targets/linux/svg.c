@@ -34,10 +34,50 @@ static void attr(ps_svg *s, const char *name, double v)
     out(s, "\"");
 }
 
+/* Length of the UTF-8 sequence at p if it encodes a character XML 1.0
+ * allows (#x9, #xA, #xD, #x20-#xD7FF, #xE000-#xFFFD, #x10000-#x10FFFF;
+ * shortest form only), else 0. */
+static size_t xml_char_len(const unsigned char *p)
+{
+    unsigned long c;
+    size_t n, i;
+    if (p[0] < 0x80u) {
+        return p[0] >= 0x20u || p[0] == '\t' || p[0] == '\n' || p[0] == '\r' ? 1u : 0u;
+    }
+    if (p[0] >= 0xC2u && p[0] <= 0xDFu) {
+        n = 2;
+        c = p[0] & 0x1Fu;
+    } else if (p[0] >= 0xE0u && p[0] <= 0xEFu) {
+        n = 3;
+        c = p[0] & 0x0Fu;
+    } else if (p[0] >= 0xF0u && p[0] <= 0xF4u) {
+        n = 4;
+        c = p[0] & 0x07u;
+    } else {
+        return 0;
+    }
+    for (i = 1; i < n; i++) {
+        if ((p[i] & 0xC0u) != 0x80u) { /* also stops at the terminating NUL */
+            return 0;
+        }
+        c = (c << 6) | (p[i] & 0x3Fu);
+    }
+    if ((n == 3 && c < 0x800u) || (n == 4 && (c < 0x10000u || c > 0x10FFFFu)) ||
+        (c >= 0xD800u && c <= 0xDFFFu) || c == 0xFFFEu || c == 0xFFFFu) {
+        return 0;
+    }
+    return n;
+}
+
+/* Text content or an attribute value: the markup characters as entities,
+ * every byte that does not start an allowed character (a control
+ * character, invalid UTF-8) as U+FFFD, so the document stays well-formed
+ * whatever a file name holds. */
 static void escaped(ps_svg *s, const char *text)
 {
-    const char *p;
-    for (p = text; *p != '\0'; p++) {
+    const unsigned char *p = (const unsigned char *)text;
+    while (*p != '\0') {
+        size_t n = 1;
         switch (*p) {
         case '&':
             out(s, "&amp;");
@@ -55,10 +95,15 @@ static void escaped(ps_svg *s, const char *text)
             out(s, "&apos;");
             break;
         default:
-            if (fputc(*p, s->f) == EOF) {
+            n = xml_char_len(p);
+            if (n == 0) {
+                out(s, "\xEF\xBF\xBD"); /* U+FFFD REPLACEMENT CHARACTER */
+                n = 1;
+            } else if (fwrite(p, 1, n, s->f) != n) {
                 s->error = 1;
             }
         }
+        p += n;
     }
 }
 

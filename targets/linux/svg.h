@@ -4,8 +4,10 @@
  *
  * Drawing (ps_svg_*): a document of a given size in user units (pixels),
  * lines, polylines, rectangles, filled polygons and text, written straight
- * to the file; text is XML-escaped, numbers are written with 2 decimals, so
- * the output is well-formed SVG 1.1 that any browser or rsvg renders.
+ * to the file; text is XML-escaped (& < > " ' as entities; a control
+ * character or a byte that is not valid UTF-8, as a file name may hold,
+ * becomes U+FFFD), numbers are written with 2 decimals, so the output is
+ * well-formed SVG 1.1 (UTF-8) that any browser or rsvg renders.
  *
  * Plotting (ps_plot_*): a panel maps data coordinates (x, y) into a
  * rectangle of the page, draws its frame, "nice" ticks (1, 2, 5 x 10^k),
