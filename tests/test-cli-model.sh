@@ -8,7 +8,8 @@
 #     option or file:line: key, and no output file (not even a temporary);
 #   - a run that hits a singular KKT system: exit 1 with the step number and
 #     no output file;
-#   - plot on tables shorter than a revolution: figures without NaN; file
+#   - plot: a bad table or config creates no output folder; on tables
+#     shorter than a revolution: figures without NaN; file
 #     names of any bytes in titles and legends: well-formed XML.
 set -u
 BUILD=${BUILD:-build}
@@ -202,6 +203,16 @@ expect_usage "optimize --dt 0.003 --duration 0.1 (33.3 steps) refused" "not a wh
     "$PS" optimize --model track --duration 0.1 --dt 0.003 --quiet --out "$tmp/o.csv"
 expect_usage "plot: two tables of one model refused (same figure names)" "a second track table" \
     "$PS" plot --table builtin --table builtin --out "$tmp/figs"
+# a bad table, --config or model refuses the plot before its folder is made
+for args in "--table $tmp/bad1.cfg" "--table builtin --config $tmp/bad1.cfg" \
+    "--table builtin:bike" "--table builtin:trainer" "--table builtin --table builtin"; do
+    rm -rf "$tmp/nofig"
+    # shellcheck disable=SC2086
+    "$PS" plot $args --out "$tmp/nofig" >"$tmp/u.out" 2>"$tmp/u.err"
+    rc=$?
+    check '[ $rc -eq 2 ] && [ ! -e "$tmp/nofig" ]' \
+        "plot ${args//$tmp\//}: exit 2, no output folder made" "exit $rc: $(head -1 "$tmp/u.err")"
+done
 # a table shorter than a revolution: most stroke bins have no data; the
 # joint-angle bands leave gaps there, no NaN in a coordinate
 "$PS" plot --table "$tmp/short.csv" --out "$tmp/sfig" >"$tmp/u.out" 2>"$tmp/u.err"

@@ -12,8 +12,9 @@
 #     before any computation (exit 2, the path named, the old file kept);
 #   - a failed write to standard output is an error (exit 1);
 #   - another user's file in a sticky folder (not replaceable by a rename)
-#     and an output that is one of the command's inputs are refused up
-#     front (exit 2); an interrupted sim --log leaves no temporary file.
+#     and an output that is one of the command's inputs (a plot figure too)
+#     are refused up front (exit 2); an interrupted sim --log leaves no
+#     temporary file.
 # Device nodes are made inside the temporary folder (mknod, root only);
 # without the privilege those checks are reported as not run.
 # Last line: "output-files: N passed, M failed".
@@ -63,8 +64,8 @@ check '[ $rc -eq 0 ] && [ -L "$tmp/figs_link/crank_track.svg" ] && grep -q "^<sv
 mkdir -p "$tmp/figs_dir/crank_track.svg"
 "$PS" plot --table builtin --out "$tmp/figs_dir" >"$tmp/o" 2>&1
 rc=$?
-check '[ $rc -eq 1 ] && grep -q "crank_track.svg: is a folder" "$tmp/o" && [ -d "$tmp/figs_dir/crank_track.svg" ]' \
-    "plot: a figure path that is a folder is an error naming it (exit 1)" "exit $rc: $(head -1 "$tmp/o")"
+check '[ $rc -eq 2 ] && grep -q "crank_track.svg: is a folder" "$tmp/o" && ! grep -q "^table " "$tmp/o" && [ -d "$tmp/figs_dir/crank_track.svg" ] && [ ! -e "$tmp/figs_dir/joint_angles.svg" ]' \
+    "plot: a figure path that is a folder is refused before the replay, naming it (exit 2, nothing written)" "exit $rc: $(head -1 "$tmp/o")"
 
 # --- a FIFO is written directly ---------------------------------------------------------
 mkfifo "$tmp/fifo"
@@ -269,6 +270,19 @@ same_refused "table2c --out LINK-TO-X X refused" in.csv \
 # shellcheck disable=SC2086
 same_refused "optimize --config C --out C refused" in.cfg \
     "$PS" $quick_opt --config "$tmp/in.cfg" --out "$tmp/in.cfg"
+# plot: a figure named like an input table or the --config file, or a link
+# to one, in the output folder
+mkdir -p "$tmp/pfig"
+ln -s ../in.csv "$tmp/pfig/crank_track.svg"
+same_refused "plot: a figure that is a link to the input table refused" in.csv \
+    "$PS" plot --table "$tmp/in.csv" --out "$tmp/pfig"
+same_refused "plot: a figure that is the input table refused" crank_track.svg \
+    "$PS" plot --table "$tmp/pfig/crank_track.svg" --out "$tmp/pfig"
+ln -s ../in.cfg "$tmp/pfig/joint_angles.svg"
+same_refused "plot: a figure that is a link to the --config file refused" in.cfg \
+    "$PS" plot --table builtin --force --config "$tmp/in.cfg" --out "$tmp/pfig"
+check '[ -z "$(ls "$tmp/pfig" | grep -v "^crank_track.svg$" | grep -v "^joint_angles.svg$")" ]' \
+    "plot: the refusals write no figure"
 "$PS" sim --model track --table "$tmp/in.csv" --log "$tmp/other-log.csv" >"$tmp/o" 2>&1
 check '[ $? -eq 0 ] && [ -s "$tmp/other-log.csv" ]' "sim --table X --log Y (another file) still runs"
 

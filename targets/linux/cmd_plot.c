@@ -25,11 +25,15 @@
  *                            plantarflexion.
  * The summary of each replay goes to stdout.
  *
- * DIR is created if missing; one that cannot be made, is not a folder or
- * cannot be written is refused before any replay.
+ * Every input (the tables, --config) is read and checked first, so a bad
+ * one creates nothing; then DIR is created if missing, and DIR and every
+ * figure path are checked by the rule of out_file.h before any replay: a
+ * DIR that cannot be made or is not a folder, a figure that cannot be
+ * written (a folder of that name, ...) and a figure that is one of the
+ * inputs (same file, also through a link) are refused.
  *
- * Exit status: 0 written; 1 replay or write failure; 2 bad options (DIR
- * among them) or table.
+ * Exit status: 0 written; 1 replay or write failure; 2 bad options, table,
+ * --config, DIR or figure path (nothing written).
  */
 #include <errno.h>
 #include <math.h>
@@ -65,7 +69,11 @@ static void usage(FILE *f)
             "                 at most one per model\n"
             "  --model M      model of plain `builtin` tables (default track)\n"
             "  --config FILE  parameter file (see `pedalsim params`)\n"
-            "  --force        replay tables made for other parameters (warning)\n");
+            "  --force        replay tables made for other parameters (warning)\n"
+            "  The inputs are checked first, then DIR and every figure path (a figure\n"
+            "  that is one of the input files is refused): a bad one writes nothing.\n"
+            "  Exit status: 0 written; 1 a replay or a figure write failed; 2 bad\n"
+            "  options, table, config, DIR or figure path.\n");
 }
 
 static int path_in(char *buf, size_t n, const char *dir, const char *name)
@@ -276,184 +284,285 @@ static int fig_joint_torque(const char *dir, const ps_plot_data *d, const char *
     return finish(&s, path);
 }
 
-int ps_cmd_plot(int argc, char **argv)
+/* One --table: what it names, its model, its open replay and parameters. */
+typedef struct {
+    const char *arg;    /* the --table value as given                    */
+    const char *spec;   /* the file, or "builtin"                        */
+    ps_model_kind model;
+    ps_params p;        /* the parameters, the table's foot angles set   */
+    ps_replay r;        /* open from open_table until the end            */
+    int open;
+    char label[96];     /* legend label                                  */
+} plot_table;
+
+typedef struct {
+    plot_table t[MAX_TABLES];
+    int n;
+    const char *dir, *config;
+    int force, builtin_model;
+} plot_opts;
+
+/* Options into o. 0, 1 after --help, or -1 (message printed). */
+static int parse_args(int argc, char **argv, plot_opts *o)
 {
-    const char *tables[MAX_TABLES], *dir = NULL, *config = NULL;
-    char labels[MAX_TABLES][96];
-    const char *label_ptr[MAX_TABLES];
-    ps_plot_data data[MAX_TABLES];
-    ps_model_kind models[MAX_TABLES];
-    int n = 0, a, i, force = 0, builtin_model = PS_MODEL_TRACK, rc = PS_EXIT_OK, recorded = 0;
-    char msg[1024];
+    int a;
     for (a = 1; a < argc; a++) {
         const char *opt = argv[a];
         if (strcmp(opt, "--help") == 0 || strcmp(opt, "-h") == 0) {
             usage(stdout);
-            return PS_EXIT_OK;
+            return 1;
         }
         if (strcmp(opt, "--force") == 0) {
-            force = 1;
+            o->force = 1;
             continue;
         }
         if (strcmp(opt, "--table") != 0 && strcmp(opt, "--out") != 0 &&
             strcmp(opt, "--model") != 0 && strcmp(opt, "--config") != 0) {
             fprintf(stderr, "pedalsim plot: unknown option '%s'\n", opt);
             usage(stderr);
-            return PS_EXIT_USAGE;
+            return -1;
         }
         if (a + 1 >= argc) {
             fprintf(stderr, "pedalsim plot: option %s needs a value\n", opt);
-            return PS_EXIT_USAGE;
+            return -1;
         }
         a++;
         if (strcmp(opt, "--table") == 0) {
-            if (n == MAX_TABLES) {
+            if (o->n == MAX_TABLES) {
                 fprintf(stderr, "pedalsim plot: at most %d tables\n", MAX_TABLES);
-                return PS_EXIT_USAGE;
+                return -1;
             }
-            tables[n++] = argv[a];
+            o->t[o->n++].arg = argv[a];
         } else if (strcmp(opt, "--out") == 0) {
-            dir = argv[a];
+            o->dir = argv[a];
         } else if (strcmp(opt, "--config") == 0) {
-            config = argv[a];
+            o->config = argv[a];
         } else {
-            builtin_model = ps_model_kind_from_name(argv[a]);
-            if (builtin_model < 0) {
+            o->builtin_model = ps_model_kind_from_name(argv[a]);
+            if (o->builtin_model < 0) {
                 fprintf(stderr, "pedalsim plot: --model: unknown model '%s'\n", argv[a]);
-                return PS_EXIT_USAGE;
+                return -1;
             }
         }
     }
-    if (n == 0 || dir == NULL) {
+    if (o->n == 0 || o->dir == NULL) {
         fprintf(stderr, "pedalsim plot: --table and --out are required\n");
         usage(stderr);
+        return -1;
+    }
+    return 0;
+}
+
+/* The model and spec of table i (a file is read for its model), refusing
+ * a second table of a model. 0 or -1 (message printed). */
+static int table_model(plot_opts *o, int i)
+{
+    plot_table *t = &o->t[i];
+    char msg[1024];
+    int j;
+    t->model = (ps_model_kind)o->builtin_model;
+    t->spec = t->arg;
+    if (strncmp(t->arg, "builtin:", 8) == 0) {
+        const int m = ps_model_kind_from_name(t->arg + 8);
+        if (m < 0) {
+            fprintf(stderr, "pedalsim plot: --table %s: unknown model\n", t->arg);
+            return -1;
+        }
+        t->model = (ps_model_kind)m;
+        t->spec = "builtin";
+    } else if (strcmp(t->arg, "builtin") != 0) {
+        ps_table_file tf;
+        if (ps_table_file_load(t->arg, &tf, msg, sizeof msg) != PS_OK) {
+            fprintf(stderr, "pedalsim plot: %s\n", msg);
+            return -1;
+        }
+        t->model = tf.model;
+        ps_table_file_free(&tf);
+    }
+    for (j = 0; j < i; j++) {
+        if (o->t[j].model == t->model) { /* the per-model figures are named after it */
+            fprintf(stderr, "pedalsim plot: --table %s: a second %s table (its figures "
+                            "would overwrite the first's); one table per model\n",
+                    t->arg, ps_table_model_name(t->model));
+            return -1;
+        }
+    }
+    return 0;
+}
+
+/* Opens the replay of table i on base (the defaults and --config), with
+ * its warnings. 0 or -1 (message printed). */
+static int open_table(plot_opts *o, int i, const ps_params *base)
+{
+    plot_table *t = &o->t[i];
+    char msg[1024];
+    int warned;
+    if (table_model(o, i) != 0) {
+        return -1;
+    }
+    t->p = *base;
+    if (ps_replay_open(&t->r, t->spec, t->model, &t->p, o->force, &warned, msg, sizeof msg) !=
+        PS_OK) {
+        fprintf(stderr, "pedalsim plot: %s\n", msg);
+        return -1;
+    }
+    t->open = 1;
+    if (warned) {
+        fprintf(stderr, "pedalsim plot: warning: %s\n", msg);
+    }
+    if (t->r.note[0] != '\0') {
+        fprintf(stderr, "pedalsim plot: warning: %s\n", t->r.note);
+    }
+    if (strcmp(t->spec, "builtin") == 0) {
+        snprintf(t->label, sizeof t->label, "%s, built-in table", ps_table_model_name(t->model));
+    } else {
+        file_label(t->label, sizeof t->label, t->model, t->arg);
+    }
+    return 0;
+}
+
+/* A figure path must not be one of the inputs (a table file, --config)
+ * and must be writable. 0 or -1 (message printed). */
+static int check_figure(const plot_opts *o, const char *path)
+{
+    char msg[1024];
+    int i;
+    for (i = 0; i < o->n; i++) {
+        if (strcmp(o->t[i].spec, "builtin") != 0 && ps_out_same_file(path, o->t[i].arg)) {
+            fprintf(stderr, "pedalsim plot: --out: the figure %s is the input table %s (the "
+                            "same file): refusing to overwrite an input\n",
+                    path, o->t[i].arg);
+            return -1;
+        }
+    }
+    if (o->config != NULL && ps_out_same_file(path, o->config)) {
+        fprintf(stderr, "pedalsim plot: --out: the figure %s is the --config file %s (the same "
+                        "file): refusing to overwrite an input\n",
+                path, o->config);
+        return -1;
+    }
+    if (ps_out_check(path, msg, sizeof msg) != 0) {
+        fprintf(stderr, "pedalsim plot: --out: %s\n", msg);
+        return -1;
+    }
+    return 0;
+}
+
+/* Creates DIR if missing and checks every figure it will hold, before any
+ * replay. 0 or -1 (message printed). */
+static int prepare_out(const plot_opts *o)
+{
+    struct stat st;
+    char path[1024], name[64];
+    int i, k;
+    if (o->dir[0] == '\0') {
+        fprintf(stderr, "pedalsim plot: --out: empty folder path\n");
+        return -1;
+    }
+    if (mkdir(o->dir, 0777) != 0 && errno != EEXIST) {
+        fprintf(stderr, "pedalsim plot: --out: %s: %s\n", o->dir, strerror(errno));
+        return -1;
+    }
+    if (stat(o->dir, &st) != 0 || !S_ISDIR(st.st_mode)) {
+        fprintf(stderr, "pedalsim plot: --out: %s: not a folder\n", o->dir);
+        return -1;
+    }
+    if (path_in(path, sizeof path, o->dir, "joint_angles.svg") != 0 || check_figure(o, path) != 0) {
+        return -1;
+    }
+    for (i = 0; i < o->n; i++) {
+        for (k = 0; k < 2; k++) {
+            snprintf(name, sizeof name, "%s_%s.svg", k == 0 ? "crank" : "joint_torque",
+                     ps_table_model_name(o->t[i].model));
+            if (path_in(path, sizeof path, o->dir, name) != 0 || check_figure(o, path) != 0) {
+                return -1;
+            }
+        }
+    }
+    return 0;
+}
+
+/* Replays table i into d and prints its summary. 0 or -1 (message
+ * printed). */
+static int record_table(plot_table *t, ps_plot_data *d)
+{
+    char msg[1024];
+    ps_plot_revs rv;
+    if (ps_plot_record(d, &t->r, &t->p, t->model, msg, sizeof msg) != 0) {
+        fprintf(stderr, "pedalsim plot: %s: %s\n", t->arg, msg);
+        return -1;
+    }
+    printf("table %s (%s): distance %.6f m (table: %.6f m, %s), cadence at the end %.2f rpm, "
+           "peak power %.1f W, peak torque %.1f N m\n",
+           t->arg, ps_table_model_name(t->model), d->distance_end_m, d->table_distance_m,
+           d->table_distance_exact ? "reproduced exactly" : "DIFFERS", d->cadence_end_rpm,
+           d->peak_power_W, d->peak_torque_Nm);
+    ps_plot_revolutions(d, &rv);
+    if (rv.n_rev > 0) {
+        printf("  per revolution (%d complete): best mean power %.1f W at %.1f rpm; "
+               "torque-cadence fit T0 %.1f N m, slope %.3f N m/rpm, C0 %.1f rpm "
+               "(r^2 %.3f) -> Pmax %.1f W at %.1f rpm\n",
+               rv.n_rev, rv.best_rev_power_W, rv.best_rev_cadence_rpm, rv.t0_Nm,
+               rv.slope_Nm_rpm, rv.c0_rpm, rv.r2, rv.pmax_W, rv.copt_rpm);
+    }
+    return 0;
+}
+
+int ps_cmd_plot(int argc, char **argv)
+{
+    static plot_opts o; /* the replays are several kB each */
+    ps_plot_data data[MAX_TABLES];
+    const char *label_ptr[MAX_TABLES];
+    ps_params base;
+    char msg[1024];
+    int i, rc = PS_EXIT_OK, recorded = 0;
+    memset(&o, 0, sizeof o);
+    o.builtin_model = PS_MODEL_TRACK;
+    i = parse_args(argc, argv, &o);
+    if (i != 0) {
+        return i > 0 ? PS_EXIT_OK : PS_EXIT_USAGE;
+    }
+    /* every input is read and checked before anything is created */
+    ps_params_default(&base);
+    if (o.config != NULL && ps_config_load(o.config, &base, msg, sizeof msg) != 0) {
+        fprintf(stderr, "pedalsim plot: %s\n", msg);
         return PS_EXIT_USAGE;
     }
-    if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
-        fprintf(stderr, "pedalsim plot: --out: %s: %s\n", dir, strerror(errno));
-        return PS_EXIT_USAGE;
+    for (i = 0; i < o.n && rc == PS_EXIT_OK; i++) {
+        if (open_table(&o, i, &base) != 0) {
+            rc = PS_EXIT_USAGE;
+        }
     }
-    {
-        /* the figures must be writable before the replays, not after */
-        struct stat st;
-        char probe[1024];
-        if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode)) {
-            fprintf(stderr, "pedalsim plot: --out: %s: not a folder\n", dir);
-            return PS_EXIT_USAGE;
-        }
-        if (path_in(probe, sizeof probe, dir, "joint_angles.svg") != 0) {
-            return PS_EXIT_USAGE;
-        }
-        if (ps_out_check(probe, msg, sizeof msg) != 0) {
-            fprintf(stderr, "pedalsim plot: --out: %s\n", msg);
-            return PS_EXIT_USAGE;
-        }
+    if (rc == PS_EXIT_OK && prepare_out(&o) != 0) {
+        rc = PS_EXIT_USAGE;
     }
     memset(data, 0, sizeof data);
-    for (i = 0; i < n && rc == PS_EXIT_OK; i++) {
-        ps_params p;
-        ps_replay r;
-        ps_model_kind model = (ps_model_kind)builtin_model;
-        const char *spec = tables[i];
-        int warned;
-        ps_params_default(&p);
-        if (config != NULL && ps_config_load(config, &p, msg, sizeof msg) != 0) {
-            fprintf(stderr, "pedalsim plot: %s\n", msg);
-            rc = PS_EXIT_USAGE;
-            break;
-        }
-        if (strncmp(spec, "builtin:", 8) == 0) {
-            const int m = ps_model_kind_from_name(spec + 8);
-            if (m < 0) {
-                fprintf(stderr, "pedalsim plot: --table %s: unknown model\n", spec);
-                rc = PS_EXIT_USAGE;
-                break;
-            }
-            model = (ps_model_kind)m;
-            spec = "builtin";
-        } else if (strcmp(spec, "builtin") != 0) {
-            /* a file names its model: open it once for that */
-            ps_table_file tf;
-            if (ps_table_file_load(tables[i], &tf, msg, sizeof msg) != PS_OK) {
-                fprintf(stderr, "pedalsim plot: %s\n", msg);
-                rc = PS_EXIT_USAGE;
-                break;
-            }
-            model = tf.model;
-            ps_table_file_free(&tf);
-        }
-        {
-            /* the per-model figures are named after the model */
-            int j, dup = 0;
-            for (j = 0; j < i; j++) {
-                dup = dup || models[j] == model;
-            }
-            if (dup) {
-                fprintf(stderr, "pedalsim plot: --table %s: a second %s table (its figures "
-                                "would overwrite the first's); one table per model\n",
-                        tables[i], ps_table_model_name(model));
-                rc = PS_EXIT_USAGE;
-                break;
-            }
-            models[i] = model;
-        }
-        if (ps_replay_open(&r, spec, model, &p, force, &warned, msg, sizeof msg) != PS_OK) {
-            fprintf(stderr, "pedalsim plot: %s\n", msg);
-            rc = PS_EXIT_USAGE;
-            break;
-        }
-        if (warned) {
-            fprintf(stderr, "pedalsim plot: warning: %s\n", msg);
-        }
-        if (r.note[0] != '\0') {
-            fprintf(stderr, "pedalsim plot: warning: %s\n", r.note);
-        }
-        if (ps_plot_record(&data[i], &r, &p, model, msg, sizeof msg) != 0) {
-            fprintf(stderr, "pedalsim plot: %s: %s\n", tables[i], msg);
-            ps_replay_close(&r);
+    for (i = 0; i < o.n && rc == PS_EXIT_OK; i++) {
+        if (record_table(&o.t[i], &data[i]) != 0) {
             rc = PS_EXIT_FAIL;
-            break;
-        }
-        ps_replay_close(&r);
-        recorded++;
-        if (strcmp(spec, "builtin") == 0) {
-            snprintf(labels[i], sizeof labels[i], "%s, built-in table",
-                     ps_table_model_name(model));
         } else {
-            file_label(labels[i], sizeof labels[i], model, tables[i]);
+            recorded++;
         }
-        label_ptr[i] = labels[i];
-        printf("table %s (%s): distance %.6f m (table: %.6f m, %s), cadence at the end %.2f rpm, "
-               "peak power %.1f W, peak torque %.1f N m\n",
-               tables[i], ps_table_model_name(model), data[i].distance_end_m,
-               data[i].table_distance_m,
-               data[i].table_distance_exact ? "reproduced exactly" : "DIFFERS",
-               data[i].cadence_end_rpm, data[i].peak_power_W, data[i].peak_torque_Nm);
-        {
-            ps_plot_revs rv;
-            ps_plot_revolutions(&data[i], &rv);
-            if (rv.n_rev > 0) {
-                printf("  per revolution (%d complete): best mean power %.1f W at %.1f rpm; "
-                       "torque-cadence fit T0 %.1f N m, slope %.3f N m/rpm, C0 %.1f rpm "
-                       "(r^2 %.3f) -> Pmax %.1f W at %.1f rpm\n",
-                       rv.n_rev, rv.best_rev_power_W, rv.best_rev_cadence_rpm, rv.t0_Nm,
-                       rv.slope_Nm_rpm, rv.c0_rpm, rv.r2, rv.pmax_W, rv.copt_rpm);
-            }
-        }
+        label_ptr[i] = o.t[i].label;
     }
     if (rc == PS_EXIT_OK) {
-        if (fig_joint_angles(dir, data, label_ptr, n) != 0) {
+        if (fig_joint_angles(o.dir, data, label_ptr, o.n) != 0) {
             rc = PS_EXIT_FAIL;
         }
-        for (i = 0; i < n && rc == PS_EXIT_OK; i++) {
-            if (fig_crank(dir, &data[i], label_ptr[i]) != 0 ||
-                fig_joint_torque(dir, &data[i], label_ptr[i]) != 0) {
+        for (i = 0; i < o.n && rc == PS_EXIT_OK; i++) {
+            if (fig_crank(o.dir, &data[i], label_ptr[i]) != 0 ||
+                fig_joint_torque(o.dir, &data[i], label_ptr[i]) != 0) {
                 rc = PS_EXIT_FAIL;
             }
         }
     }
     for (i = 0; i < recorded; i++) {
         ps_plot_data_free(&data[i]);
+    }
+    for (i = 0; i < o.n; i++) {
+        if (o.t[i].open) {
+            ps_replay_close(&o.t[i].r);
+        }
     }
     return rc;
 }
