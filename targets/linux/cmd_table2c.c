@@ -16,7 +16,9 @@
  * is refused with the largest cadence it could cover). The output depends only on the input files and options, so
  * regenerating from the committed tables reproduces the committed source
  * byte for byte (tests/test-table-builtin.sh checks it); the input paths
- * are written as given, so run it from the repository root.
+ * are written as given (whatever their length), so run it from the
+ * repository root; a path with a control character (a newline would split
+ * the command), or a comment delimiter (slash-star, star-slash) is refused.
  *
  * The output is written as out_file.h says (a unique temporary file renamed
  * into place; a symbolic link followed; a device or FIFO written directly).
@@ -27,7 +29,8 @@
  *
  * Exit status: 0 written; 1 write error; 2 bad options (an --out that
  * cannot be written, or that is one of the input tables, also through a
- * link: checked before the tables are read) or a bad table.
+ * link: checked before the tables are read; a table path the comment
+ * cannot hold) or a bad table.
  */
 #include <inttypes.h>
 #include <math.h>
@@ -52,7 +55,9 @@ static void usage(FILE *f)
             "usage: pedalsim table2c --out FILE.c [--angle-step DEG] [--cadence-step RPM]\n"
             "                        [--force] TABLE.csv ...\n"
             "  Writes the built-in optimal tables (src/table_builtin.c) from table files\n"
-            "  (at least one, at most one per model). Run from the repository root.\n"
+            "  (at least one, at most one per model). Run from the repository root:\n"
+            "  the paths go into the source's comment as given (so none may hold a\n"
+            "  control character or a comment delimiter).\n"
             "  --out FILE.c         output C source\n"
             "  --angle-step DEG     map column spacing in [0.1, 180], divides 360 (default 5)\n"
             "  --cadence-step RPM   map row spacing in [0.01, 100] (default 5); the map holds\n"
@@ -176,6 +181,61 @@ static int write_source(const char *out, entry *e, int n, const char *cmdline, c
     return ps_out_commit(&o, msg, msg_size);
 }
 
+/* Whether a table path can be written as given into the generated
+ * source's header comment: no control character (a newline would split
+ * the regeneration command), no comment delimiter. */
+static int comment_safe(const char *path)
+{
+    const unsigned char *p;
+    if (strstr(path, "*/") != NULL || strstr(path, "/*") != NULL) {
+        return 0;
+    }
+    for (p = (const unsigned char *)path; *p != '\0'; p++) {
+        if (*p < 0x20u || *p == 0x7Fu) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+/* The regeneration command in a canonical form (the output is the
+ * built-in source whatever --out named: a check may write elsewhere), on
+ * the heap, whole whatever the paths' length; NULL when out of memory. */
+static char *regen_command(const entry *e, int n, double angle_step, double cadence_step,
+                           int force)
+{
+    static const char head[] = "pedalsim table2c --out src/table_builtin.c";
+    char opts[128];
+    size_t len, size;
+    char *cmd;
+    int i;
+    opts[0] = '\0'; /* each option only when it differs from its default */
+    len = 0;
+    if (angle_step != 5.0) {
+        len += (size_t)snprintf(opts + len, sizeof opts - len, " --angle-step %.17g", angle_step);
+    }
+    if (cadence_step != 5.0) {
+        len += (size_t)snprintf(opts + len, sizeof opts - len, " --cadence-step %.17g",
+                                cadence_step);
+    }
+    if (force) {
+        len += (size_t)snprintf(opts + len, sizeof opts - len, " --force");
+    }
+    size = sizeof head + len;
+    for (i = 0; i < n; i++) {
+        size += 1u + strlen(e[i].path);
+    }
+    cmd = (char *)malloc(size);
+    if (cmd == NULL) {
+        return NULL;
+    }
+    len = (size_t)snprintf(cmd, size, "%s%s", head, opts);
+    for (i = 0; i < n; i++) {
+        len += (size_t)snprintf(cmd + len, size - len, " %s", e[i].path);
+    }
+    return cmd;
+}
+
 static int parse_step(const char *opt, const char *val, double lo, double hi, double *v)
 {
     if (ps_num_double(val, v) != PS_NUM_OK || !(*v >= lo && *v <= hi)) {
@@ -217,9 +277,8 @@ int ps_cmd_table2c(int argc, char **argv)
     entry e[MAX_TABLES];
     const char *out = NULL;
     double angle_step = 5.0, cadence_step = 5.0;
-    char msg[1024], cmdline[2048];
+    char msg[1024], *cmdline;
     int a, n = 0, force = 0, i, rc = PS_EXIT_OK;
-    size_t len;
     memset(e, 0, sizeof e);
     for (a = 1; a < argc; a++) {
         const char *opt = argv[a];
@@ -274,6 +333,14 @@ int ps_cmd_table2c(int argc, char **argv)
         return PS_EXIT_USAGE;
     }
     for (i = 0; i < n; i++) {
+        if (!comment_safe(e[i].path)) {
+            fprintf(stderr, "pedalsim table2c: table path '%s': a control character, '/*' or "
+                            "'*/' cannot be written into the generated source's comment\n",
+                    e[i].path);
+            return PS_EXIT_USAGE;
+        }
+    }
+    for (i = 0; i < n; i++) {
         if (ps_out_same_file(out, e[i].path)) {
             fprintf(stderr, "pedalsim table2c: --out %s is the input table %s (the same "
                             "file): refusing to overwrite an input\n",
@@ -293,22 +360,10 @@ int ps_cmd_table2c(int argc, char **argv)
             return PS_EXIT_USAGE;
         }
     }
-    /* the regeneration command, in a canonical form (the output is the
-     * built-in source whatever --out named: a check may write elsewhere) */
-    len = (size_t)snprintf(cmdline, sizeof cmdline, "pedalsim table2c --out src/table_builtin.c");
-    if (angle_step != 5.0) {
-        len += (size_t)snprintf(cmdline + len, sizeof cmdline - len, " --angle-step %.17g",
-                                angle_step);
-    }
-    if (cadence_step != 5.0 && len < sizeof cmdline) {
-        len += (size_t)snprintf(cmdline + len, sizeof cmdline - len, " --cadence-step %.17g",
-                                cadence_step);
-    }
-    if (force && len < sizeof cmdline) {
-        len += (size_t)snprintf(cmdline + len, sizeof cmdline - len, " --force");
-    }
-    for (i = 0; i < n && len < sizeof cmdline; i++) {
-        len += (size_t)snprintf(cmdline + len, sizeof cmdline - len, " %s", e[i].path);
+    cmdline = regen_command(e, n, angle_step, cadence_step, force);
+    if (cmdline == NULL) {
+        fprintf(stderr, "pedalsim table2c: out of memory\n");
+        return PS_EXIT_FAIL;
     }
     for (i = 0; i < n && rc == PS_EXIT_OK; i++) {
         ps_params p;
@@ -353,5 +408,6 @@ int ps_cmd_table2c(int argc, char **argv)
         ps_table_file_free(&e[i].tf);
         free(e[i].map_q);
     }
+    free(cmdline);
     return rc;
 }
