@@ -498,12 +498,18 @@ static int record_table(plot_table *t, ps_plot_data *d)
            d->table_distance_exact ? "reproduced exactly" : "DIFFERS", d->cadence_end_rpm,
            d->peak_power_W, d->peak_torque_Nm);
     ps_plot_revolutions(d, &rv);
-    if (rv.n_rev > 0) {
+    if (rv.n_rev > 0 && rv.falling) {
         printf("  per revolution (%d complete): best mean power %.1f W at %.1f rpm; "
                "torque-cadence fit T0 %.1f N m, slope %.3f N m/rpm, C0 %.1f rpm "
                "(r^2 %.3f) -> Pmax %.1f W at %.1f rpm\n",
                rv.n_rev, rv.best_rev_power_W, rv.best_rev_cadence_rpm, rv.t0_Nm,
                rv.slope_Nm_rpm, rv.c0_rpm, rv.r2, rv.pmax_W, rv.copt_rpm);
+    } else if (rv.n_rev > 0) {
+        printf("  per revolution (%d complete): best mean power %.1f W at %.1f rpm; "
+               "torque-cadence fit T0 %.1f N m, slope %.3f N m/rpm (r^2 %.3f): the torque "
+               "does not fall with cadence, no C0 or Pmax\n",
+               rv.n_rev, rv.best_rev_power_W, rv.best_rev_cadence_rpm, rv.t0_Nm,
+               rv.slope_Nm_rpm, rv.r2);
     }
     return 0;
 }

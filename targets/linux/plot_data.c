@@ -214,11 +214,14 @@ void ps_plot_revolutions(const ps_plot_data *d, ps_plot_revs *out)
         const double nr = (double)out->n_rev;
         const double vxx = sxx - sx * sx / nr, vxy = sxy - sx * sy / nr, vyy = syy - sy * sy / nr;
         const double slope = vxx > 0.0 ? vxy / vxx : 0.0;
-        out->slope_Nm_rpm = -slope;
+        out->slope_Nm_rpm = slope != 0.0 ? -slope : 0.0; /* no "-0.000" */
         out->t0_Nm = (sy - slope * sx) / nr;
-        out->c0_rpm = slope < 0.0 ? out->t0_Nm / -slope : 0.0;
-        out->copt_rpm = out->c0_rpm / 2.0;
-        out->pmax_W = out->t0_Nm / 2.0 * out->copt_rpm * (TWO_PI / 60.0);
+        out->falling = slope < 0.0;
+        if (out->falling) {
+            out->c0_rpm = out->t0_Nm / -slope;
+            out->copt_rpm = out->c0_rpm / 2.0;
+            out->pmax_W = out->t0_Nm / 2.0 * out->copt_rpm * (TWO_PI / 60.0);
+        }
         out->r2 = vxx > 0.0 && vyy > 0.0 ? vxy * vxy / (vxx * vyy) : 0.0;
     } else {
         out->n_rev = 0;

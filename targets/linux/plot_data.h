@@ -46,9 +46,13 @@ void ps_plot_data_free(ps_plot_data *d);
  * (Gardner et al. 2007, Dorel et al. 2005 use the same), its intercepts T0
  * (N m) and C0 = T0 / slope (rpm), and the apex of the implied parabolic
  * power-cadence relation, Pmax = T0 C0 / 4 (W, converted from rpm) at
- * C0 / 2. n_rev = 0 when fewer than 3 complete revolutions. */
+ * C0 / 2. n_rev = 0 when fewer than 3 complete revolutions. falling = 0
+ * when the fitted torque does not fall with cadence (slope <= 0, or all
+ * revolutions at one cadence): there is no C0 or power apex then, and
+ * c0_rpm, pmax_W and copt_rpm are 0. */
 typedef struct {
     int n_rev;
+    int falling;                 /* the fit has slope > 0: C0, Pmax valid  */
     double best_rev_power_W;     /* highest per-revolution mean power     */
     double best_rev_cadence_rpm; /* its mean cadence                      */
     double t0_Nm, slope_Nm_rpm, c0_rpm, pmax_W, copt_rpm;
