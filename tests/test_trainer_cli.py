@@ -29,13 +29,16 @@
     measured; the zeros of a restarted sender only re-base;
   - AppUser: a rider of 0 kg (or masses outside --rider-mass / --bike-mass's
     ranges) is a counted rejection that changes nothing;
-  - standard output that cannot be written (/dev/full): exit 1, the reason;
+  - standard output that cannot be written (a full device: a private
+    character device 1,7 made in the test's folder when running as root, so
+    the test never opens the system's /dev/full or /dev/null): exit 1, the reason;
   - timestamps beyond 9e9 s: exit 2 and why, no undefined behaviour (ASan + UBSan);
   - the ASan + UBSan build gives the same output bytes;
   - pedalsim run: bad --scenario / --table / --lockstep usage, scenario end.
 Run with /usr/bin/python3 (Debian's: canmatrix).
 """
 import os
+import stat
 import subprocess
 import sys
 import tempfile
@@ -132,16 +135,29 @@ def malformed_lines():
             in err, "a timestamp that goes back -> exit 2: %s" % err.strip(), "exit %d, %r" % (rc, err))
 
 
-def write_errors(data):
+def full_device(tmp):
+    """A device on which every write fails with ENOSPC: as root a private node
+    (major 1, minor 7) in tmp, never the system's /dev/full (a program under
+    test that replaced its output file would replace that node); unprivileged,
+    /dev/full itself, which such a user cannot replace."""
+    if os.geteuid() != 0:
+        return "/dev/full"
+    path = os.path.join(tmp, "full")
+    os.mknod(path, 0o600 | stat.S_IFCHR, os.makedev(1, 7))
+    return path
+
+
+def write_errors(data, tmp):
     """Standard output that cannot be written: exit 1 and the reason, for a short output
     (the final flush fails) and a long one (a write fails)."""
+    dev = full_device(tmp)
     for what, text in (("60 lines", b"".join(data.splitlines(keepends=True)[:60])), ("the whole log", data)):
-        with open("/dev/full", "wb") as full:
+        with open(dev, "wb") as full:
             p = subprocess.run([TRAINER, "--stdio", "--quiet"], input=text, stdout=full,
                                stderr=subprocess.PIPE, timeout=60, cwd=REPO)
         err = p.stderr.decode(errors="replace")
         S.check(p.returncode == 1 and "ps-trainer: writing standard output: No space left on device"
-                in err, "stdout on /dev/full (%s) -> exit 1: %s" % (what, err.strip()),
+                in err, "stdout on a full device (%s) -> exit 1: %s" % (what, err.strip()),
                 "exit %d, %r" % (p.returncode, err))
 
 
@@ -493,7 +509,8 @@ def pedalsim_options(tmp):
     bad = os.path.join(tmp, "bad.scn")
     with open(bad, "w") as fh:
         fh.write("0 start\n1 erg 5000\n")
-    rc, _, err = run([PEDALSIM, "run", "--scenario", bad, "--can", "log:/dev/null"])
+    sink = "log:" + os.path.join(tmp, "sink.log")
+    rc, _, err = run([PEDALSIM, "run", "--scenario", bad, "--can", sink])
     S.check(rc == 2 and "%s:2: erg 5000: out of range 0..4000 W" % bad in err,
             "pedalsim run --scenario with a bad line -> exit 2: %s" % err.strip())
     rc, _, err = run([PEDALSIM, "run", "--scenario", os.path.join(tmp, "none.scn")])
@@ -511,7 +528,7 @@ def pedalsim_options(tmp):
     ok = os.path.join(tmp, "end.scn")
     with open(ok, "w") as fh:
         fh.write("0 model trainer\n0 reset\n0 start\n0 brake torque 2\n0.5 end\n")
-    rc, _, err = run([PEDALSIM, "run", "--fast", "--scenario", ok, "--can", "log:/dev/null"])
+    rc, _, err = run([PEDALSIM, "run", "--fast", "--scenario", ok, "--can", sink])
     S.check(rc == 0 and "finished (scenario end)" in err and "periods: 501 " in err and
             "brake TORQUE from the scenario" in err,
             "pedalsim run: a scenario's end stops the run after its period (exit %d)" % rc, err)
@@ -529,7 +546,7 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         data, out = replay(db, tmp)
         failsafe(db, data)
-        write_errors(data)
+        write_errors(data, tmp)
         stop_restart(db, tmp)
         replay_start(db)
         large_timestamps(db)
