@@ -27,6 +27,9 @@
     revolution faster than 250 rpm or above 4000 W is a counted rejection
     that the statistics name, never the ERG ramp's seed; a plausible one is
     measured; the zeros of a restarted sender only re-base;
+  - --param trainer_crr, trainer_rider_mass_kg... are SIM's road as --crr,
+    --rider-mass... are (which win when both are given); an unknown name
+    lists the trainer parameters;
   - AppUser: a rider of 0 kg (or masses outside --rider-mass / --bike-mass's
     ranges) is a counted rejection that changes nothing;
   - standard output that cannot be written (a full device: a private
@@ -422,6 +425,39 @@ def app_user(db, tmp):
                 "AppUser %s" % what, "exit %d, %s" % (rc, err.strip()))
 
 
+def param_road(db, tmp):
+    """--param's road parameters (trainer_crr, the masses, the wheel radius...) are SIM's
+    road, as the dedicated options are; an option given too wins. Seen in SIM at 5 %."""
+    stdin = crafted(db, riding(0, 2))
+
+    def csv_of(extra_args):
+        csv = os.path.join(tmp, "road.csv")
+        rc, _, err = run([TRAINER, "--stdio", "--quiet", "--mode", "sim", "--grade", "5",
+                          "--log", csv] + extra_args, stdin=stdin)
+        with open(csv, "rb") as fh:
+            return rc, fh.read(), err
+    _, ref, _ = csv_of([])
+    for param, option in [("trainer_crr=0.05", ["--crr", "0.05"]),
+                          ("trainer_cda_rho_kg_m=1.5", ["--cdarho", "1.5"]),
+                          ("trainer_rider_mass_kg=200", ["--rider-mass", "200"]),
+                          ("trainer_bike_mass_kg=40", ["--bike-mass", "40"])]:
+        rc1, got, err1 = csv_of(["--param", param])
+        rc2, want, err2 = csv_of(option)
+        S.check(rc1 == 0 and rc2 == 0 and got == want and got != ref,
+                "--param %s acts on SIM as %s" % (param, " ".join(option)),
+                "exit %d / %d, %s %s" % (rc1, rc2, err1.strip(), err2.strip()))
+    rc, got, err = csv_of(["--param", "trainer_wheel_radius_m=0.5"])
+    S.check(rc == 0 and got != ref, "--param trainer_wheel_radius_m=0.5 changes the SIM torque",
+            "exit %d, %s" % (rc, err.strip()))
+    rc, got, err = csv_of(["--param", "trainer_crr=0.05", "--crr", "0.004"])
+    S.check(rc == 0 and got == ref, "--crr wins over --param trainer_crr", "exit %d, %s" % (rc, err.strip()))
+    rc, _, err = run([TRAINER, "--stdio", "--param", "trainer_inertia_kgm2=3"], stdin=b"")
+    S.check(rc == 2 and "no such trainer parameter; the trainer parameters are:" in err and
+            "\n  trainer_brake_max_Nm\n" in err,
+            "--param with a name that is not a trainer parameter -> exit 2 and the names",
+            "exit %d, %r" % (rc, err))
+
+
 def shifted(db, frames, t0):
     return [(t + t0, name, vals) for t, name, vals in frames]
 
@@ -553,6 +589,7 @@ def main():
         long_gaps(db)
         crank_events(db, tmp)
         app_user(db, tmp)
+        param_road(db, tmp)
         asan_same(data, out)
         pedalsim_options(tmp)
     return S.summary()

@@ -77,7 +77,12 @@ static void usage(FILE *f)
             "  --guard RPM            ERG low-cadence guard, 0..250 rpm (default 60)\n"
             "  --ramp W_S             ERG target slew rate, 0..100000 W/s (default 200)\n"
             "  --flywheel-inertia I   flywheel + wheel at the axle, kg*m^2 (default 2.4225)\n"
-            "  --param NAME=VALUE     a trainer plant parameter (trainer_*, as pedalsim's)\n"
+            "  --param NAME=VALUE     a trainer plant parameter (pedalsim/trainer.h; the\n"
+            "                         error message lists them); trainer_crr,\n"
+            "                         trainer_cda_rho_kg_m, trainer_rider_mass_kg,\n"
+            "                         trainer_bike_mass_kg, trainer_wheel_radius_m and\n"
+            "                         trainer_wheels_inertia_kgm2 set SIM's road too\n"
+            "                         (--crr, --cdarho, --rider-mass, --bike-mass win)\n"
             "  --sim-timeout MS       fail-safe after MS ms without CrankMotion, 1..600000\n"
             "                         (default 100)\n"
             "  --log FILE             CSV, one row per control step\n"
@@ -113,7 +118,8 @@ typedef struct {
     int stdio, quiet, have_bench;
     double duration_s;
     double bench_lo, bench_hi, bench_s;
-    double rider_kg, bike_kg;
+    double rider_kg, bike_kg, crr, cda_rho;
+    int have_rider, have_bike, have_crr, have_cda_rho;
     ps_tctl_config cfg;
 } opts;
 
@@ -152,8 +158,6 @@ static int parse(int argc, char **argv, opts *o)
     int i, have_duration = 0;
     memset(o, 0, sizeof *o);
     ps_tctl_config_default(&o->cfg);
-    o->rider_kg = o->cfg.tp.trainer_rider_mass_kg;
-    o->bike_kg = o->cfg.tp.trainer_bike_mass_kg;
     for (i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         double d = 0.0;
@@ -209,15 +213,19 @@ static int parse(int argc, char **argv, opts *o)
             rc = num(a, v, -100.0, 100.0, &d);
             o->cfg.cmd.road.grade = d * 0.01;
         } else if (strcmp(a, "--crr") == 0) {
-            rc = num(a, v, 0.0, 0.1, &o->cfg.cmd.road.crr);
+            rc = num(a, v, 0.0, 0.1, &o->crr);
+            o->have_crr = 1;
         } else if (strcmp(a, "--cdarho") == 0) {
-            rc = num(a, v, 0.0, 10.0, &o->cfg.cmd.road.cda_rho_kg_m);
+            rc = num(a, v, 0.0, 10.0, &o->cda_rho);
+            o->have_cda_rho = 1;
         } else if (strcmp(a, "--wind") == 0) {
             rc = num(a, v, -50.0, 50.0, &o->cfg.cmd.road.wind_m_s);
         } else if (strcmp(a, "--rider-mass") == 0) {
             rc = num(a, v, PS_TCTL_RIDER_MIN_KG, PS_TCTL_RIDER_MAX_KG, &o->rider_kg);
+            o->have_rider = 1;
         } else if (strcmp(a, "--bike-mass") == 0) {
             rc = num(a, v, 0.0, PS_TCTL_BIKE_MAX_KG, &o->bike_kg);
+            o->have_bike = 1;
         } else if (strcmp(a, "--resistance") == 0) {
             rc = num(a, v, 0.0, 100.0, &o->cfg.cmd.resistance_pct);
         } else if (strcmp(a, "--torque") == 0) {
@@ -253,9 +261,17 @@ static int parse(int argc, char **argv, opts *o)
                 return 2;
             }
             e = ps_trainer_params_set(&o->cfg.tp, name, d);
+            if (e == PS_ERR_UNKNOWN) {
+                size_t k;
+                fprintf(stderr, "ps-trainer: %s '%s': no such trainer parameter; the trainer "
+                                "parameters are:\n", a, v);
+                for (k = 0; k < ps_trainer_params_count(); k++) {
+                    fprintf(stderr, "  %s\n", ps_trainer_params_desc_at(k)->name);
+                }
+                return 2;
+            }
             if (e != PS_OK) {
-                return bad(a, v, e == PS_ERR_UNKNOWN ? "no such trainer parameter"
-                                                     : ps_strerror(e));
+                return bad(a, v, ps_strerror(e));
             }
         } else {
             return bad("option", a, "unknown");
@@ -280,7 +296,18 @@ static int parse(int argc, char **argv, opts *o)
     if (!o->stdio && o->iface != NULL) {
         return bad("--iface", o->iface, "only with --stdio (the bus names its interface)");
     }
-    o->cfg.cmd.road.mass_kg = o->rider_kg + o->bike_kg;
+    /* The road of SIM: the trainer parameters as --param left them (their
+     * defaults otherwise), then the dedicated options, which win. */
+    {
+        const ps_trainer_params *tp = &o->cfg.tp;
+        ps_road *r = &o->cfg.cmd.road;
+        r->crr = o->have_crr ? o->crr : tp->trainer_crr;
+        r->cda_rho_kg_m = o->have_cda_rho ? o->cda_rho : tp->trainer_cda_rho_kg_m;
+        r->mass_kg = (o->have_rider ? o->rider_kg : tp->trainer_rider_mass_kg) +
+                     (o->have_bike ? o->bike_kg : tp->trainer_bike_mass_kg);
+        r->wheels_inertia_kgm2 = tp->trainer_wheels_inertia_kgm2;
+        r->wheel_radius_m = tp->trainer_wheel_radius_m;
+    }
     return 0;
 }
 
