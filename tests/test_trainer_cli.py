@@ -1,7 +1,8 @@
 """test_trainer_cli.py - the reference trainer controller ps-trainer
 (hil/trainer) and the HIL options of `pedalsim run`, on the host, no CAN:
 
-  - usage errors: exit 2 and a message naming the option;
+  - usage errors: exit 2 and a message naming the option (an option where a
+    value belongs, --duration 0 included);
   - --can socketcan:vcan0 on a kernel without CAN: exit 1, clear message;
   - --stdio with malformed candump lines (a NUL byte, more than 510
     characters included): exit 2, the line number and why
@@ -88,6 +89,18 @@ def usage_errors():
         rc, _, err = run([TRAINER] + args)
         S.check(rc == 2 and want in err, "ps-trainer %s -> exit 2: %s" % (" ".join(args), err.strip()),
                 "exit %d, stderr %r" % (rc, err))
+    rc, _, err = run([TRAINER, "--can", "socketcan:vcan0", "--duration", "0"], stdin=b"")
+    S.check(rc == 2 and "--duration '0': expected a number of seconds, 0 < S <= 1e7" in err,
+            "ps-trainer --duration 0 -> exit 2 (not a run without end): %s" % err.strip(),
+            "exit %d, stderr %r" % (rc, err))
+    with tempfile.TemporaryDirectory() as tmp:
+        p = subprocess.run([os.path.abspath(TRAINER), "--stdio", "--log", "--quiet"], input=b"",
+                           capture_output=True, timeout=60, cwd=tmp)
+        err = p.stderr.decode(errors="replace")
+        S.check(p.returncode == 2 and "--log: missing value (the next argument '--quiet' is an "
+                "option" in err and not os.listdir(tmp),
+                "ps-trainer --log --quiet -> exit 2, no file called --quiet: %s" % err.strip(),
+                "exit %d, stderr %r, files %s" % (p.returncode, err, os.listdir(tmp)))
     rc, out, _ = run([TRAINER, "--help"])
     S.check(rc == 0 and b"usage: ps-trainer" in out, "ps-trainer --help -> exit 0 and the usage")
 

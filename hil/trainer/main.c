@@ -87,7 +87,8 @@ static void usage(FILE *f)
             "                         (default 100)\n"
             "  --log FILE             CSV, one row per control step\n"
             "  --ready FILE           create FILE once the bus is open (--can only)\n"
-            "  --duration S           stop after S s of wall time (--can only; a replay\n"
+            "  --duration S           stop after S s of wall time, 0 < S <= 1e7 (--can\n"
+            "                         only; without it: until SIGINT / SIGTERM; a replay\n"
             "                         ends with its input)\n"
             "  --bench-torque L:H:S   TORQUE alternating L and H N*m every S s of bus time;\n"
             "                         reports the latency from each change to its effect\n"
@@ -180,6 +181,13 @@ static int parse(int argc, char **argv, opts *o)
         if (v == NULL) {
             return bad(a, "", "unknown option or missing value");
         }
+        if (strncmp(v, "--", 2) == 0) {
+            /* "--log --quiet": the value is missing, not a file called --quiet */
+            fprintf(stderr, "ps-trainer: %s: missing value (the next argument '%s' is an "
+                            "option; a file name starting with -- can be written ./--NAME)\n",
+                    a, v);
+            return 2;
+        }
         i++;
         if (strcmp(a, "--can") == 0) {
             o->can_spec = v;
@@ -243,6 +251,10 @@ static int parse(int argc, char **argv, opts *o)
             rc = num(a, v, 1.0, 600000.0, &o->cfg.sim_timeout_ms);
         } else if (strcmp(a, "--duration") == 0) {
             rc = num(a, v, 0.0, 1e7, &o->duration_s);
+            if (rc == 0 && !(o->duration_s > 0.0)) {
+                rc = bad(a, v, "expected a number of seconds, 0 < S <= 1e7 (without --duration: "
+                               "until SIGINT / SIGTERM)");
+            }
             have_duration = 1;
             duration_arg = v;
         } else if (strcmp(a, "--bench-torque") == 0) {
