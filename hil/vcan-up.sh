@@ -5,10 +5,13 @@
 # vcan is only set up (if it is down); nothing is changed when all are up.
 #
 # Usage: hil/vcan-up.sh [IFACE...]          (default: vcan0)
-#   IFACE  interface name: 1..15 characters of A-Z a-z 0-9 _ . -
+#        hil/vcan-up.sh -h | --help          this text
+#   IFACE  interface name: 1..15 characters of A-Z a-z 0-9 _ . -, not
+#          starting with - (a word starting with - is an option)
 # Needs root (or CAP_NET_ADMIN) unless every interface is already up, and the
 # ip command (iproute2). Prints one line per interface ("vcan-up: vcan0 up").
-# Exit status: 0 when every interface is an up vcan; 1 otherwise, with a
+# Exit status: 0 when every interface is an up vcan; 2 bad usage (an unknown
+# option, an invalid interface name: nothing is changed); 1 otherwise, with a
 # "vcan-up:" message saying what is missing (no vcan in this kernel, not root,
 # a non-vcan interface of that name, ...). On a kernel without CAN (such as
 # the CI machines), run the CAN tests through hil/vm/run-in-vm.sh instead.
@@ -17,17 +20,29 @@ set -u
 say() { echo "vcan-up: $*"; }
 err() { echo "vcan-up: $*" >&2; }
 
+usage() { sed -n '7,10p' "$0" | sed 's/^# \{0,1\}//'; }
+
+case ${1-} in
+-h | --help)
+    usage
+    exit 0
+    ;;
+esac
 [ $# -gt 0 ] || set -- vcan0
 for i in "$@"; do
     case $i in
+    -*)
+        err "'$i': unknown option (usage: $0 [-h] [IFACE...])"
+        exit 2
+        ;;
     '' | *[!A-Za-z0-9_.-]* | . | ..)
         err "'$i' is not a valid interface name (1..15 of A-Z a-z 0-9 _ . -)"
-        exit 1
+        exit 2
         ;;
     esac
     if [ ${#i} -gt 15 ]; then
         err "'$i' is longer than 15 characters (IFNAMSIZ)"
-        exit 1
+        exit 2
     fi
 done
 command -v ip >/dev/null 2>&1 || { err "the ip command is missing (Debian package iproute2)"; exit 1; }

@@ -22,7 +22,7 @@
 #   timeout        --timeout kills a hanging run (exit 124) in time;
 #   not-provisioned  with an empty kernel cache: a clear message naming
 #                  tests/install-deps.sh and exit 125, at once;
-#   vcan-up-args   hil/vcan-up.sh rejects a bad interface name.
+#   vcan-up-args   hil/vcan-up.sh rejects a bad interface name (exit 2).
 # Prints the boot + test + power-off time and ends with
 #   vm-smoke: N passed, M failed
 set -u
@@ -198,7 +198,7 @@ fi
 
 bash hil/vcan-up.sh 'bad name' >"$tmp/out" 2>"$tmp/err"
 rc=$?
-if [ $rc -eq 1 ] && grep -q 'not a valid interface name' "$tmp/err"; then
+if [ $rc -eq 2 ] && grep -q 'not a valid interface name' "$tmp/err"; then
     ok vcan-up-args
 else
     bad vcan-up-args "exit $rc, stderr '$(cat "$tmp/err")'"
