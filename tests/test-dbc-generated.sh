@@ -47,9 +47,9 @@ else
     bad "bus load check"
 fi
 
-# expect_error NAME SED-SCRIPT REGEX: the DBC edited by the sed script must be
-# rejected with a message "<file>:<line>: ..." matching REGEX, where <line> is
-# the line of the first text the sed script touches (marked by @@).
+# expect_error NAME SED-SCRIPT REGEX LINE: the DBC edited by the sed script must
+# be rejected with exit 2 and one message line "<file>:<line>: ..." matching
+# REGEX (no traceback), where <line> is LINE.
 expect_error() {
     local name=$1 script=$2 regex=$3 line=$4
     local f="$tmp/broken.dbc"
@@ -61,7 +61,7 @@ expect_error() {
     local msg rc
     msg=$("$PYTHON" "$GEN" --check "$f" 2>&1)
     rc=$?
-    if [ $rc -ne 0 ] && echo "$msg" | grep -Eq "^$f:$line: .*$regex"; then
+    if [ $rc -eq 2 ] && echo "$msg" | grep -Eq "^$f:$line: .*$regex" && [ "$(echo "$msg" | wc -l)" -eq 1 ]; then
         ok "$name rejected: ${msg#"$f":}"
     else
         bad "$name: exit $rc, message '$msg' (wanted line $line, /$regex/)"
@@ -97,6 +97,55 @@ L=$(lineof 'CM_ BO_ 306 ')
 B=$(lineof 'BO_ 306 AppResistance: 8 APP')
 expect_error "message without comment" "${L}d" "AppResistance has no CM_" "$B"
 expect_error "unknown statement" "1s/^VERSION/VERSIOM/" "unknown or unsupported statement" 1
+L=$(lineof 'BA_DEF_ BO_ "GenMsgCycleTime" INT 0 65535;')
+expect_error "INT attribute limits that are not integers" "${L}s/INT 0 65535/INT 0 x/" \
+    "GenMsgCycleTime: INT limits must be two integers" "$L"
+expect_error "cycle time defined as a STRING" "${L}s/INT 0 65535/STRING/" \
+    "GenMsgCycleTime must be defined INT" "$L"
+expect_error "cycle time defined as a FLOAT" "${L}s/INT 0 65535/FLOAT 0 65535/" \
+    "GenMsgCycleTime must be defined INT" "$L"
+C=$(lineof 'BA_ "GenMsgCycleTime" BO_ 256 100;')
+expect_error "cycle time beyond 16 bits" "${L}s/INT 0 65535/INT 0 1000000/;${C}s/ 100;/ 100000;/" \
+    "Control GenMsgCycleTime 100000 outside 0..65535 ms" "$C"
+B=$(lineof 'BA_ "Baudrate" 500000;')
+D=$(lineof 'BA_DEF_ "Baudrate" INT 0 1000000;')
+expect_error "a FLOAT attribute given a string" "${D}s/INT/FLOAT/;${B}s/500000/\"x\"/" \
+    "attribute Baudrate wants a number" "$B"
+N=$(($(wc -l <"$DBC") + 1))
+expect_error "a second cycle time for a message" "\$a BA_ \"GenMsgCycleTime\" BO_ 256 50;" \
+    "second BA_ \"GenMsgCycleTime\" for message Control \(first at line $C\)" "$N"
+S=$(lineof 'BA_ "GenSigStartValue" SG_ 256 EffortLevel 200;')
+expect_error "a second start value for a signal" "\$a BA_ \"GenSigStartValue\" SG_ 256 EffortLevel 100;" \
+    "second BA_ \"GenSigStartValue\" for signal Control.EffortLevel \(first at line $S\)" "$N"
+S=$(lineof 'CM_ SG_ 256 Command ')
+expect_error "a second comment for a signal" "\$a CM_ SG_ 256 Command \"again\";" \
+    "second CM_ for signal Control.Command \(first at line $S\)" "$N"
+S=$(lineof 'CM_ BO_ 256 ')
+expect_error "a second comment for a message" "\$a CM_ BO_ 256 \"again\";" \
+    "second CM_ for message Control \(first at line $S\)" "$N"
+L=$(lineof 'BO_ 281 RunInfo: 8 PEDALSIM')
+M=$(lineof 'BO_ 273 CrankMotion: 8 PEDALSIM')
+expect_error "two messages with one C name" "${L}s/RunInfo/Crank_Motion/" \
+    "messages Crank_Motion and CrankMotion \(line $M\) have the same C name crank_motion" "$L"
+L=$(lineof ' SG_ Model : 4|4@1+ (1,0) [0|2] "" PEDALSIM')
+M=$(lineof ' SG_ Command : 0|4@1+ (1,0) [0|3] "" PEDALSIM')
+expect_error "two signals with one C name" "${L}s/ Model / COMMAND /;/^CM_ SG_ 256 Model /d;/^VAL_ 256 Model /d" \
+    "signals Control.COMMAND and Command \(line $M\) have the same C name command" "$L"
+
+# the command line: --help on stdout (exit 0), bad usage exit 2
+out=$("$PYTHON" "$GEN" --help 2>"$tmp/help.err")
+rc=$?
+if [ $rc -eq 0 ] && echo "$out" | grep -q '^Usage:'; then ok "--help: the usage on stdout, exit 0"; else bad "--help: exit $rc"; fi
+for args in "" "--check" "--check $DBC extra" "--bogus $DBC"; do
+    # shellcheck disable=SC2086
+    msg=$("$PYTHON" "$GEN" $args 2>&1 >"$tmp/usage.out")
+    rc=$?
+    if [ $rc -eq 2 ] && echo "$msg" | grep -q '^Usage:'; then
+        ok "dbcgen.py $args: bad usage, exit 2"
+    else
+        bad "dbcgen.py $args: exit $rc, '$msg'"
+    fi
+done
 
 echo "dbc_generated: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -5,6 +5,11 @@ Usage:
     dbcgen.py DBC OUT_H OUT_C     write the codec (header, source)
     dbcgen.py --check DBC         validate only
     dbcgen.py --busload DBC       validate and print the bus load table
+    dbcgen.py --help              this text
+
+Exit status: 0; 2 bad usage or a DBC the generator does not accept (the
+message names file:line); 1 an output that cannot be written, or (--busload)
+a bus load of 50 % or more.
 
 The DBC is pedalsim's single source of truth for its CAN interface; the
 generated include/pedalsim/can_db.h and src/can_db.c are committed and
@@ -18,7 +23,13 @@ What the generator accepts (anything else is an error naming file:line):
   * factor > 0, min <= max, a [min|max] that contains at least one raw value;
   * every message: a CM_ comment, BA_ "GenMsgCycleTime" > 0, an AliveCounter
     signal at 52|4@1+ (1,0); a Crc signal, if any, at 56|8@1+ (1,0);
-  * VAL_, BA_, CM_ only for messages/signals that exist; node names from BU_.
+  * VAL_, BA_, CM_ only for messages/signals that exist, at most one of each
+    per object (a second BA_ of the same attribute, CM_ or VAL_ is an error);
+    node names from BU_;
+  * GenMsgCycleTime, GenMsgStartDelayTime, PsTimeoutTime (0..65535 ms) and
+    GenSigStartValue defined INT; BA_DEF_ limits that are numbers;
+  * names that stay distinct as C identifiers (CrankMotion, Crank_Motion
+    would both be crank_motion).
 Output is deterministic (same DBC, same bytes): no dates, no paths.
 """
 
@@ -32,6 +43,9 @@ MPREFIX = "PS_CAN"
 DEFAULT_BASE = 0x100
 ALIVE = ("AliveCounter", 52, 4)
 CRC = ("Crc", 56, 8)
+# attributes the codec stores as integers; the message ones in uint16_t (ms)
+INT_ATTRS = ("GenMsgCycleTime", "GenMsgStartDelayTime", "PsTimeoutTime", "GenSigStartValue")
+MSG_MS_ATTRS = ("GenMsgCycleTime", "GenMsgStartDelayTime", "PsTimeoutTime")
 BITRATE = 500000
 # Worst-case bits of a classic frame with an 11-bit identifier and n data
 # bytes: 44 + 8n + stuff bits (at most floor((34 + 8n - 1) / 4)) + 3 IFS.
@@ -72,6 +86,7 @@ class Signal:
         self.type_lo = 0
         self.type_hi = 0
         self.ctype = ""
+        self.seen = {}
 
 
 class Message:
@@ -84,6 +99,8 @@ class Message:
         self.signals = []
         self.comment = ""
         self.attrs = {}
+        self.attr_lines = {}
+        self.seen = {}
         self.mux = None
 
 
@@ -234,7 +251,11 @@ def parse(path):
                 continue
             m = RE_CM_G.match(s)
             if m:
+                if "comment_line" in db:
+                    raise DbcError("%d: second general CM_ (first at line %d)" %
+                                   (ln, db["comment_line"]))
                 db["comment"] = m.group(1)
+                db["comment_line"] = ln
                 continue
             raise DbcError("%d: malformed CM_" % ln)
         elif s.startswith("BA_DEF_DEF_"):
@@ -249,8 +270,18 @@ def parse(path):
             name = m.group(2)
             if name in db["attr_defs"]:
                 raise DbcError("%d: attribute %s defined twice" % (ln, name))
+            spec = m.group(4).strip()
+            if m.group(3) in ("INT", "HEX") and not re.match(r"^(-?\d+\s+-?\d+)?$", spec):
+                raise DbcError("%d: BA_DEF_ %s: %s limits must be two integers, not %r" %
+                               (ln, name, m.group(3), spec))
+            if m.group(3) == "FLOAT" and not re.match("^(" + NUM + r"\s+" + NUM + ")?$", spec):
+                raise DbcError("%d: BA_DEF_ %s: FLOAT limits must be two numbers, not %r" %
+                               (ln, name, spec))
+            if name in INT_ATTRS and m.group(3) not in ("INT", "HEX"):
+                raise DbcError("%d: attribute %s must be defined INT (pedalsim reads it as "
+                               "an integer), not %s" % (ln, name, m.group(3)))
             db["attr_defs"][name] = {"obj": m.group(1) or "", "type": m.group(3),
-                                     "spec": m.group(4).strip(), "default": None, "line": ln}
+                                     "spec": spec, "default": None, "line": ln}
         elif s.startswith("BA_"):
             for kind, rx in (("ba_bo", RE_BA_BO), ("ba_sg", RE_BA_SG), ("ba_bu", RE_BA_BU),
                              ("ba_g", RE_BA_G)):
@@ -293,7 +324,13 @@ def attr_value(db, name, txt, ln):
             raise DbcError("%d: attribute %s = %d outside %s..%s" % (ln, name, v, lim[0], lim[1]))
         return v
     if d["type"] == "FLOAT":
-        return float(txt)
+        if not re.match("^" + NUM + "$", txt):
+            raise DbcError("%d: attribute %s wants a number, got %s" % (ln, name, txt))
+        v = float(txt)
+        lim = d["spec"].split()
+        if len(lim) == 2 and not (float(lim[0]) <= v <= float(lim[1])):
+            raise DbcError("%d: attribute %s = %s outside %s..%s" % (ln, name, txt, lim[0], lim[1]))
+        return v
     return txt.strip('"')
 
 
@@ -338,6 +375,17 @@ def resolve(db, pending):
                 return m, s
         raise DbcError("%d: message %s has no signal %s" % (ln, m.name, name))
 
+    def once(obj, what, ln, where):
+        """A second BA_ of one attribute (or a second CM_) for the same object."""
+        seen = obj.seen if hasattr(obj, "seen") else obj.setdefault("seen", {})
+        if what in seen:
+            raise DbcError("%d: second %s for %s (first at line %d)" %
+                           (ln, what if what == "CM_" else 'BA_ "%s"' % what, where, seen[what]))
+        seen[what] = ln
+        if hasattr(obj, "attr_lines"):
+            obj.attr_lines[what] = ln
+
+    db["net"] = {}
     for ln, kind, args in pending:
         if kind == "ba_def_def":
             name, txt = args
@@ -349,9 +397,11 @@ def resolve(db, pending):
             m = by_id.get(args[0])
             if m is None:
                 raise DbcError("%d: CM_ for unknown message %d" % (ln, args[0]))
+            once(m, "CM_", ln, "message %s" % m.name)
             m.comment = args[1]
         elif kind == "cm_sg":
-            _, s = sig(args[0], args[1], ln)
+            m, s = sig(args[0], args[1], ln)
+            once(s, "CM_", ln, "signal %s.%s" % (m.name, s.name))
             s.comment = args[2]
         elif kind == "cm_bu":
             if args[0] not in db["nodes"]:
@@ -363,12 +413,14 @@ def resolve(db, pending):
                 raise DbcError("%d: BA_ for unknown message %s" % (ln, mid))
             if db["attr_defs"].get(name, {}).get("obj") != "BO_":
                 raise DbcError("%d: attribute %s is not a message (BO_) attribute" % (ln, name))
+            once(m, name, ln, "message %s" % m.name)
             m.attrs[name] = attr_value(db, name, txt, ln)
         elif kind == "ba_sg":
             name, mid, sname, txt = args
-            _, s = sig(int(mid), sname, ln)
+            m, s = sig(int(mid), sname, ln)
             if db["attr_defs"].get(name, {}).get("obj") != "SG_":
                 raise DbcError("%d: attribute %s is not a signal (SG_) attribute" % (ln, name))
+            once(s, name, ln, "signal %s.%s" % (m.name, s.name))
             if name == "GenSigStartValue":
                 s.start_value = attr_value(db, name, txt, ln)
         elif kind == "ba_bu":
@@ -378,6 +430,7 @@ def resolve(db, pending):
         elif kind == "ba_g":
             if db["attr_defs"].get(args[0], {}).get("obj", None) != "":
                 raise DbcError("%d: attribute %s is not a network attribute" % (ln, args[0]))
+            once(db["net"], args[0], ln, "the network")
             db["attrs"][args[0]] = attr_value(db, args[0], args[1], ln)
         elif kind == "val":
             m, s = sig(args[0], args[1], ln)
@@ -386,8 +439,19 @@ def resolve(db, pending):
             s.choices = args[2]
             s.val_line = ln
 
+    cnames = {}
     for m in msgs:
         check_message(db, m)
+        other = cnames.setdefault(m.snake, m)
+        if other is not m:
+            raise DbcError("%d: messages %s and %s (line %d) have the same C name %s" %
+                           (m.line, m.name, other.name, other.line, m.snake))
+        snames = {}
+        for sg in m.signals:
+            o = snames.setdefault(sg.snake, sg)
+            if o is not sg:
+                raise DbcError("%d: signals %s.%s and %s (line %d) have the same C name %s" %
+                               (sg.line, m.name, sg.name, o.name, o.line, sg.snake))
     return msgs
 
 
@@ -488,6 +552,11 @@ def check_message(db, m):
                 (pstart, plen, False, 1, 0, None, False):
             raise DbcError("%d: %s.%s must be %d|%d@1+ (1,0), not multiplexed" %
                            (s.line, m.name, pname, pstart, plen))
+    for a in MSG_MS_ATTRS:
+        v = m.attrs.get(a)
+        if v is not None and not (0 <= v <= 0xFFFF):
+            raise DbcError("%d: message %s %s %d outside 0..65535 ms" %
+                           (m.attr_lines[a], m.name, a, v))
     m.has_crc = any(s.name == CRC[0] for s in m.signals)
     m.cycle = m.attrs["GenMsgCycleTime"]
     m.delay = m.attrs.get("GenMsgStartDelayTime", db["attr_defs"].get(
@@ -1126,7 +1195,10 @@ def main(argv):
             text, load_frac = busload(db, msgs)
             print(text)
             return 0 if load_frac < 0.5 else 1
-        if len(argv) != 4:
+        if len(argv) == 2 and argv[1] in ("-h", "--help"):
+            sys.stdout.write(__doc__)
+            return 0
+        if len(argv) != 4 or argv[1].startswith("-"):
             sys.stderr.write(__doc__)
             return 2
         dbc, out_h, out_c = argv[1], argv[2], argv[3]
@@ -1137,7 +1209,7 @@ def main(argv):
     except DbcError as e:
         sys.stderr.write("%s:%s\n" % (argv[-1] if argv[1] == "--check" or argv[1] == "--busload"
                                       else argv[1], e))
-        return 1
+        return 2
     for path, text in ((out_h, h), (out_c, c)):
         try:
             with open(path, "w", encoding="ascii", newline="\n") as f:
