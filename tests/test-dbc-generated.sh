@@ -147,5 +147,22 @@ for args in "" "--check" "--check $DBC extra" "--bogus $DBC"; do
     fi
 done
 
+# an output naming the input (here through a symbolic link) or the other output
+cp "$DBC" "$tmp/in.dbc"
+ln -s in.dbc "$tmp/link.dbc"
+for outs in "$tmp/link.dbc $tmp/o.c" "$tmp/o.h $tmp/in.dbc" "$tmp/o.h $tmp/o.h"; do
+    # shellcheck disable=SC2086
+    msg=$("$PYTHON" "$GEN" "$tmp/in.dbc" $outs 2>&1)
+    rc=$?
+    if [ $rc -eq 2 ] && echo "$msg" | grep -q 'nothing written' && cmp -s "$tmp/in.dbc" "$DBC" &&
+        [ ! -e "$tmp/o.h" ] && [ ! -e "$tmp/o.c" ]; then
+        ok "outputs $outs: refused, the DBC intact: $msg"
+    else
+        bad "outputs $outs: exit $rc, '$msg'"
+        cp "$DBC" "$tmp/in.dbc"
+        rm -f "$tmp/o.h" "$tmp/o.c"
+    fi
+done
+
 echo "dbc_generated: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -7,7 +7,8 @@ Usage:
     dbcgen.py --busload DBC       validate and print the bus load table
     dbcgen.py --help              this text
 
-Exit status: 0; 2 bad usage or a DBC the generator does not accept (the
+Exit status: 0; 2 bad usage (OUT_H or OUT_C naming the DBC or each other
+included: nothing is written) or a DBC the generator does not accept (the
 message names file:line); 1 an output that cannot be written, or (--busload)
 a bus load of 50 % or more.
 
@@ -34,6 +35,7 @@ Output is deterministic (same DBC, same bytes): no dates, no paths.
 """
 
 import math
+import os
 import re
 import sys
 from fractions import Fraction
@@ -1210,6 +1212,13 @@ def main(argv):
         sys.stderr.write("%s:%s\n" % (argv[-1] if argv[1] == "--check" or argv[1] == "--busload"
                                       else argv[1], e))
         return 2
+    # an output that is the DBC (or both outputs one file) would destroy the input
+    for a, b, what in ((out_h, dbc, "OUT_H is the DBC"), (out_c, dbc, "OUT_C is the DBC"),
+                       (out_h, out_c, "OUT_H and OUT_C are one file")):
+        if os.path.abspath(a) == os.path.abspath(b) or (
+                os.path.exists(a) and os.path.exists(b) and os.path.samefile(a, b)):
+            sys.stderr.write("dbcgen: %s (%s): nothing written\n" % (what, a))
+            return 2
     for path, text in ((out_h, h), (out_c, c)):
         try:
             with open(path, "w", encoding="ascii", newline="\n") as f:
