@@ -14,7 +14,11 @@ written here) using hil/pedalsim.dbc, and checks:
   * every decoded signal has an expected value (nothing silently skipped);
   * Crc (a CRC-8 SAE J1850 written here) and alive counters;
   * frame rates per message against the DBC's GenMsgCycleTime as canmatrix
-    reads it, and value tables (VAL_) as canmatrix names them.
+    reads it, and value tables (VAL_) as canmatrix names them;
+  * every message and signal attribute (cycle, start delay, timeout, sender,
+    position, sign, factor, offset, range, unit, receivers, comments, start
+    values, value tables) read by hil/tools/dbcgen.py, the codec's source,
+    as canmatrix reads it.
 Ends with "dbc_canmatrix: N passed, M failed".
 """
 
@@ -214,8 +218,62 @@ def main():
     le = all(s.is_little_endian for f in db.frames for s in f.signals)
     case("every signal little-endian (Intel) for canmatrix", le)
 
+    meta = metadata_diffs(db)
+    for d in meta[:10]:
+        print("       " + d)
+    case("dbcgen.py (the codec's source) reads every message and signal attribute as canmatrix",
+         not meta, "%d differences" % len(meta))
+
     print("dbc_canmatrix: %d passed, %d failed" % (passed, failed))
     return 0 if failed == 0 else 1
+
+
+def metadata_diffs(db):
+    """What hil/tools/dbcgen.py (whose output is the committed codec, see
+    tests/test-dbc-generated.sh) and canmatrix read from the DBC, compared:
+    per message cycle time, start delay, timeout, sender, comment; per signal
+    position, sign, factor, offset, range, unit, multiplexing, receivers,
+    comment, start value (physical) and value table."""
+    import canmatrix
+    from fractions import Fraction
+    sys.dont_write_bytecode = True  # no __pycache__ in hil/tools
+    sys.path.insert(0, os.path.join(ROOT, "hil", "tools"))
+    import dbcgen
+    _, msgs = dbcgen.load(DBC)
+    out = []
+    if len(msgs) != len(db.frames):
+        out.append("%d messages for dbcgen, %d for canmatrix" % (len(msgs), len(db.frames)))
+    for m in msgs:
+        f = db.frame_by_id(canmatrix.ArbitrationId(m.id))
+        if f is None:
+            out.append("%s: no frame 0x%X in canmatrix" % (m.name, m.id))
+            continue
+        for what, a, b in [("name", f.name, m.name), ("cycle", f.cycle_time, m.cycle),
+                           ("start delay", int(f.attribute("GenMsgStartDelayTime", db) or 0), m.delay),
+                           ("timeout", int(f.attribute("PsTimeoutTime", db) or 0), m.timeout),
+                           ("sender", f.transmitters, [m.sender]), ("comment", f.comment or "", m.comment),
+                           ("signals", len(f.signals), len(m.signals))]:
+            if a != b:
+                out.append("%s %s: canmatrix %r, dbcgen %r" % (m.name, what, a, b))
+        for sg in m.signals:
+            c = f.signal_by_name(sg.name)
+            if c is None:
+                out.append("%s.%s: not in canmatrix" % (m.name, sg.name))
+                continue
+            muxval = c.mux_val if c.multiplex not in (None, "Multiplexor") else None
+            for what, a, b in [
+                    ("start", c.start_bit, sg.start), ("length", c.size, sg.length),
+                    ("signed", c.is_signed, sg.signed), ("factor", Fraction(str(c.factor)), sg.factor),
+                    ("offset", Fraction(str(c.offset)), sg.offset),
+                    ("min", Fraction(str(c.min)), Fraction(sg.min_txt)),
+                    ("max", Fraction(str(c.max)), Fraction(sg.max_txt)), ("unit", c.unit, sg.unit),
+                    ("multiplexer", bool(c.is_multiplexer), sg.is_mux), ("mux value", muxval, sg.mux_val),
+                    ("receivers", c.receivers, sg.receivers), ("comment", c.comment or "", sg.comment),
+                    ("start value", Fraction(str(c.initial_value)), sg.offset + sg.factor * sg.start_value),
+                    ("values", sorted((int(k), v) for k, v in c.values.items()), sorted(sg.choices))]:
+                if a != b:
+                    out.append("%s.%s %s: canmatrix %r, dbcgen %r" % (m.name, sg.name, what, a, b))
+    return out
 
 
 if __name__ == "__main__":
