@@ -110,7 +110,7 @@ def no_can_here():
     if rc == 0:
         S.check(True, "ps-trainer on vcan0: this kernel has SocketCAN (ran 0.3 s)")
     else:
-        S.check(rc == 1 and "socketcan:vcan0" in err,
+        S.check(rc == 1 and "socketcan:vcan0" in err and "--can log:" not in err,
                 "ps-trainer --can socketcan:vcan0 without CAN -> exit 1: %s" % err.strip())
 
 

@@ -519,7 +519,15 @@ static int run_bus(ps_tctl *t, meas *m, const opts *o)
     co.filters = flt;
     co.n_filters = nf;
     if (ps_canb_open(&b, o->can_spec, &co, err, sizeof err) != PS_OK) {
-        fprintf(stderr, "ps-trainer: %s\n", err);
+        /* the backend's hint is pedalsim run's; ps-trainer's busless mode is --stdio */
+        static const char hint[] = "use --can log:FILE";
+        const char *h = strstr(err, hint);
+        if (h != NULL) {
+            fprintf(stderr, "ps-trainer: %.*suse --stdio to replay a candump log%s\n",
+                    (int)(h - err), err, h + sizeof hint - 1);
+        } else {
+            fprintf(stderr, "ps-trainer: %s\n", err);
+        }
         return 1;
     }
     if (o->ready_path != NULL) {
