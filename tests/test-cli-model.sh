@@ -110,6 +110,26 @@ expect_nolog "sim without --model" "--model is required"
 expect_nolog "sim unknown model" "unknown model 'bmx'" --model bmx
 expect_nolog "sim unknown option" "unknown option '--fast'" --model track --fast
 expect_nolog "sim option without value" "option --dt needs a value" --model track --dt
+expect_nolog "sim option whose value is an option" "--config: missing value (the next argument '--duration' is an option" --model track --config --duration 0.01
+# an option where a value belongs: no file named after the option, for every command
+psabs=$(readlink -f "$PS")
+for cmdline in "sim --model track --duration 0.01 --log --every 2" \
+               "optimize --model track --out --quiet" \
+               "plot --table builtin --out --model track" \
+               "table2c --out --force x.csv" \
+               "params --config --model track" \
+               "run --fast --duration 0.01 --can log:k.log --csv --quiet"; do
+    # shellcheck disable=SC2086
+    (cd "$tmp" && "$psabs" $cmdline >"$tmp/v.out" 2>"$tmp/v.err")
+    rc=$?
+    made=$(cd "$tmp" && ls -d -- --* 2>/dev/null)
+    if [ $rc -eq 2 ] && grep -q "missing value (the next argument '--" "$tmp/v.err" && [ -z "$made" ]; then
+        ok "pedalsim $cmdline -> the value is missing, exit 2, nothing named after an option"
+    else
+        bad "pedalsim $cmdline: exit $rc, made '$made', stderr: $(head -2 "$tmp/v.err")"
+    fi
+    (cd "$tmp" && rm -rf -- --* k.log)
+done
 expect_nolog "sim --dt 0" "--dt: 0 out of range" --model track --dt 0
 expect_nolog "sim --dt nan" "--dt: not a finite number: 'nan'" --model track --dt nan
 expect_nolog "sim --duration -1" "--duration: -1 out of range" --model track --duration -1

@@ -25,6 +25,14 @@ typedef int (*ps_cmd_fn)(int argc, char **argv);
 int ps_cli_number(const char *cmd, const char *opt, const char *s, double lo, double hi,
                   double *v);
 
+/* The value of option `opt`: val, the next argument, or NULL when opt is
+ * the last one. Refuses a missing value ("<cmd>: option <opt> needs a
+ * value") and a value that is an option ("--log --quiet" would otherwise
+ * name a file --quiet: "<cmd>: <opt>: missing value (the next argument
+ * '<val>' is an option; ...)"; a file name starting with -- can be written
+ * ./--NAME) on stderr with -1; 0 when val is a value (cli_value.c). */
+int ps_cli_value(const char *cmd, const char *opt, const char *val);
+
 typedef struct {
     const char *name;
     ps_cmd_fn fn;

@@ -66,13 +66,15 @@ int ps_cmd_params(int argc, char **argv)
         if (strcmp(argv[a], "--help") == 0 || strcmp(argv[a], "-h") == 0) {
             usage(stdout);
             return PS_EXIT_OK;
-        } else if (strcmp(argv[a], "--config") == 0 && a + 1 < argc) {
-            config = argv[++a];
-        } else if (strcmp(argv[a], "--model") == 0 && a + 1 < argc) {
-            model = argv[++a];
         } else if (strcmp(argv[a], "--config") == 0 || strcmp(argv[a], "--model") == 0) {
-            fprintf(stderr, "pedalsim params: option %s needs a value\n", argv[a]);
-            return PS_EXIT_USAGE;
+            if (ps_cli_value("pedalsim params", argv[a], a + 1 < argc ? argv[a + 1] : NULL) != 0) {
+                return PS_EXIT_USAGE;
+            }
+            if (strcmp(argv[a], "--config") == 0) {
+                config = argv[++a];
+            } else {
+                model = argv[++a];
+            }
         } else {
             fprintf(stderr, "pedalsim params: unknown option '%s'\n", argv[a]);
             usage(stderr);

@@ -322,8 +322,7 @@ static int parse_args(int argc, char **argv, plot_opts *o)
             usage(stderr);
             return -1;
         }
-        if (a + 1 >= argc) {
-            fprintf(stderr, "pedalsim plot: option %s needs a value\n", opt);
+        if (ps_cli_value("pedalsim plot", opt, a + 1 < argc ? argv[a + 1] : NULL) != 0) {
             return -1;
         }
         a++;

@@ -145,8 +145,7 @@ static int parse_opts(int argc, char **argv, sim_opts *o)
             fprintf(stderr, "pedalsim sim: unknown option '%s'\n", opt);
             return -1;
         }
-        if (val == NULL) {
-            fprintf(stderr, "pedalsim sim: option %s needs a value\n", opt);
+        if (ps_cli_value("pedalsim sim", opt, val) != 0 || val == NULL) {
             return -1;
         }
         a++;

@@ -292,8 +292,7 @@ int ps_cmd_table2c(int argc, char **argv)
         }
         if (strcmp(opt, "--out") == 0 || strcmp(opt, "--angle-step") == 0 ||
             strcmp(opt, "--cadence-step") == 0) {
-            if (a + 1 >= argc) {
-                fprintf(stderr, "pedalsim table2c: option %s needs a value\n", opt);
+            if (ps_cli_value("pedalsim table2c", opt, a + 1 < argc ? argv[a + 1] : NULL) != 0) {
                 return PS_EXIT_USAGE;
             }
             a++;

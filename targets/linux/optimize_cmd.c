@@ -122,8 +122,7 @@ static int parse_opts(int argc, char **argv, opt_opts *o)
             fprintf(stderr, "pedalsim optimize: unknown option '%s'\n", opt);
             return -1;
         }
-        if (val == NULL) {
-            fprintf(stderr, "pedalsim optimize: option %s needs a value\n", opt);
+        if (ps_cli_value("pedalsim optimize", opt, val) != 0 || val == NULL) {
             return -1;
         }
         a++;

@@ -194,6 +194,9 @@ int ps_run_opts_parse(ps_run_opts *o, int argc, char **argv)
         if (!takes) {
             continue;
         }
+        if (ps_cli_value("pedalsim run", a, v) != 0 || v == NULL) {
+            return PS_EXIT_USAGE;
+        }
         if (strcmp(a, "--can") == 0) {
             o->can_spec = v;
         } else if (strcmp(a, "--log-iface") == 0) {
