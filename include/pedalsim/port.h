@@ -1,51 +1,56 @@
 /*
- * pedalsim/port.h - the port contract: what a platform provides so the
- * portable firmware application runs on it. Only this header crosses from
- * the application to a platform (style habit 6: it fits on a page).
+ * pedalsim/port.h - the port contract: what a platform provides so the core
+ * and the portable application run on it (style habit 6: one page).
  *
  * Who is who
- *   core (src/)          the simulator, math, CAN codec, ring, formatter;
- *                        needs nothing from a port but ps_assert_failed().
- *   application          targets/replay/: initialises the core, runs the
- *                        step loop, queues CAN frames, prints reports.
- *   port                 one per platform, implements everything below:
- *                        targets/cortex-m7/port_cm7.c (bare metal; QEMU
- *                        mps2-an500 or a real board), targets/host-ref/
- *                        port_host.c (hosted twin, for bit-identity checks).
+ *   core (src/, libpedalsim.a)  the simulator, math, CAN codec, ring,
+ *     formatter. Calls no function below; links against exactly
+ *       core imports: ps_assert_failed memcpy memset memmove memcmp
+ *     (tests/test-freestanding.sh reads that line and fails on any other
+ *     external symbol, libgcc helpers and ps_port_* included). mem*: ISO C
+ *     semantics; GCC emits them for struct copies even with -ffreestanding;
+ *     hosted ports take libc's, bare metal its own (cortex-m7/mem.c).
+ *   application  targets/replay/: runs the step loop, queues CAN frames.
+ *   port         implements everything below: targets/cortex-m7/port_cm7.c
+ *                (bare metal), targets/host-ref/port_host.c (hosted twin).
  *
- * Threading and interrupts
- *   The application calls every function here from one context (the main
- *   loop), never from an interrupt. A port's interrupt handlers may only
- *   touch the CAN rings (through their producer/consumer side, see
- *   pedalsim/ring.h) and its own tick counter.
+ * Memory and reentrancy
+ *   The core has no static or global mutable state (checked on both
+ *   builds' objects): every object (ps_sim, ps_scenario...) is the
+ *   caller's, in any storage, and a step is a function of its arguments.
+ *   Core calls on different objects may run in different contexts; one
+ *   object is never used by two at once. Stack: the deepest core call,
+ *   ps_sim_step, needs 4,556 B on the Cortex-M7 (GCC 12 -O2, static call
+ *   graph, tests/test-cortex-m7.sh); size the stack for that plus the
+ *   application's frames plus the interrupt frames.
+ * Floating point
+ *   IEEE binary64, round to nearest, subnormals kept (no flush-to-zero),
+ *   FP exceptions not trapped: the reset state the port must set up
+ *   (cortex-m7/startup.c: FPSCR = 0), or results differ from the host's.
  *
- * Time
- *   Two clocks, both in microseconds: the *step tick* paces the loop (a
- *   periodic interrupt; SysTick on Cortex-M), the *time base* timestamps
- *   events. Neither enters the simulation: the core's time is its step
- *   count times dt, so a run's numbers never depend on the port's clocks.
+ * Contexts and time
+ *   The application calls everything here from one context (the main
+ *   loop). Interrupt handlers may use only the rings' driver side
+ *   (pedalsim/ring.h), ps_port_time_us() (interrupt-safe) and the driver
+ *   counters they own. The *step tick* paces the loop, the *time base*
+ *   stamps events, both in us; neither enters the simulation (its time
+ *   is step count x dt), so no number of a run depends on a port's clock.
  *
  * CAN: the driver model
- *   Frames go through two single-producer/single-consumer rings of
- *   ps_port_can_msg (pedalsim/ring.h), one per direction, owned by the port:
- *     TX  application --ps_port_can_send()--> ring --driver--> controller
- *     RX  controller --driver--> ring --ps_port_can_recv()--> application
- *   A real driver (STM32 FDCAN, bxCAN, NXP FlexCAN...) drains the TX ring
- *   from its "TX FIFO/mailbox free" interrupt into the controller and fills
- *   the RX ring from its "RX FIFO new message" interrupt, stamping t_us with
- *   ps_port_time_us(); it implements ps_port_can_poll() as "kick the TX
- *   interrupt if the controller is idle". A port without a controller (QEMU)
- *   services both rings in ps_port_can_poll() instead: its "bus" is a
- *   monitor that prints every transmitted frame as a candump line. Send never
- *   blocks: a full TX ring drops the frame and counts it (frames are
- *   self-contained, see can-and-trainers.md, so a drop loses no state).
+ *   Two single-producer/single-consumer rings of ps_port_can_msg, owned
+ *   by the port: TX (ps_port_can_send -> ring -> driver -> controller) and
+ *   RX (controller -> driver -> ring -> ps_port_can_recv). A driver drains
+ *   TX from its "TX FIFO free" interrupt, fills RX from "RX FIFO new
+ *   message" stamping t_us with ps_port_time_us(), and makes
+ *   ps_port_can_poll() "kick TX if the controller is idle". A port without
+ *   a controller (QEMU) services both rings in ps_port_can_poll(); its bus
+ *   prints each frame as a candump line. Send never blocks: a full TX ring
+ *   drops the frame and counts it (frames are self-contained).
  *
  * Faults
- *   The core's PS_ASSERT calls ps_assert_failed(file, line)
- *   (pedalsim/assert.h), which every port implements as its fault hook:
- *   report the location on the console if it can, then stop for good
- *   (bare metal: exit under a debugger, else halt for the watchdog).
- *   CPU faults (HardFault, BusFault...) end the same way.
+ *   ps_assert_failed(file, line) (pedalsim/assert.h) is the fault hook:
+ *   report the location if possible, then stop for good; it must not
+ *   return. CPU faults end the same way.
  */
 #ifndef PEDALSIM_PORT_H
 #define PEDALSIM_PORT_H
@@ -69,6 +74,9 @@ typedef struct {
     ps_can_frame frame;
 } ps_port_can_msg;
 
+/* Counts since ps_port_init(), each modulo 2^32 (at 1,000 frames/s: 49.7
+ * days); tx_sent, rx_received and rx_overrun are written by the driver's
+ * interrupts, so a read is per field, not a snapshot of all five. */
 typedef struct {
     uint32_t tx_queued;   /* frames accepted by ps_port_can_send()       */
     uint32_t tx_dropped;  /* frames refused because the TX ring was full */
@@ -82,7 +90,7 @@ typedef struct {
 int ps_port_init(void);
 
 /* Time base: microseconds since ps_port_init(), monotonic, never wraps
- * (64 bits). Resolution: the port's (cm7: 1 us at >= 1 MHz core clock). */
+ * (64 bits); callable from interrupts. Resolution: the port's (cm7: 1 us). */
 uint64_t ps_port_time_us(void);
 
 /* Step tick: start a periodic tick of period_us (PS_ERR_RANGE when the
@@ -108,7 +116,7 @@ int ps_port_can_recv(ps_port_can_msg *m);
 /* Service the controller from the main loop; call once per step. */
 void ps_port_can_poll(void);
 
-/* Counters since ps_port_init(). */
+/* The counters above. */
 void ps_port_can_get_counters(ps_port_can_counters *c);
 
 /* Route transmitted frames back into the RX ring as well (the controller's
