@@ -4,6 +4,10 @@
  * port_host.c, printing the same lines as the image under QEMU.
  *
  * Usage: pedalsim-host-ref [COMMAND [ARGS]]   (commands: targets/replay/app.h)
+ * Exit status: the application's (0 ok, 1 a check failed, 2 bad command
+ * line, hello's STATUS), 70 a core assertion; 1 also when standard output
+ * could not be written (the error is named on stderr), 2 for a command
+ * line over 1 KiB.
  */
 #ifndef PS_HOST_REF_H
 #define PS_HOST_REF_H

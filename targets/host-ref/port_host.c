@@ -12,6 +12,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "app.h"
 #include "can_console.h"
 #include "host_ref.h"
 #include "pedalsim/assert.h"
@@ -23,6 +24,7 @@ static struct timespec next_tick;
 static long tick_period_ns;
 static int tick_running;
 static char cmdline[1024];
+static int out_errno; /* errno of the first failed console write, 0 = none */
 
 static uint64_t ns_since(const struct timespec *a, const struct timespec *b)
 {
@@ -112,7 +114,9 @@ void ps_port_tick_stop(void)
 
 void ps_port_console_write(const char *s, size_t n)
 {
-    (void)fwrite(s, 1u, n, stdout);
+    if (n != 0u && fwrite(s, 1u, n, stdout) != n && out_errno == 0) {
+        out_errno = errno != 0 ? errno : EIO;
+    }
 }
 
 const char *ps_port_cmdline(void)
@@ -120,9 +124,20 @@ const char *ps_port_cmdline(void)
     return cmdline;
 }
 
+/* A console that could not be written (disk full, file size limit) is a
+ * runtime failure: the output is incomplete, so status 0 becomes 1. */
 void ps_port_exit(int status)
 {
-    (void)fflush(stdout);
+    if (fflush(stdout) != 0 && out_errno == 0) {
+        out_errno = errno != 0 ? errno : EIO;
+    }
+    if (out_errno != 0) {
+        fprintf(stderr, "pedalsim-host-ref: write error on standard output: %s\n",
+                strerror(out_errno));
+        if (status == 0) {
+            status = PS_APP_EXIT_FAIL;
+        }
+    }
     exit(status);
 }
 
