@@ -222,6 +222,9 @@ int ps_table_map_build(const ps_table_map *m, const double *crank_rad, const dou
         n_steps < 1u) {
         return PS_ERR_ARG;
     }
+    if (n_steps > PS_TABLE_MAX_STEPS) {
+        return PS_ERR_RANGE; /* also keeps k <= n_steps below from never ending */
+    }
     if (m->n_angle < 2u || m->n_angle > PS_TABLE_MAX_ANGLE || m->n_cadence < 1u ||
         m->n_cadence > PS_TABLE_MAX_CADENCE || !(m->cadence_step_rpm > 0.0) ||
         !(m->cadence_step_rpm <= 1000.0)) {

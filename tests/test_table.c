@@ -393,6 +393,29 @@ static void builtin_tables(void)
     PS_CHECK(ps_table_builtin((ps_model_kind)7) == NULL);
 }
 
+/* n_steps beyond PS_TABLE_MAX_STEPS is refused before the trajectory is
+ * read: with UINT32_MAX the loops over k = 0 .. n_steps would never end
+ * (k <= UINT32_MAX always holds) and read past any array. The arrays here
+ * hold 4 valid entries followed by a NaN, so a build that reads on returns
+ * PS_ERR_NONFINITE instead. */
+static void map_refuses_too_many_steps(void)
+{
+    static uint16_t out[2 * 4 * PS_N_GEN];
+    static uint16_t u[4 * PS_N_GEN];
+    struct {
+        double v[4];
+        double poison;
+    } cr = {{0.0, 0.1, 0.2, 0.3}, NAN}, ca = {{1.0, 1.0, 1.0, 1.0}, NAN};
+    ps_table_map m;
+    m.n_angle = 4;
+    m.n_cadence = 2;
+    m.cadence_step_rpm = 5.0;
+    m.u_q = out;
+    PS_CHECK_EQ_INT(ps_table_map_build(&m, cr.v, ca.v, u, 0xFFFFFFFFu, out), PS_ERR_RANGE);
+    PS_CHECK_EQ_INT(ps_table_map_build(&m, cr.v, ca.v, u, PS_TABLE_MAX_STEPS + 1u, out),
+                    PS_ERR_RANGE);
+}
+
 int main(void)
 {
     PS_RUN(time_table);
@@ -400,6 +423,7 @@ int main(void)
     PS_RUN(map_fill_outside_trajectory);
     PS_RUN(map_errors);
     PS_RUN(map_refuses_huge_cadences);
+    PS_RUN(map_refuses_too_many_steps);
     PS_RUN(map_lookup_any_angle);
     PS_RUN(player);
     PS_RUN(params_hash);

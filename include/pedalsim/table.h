@@ -153,10 +153,11 @@ void ps_table_map_u(const ps_table_map *m, double crank_rad, double cadence_rpm,
  * n_steps are the state at the start of step k (index n_steps: the end),
  * u_q[k * PS_N_GEN + g] the step's excitations. The map's n_angle,
  * n_cadence and cadence_step_rpm are taken from *m (its u_q is ignored).
- * PS_OK; PS_ERR_ARG; PS_ERR_RANGE (bad grid, a column never crossed, a
- * crank angle beyond +-PS_TABLE_MAX_CRANK_RAD, a cadence beyond
- * +-PS_TABLE_MAX_TRAJ_RPM, or a step that turns the crank by more than one
- * revolution: refused before out_q is written; a column never crossed
+ * PS_OK; PS_ERR_ARG; PS_ERR_RANGE (n_steps beyond PS_TABLE_MAX_STEPS,
+ * bad grid, a column never crossed, a crank angle beyond
+ * +-PS_TABLE_MAX_CRANK_RAD, a cadence beyond +-PS_TABLE_MAX_TRAJ_RPM, or a
+ * step that turns the crank by more than one revolution: refused before
+ * out_q is written; a column never crossed
  * leaves out_q partly written); PS_ERR_NONFINITE (a non-finite crank
  * angle or cadence). Its time is bounded by the data whatever the values
  * (at most 2 crossings per step and column). */
