@@ -86,8 +86,9 @@ double ps_app_rng_uniform(ps_app_rng *r, double lo, double hi);
 void ps_app_bench_begin(void);
 void ps_app_bench_end(void);
 
-/* The application's one scenario instance (the largest object: about
- * 7.4 KiB), shared by replay, bench and tick, which never run together. */
+/* The application's one scenario instance (the largest object:
+ * 7,488 B on the Cortex-M7, `replay`'s "# sizes" line), shared by replay,
+ * bench and tick, which never run together. */
 extern ps_scenario ps_app_scenario;
 
 /* Commands (one file each). */
