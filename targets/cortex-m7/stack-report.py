@@ -15,6 +15,8 @@ For each ROOT (a function name; static functions may be written
       ...
 
 The total is exact for what GCC knows: every frame is "static" (fixed size)
+or "dynamic,bounded" (GCC's figure is then a reliable maximum, e.g. an
+x86-64 call whose arguments are pushed; marked "(bounded)" in the chain),
 and every callee is defined in the given objects. Anything else makes the
 figure a lower bound and is listed under "unknown" (and the exit status is
 1): a dynamic frame (alloca/VLA), an indirect call (function pointer),
@@ -119,7 +121,9 @@ def worst(root, frames, edges):
             unknown.add("no frame information: " + fn)
             return 0, [(fn, 0, "?")]
         size, kind, where = frames[fn]
-        if kind != "static":
+        if kind == "dynamic,bounded":
+            where += " (bounded)"
+        elif kind != "static":
             unknown.add("%s frame (%s): %s" % (kind, where, fn))
         best = (0, [])
         for callee in sorted(edges.get(fn, ())):
