@@ -111,7 +111,7 @@ usage_case "--rate '40': expected a number in 500..10000" --rate 40
 usage_case "--rate '400': expected a number in 500..10000" --rate 400
 usage_case "valid rates: 500, 1000, 2000, 2500, 4000, 5000, 8000, 10000 Hz" --rate 625 --duration 0.01
 usage_case "--log-iface" --log-iface ''
-usage_case "--table file: this rider source is not available" --table file --duration 0.01
+usage_case "--table 'file': the table replay is file:PATH or file:builtin" --table file --duration 0.01
 usage_case "--param: thigh_mass_frac = 0.3" --duration 0.01 --param thigh_mass_frac=0.3 \
     --param shank_mass_frac=0.15 --param foot_mass_frac=0.1
 help=$(timeout 10 "$PS" run --help 2>&1 | tr -s ' \n' ' ')
@@ -345,6 +345,67 @@ check '[ $rc -eq 1 ] && echo "$out" | grep -q "CSV log .$tmp/lk.csv. is being wr
 check '[ $rc1 -eq 0 ] && [ "$periods" = 3000 ] && [ "$(($(wc -l <"$tmp/lk.csv") - 1))" -eq 3000 ] && awk -F, "NR == 1 {n = NF} NF != n {bad = 1} END {exit bad}" "$tmp/lk.csv"' \
     "the first run's CSV is untouched by the refused one (3000 whole rows)" \
     "exit $rc1, periods $periods, $(wc -l <"$tmp/lk.csv") lines"
+
+# --- --table file:T: an optimal table replayed by the runner ----------------------------------
+# column of the CSV log by name, last row
+col() { awk -F, -v c="$2" 'NR == 1 {for (i = 1; i <= NF; i++) if ($i == c) k = i} END {print $k}' "$1"; }
+T=results/track.csv
+want=$(sed -n 's/^# distance_m: //p' "$T")
+for spec in "$T" builtin; do
+    rm -f "$tmp/tf.csv"
+    timeout 60 "$PS" run --fast --model track --duration 6 --table "file:$spec" \
+        --can "log:$tmp/tf.log" --csv "$tmp/tf.csv" --quiet
+    rc=$?
+    got=$(col "$tmp/tf.csv" distance_m)
+    check '[ $rc -eq 0 ] && [ "$got" = "$want" ] && [ "$(col "$tmp/tf.csv" table)" = 1 ]' \
+        "run --table file:$spec (track, 1 kHz): 6 s reach the table's distance $want m exactly" \
+        "exit $rc, distance $got"
+done
+# past the table's end its map drives: the rider goes on pedalling
+timeout 60 "$PS" run --fast --model track --duration 8 --table "file:$T" \
+    --can "log:$tmp/tf.log" --csv "$tmp/tf8.csv" --quiet
+rc=$?
+cad=$(col "$tmp/tf8.csv" cadence_rpm)
+check '[ $rc -eq 0 ] && awk -v c="$cad" "BEGIN {exit !(c > 60)}"' \
+    "run --table file: 8 s, 2 s on the map after the table: still pedalling (cadence $cad rpm)" "exit $rc"
+# the trainer takes the ergometer's map from the start; --effort scales it
+for eff in 100 50; do
+    timeout 60 "$PS" run --fast --model trainer --duration 5 --effort $eff \
+        --table "file:results/ergometer.csv" --can "log:$tmp/tt.log" --csv "$tmp/tt$eff.csv" --quiet
+    echo "$?" >"$tmp/tt$eff.rc"
+done
+c100=$(col "$tmp/tt100.csv" cadence_rpm)
+c50=$(col "$tmp/tt50.csv" cadence_rpm)
+check '[ "$(cat "$tmp/tt100.rc")" = 0 ] && [ "$(cat "$tmp/tt50.rc")" = 0 ] && awk -v a="$c100" -v b="$c50" "BEGIN {exit !(a > 30 && b > 0 && b < a)}"' \
+    "run --model trainer --table file:ergometer.csv: the map drives the trainer (5 s: $c100 rpm; --effort 50: $c50 rpm)"
+# refused before anything is written, naming what to change
+refuse() { # label, fragment, args...
+    local label=$1 frag=$2
+    shift 2
+    echo GOOD >"$tmp/rf.csv"
+    timeout 20 "$PS" run --fast --duration 1 --can "log:$tmp/rf.log" --csv "$tmp/rf.csv" "$@" \
+        >"$tmp/rf.out" 2>"$tmp/rf.err"
+    local rc=$?
+    if [ $rc -eq 2 ] && grep -qF -- "$frag" "$tmp/rf.err" && [ "$(cat "$tmp/rf.csv")" = GOOD ]; then
+        ok "$label"
+    else
+        bad "$label: exit $rc, $(head -c 300 "$tmp/rf.err")"
+    fi
+}
+refuse "--table file (no table) -> exit 2" "file:PATH or file:builtin" --table file
+refuse "--table file: (empty) -> exit 2" "file: needs a table" --table file:
+refuse "--table file:missing -> exit 2 naming it" "$tmp/none.csv" --model track --table "file:$tmp/none.csv"
+refuse "--table file: an ergometer table on the track -> exit 2" "model" --model track \
+    --table file:results/ergometer.csv
+refuse "--table file: at 500 Hz, a 1-ms table -> exit 2 naming the rate" "give --rate 1000 --rk rk4" \
+    --model track --rate 500 --table "file:$T"
+refuse "--table file: with --rk rk3, an rk4 table -> exit 2" "give --rate 1000 --rk rk4" \
+    --model track --rk rk3 --table "file:$T"
+ec=$(sed -n 115p "$T" | cut -d, -f32)
+ed=$(sed -n 115p "$T" | cut -d, -f33)
+head -n 114 "$T" | sed "s/^# steps: 6000/# steps: 100/; s/^# end_crank_angle_rad: .*/# end_crank_angle_rad: $ec/; s/^# end_cadence_rpm: .*/# end_cadence_rpm: $ed/" >"$tmp/short.csv"
+refuse "--table file: a table of less than one revolution (no map) -> exit 2" "no crank-angle x cadence map" \
+    --model track --table "file:$tmp/short.csv"
 
 echo "test-run-cli: $pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -53,7 +53,7 @@ static void sources_available(void)
     PS_CHECK(ps_rider_builtin_ctx_size() <= sizeof bctx_store);
     ps_rider_sources(src, avail, (ps_rider_builtin_ctx *)(void *)bctx_store);
     PS_CHECK(avail[PS_RIDER_BUILTIN] && avail[PS_RIDER_PASSIVE] && avail[PS_RIDER_CRUISE]);
-    PS_CHECK(!avail[PS_RIDER_FILE]); /* still to come */
+    PS_CHECK(!avail[PS_RIDER_FILE]); /* only with a table: rider_file.h */
     ps_rider_sources(src, avail, NULL);
     PS_CHECK(!avail[PS_RIDER_BUILTIN] && !avail[PS_RIDER_CRUISE] && avail[PS_RIDER_PASSIVE]);
     PS_CHECK_EQ_INT(setup(1, PS_RIDER_FILE), PS_ERR_UNKNOWN);

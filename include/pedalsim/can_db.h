@@ -181,9 +181,12 @@ typedef struct {
     /* Model to run after the next RESET (pedalsim/sim.h ps_model_kind). */
     double model; /* no unit, [0|2] */
     /*
-     * Excitation source: the built-in seated start-up optimal table, a table
-     * file given on the runner's command line, the crank-angle x cadence
-     * table scaled by EffortLevel for long sessions, or none (passive rider).
+     * Excitation source: BUILTIN the built-in crank-angle excitation pattern
+     * scaled by EffortLevel; FILE an optimal table given on the runner's
+     * command line (--table file:PATH or file:builtin; refused when none was
+     * given): its rows, then its crank-angle x cadence map, scaled by
+     * EffortLevel; CRUISE the crank-angle x cadence optimal-table map under
+     * an effort controller for long sessions; PASSIVE none (passive rider).
      */
     double table; /* no unit, [0|3] */
     /* Rider effort: scale of the excitations, 0..100 %. */

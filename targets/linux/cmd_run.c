@@ -355,6 +355,15 @@ static int open_sim(ps_run *r, ps_rider_builtin_ctx *bctx, char *err, size_t err
         return PS_EXIT_USAGE;
     }
     ps_rider_sources(src, avail, bctx);
+    if (r->opt.table_file != NULL) {
+        /* before the simulator: the table's foot angles are the session's */
+        e = ps_rider_file_open(&r->file, r->opt.table_file, r->opt.model, &p,
+                               (double)r->period_ns * 1e-9, r->opt.rk_method, err, errlen);
+        if (e != PS_OK) {
+            return PS_EXIT_USAGE;
+        }
+    }
+    ps_rider_file_source(&r->file, src, avail);
     table = r->opt.table >= 0 ? r->opt.table
             : avail[PS_RIDER_BUILTIN] ? PS_RIDER_BUILTIN
                                       : PS_RIDER_PASSIVE;
@@ -522,6 +531,7 @@ int ps_cmd_run(int argc, char **argv)
     }
     ps_sim_terminate(&r->rs.sim);
     ps_run_hil_close(r);
+    ps_rider_file_close(&r->file);
     free(r);
     free(bctx);
     return status;

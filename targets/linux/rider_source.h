@@ -22,10 +22,10 @@
  *              ergometer's if it has none - when the build has one
  *              (pedalsim/table.h ps_table_builtin_map), else the built-in
  *              pattern.)
- *   Sources still to come plug in here without touching the loop: the
- *   optimal-table replay (FILE). An unavailable source is NULL in the
- *   runner's table; selecting it is refused and counted (the current one
- *   stays).
+ *     FILE     an optimal table (rider_file.h; available when the command
+ *              line gave one: ps_rider_file_source).
+ *   An unavailable source is NULL in the runner's table; selecting it is
+ *   refused and counted (the current one stays).
  *
  * Contract for implementations
  *   reset() is called at every simulator (re)initialisation, before the

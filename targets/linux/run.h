@@ -48,6 +48,7 @@
 #include "can_backend.h"
 #include "logwriter.h"
 #include "pedalsim/can_stream.h"
+#include "rider_file.h"
 #include "rider_source.h"
 #include "rt_loop.h"
 #include "run_hil.h"
@@ -90,6 +91,7 @@ typedef struct {
     uint64_t log_rows_dropped_seen;
     double csv[PS_RUN_CSV_COLS];
     ps_run_hil hil;             /* trainer plant, scenario, lock-step (run_hil.h) */
+    ps_rider_file file;         /* --table file:T (rider_file.h)                   */
     int64_t realtime_offset_ns; /* CLOCK_REALTIME - CLOCK_MONOTONIC at start    */
     int pmqos_fd;               /* --rt: /dev/cpu_dma_latency held at 0, or
                                    -errno (not available), -1 without --rt   */

@@ -7,6 +7,7 @@
 #include "cli.h"
 #include "num_parse.h"
 #include "pedalsim/rk.h"
+#include "rider_source.h"
 
 static const char *const model_names[3] = {"ergometer", "track", "trainer"};
 static const char *const table_names[4] = {"builtin", "file", "cruise", "passive"};
@@ -66,10 +67,15 @@ void ps_run_opts_usage(FILE *f)
             "\n"
             "Simulation:\n"
             "  --model NAME       ergometer, track or trainer (default ergometer)\n"
-            "  --table NAME       rider source: builtin, cruise (long sessions: effort\n"
-            "                     controller on --cadence), passive (default builtin);\n"
-            "                     file (the optimal-table replay) is refused: not in this\n"
-            "                     build yet\n"
+            "  --table NAME       rider source: builtin (the crank-angle excitation\n"
+            "                     pattern), file:PATH or file:builtin (an optimal table\n"
+            "                     replayed: its rows, then its crank-angle x cadence map;\n"
+            "                     its foot angles; needs the table's step and method,\n"
+            "                     e.g. --rate 1000 --rk rk4; the trainer takes the\n"
+            "                     ergometer's map), cruise (long sessions: effort\n"
+            "                     controller on --cadence, --effort its ceiling),\n"
+            "                     passive (default builtin); builtin and file scaled by\n"
+            "                     --effort\n"
             "  --scenario FILE    timed session events (hil/scenarios: rider,\n"
             "                     run control, training-app targets, brake commands)\n"
             "  --idle             start idle, waiting for a Control START frame\n"
@@ -270,11 +276,22 @@ int ps_run_opts_parse(ps_run_opts *o, int argc, char **argv)
             }
             o->params[o->n_params++] = v;
         } else if (strcmp(a, "--table") == 0) {
-            int t;
-            for (t = 0; t < 4 && strcmp(v, table_names[t]) != 0; t++) {
+            int t = PS_RIDER_FILE;
+            o->table_file = NULL;
+            if (strncmp(v, "file:", 5) == 0) {
+                if (v[5] == '\0') {
+                    return bad(a, v, "file: needs a table: file:PATH or file:builtin");
+                }
+                o->table_file = v + 5;
+            } else {
+                for (t = 0; t < 4 && strcmp(v, table_names[t]) != 0; t++) {
+                }
+            }
+            if (t == PS_RIDER_FILE && o->table_file == NULL) {
+                return bad(a, v, "the table replay is file:PATH or file:builtin");
             }
             if (t == 4) {
-                return bad(a, v, "expected builtin, file, cruise or passive");
+                return bad(a, v, "expected builtin, file:PATH, file:builtin, cruise or passive");
             }
             o->table = t;
         } else if (strcmp(a, "--scenario") == 0) {

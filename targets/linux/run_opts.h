@@ -51,7 +51,8 @@ typedef struct {
     int rk_method;            /* its ps_rk_method                              */
     const char *params[PS_RUN_MAX_PARAMS]; /* --param NAME=VALUE, as given   */
     int n_params;
-    int table;                /* --table builtin|file|cruise|passive (-1 = default) */
+    int table;                /* --table builtin|file:T|cruise|passive (-1 = default) */
+    const char *table_file;   /* T of --table file:T: a table file or builtin  */
     const char *scenario_path;/* --scenario FILE (scenario_file.h)            */
     int lockstep_ms;          /* --lockstep MS, 1..60000 (0 = off; run_hil.h) */
 } ps_run_opts;
