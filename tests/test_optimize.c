@@ -135,9 +135,9 @@ static void evaluate_deterministic(void)
     /* a foot angle out of reach: an unusable start, scored as a failure */
     pol.foot_r_rad = 1.5;
     pol.foot_l_rad = 1.5;
-    if (ps_opt_evaluate(&pb, &pol, &a, NULL) != PS_OK) {
-        PS_CHECK(a.score <= -pb.fail_penalty_m);
-    }
+    PS_CHECK(ps_opt_evaluate(&pb, &pol, &a, NULL) != PS_OK);
+    PS_CHECK(a.fail_code != PS_OK);
+    PS_CHECK(a.score <= -pb.fail_penalty_m);
 }
 
 /* A run resumed from a saved state is the rest of the full run, bit for
