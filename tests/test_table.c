@@ -374,12 +374,17 @@ static void params_hash(void)
     PS_INFO("hash of the default parameters: 0x%016llx", (unsigned long long)h0);
 }
 
+/* The build embeds tables (and their maps) for the track and the ergometer
+ * (results/track.csv, results/ergometer.csv); the trainer has none. */
 static void builtin_tables(void)
 {
     int m;
     for (m = 0; m < 3; m++) {
         const ps_table *t = ps_table_builtin((ps_model_kind)m);
         const ps_table_map *mp = ps_table_builtin_map((ps_model_kind)m);
+        const int embedded = m == PS_MODEL_TRACK || m == PS_MODEL_ERGOMETER;
+        PS_CHECK_EQ_INT(t != NULL, embedded);
+        PS_CHECK_EQ_INT(mp != NULL, embedded);
         if (t != NULL) {
             PS_CHECK_EQ_INT(ps_table_check(t), PS_OK);
             PS_CHECK(t->model == (ps_model_kind)m);
