@@ -7,6 +7,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <sys/prctl.h>
+#include <time.h>
 
 #include "../targets/linux/rt_loop.h"
 #include "../targets/linux/rt_stats.h"
@@ -96,10 +97,13 @@ static void percentile_matches_sorted_data(void)
     PS_CHECK(m.p99_ns == ps_rt_stats_percentile(&s, 0.99));
 }
 
-/* 200 paced periods of 1 ms: the deadline grid is absolute (next +=
- * period), so after N periods the deadline is exactly start + N * period
- * whatever the sleeps' errors; the latency statistics saw every period.
- * No timing bound is asserted (a shared machine): only the figures printed. */
+/* 200 paced periods of 1 ms, one of them stalled for 150 ms: the deadline
+ * grid is absolute (next += period), so after N periods the deadline is
+ * exactly start + N * period whatever the sleeps' errors; the deadlines the
+ * stall drops (skipped, more than PS_RT_MAX_BEHIND) are whole periods of the
+ * same grid, so the end is start + (N + skipped) * period, checked on every
+ * run; the latency statistics saw every period. No timing bound is asserted
+ * (a shared machine): only the figures printed. */
 static void loop_keeps_absolute_grid(void)
 {
     static ps_rt_loop l;
@@ -111,22 +115,28 @@ static void loop_keeps_absolute_grid(void)
     for (i = 0; i < 200 && rc == PS_OK; i++) {
         while ((rc = ps_rt_loop_wait(&l)) == PS_ERR_STATE) {
         }
+        if (i == 100) {
+            /* a 150-ms stall in one step: more than PS_RT_MAX_BEHIND periods */
+            const struct timespec stall = {0, 150000000L};
+            while (nanosleep(&stall, NULL) != 0) {
+            }
+        }
         ps_rt_loop_step_done(&l);
     }
     PS_CHECK_EQ_INT(rc, PS_OK);
     PS_CHECK_EQ_INT((long long)l.periods, 200);
-    if (l.skipped == 0) {
-        PS_CHECK_EQ_INT((long long)(l.next_ns - l.start_ns), 200LL * 1000000LL);
-    }
+    PS_CHECK(l.skipped >= 50);
+    PS_CHECK_EQ_INT((long long)(l.next_ns - l.start_ns),
+                    (200LL + (long long)l.skipped) * 1000000LL);
     PS_CHECK_EQ_INT((long long)l.latency.n, 200);
     PS_CHECK_EQ_INT((long long)l.compute.n, 200);
     lat = ps_rt_stats_summary(&l.latency);
     PS_CHECK(lat.min_ns >= 0.0);
     PS_CHECK(ps_rt_now_ns() - t0 >= 199LL * 1000000LL); /* it did wait */
     PS_INFO("200 periods of 1 ms: wake-up latency min %.1f mean %.1f p99 %.1f max %.1f us, "
-            "overruns %llu",
+            "overruns %llu, deadlines skipped %llu",
             lat.min_ns / 1e3, lat.mean_ns / 1e3, lat.p99_ns / 1e3, lat.max_ns / 1e3,
-            (unsigned long long)l.overruns);
+            (unsigned long long)l.overruns, (unsigned long long)l.skipped);
     PS_CHECK_EQ_INT(ps_rt_loop_start(&l, 5000, 0), PS_ERR_RANGE);
 }
 
