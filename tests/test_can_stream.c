@@ -764,17 +764,21 @@ static void failed_init_leaves_transmitter_unchanged(void)
             (unsigned long long)tx.tick, (unsigned long long)tx.frames_sent);
 }
 
-static double now_s(void)
+/* CPU time of this thread: unlike the wall clock it does not run on while
+ * the thread waits for a CPU on a loaded machine, so the bounds below
+ * separate O(1) from a loop over the revolutions (1.6e11 iterations: many
+ * CPU seconds) without depending on the machine's load. */
+static double cpu_s(void)
 {
     struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
 /* Crank events are counted by division: a jump of 1.6e11 revolutions in one
- * step costs what one revolution costs; an angle beyond PS_CAN_MAX_CRANK_RAD
- * (where adding 2 pi no longer changes a double above ~1.4e17) is skipped
- * and the stream keeps going. */
+ * step costs what one revolution costs (CPU time); an angle beyond
+ * PS_CAN_MAX_CRANK_RAD (where adding 2 pi no longer changes a double above
+ * ~1.4e17) is skipped and the stream keeps going. */
 static void crank_events_cost_constant_time(void)
 {
     ps_can_tx_config cfg;
@@ -792,12 +796,12 @@ static void crank_events_cost_constant_time(void)
     status_of(0, &st);
     rider(0, &o);
     o.crank_angle_rad = 0.5;
-    t0 = now_s();
+    t0 = cpu_s();
     rc = ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
     rider(1, &o);
     o.crank_angle_rad = 1e12;
     rc |= ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
-    el = now_s() - t0;
+    el = cpu_s() - t0;
     PS_CHECK_EQ_INT(rc, PS_OK);
     PS_CHECK_LE(el, 0.05);
     want = floor(1e12 / TWO_PI); /* multiples of 2 pi in (0.5, 1e12] */
@@ -805,11 +809,11 @@ static void crank_events_cost_constant_time(void)
     PS_CHECK(tx.next_event_angle_rad > 1e12 && tx.next_event_angle_rad <= 1e12 + TWO_PI);
     PS_CHECK_LE(tx.last_event_t_s, 0.001);
     PS_CHECK_LE(0.0, tx.last_event_t_s);
-    PS_INFO("0.5 -> 1e12 rad in one step: %u events (mod 2^32), %.3g s", tx.crank_revs, el);
+    PS_INFO("0.5 -> 1e12 rad in one step: %u events (mod 2^32), %.3g CPU s", tx.crank_revs, el);
     /* the ergometer's 1.13e18 rad (one step of 6.6e11 N*m) and beyond */
     revs = tx.crank_revs;
     sat = tx.saturations;
-    t0 = now_s();
+    t0 = cpu_s();
     for (k = 2; k < 6; k++) {
         static const double big[] = {1.13e18, 1.7e308, -9e99, 4e18};
         rider((uint64_t)k, &o);
@@ -817,7 +821,7 @@ static void crank_events_cost_constant_time(void)
         rc = ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
         PS_CHECK_EQ_INT(rc, PS_OK);
     }
-    el = now_s() - t0;
+    el = cpu_s() - t0;
     PS_CHECK_LE(el, 0.05);
     PS_CHECK_EQ_INT(tx.crank_revs, revs);
     PS_CHECK_EQ_INT(tx.saturations - sat, 4);
@@ -841,7 +845,7 @@ static void crank_events_cost_constant_time(void)
     (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
     PS_CHECK(isfinite(tx.energy_J) && isfinite(tx.accum_torque_Nm) &&
              isfinite(tx.event_torque_Nm));
-    PS_INFO("huge angles skipped in %.3g s; %llu saturations", el,
+    PS_INFO("huge angles skipped in %.3g CPU s; %llu saturations", el,
             (unsigned long long)tx.saturations);
 }
 
