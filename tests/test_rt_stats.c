@@ -140,17 +140,20 @@ static void loop_keeps_absolute_grid(void)
     PS_CHECK_EQ_INT(ps_rt_loop_start(&l, 5000, 0), PS_ERR_RANGE);
 }
 
+/* Fast mode at the longest period (10 s): a single paced wait would take
+ * 10 s, so the 5-s bound on 1000 unpaced periods (microseconds of work)
+ * holds on any machine load and still fails at the first wait. */
 static void fast_mode_does_not_wait(void)
 {
     static ps_rt_loop l;
     int i;
     int64_t t0 = ps_rt_now_ns();
-    PS_CHECK_EQ_INT(ps_rt_loop_start(&l, 1000000, 1), PS_OK);
+    PS_CHECK_EQ_INT(ps_rt_loop_start(&l, 10000000000LL, 1), PS_OK);
     for (i = 0; i < 1000; i++) {
         PS_CHECK_EQ_INT(ps_rt_loop_wait(&l), PS_OK);
         ps_rt_loop_step_done(&l);
     }
-    PS_CHECK_LE((double)(ps_rt_now_ns() - t0), 0.5e9); /* 1000 x 1 ms paced would be 1 s */
+    PS_CHECK_LE((double)(ps_rt_now_ns() - t0), 5e9);
     PS_CHECK_EQ_INT((long long)l.latency.n, 0);
     PS_CHECK_EQ_INT((long long)l.overruns, 0);
     PS_CHECK_EQ_INT((long long)l.compute.n, 1000);
