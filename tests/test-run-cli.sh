@@ -117,7 +117,7 @@ usage_case "--param: thigh_mass_frac = 0.3" --duration 0.01 --param thigh_mass_f
 help=$(timeout 10 "$PS" run --help 2>&1 | tr -s ' \n' ' ')
 rates_ok=1
 for hz in 500 1000 2000 2500 4000 5000 8000 10000; do
-    timeout 20 "$PS" run --fast --duration 0.01 --rate $hz --can log:/dev/null --quiet || rates_ok=0
+    timeout 20 "$PS" run --fast --duration 0.01 --rate $hz --can "log:$tmp/rate.log" --quiet || rates_ok=0
 done
 check '[ $rates_ok -eq 1 ] && echo "$help" | grep -q "500, 1000, 2000, 2500, 4000, 5000, 8000 or 10000 Hz" && echo "$help" | grep -q "0 < S <= 1e7 (without --duration: run until stopped"' \
     "--help lists the 8 loop rates the schedule accepts (each runs) and --duration's range"
@@ -220,13 +220,14 @@ stop_case INT SIGINT
 stop_case TERM SIGTERM
 
 # --- idle start ------------------------------------------------------------------------------------
-timeout 20 "$PS" run --fast --idle --duration 0.5 --can log:/dev/null --csv "$tmp/idle.csv" --quiet
+timeout 20 "$PS" run --fast --idle --duration 0.5 --can "log:$tmp/idle.log" --csv "$tmp/idle.csv" --quiet
 rc=$?
-check '[ $rc -eq 0 ] && awk -F, "NR > 1 && (\$3 != 1 || \$6 != 0) {bad = 1} END {exit bad}" "$tmp/idle.csv"' \
-    "--idle: state IDLE and step 0 throughout (waits for a Control START)"
+check '[ $rc -eq 0 ] && [ "$(($(wc -l <"$tmp/idle.csv") - 1))" -eq 500 ] && awk -F, "NR == 1 && (\$3 != \"state\" || \$6 != \"step\") {bad = 1} NR > 1 && (\$3 != 1 || \$6 != 0) {bad = 1} END {exit bad}" "$tmp/idle.csv"' \
+    "--idle: 500 periods in state IDLE and step 0 throughout (waits for a Control START)" \
+    "exit $rc, $(wc -l <"$tmp/idle.csv") lines"
 
 # --- --rt: works where permitted, else a clear message ----------------------------------------------
-out=$(timeout 20 "$PS" run --rt --duration 0.3 --can log:/dev/null 2>&1)
+out=$(timeout 20 "$PS" run --rt --duration 0.3 --can "log:$tmp/rt.log" 2>&1)
 rc=$?
 if [ $rc -eq 0 ]; then
     ok "--rt permitted here: SCHED_FIFO + mlockall run completed"
