@@ -22,6 +22,26 @@ trap 'rm -rf "$tmp"' EXIT
 ok() { echo "  ok   $1"; pass=$((pass + 1)); }
 bad() { echo "  FAIL $1"; fail=$((fail + 1)); }
 check() { if eval "$2"; then ok "$1"; else bad "$1"; fi; }
+# Waits (up to 10 s) until process $1 runs program $2 (after the exec, not
+# the shell's fork) and catches SIGINT (/proc/PID/status SigCgt, bit 1): a
+# signal sent before the handler is installed is lost (a background job
+# starts with SIGINT ignored), so no sleep has to guess the start-up time
+# of a loaded machine.
+wait_sigint_handler() {
+    local n=0 cgt want
+    want=$(readlink -f "$2")
+    while [ $n -lt 1000 ]; do
+        if [ "$(readlink "/proc/$1/exe" 2>/dev/null)" = "$want" ]; then
+            cgt=$(sed -n 's/^SigCgt:[[:space:]]*//p' "/proc/$1/status" 2>/dev/null)
+            if [ -n "$cgt" ] && [ $((0x$cgt & 2)) -ne 0 ]; then
+                return 0
+            fi
+        fi
+        sleep 0.01
+        n=$((n + 1))
+    done
+    return 1
+}
 
 if [ ! -x "$PS" ]; then
     echo "  FAIL $PS not built"
@@ -59,7 +79,7 @@ check "sim --table reproduces the table's distance exactly" \
     "grep -q '^table_distance_reproduced = exactly' '$tmp/sim.out'"
 want=$(grep '^# distance_m: ' "$tmp/a1.csv" | sed 's/# distance_m: //')
 got=$(grep '^table = ' "$tmp/sim.out" | sed -E 's/.*distance ([^ ]+) m\)/\1/')
-check "the printed distance is the header's ($want)" "[ '$want' = '$got' ]"
+check "the printed distance is the header's ($want)" "[ -n '$want' ] && [ '$want' = '$got' ]"
 
 # 3. refusals
 expect_refusal() { # name, file, model, pattern
@@ -94,6 +114,7 @@ check "a --dt other than the table's is refused" "[ $? -eq 2 ]"
 $PS optimize --model ergometer --duration 2 --budget 5 --quiet --out "$tmp/int.csv" \
     >"$tmp/int.out" 2>&1 &
 pid=$!
+wait_sigint_handler $pid "$PS"
 sleep 3
 kill -INT $pid
 wait $pid
@@ -112,6 +133,7 @@ for d in 0.05 0.3 1.0; do
     $PS optimize --model track --duration 0.5 --budget 0.3 --threads 1 \
         --out "$tmp/early$d.csv" >"$tmp/early$d.out" 2>"$tmp/early$d.err" &
     pid=$!
+    wait_sigint_handler $pid "$PS"
     sleep $d
     kill -INT $pid
     wait $pid
