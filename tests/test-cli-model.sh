@@ -102,8 +102,10 @@ rows=$(($(wc -l <"$tmp/e.csv") - 1))
 check '[ "$rows" -eq 51 ]' "CSV rows: t = 0 plus every 10th of 500 steps = 51" "$rows"
 ncol=$(echo "$hdr" | tr , '\n' | wc -l)
 check '[ -z "$(awk -F, -v n="$ncol" "NF != n" "$tmp/e.csv")" ]' "every CSV row has $ncol fields"
-check 'sed -n 3p "$tmp/e.csv" | tr , "\n" | grep -qE "^-?[0-9]\.[0-9]{16}e[-+][0-9]+$"' \
-    "CSV numbers carry 17 significant digits"
+# %.17g: every number reads back and prints again as the same text (a
+# shorter format would print most of them differently); -0 prints as 0 in awk
+check 'awk -F, "NR > 1 { for (i = 1; i <= NF; i++) if (\$i != \"-0\" && sprintf(\"%.17g\", \$i + 0) != \$i) bad++ } END { exit bad > 0 }" "$tmp/e.csv"' \
+    "CSV numbers are printed with %.17g (every field of every row)"
 "$PS" sim --model ergometer --duration 0.5 --log "$tmp/e2.csv" --every 10 >/dev/null 2>&1
 check 'cmp -s "$tmp/e.csv" "$tmp/e2.csv"' "two runs give bit-identical logs"
 "$PS" sim --model track --duration 0.2 --method rk3 --excitation none --log "$tmp/t.csv" \
