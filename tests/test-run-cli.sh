@@ -174,10 +174,14 @@ check '[ $rc -eq 2 ] && echo "$out" | grep -q "/nonexistent-dir/x.csv" && [ ! -e
     "uncreatable CSV log -> message naming the file, exit 2, the candump log not created" "exit $rc: $out"
 # a full disk: a "full" character device (1,7) made in the temporary folder
 if mknod "$tmp/full" c 1 7 2>/dev/null; then
-    out=$(timeout 10 "$PS" run --fast --duration 1 --can "log:$tmp/full" 2>&1)
+    # 60 s of simulated time (a fraction of a second of loop): the writer's
+    # first write fails long before the end (1 s was sometimes over before
+    # the writer thread ran: then the run ends as planned, exit 1 all the same)
+    out=$(timeout 30 "$PS" run --fast --duration 60 --can "log:$tmp/full" 2>&1)
     rc=$?
-    check '[ $rc -eq 1 ] && echo "$out" | grep -q "candump log .$tmp/full.: write error: No space left on device (0 lines written" && echo "$out" | grep -q "stopped by a log write error" && echo "$out" | grep -q "logs: 0 candump lines"' \
-        "a full disk is reported naming the file, the --fast run stops, 0 lines claimed, exit 1" \
+    periods=$(echo "$out" | sed -n 's/^  periods: \([0-9]*\) of.*/\1/p')
+    check '[ $rc -eq 1 ] && echo "$out" | grep -q "candump log .$tmp/full.: write error: No space left on device (0 lines written" && echo "$out" | grep -q "stopped by a log write error" && echo "$out" | grep -q "logs: 0 candump lines" && [ "${periods:-60000}" -lt 60000 ]' \
+        "a full disk is reported naming the file, the --fast run stops early ($periods of 60000 periods), 0 lines claimed, exit 1" \
         "exit $rc: $(echo "$out" | head -n 2)"
 else
     echo "  note: mknod not permitted; the full-device case did not run"
