@@ -12,6 +12,9 @@
 #       the stream keeps its rate;
 #   (4) `canplayer` replays a recorded slice onto vcan1 and a consumer sees
 #       the same values.
+#   (5) the bus taken down for 1 s under the runner (trainer model) and the
+#       controller ps-trainer (tests/can/vm-bus-down.sh): both name the
+#       failure, go on when it works again, and exit 1.
 # Also the interface errors: unknown interface, interface down, not a CAN
 # interface -> clear message, exit 1.
 # The plan is built and the recordings are checked on the host
@@ -54,6 +57,7 @@ cat >"$out/inside.sh" <<EOF
 bash "$here/can/vm-session.sh" "$out"
 echo "session_exit \$?" >>"$out/session.txt"
 cd "$out"
+bash "$here/can/vm-bus-down.sh" "$out"
 ip link set down vcan1
 for spec in socketcan:vcan9 socketcan:vcan1 socketcan:lo; do
     "$BUILD/pedalsim" run --can "\$spec" --duration 1 >/dev/null 2>"err.\${spec#socketcan:}"
@@ -97,6 +101,31 @@ iface_case() {
         bad "socketcan:$ifc -> exit ${rc:-?} (want 1 and '$want'): $(cat "$out/err.$ifc" 2>/dev/null)"
     fi
 }
+# the bus taken down for 1 s mid-session: both ends say so, go on, exit 1
+busdown() { awk -v k="busdown_$1" '$1 == k {print $2}' "$out/session.txt"; }
+rrc=$(busdown run_exit)
+crc=$(busdown ctl_exit)
+acc=$(awk -F, 'NR == 1 {for (i = 1; i <= NF; i++) if ($i == "rx_accepted") k = i} END {print $k}' \
+    "$out/busdown.csv" 2>/dev/null)
+acc_at() { # BrakeCommand frames accepted by simulated time $1
+    awk -F, -v t="$1" 'NR == 1 {for (i = 1; i <= NF; i++) {if ($i == "rx_accepted") k = i; if ($i == "t_s") c = i}} NR > 1 && $c <= t {a = $k} END {print a}' \
+        "$out/busdown.csv" 2>/dev/null
+}
+acc1=$(acc_at 0.7)
+acc2=$(acc_at 2.5)
+if [ "$rrc" = 1 ] && grep -q "pedalsim run: socketcan:vcan1: the bus failed: [1-9][0-9]* send and [0-9]* receive errors" "$out/busdown.run.err" &&
+    [ -n "$acc" ] && [ -n "$acc1" ] && [ -n "$acc2" ] && [ "$acc1" -gt 0 ] && [ "$acc" -gt "$acc2" ]; then
+    ok "runner: vcan1 down for 1 s -> the bus failure named at the end, exit 1; the controller's commands accepted before (${acc1} by 0.7 s) and after (${acc2} -> ${acc} in the last 0.5 s)"
+else
+    bad "runner: vcan1 down for 1 s -> exit ${rrc:-?}, accepted ${acc1:-?} / ${acc2:-?} / ${acc:-?}: $(grep "bus failed" "$out/busdown.run.err" 2>/dev/null)"
+fi
+if [ "$crc" = 1 ] && grep -q "ps-trainer: vcan1: the bus failed (.*: Network is down); retrying" "$out/busdown.ctl.err" &&
+    grep -q "ps-trainer: vcan1: the bus works again after" "$out/busdown.ctl.err" &&
+    grep -q "ps-trainer: vcan1: the bus failed 1 time(s) (" "$out/busdown.ctl.err"; then
+    ok "ps-trainer: vcan1 down for 1 s -> reported when it failed and when it worked again, exit 1"
+else
+    bad "ps-trainer: vcan1 down for 1 s -> exit ${crc:-?}: $(head -c 400 "$out/busdown.ctl.err" 2>/dev/null)"
+fi
 iface_case vcan9 "no such network interface"
 iface_case vcan1 "the interface is down"
 iface_case lo "not a CAN interface"

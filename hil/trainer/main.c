@@ -12,8 +12,11 @@
  * input lines' timestamps (a gap in a log is silence: every keep-alive of
  * the first REPLAY_MAX_GAP_US of it is written). SIGINT / SIGTERM stop
  * cleanly with the statistics on stderr (exit 0). Exit 1: the bus cannot be
- * opened, standard input cannot be read, or standard output / the --log
- * file cannot be written (what and why on stderr); 2: bad usage or a
+ * opened or failed during the session (a receive or send error such as
+ * ENETDOWN: reported when it starts and when the bus works again; the
+ * controller keeps retrying every 10 ms and resumes), standard input cannot
+ * be read, or standard output / the --log file cannot be written (what and
+ * why on stderr); 2: bad usage or a
  * malformed input line (its line number named: not a candump -L line, a
  * NUL byte, more than 510 characters, a timestamp going back).
  * `ps-trainer --help` lists the options.
@@ -494,15 +497,55 @@ static int64_t mono_ns(void)
     return (int64_t)ts.tv_sec * 1000000000LL + ts.tv_nsec;
 }
 
+/* The bus and its health: a failed receive or send (e.g. ENETDOWN: the
+ * interface went down) is reported once when it starts, and once when the
+ * bus works again (a frame received or sent, or the interface up again);
+ * while it lasts the loop retries every 10 ms instead of spinning on the
+ * socket's pending error. */
+typedef struct {
+    ps_canb b;
+    int failed;              /* the bus is failing now                       */
+    int64_t failed_at_ns;
+    uint64_t failures;       /* times it started failing                     */
+} bus_ctx;
+
+static void bus_error(bus_ctx *c, const char *what, int e, int64_t now_ns)
+{
+    if (!c->failed) {
+        fprintf(stderr, "ps-trainer: %s: the bus failed (%s: %s); retrying\n", c->b.name, what,
+                strerror(e));
+        c->failed = 1;
+        c->failed_at_ns = now_ns;
+        c->failures++;
+    }
+}
+
+static void bus_ok(bus_ctx *c, int64_t now_ns)
+{
+    if (c->failed) {
+        fprintf(stderr, "ps-trainer: %s: the bus works again after %.3f s\n", c->b.name,
+                (double)(now_ns - c->failed_at_ns) * 1e-9);
+        c->failed = 0;
+    }
+}
+
 static int emit_can(void *ctx, const ps_can_frame *f)
 {
-    (void)ps_canb_send((ps_canb *)ctx, f, 0); /* a refused frame is counted in st */
+    bus_ctx *c = (bus_ctx *)ctx;
+    /* a full queue is counted in st and is not a failure of the bus */
+    const int rc = ps_canb_send(&c->b, f, 0);
+    if (rc == PS_ERR_STATE) {
+        bus_error(c, "send", errno, mono_ns());
+    } else if (rc == PS_OK) {
+        bus_ok(c, mono_ns());
+    }
     return 0;
 }
 
 static int run_bus(ps_tctl *t, meas *m, const opts *o)
 {
-    ps_canb b;
+    bus_ctx bc;
+    ps_canb *const bp = &bc.b;
     ps_canb_options co;
     ps_canb_filter flt[PS_CAN_N_MSG];
     char err[256];
@@ -518,7 +561,8 @@ static int run_bus(ps_tctl *t, meas *m, const opts *o)
     }
     co.filters = flt;
     co.n_filters = nf;
-    if (ps_canb_open(&b, o->can_spec, &co, err, sizeof err) != PS_OK) {
+    memset(&bc, 0, sizeof bc);
+    if (ps_canb_open(bp, o->can_spec, &co, err, sizeof err) != PS_OK) {
         /* the backend's hint is pedalsim run's; ps-trainer's busless mode is --stdio */
         static const char hint[] = "use --can log:FILE";
         const char *h = strstr(err, hint);
@@ -534,7 +578,7 @@ static int run_bus(ps_tctl *t, meas *m, const opts *o)
         FILE *r = fopen(o->ready_path, "w");
         if (r == NULL) {
             fprintf(stderr, "ps-trainer: --ready %s: %s\n", o->ready_path, strerror(errno));
-            ps_canb_close(&b);
+            ps_canb_close(bp);
             return 1;
         }
         (void)fclose(r);
@@ -545,27 +589,44 @@ static int run_bus(ps_tctl *t, meas *m, const opts *o)
         size_t n = 0, i;
         int64_t now;
         int rc;
-        pfd.fd = b.fd;
+        pfd.fd = bp->fd;
         pfd.events = POLLIN;
         pfd.revents = 0;
-        (void)poll(&pfd, 1, 10);
-        while ((rc = ps_canb_recv(&b, &f, 0)) == 1 || rc == PS_CANB_RX_OTHER) {
+        if (bc.failed) {
+            (void)poll(NULL, 0, 10); /* a pending socket error would wake poll at once */
+            if (ps_canb_link_up(bp) == 1) {
+                bus_ok(&bc, mono_ns()); /* the interface is up again */
+            }
+        } else {
+            (void)poll(&pfd, 1, 10);
+        }
+        while ((rc = ps_canb_recv(bp, &f, 0)) == 1 || rc == PS_CANB_RX_OTHER) {
             if (rc == 1) {
                 now = mono_ns();
-                (void)feed(t, m, o, &f, now, (double)(now - start) * 1e-9, emit_can, &b);
+                bus_ok(&bc, now);
+                (void)feed(t, m, o, &f, now, (double)(now - start) * 1e-9, emit_can, &bc);
             }
+        }
+        if (rc == PS_ERR_STATE) {
+            bus_error(&bc, "receive", errno, mono_ns());
         }
         now = mono_ns();
         (void)ps_tctl_poll(t, now, out, &n);
         for (i = 0; i < n; i++) {
-            (void)emit_can(&b, &out[i]);
+            (void)emit_can(&bc, &out[i]);
         }
         if (o->duration_s > 0.0 && (double)(now - start) * 1e-9 >= o->duration_s) {
             break;
         }
     }
-    ps_canb_close(&b);
-    return 0;
+    if (bc.failures > 0) {
+        fprintf(stderr, "ps-trainer: %s: the bus failed %llu time(s)%s (%llu receive and %llu "
+                        "send errors)\n",
+                bp->name, (unsigned long long)bc.failures, bc.failed ? ", failing at the end" : "",
+                (unsigned long long)bp->st.rx_errors, (unsigned long long)bp->st.tx_errors);
+    }
+    ps_canb_close(bp);
+    return bc.failures > 0 ? 1 : 0;
 }
 
 /* ---- stdin / stdout ------------------------------------------------------------------ */

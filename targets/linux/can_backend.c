@@ -80,6 +80,11 @@ int ps_canb_recv(ps_canb *b, ps_can_frame *f, uint64_t t_us)
     return rc;
 }
 
+int ps_canb_link_up(const ps_canb *b)
+{
+    return b->kind == PS_CANB_SOCKETCAN ? ps_canb_socketcan_link_up(b) : 1;
+}
+
 void ps_canb_close(ps_canb *b)
 {
     if (b->fd >= 0) {

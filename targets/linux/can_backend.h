@@ -120,6 +120,11 @@ int ps_canb_send(ps_canb *b, const ps_can_frame *f, uint64_t t_us);
  * backend always returns 0. t_us stamps tee'd frames. */
 int ps_canb_recv(ps_canb *b, ps_can_frame *f, uint64_t t_us);
 
+/* The interface's state now (SIOCGIFFLAGS): 1 up, 0 down, PS_ERR_STATE
+ * when it cannot be read (e.g. the interface was removed); a log backend
+ * is always up. For callers that must tell when a failed bus works again. */
+int ps_canb_link_up(const ps_canb *b);
+
 /* Closes the socket (the log writer is owned and closed by the caller). */
 void ps_canb_close(ps_canb *b);
 

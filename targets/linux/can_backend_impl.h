@@ -12,6 +12,7 @@ int ps_canb_socketcan_open(ps_canb *b, const char *ifname, const ps_canb_options
                            char *err, size_t errlen);
 int ps_canb_socketcan_send(ps_canb *b, const ps_can_frame *f);
 int ps_canb_socketcan_recv(ps_canb *b, ps_can_frame *f);
+int ps_canb_socketcan_link_up(const ps_canb *b);
 
 /* can_log.c: a sent frame as a candump line; the socketcan tee. */
 int ps_canb_log_send(ps_canb *b, const ps_can_frame *f, uint64_t t_us);

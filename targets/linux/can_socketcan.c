@@ -237,3 +237,18 @@ int ps_canb_socketcan_recv(ps_canb *b, ps_can_frame *f)
     b->st.rx_frames++;
     return 1;
 }
+
+int ps_canb_socketcan_link_up(const ps_canb *b)
+{
+    struct ifreq ifr;
+    const size_t n = strlen(b->name);
+    if (b->fd < 0 || n == 0 || n >= sizeof ifr.ifr_name) {
+        return PS_ERR_STATE;
+    }
+    memset(&ifr, 0, sizeof ifr);
+    memcpy(ifr.ifr_name, b->name, n + 1);
+    if (ioctl(b->fd, SIOCGIFFLAGS, &ifr) < 0) {
+        return PS_ERR_STATE;
+    }
+    return (ifr.ifr_flags & IFF_UP) != 0 ? 1 : 0;
+}

@@ -22,7 +22,9 @@
  * stderr, and the exit status is 0 (1 when the simulation ended in FAULT or
  * a log could not be written). A log reader that has stalled does not hold
  * the stop up: the writer abandons it (logwriter.h), says so, and the exit
- * status stays 0.
+ * status stays 0. A bus that failed during the run (send or receive
+ * errors, e.g. ENETDOWN while the interface was down; not full queues,
+ * which are counted drops) is named at the end, exit 1.
  * A log write error (EPIPE, ENOSPC) stops a --fast run at once (exit 1: a
  * batch run exists for its logs); a paced run keeps streaming on the bus,
  * its primary output, loses the rest of that log, and exits 1 at the end.
@@ -31,6 +33,7 @@
  * starts, exit 1, the file untouched.
  */
 #include <errno.h>
+#include <inttypes.h>
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
@@ -523,6 +526,14 @@ int ps_cmd_run(int argc, char **argv)
         (void)snprintf(why, sizeof why, "finished (--duration %g s)", r->opt.duration_s);
     }
     if (r->rs.state == PS_RUN_FAULT) {
+        status = PS_EXIT_FAIL;
+    }
+    if (r->can.st.tx_errors + r->can.st.rx_errors > 0) {
+        /* e.g. ENETDOWN: the interface went down; full queues are drops, not this */
+        fprintf(stderr,
+                "pedalsim run: %s: the bus failed: %" PRIu64 " send and %" PRIu64
+                " receive errors (frames lost)\n",
+                r->opt.can_spec, r->can.st.tx_errors, r->can.st.rx_errors);
         status = PS_EXIT_FAIL;
     }
     if (!r->opt.quiet || status != PS_EXIT_OK) {
