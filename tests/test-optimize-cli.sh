@@ -73,6 +73,18 @@ for s in -1 1.5 1e3 0x10 9223372036854775808; do
     check "--seed $s refused (exit 2)" "[ $? -eq 2 ] && grep -q -- \"--seed: '$s'\" '$tmp/sbad.err' && [ ! -e '$tmp/sbad.csv' ]"
 done
 
+# 1b. --dt 0.02 (its limit): RK4 blows the track model up. A failed run
+#     counts at most fail_penalty_m of its broken distance (the search
+#     used to climb blow-ups to 1e32 m), and the failed final trajectory
+#     writes nothing (exit 1)
+$PS optimize --model track --duration 0.2 --dt 0.02 --budget 0.02 --threads 1 \
+    --out "$tmp/coarse.csv" >"$tmp/coarse.out" 2>"$tmp/coarse.err"
+rc=$?
+check "--dt 0.02 track: exit 1, the final trajectory failed, no table" \
+    "[ $rc -eq 1 ] && grep -q 'the final trajectory failed' '$tmp/coarse.err' && [ ! -e '$tmp/coarse.csv' ]"
+check "--dt 0.02 track: no stage scores above 0 (a failure never does)" \
+    "grep -q ' done: ' '$tmp/coarse.err' && ! grep ' done: ' '$tmp/coarse.err' | sed 's/.*-> \([^ ]*\) .*/\1/' | grep -qv '^-'"
+
 # 2. replay reproduces the distance exactly
 $PS sim --model ergometer --table "$tmp/a1.csv" >"$tmp/sim.out" 2>&1
 check "sim --table reproduces the table's distance exactly" \

@@ -214,7 +214,12 @@ int ps_opt_evaluate_from(const ps_opt_problem *pb, const ps_policy *pol,
             r->violation = s.viol * pb->dt_s;
             r->violation1 = s.viol1 * pb->dt_s;
             r->max_excess_rad = s.max_ex;
-            r->score = s.o.distance_m - pb->fail_penalty_m - pb->penalty1_m * r->violation1 -
+            /* the failing step's state can be anything (a blow-up at a
+             * coarse dt reaches 1e30 m): at most fail_penalty_m of its
+             * distance counts, so a failure never scores above 0 */
+            r->score = (s.o.distance_m > pb->fail_penalty_m ? pb->fail_penalty_m
+                                                            : s.o.distance_m) -
+                       pb->fail_penalty_m - pb->penalty1_m * r->violation1 -
                        pb->penalty_m * r->violation;
             return PS_OK;
         }

@@ -17,11 +17,15 @@
  *   Lagrange multiplier the optimum sits on the bound, not beyond it); the
  *   quadratic one keeps large excursions expensive early in a search.
  *   A simulation that fails (singular leg, non-finite state) scores its
- *   distance at the failure minus fail_penalty_m. So does one whose energy
- *   balance is broken (|E - E0 - W_in + W_loss| above 2 % of the work done,
- *   at least 2 J, checked every PS_OPT_ENERGY_EVERY steps and at the end;
- *   the run stops at the first breach): a numerically unstable trajectory at a
- *   coarse search dt must not be mistaken for a fast one (the search would
+ *   distance at the failure, counted up to fail_penalty_m (the failing
+ *   step's state can be anything: at --dt 0.02 blow-ups scored 1.8e32 m
+ *   and the search climbed them), minus fail_penalty_m and the penalties:
+ *   a failure never scores above 0. One whose energy balance is broken
+ *   (|E - E0 - W_in + W_loss| above 2 % of the work done, at least 2 J,
+ *   checked every PS_OPT_ENERGY_EVERY steps and at the end; the run stops
+ *   at the first breach) scores -fail_penalty_m: a numerically unstable
+ *   trajectory at a coarse search dt must not be mistaken for a fast one
+ *   (the search would
  *   exploit it). Sound trajectories stay below 0.2 % at the search's 2.5 ms
  *   (track, 6 s) and near 1e-7 at 1 ms; the balance breaks (several J per
  *   ms) when a candidate pitches the track bike onto its front wheel (rear
