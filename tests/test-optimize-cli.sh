@@ -75,8 +75,9 @@ done
 
 # 1b. --dt 0.02 (its limit): RK4 blows the track model up. A failed run
 #     counts at most fail_penalty_m of its broken distance (the search
-#     used to climb blow-ups to 1e32 m), and the failed final trajectory
-#     writes nothing (exit 1)
+#     used to climb blow-ups to 1e32 m), the progress calls a failed best a
+#     failure, the failing start is announced before the search, and the
+#     failed final trajectory writes nothing (exit 1)
 $PS optimize --model track --duration 0.2 --dt 0.02 --budget 0.02 --threads 1 \
     --out "$tmp/coarse.csv" >"$tmp/coarse.out" 2>"$tmp/coarse.err"
 rc=$?
@@ -84,6 +85,10 @@ check "--dt 0.02 track: exit 1, the final trajectory failed, no table" \
     "[ $rc -eq 1 ] && grep -q 'the final trajectory failed' '$tmp/coarse.err' && [ ! -e '$tmp/coarse.csv' ]"
 check "--dt 0.02 track: no stage scores above 0 (a failure never does)" \
     "grep -q ' done: ' '$tmp/coarse.err' && ! grep ' done: ' '$tmp/coarse.err' | sed 's/.*-> \([^ ]*\) .*/\1/' | grep -qv '^-'"
+check "--dt 0.02 track: the progress shows no blown-up distance as the best" \
+    "grep -q 'best: a failed run (score -' '$tmp/coarse.err' && ! grep -E 'best +[0-9]{3,}' '$tmp/coarse.err' | grep -q ."
+check "--dt 0.02 track: the failing start is announced before the search" \
+    "head -n 1 '$tmp/coarse.err' | grep -q 'warning: the starting excitation (the built-in windows) fails at dt 0.02 s'"
 
 # 2. replay reproduces the distance exactly
 $PS sim --model ergometer --table "$tmp/a1.csv" >"$tmp/sim.out" 2>&1

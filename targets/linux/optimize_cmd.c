@@ -9,8 +9,10 @@
  *
  * Method (optimize_plan.h): CMA-ES over a crank-angle-phased excitation
  * policy, refined in richer parametrisations, polished at the table's dt.
- * Progress on stderr (stage, generation, best distance, elapsed, ETA)
- * unless --quiet; SIGINT/SIGTERM stop the search between generations and
+ * Progress on stderr (stage, generation, best distance, elapsed, ETA; a
+ * best that is a failed run is shown as one) unless --quiet; a starting
+ * policy that fails at --dt is announced (a warning) before the search.
+ * SIGINT/SIGTERM stop the search between generations and
  * the best policy so far is rendered and written (the table's solver line
  * and the summary say "interrupted"; the summary lists exactly the stages
  * that ran). "Best so far" is: during the opening chains (run_chains), the
@@ -213,6 +215,15 @@ static void progress(void *ctx, const ps_opt_stage *st, long iter, const ps_opt_
     frac = (ps->cost_done + ps->cost_stage * (double)iter / (double)ps->stage_max_iter) /
            ps->cost_total;
     eta = frac > 0.0 ? total * (1.0 - frac) / frac : 0.0;
+    if (best->fail_code != PS_OK) {
+        /* a failed run's distance is that of a broken state: not a result */
+        fprintf(stderr,
+                "optimize: stage %d/%d %-11s gen %4ld/%ld  best: a failed run (score %.4f)  "
+                "elapsed %6.1f s  ETA <= %5.0f s\n",
+                ps->stage, ps->n_stages, st->name, iter, ps->stage_max_iter, best->score, total,
+                eta);
+        return;
+    }
     fprintf(stderr,
             "optimize: stage %d/%d %-11s gen %4ld/%ld  best %9.4f m (bound excess %.2f deg)  "
             "elapsed %6.1f s  ETA <= %5.0f s\n",
@@ -419,6 +430,23 @@ int ps_cmd_optimize(int argc, char **argv)
     memset(res, 0, sizeof res);
     ps_opt_layout_phased(&phased);
     ps_policy_from_params(&phased, &p, &best);
+    {
+        /* a start that fails at the table's dt (RK4 unstable at a coarse
+         * step, an odd parameter file) usually means that every candidate
+         * fails and the final trajectory too: say so now, not after the
+         * search */
+        ps_opt_result r0;
+        (void)ps_opt_evaluate(&pb, &best, &r0, NULL);
+        if (r0.fail_code != PS_OK) {
+            fprintf(stderr,
+                    "pedalsim optimize: warning: the starting excitation (the built-in "
+                    "windows) fails at dt %g s (%s at t = %.4g s); the search starts among "
+                    "failures and may find no trajectory that does not fail\n",
+                    o.dt_s, r0.fail_code == PS_ERR_RANGE ? "energy balance or range broken"
+                                                         : ps_strerror(r0.fail_code),
+                    (double)r0.fail_step * o.dt_s);
+        }
+    }
     memset(&prog, 0, sizeof prog);
     prog.quiet = o.quiet;
     prog.n_stages = plan.n + (o.check ? 1 : 0);
