@@ -167,8 +167,35 @@ for d in 0.05 0.3 1.0; do
     check "SIGINT after $d s: the table replays exactly to the summary's $want m" \
         "[ -n '$want' ] && [ '$want' = '$got' ] && grep -q '^table_distance_reproduced = exactly' '$tmp/early$d.sim'"
     phased=$(sed -n 's/^phased_solution_m = \([^ ]*\) .*/\1/p' "$tmp/early$d.out")
+    # no stage after the phased ones ran: the phased solution is the answer,
+    # distance for distance (it was the score, with its joint-bound penalty:
+    # -100.454 % after 0.001 s on 1 s)
+    if ! grep -q '^stage_4 ' "$tmp/early$d.out"; then
+        check "SIGINT after $d s: only phased stages ran: phased solution = answer, gain 0" \
+            "[ '$phased' = '$want' ] && grep -qE '^refinement_gain_pct = 0\.000( |$)' '$tmp/early$d.out'"
+    fi
     echo "  info SIGINT after $d s: $(grep -c '^stage_' "$tmp/early$d.out") stage(s), distance $want m, phased $phased m"
 done
+
+# 4d. SIGTERM in the opening chains, with no muscle strength (gravity
+#     pulls a joint past its bound whatever the excitations: every score is
+#     far below its distance): the same as SIGINT, and the refinement gain
+#     is 0, distance for distance (it was -100.003 %, the distance over
+#     the score)
+printf 'strength_scale = 0\n' >"$tmp/weak.cfg"
+$PS optimize --model track --duration 0.5 --budget 1 --threads 1 --config "$tmp/weak.cfg" \
+    --out "$tmp/term.csv" >"$tmp/term.out" 2>"$tmp/term.err" &
+pid=$!
+sleep 0.05
+kill -TERM $pid
+wait $pid
+rc=$?
+want=$(sed -n 's/^distance_m = \([^ ]*\) .*/\1/p' "$tmp/term.out")
+phased=$(sed -n 's/^phased_solution_m = \([^ ]*\) .*/\1/p' "$tmp/term.out")
+check "SIGTERM: exit 0, the table says interrupted" \
+    "[ $rc -eq 0 ] && grep -q '^# solver: pedalsim optimize (interrupted)' '$tmp/term.csv'"
+check "SIGTERM in the opening chains: phased solution = answer ($want m), gain 0.000" \
+    "! grep -q '^stage_4 ' '$tmp/term.out' && [ -n '$want' ] && [ '$phased' = '$want' ] && grep -qE '^refinement_gain_pct = 0\.000( |$)' '$tmp/term.out'"
 
 # 4c. a process limit that lets only 2 threads start: --threads 8 runs on 2
 #     and says so (a warning, and "2 threads" in the summary); run as nobody

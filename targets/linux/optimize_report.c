@@ -112,12 +112,18 @@ done:
     return rc;
 }
 
-double ps_opt_table_score(const ps_opt_problem *pb0, const ps_policy *pol)
+/* pol under the table's conditions (ps_opt_table_score), the full result */
+static void table_result(const ps_opt_problem *pb0, const ps_policy *pol, ps_opt_result *r)
 {
     ps_opt_problem pb = *pb0;
-    ps_opt_result r;
     pb.quantize_u = 1;
-    (void)ps_opt_evaluate(&pb, pol, &r, NULL);
+    (void)ps_opt_evaluate(&pb, pol, r, NULL);
+}
+
+double ps_opt_table_score(const ps_opt_problem *pb, const ps_policy *pol)
+{
+    ps_opt_result r;
+    table_result(pb, pol, &r);
     return r.score;
 }
 
@@ -173,9 +179,11 @@ int ps_opt_report_make(ps_opt_report *rep, const ps_opt_problem *pb, const ps_po
                 last = i;
             }
         }
-        rep->phased_m = last >= 0 && last < last_search
-                            ? ps_opt_table_score(pb, &res[last].best)
-                            : rep->final_r.score;
+        if (last >= 0 && last < last_search) {
+            table_result(pb, &res[last].best, &rep->phased_r);
+        } else {
+            rep->phased_r = rep->final_r;
+        }
     }
     rep->have_check = have_check;
     if (have_check) {
@@ -250,10 +258,26 @@ void ps_opt_report_print(FILE *f, const ps_opt_report *rep, const char *out_path
                 r->evals, r->failed, r->elapsed_s, r->stop_name != NULL ? r->stop_name : "-",
                 r->best_r.score);
     }
-    fprintf(f, "phased_solution_m = %.6f  (the phased parametrisation's best at dt %g s)\n",
-            rep->phased_m, rep->table.dt_s);
-    fprintf(f, "refinement_gain_pct = %.3f\n",
-            100.0 * (rep->final_r.distance_m - rep->phased_m) / rep->phased_m);
+    if (rep->phased_r.fail_code != PS_OK) {
+        fprintf(f, "phased_solution_m = -  (the phased parametrisation's best fails at dt %g s)\n",
+                rep->table.dt_s);
+        fprintf(f, "refinement_gain_pct = -  (no phased distance to compare with)\n");
+    } else {
+        /* distance against distance (each trajectory's own joint-bound
+         * penalty is in its score, printed too) */
+        const double ph = rep->phased_r.distance_m;
+        fprintf(f,
+                "phased_solution_m = %.6f  (the phased parametrisation's best at dt %g s; "
+                "score %.6f)\n",
+                ph, rep->table.dt_s, rep->phased_r.score);
+        if (ph > 0.0) {
+            fprintf(f, "refinement_gain_pct = %.3f  (in distance; %+.6f m)\n",
+                    100.0 * (rep->final_r.distance_m - ph) / ph, rep->final_r.distance_m - ph);
+        } else {
+            fprintf(f, "refinement_gain_pct = -  (the phased distance is not positive; %+.6f m)\n",
+                    rep->final_r.distance_m - ph);
+        }
+    }
     if (rep->have_check) {
         const double g = 100.0 * (rep->check_m - rep->final_r.score) / rep->final_r.score;
         fprintf(f, "finer_parametrisation_m = %.6f\n", rep->check_m);

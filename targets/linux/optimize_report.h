@@ -8,6 +8,13 @@
  * replay reproduces it exactly). It also evaluates the best policy of the
  * phased stage at the same dt, so the refinement's gain is measured under
  * the same conditions, and collects the figures of the summary.
+ *
+ * The refinement's gain (refinement_gain_pct) compares distances: the
+ * answer's over the phased policy's (each one's joint-bound penalty is in
+ * its score, printed beside it); "-" when the phased trajectory fails or
+ * its distance is not positive (a percentage of it would mean nothing).
+ * When no stage after the phased ones ran (an interrupt) the phased
+ * solution is the answer itself: gain 0.
  */
 #ifndef PS_OPTIMIZE_REPORT_H
 #define PS_OPTIMIZE_REPORT_H
@@ -21,7 +28,8 @@
 typedef struct {
     ps_table_file table;
     ps_opt_result final_r;        /* the table's trajectory (rounded u)         */
-    double phased_m;              /* the phased stage's best at dt (rounded u)  */
+    ps_opt_result phased_r;       /* the phased stage's best at dt (rounded u);
+                                     the answer's own when no later stage ran  */
     double check_m;               /* the finer parametrisation's best at dt     */
     int have_check;
     double peak_power_W, peak_torque_Nm, end_cadence_rpm, end_speed_m_s;
