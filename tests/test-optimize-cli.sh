@@ -62,6 +62,10 @@ check "another seed gives another table" "! cmp -s '$tmp/a1.csv' '$tmp/b.csv'"
 check "the summary reports distance, refinement gain, time" \
     "grep -q '^distance_m = ' '$tmp/a1.out' && grep -q '^refinement_gain_pct = ' '$tmp/a1.out' && grep -q '^time_to_solution_s = ' '$tmp/a1.out'"
 check "--quiet: no progress lines" "! grep -q '^optimize: stage' '$tmp/a1.out'"
+# the energy residual is printed with its sign: its label is no absolute
+# value (it said |E - E0 - W_in + W_loss| beside -1.879e-01)
+check "the energy residual's label says signed, not |...|" \
+    "grep -q '^energy_residual_J = [-0-9.e+]*  (E - E0 - W_in + W_loss at the end, signed)$' '$tmp/a1.out'"
 # a seed beyond 2^53 is kept exactly (no rounding through a double); a
 # seed that is not a whole decimal number is refused
 $PS optimize --model ergometer --duration 0.5 --budget 0.001 --quiet --seed 9007199254740993 \

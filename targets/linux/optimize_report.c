@@ -245,7 +245,7 @@ void ps_opt_report_print(FILE *f, const ps_opt_report *rep, const char *out_path
                 (rep->joint_max_rad[j] - rep->joint_min_rad[j]) * DEG);
     }
     fprintf(f, "joint_bound_max_excess_deg = %.3f\n", rep->final_r.max_excess_rad * DEG);
-    fprintf(f, "energy_residual_J = %.3e  (|E - E0 - W_in + W_loss| at the end)\n",
+    fprintf(f, "energy_residual_J = %.3e  (E - E0 - W_in + W_loss at the end, signed)\n",
             rep->final_r.energy_residual_J);
     fprintf(f, "initial_foot_angles_deg = %.2f (right), %.2f (left)\n",
             rep->table.foot_r_rad * DEG, rep->table.foot_l_rad * DEG);
