@@ -55,7 +55,7 @@ $PS optimize $quick --threads 1 --seed 3 --out "$tmp/a1.csv" >"$tmp/a1.out" 2>&1
 r1=$?
 $PS optimize $quick --threads 2 --seed 3 --out "$tmp/a2.csv" >"$tmp/a2.out" 2>&1
 r2=$?
-$PS optimize $quick --threads 2 --seed 4 --out "$tmp/b.csv" >/dev/null 2>&1
+$PS optimize $quick --threads 2 --seed 4 --out "$tmp/b.csv" >"$tmp/b.log" 2>&1
 check "optimize exits 0" "[ $r1 -eq 0 ] && [ $r2 -eq 0 ]"
 check "1 and 2 threads give byte-identical tables" "cmp -s '$tmp/a1.csv' '$tmp/a2.csv'"
 check "another seed gives another table" "! cmp -s '$tmp/a1.csv' '$tmp/b.csv'"
@@ -69,11 +69,11 @@ check "the energy residual's label says signed, not |...|" \
 # a seed beyond 2^53 is kept exactly (no rounding through a double); a
 # seed that is not a whole decimal number is refused
 $PS optimize --model ergometer --duration 0.5 --budget 0.001 --quiet --seed 9007199254740993 \
-    --out "$tmp/s53.csv" >/dev/null 2>&1
+    --out "$tmp/s53.csv" >"$tmp/s53.log" 2>&1
 check "--seed 2^53 + 1 is recorded exactly" "grep -qx '# seed: 9007199254740993' '$tmp/s53.csv'"
 for s in -1 1.5 1e3 0x10 9223372036854775808; do
     $PS optimize --model ergometer --duration 0.5 --budget 0.001 --quiet --seed "$s" \
-        --out "$tmp/sbad.csv" >/dev/null 2>"$tmp/sbad.err"
+        --out "$tmp/sbad.csv" >"$tmp/sbad.log" 2>"$tmp/sbad.err"
     check "--seed $s refused (exit 2)" "[ $? -eq 2 ] && grep -q -- \"--seed: '$s'\" '$tmp/sbad.err' && [ ! -e '$tmp/sbad.csv' ]"
 done
 
@@ -128,7 +128,7 @@ expect_refusal "NaN refused (file:line)" "$tmp/nan.csv" ergometer "nan.csv:40: .
 awk -F, 'NR==41{$1="0.5"}1' OFS=, "$tmp/a1.csv" >"$tmp/time.csv"
 expect_refusal "non-uniform time refused (file:line)" "$tmp/time.csv" ergometer "time.csv:41: .*non-"
 expect_refusal "missing file refused" "$tmp/none.csv" ergometer "No such file"
-$PS sim --model ergometer --table "$tmp/a1.csv" --dt 0.002 >/dev/null 2>&1
+$PS sim --model ergometer --table "$tmp/a1.csv" --dt 0.002 >"$tmp/dt.log" 2>&1
 check "a --dt other than the table's is refused" "[ $? -eq 2 ]"
 
 # 4. SIGINT keeps the best so far
@@ -204,7 +204,7 @@ check "SIGTERM in the opening chains: phased solution = answer ($want m), gain 0
 # 4c. a process limit that lets only 2 threads start: --threads 8 runs on 2
 #     and says so (a warning, and "2 threads" in the summary); run as nobody
 #     (root ignores RLIMIT_NPROC), root and setpriv/prlimit only
-if [ "$(id -u)" -eq 0 ] && command -v setpriv >/dev/null 2>&1 && command -v prlimit >/dev/null 2>&1 &&
+if [ "$(id -u)" -eq 0 ] && command -v setpriv >"$tmp/which.log" 2>&1 && command -v prlimit >>"$tmp/which.log" 2>&1 &&
     [ "$(ps -u 65534 -o pid= | wc -l)" -eq 0 ]; then
     mkdir "$tmp/thr" && chmod 777 "$tmp/thr" && chmod o+x "$tmp"
     setpriv --reuid=65534 --regid=65534 --clear-groups prlimit --nproc=2 \
@@ -260,7 +260,7 @@ check "table2c writes a source" "[ $? -eq 0 ] && grep -q 'ergometer_u_q' '$tmp/t
 ${CC:-gcc} -std=c99 -pedantic -Wall -Wextra -Werror -Wconversion -ffreestanding -Iinclude \
     -c "$tmp/tb.c" -o "$tmp/tb.o" 2>"$tmp/cc.out"
 check "the generated source compiles freestanding without warnings" "[ $? -eq 0 ]"
-$PS table2c --out "$tmp/tb2.c" "$tmp/int.csv" "$tmp/int.csv" >/dev/null 2>&1
+$PS table2c --out "$tmp/tb2.c" "$tmp/int.csv" "$tmp/int.csv" >"$tmp/t2c2.out" 2>&1
 check "table2c refuses two tables of one model" "[ $? -eq 2 ]"
 $PS table2c --out "$tmp/tb3.c" "$tmp/a1.csv" >"$tmp/t2c3.out" 2>&1
 check "table2c refuses a table shorter than a revolution" \
