@@ -201,6 +201,23 @@ check "SIGTERM: exit 0, the table says interrupted" \
 check "SIGTERM in the opening chains: phased solution = answer ($want m), gain 0.000" \
     "! grep -q '^stage_4 ' '$tmp/term.out' && [ -n '$want' ] && [ '$phased' = '$want' ] && grep -qE '^refinement_gain_pct = 0\.000( |$)' '$tmp/term.out'"
 
+# 4e. SIGINT during the check (--check): the answer is complete, so its
+#     table and summary are not marked interrupted, and the check decides
+#     nothing (it said "criterion < 0.5: met" after 2 generations)
+$PS optimize --model ergometer --duration 1 --budget 0.2 --check --out "$tmp/ck.csv" \
+    >"$tmp/ck.out" 2>"$tmp/ck.err" &
+pid=$!
+for i in $(seq 1 600); do grep -q 'stage 8/8' "$tmp/ck.err" && break; sleep 0.05; done
+kill -INT $pid
+wait $pid
+rc=$?
+check "SIGINT in the check: exit 0, the check stage was interrupted" \
+    "[ $rc -eq 0 ] && grep -q '^stage_8 = check-finer .*stop interrupted' '$tmp/ck.out'"
+check "SIGINT in the check: the answer's table and summary are not marked interrupted" \
+    "grep -qx 'model = ergometer' '$tmp/ck.out' && grep -q '^# solver: pedalsim optimize: maximise' '$tmp/ck.csv'"
+check "SIGINT in the check: the criterion is not decided" \
+    "grep -q '^finer_parametrisation_gain_pct = .*criterion < 0.5: not decided, the check was interrupted after [0-9]* of [0-9]* generations)' '$tmp/ck.out' && ! grep -q ': met)' '$tmp/ck.out'"
+
 # 4c. a process limit that lets only 2 threads start: --threads 8 runs on 2
 #     and says so (a warning, and "2 threads" in the summary); run as nobody
 #     (root ignores RLIMIT_NPROC), root and setpriv/prlimit only

@@ -15,7 +15,9 @@
  * SIGINT/SIGTERM stop the search between generations and
  * the best policy so far is rendered and written (the table's solver line
  * and the summary say "interrupted"; the summary lists exactly the stages
- * that ran). "Best so far" is: during the opening chains (run_chains), the
+ * that ran). An interrupt during the check (--check) leaves the answer
+ * complete: its table is not marked interrupted, and the summary says the
+ * check was and decides nothing. "Best so far" is: during the opening chains (run_chains), the
  * best complete chain's policy, or the interrupted chain's or the starting
  * policy when it scores higher at the table's conditions
  * (ps_opt_table_score); after them, the best policy of the interrupted
@@ -80,7 +82,8 @@ static void usage(FILE *f)
             "  --budget F     scales every stage's generation limit (default 1)\n"
             "  --check        afterwards, search a finer parametrisation and report its\n"
             "                 gain (the near-optimality check; slow)\n"
-            "  Ctrl-C stops the search and writes the best table found so far.\n");
+            "  Ctrl-C stops the search and writes the best table found so far (during\n"
+            "  --check: the answer's table, complete; the check then decides nothing).\n");
 }
 
 typedef struct {
@@ -479,8 +482,9 @@ int ps_cmd_optimize(int argc, char **argv)
         n_run = i + 1;
         if (i < plan.n) {
             best = res[i].best; /* the check stage does not replace the answer */
-        }
-        interrupted = res[i].stop == -1;
+            interrupted = res[i].stop == -1;
+        } /* an interrupted check leaves the answer complete (the report says
+           * the check decides nothing) */
         if (i < plan.n) {
             t_solution = ps_opt_now_s() - prog.t_start;
             cpu_solution = ps_opt_cpu_s();

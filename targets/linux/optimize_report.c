@@ -188,6 +188,9 @@ int ps_opt_report_make(ps_opt_report *rep, const ps_opt_problem *pb, const ps_po
     rep->have_check = have_check;
     if (have_check) {
         rep->check_m = ps_opt_table_score(pb, &res[n_run - 1].best);
+        rep->check_interrupted = res[n_run - 1].stop == -1;
+        rep->check_gens = res[n_run - 1].iters;
+        rep->check_max_gens = ps_opt_stage_max_gens(&plan->check);
     }
     /* the solver line: settings only (deterministic for a seed) */
     rep->table.have_seed = 1;
@@ -281,10 +284,18 @@ void ps_opt_report_print(FILE *f, const ps_opt_report *rep, const char *out_path
     if (rep->have_check) {
         const double g = 100.0 * (rep->check_m - rep->final_r.score) / rep->final_r.score;
         fprintf(f, "finer_parametrisation_m = %.6f\n", rep->check_m);
-        fprintf(f,
-                "finer_parametrisation_gain_pct = %.3f  (over the answer's score %.6f m, its "
-                "distance less the joint-bound penalty; criterion < 0.5: %s)\n",
-                g, rep->final_r.score, g < 0.5 ? "met" : "NOT met");
+        if (rep->check_interrupted) {
+            fprintf(f,
+                    "finer_parametrisation_gain_pct = %.3f  (over the answer's score %.6f m, its "
+                    "distance less the joint-bound penalty; criterion < 0.5: not decided, the "
+                    "check was interrupted after %ld of %ld generations)\n",
+                    g, rep->final_r.score, rep->check_gens, rep->check_max_gens);
+        } else {
+            fprintf(f,
+                    "finer_parametrisation_gain_pct = %.3f  (over the answer's score %.6f m, its "
+                    "distance less the joint-bound penalty; criterion < 0.5: %s)\n",
+                    g, rep->final_r.score, g < 0.5 ? "met" : "NOT met");
+        }
     }
     fprintf(f, "time_to_solution_s = %.1f  (%d thread%s; CPU %.1f s; load average %.2f)\n",
             rep->elapsed_s, rep->threads, rep->threads == 1 ? "" : "s", rep->cpu_s,

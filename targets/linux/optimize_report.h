@@ -32,6 +32,9 @@ typedef struct {
                                      the answer's own when no later stage ran  */
     double check_m;               /* the finer parametrisation's best at dt     */
     int have_check;
+    int check_interrupted;        /* the check stopped by an interrupt: its
+                                     gain decides nothing                    */
+    long check_gens, check_max_gens;
     double peak_power_W, peak_torque_Nm, end_cadence_rpm, end_speed_m_s;
     double joint_min_rad[PS_N_JOINT], joint_max_rad[PS_N_JOINT];
     int n_stages;
@@ -48,7 +51,9 @@ typedef struct {
 /* Renders best on pb (at pb's dt) into rep->table and fills the summary.
  * res[0 .. n_run - 1] are the stages run, every one filled in (the last is
  * the check stage when have_check; after an interrupt, the last is the
- * interrupted one). threads: the threads that actually ran. Returns 0,
+ * interrupted one). interrupted: the answer's search was interrupted (the
+ * table says so); a check stage that was (stop -1) is reported as
+ * undecided. threads: the threads that actually ran. Returns 0,
  * or -1 with msg (out of memory, the final simulation failed). */
 int ps_opt_report_make(ps_opt_report *rep, const ps_opt_problem *pb, const ps_policy *best,
                        const ps_opt_plan *plan, const ps_opt_stage_result *res, int n_run,
