@@ -480,12 +480,12 @@ int ps_cmd_optimize(int argc, char **argv)
             return PS_EXIT_FAIL;
         }
         n_run = i + 1;
+        /* the check stage does not replace the answer, and an interrupted
+         * check leaves it complete (the report says the check decides
+         * nothing) */
         if (i < plan.n) {
-            best = res[i].best; /* the check stage does not replace the answer */
+            best = res[i].best;
             interrupted = res[i].stop == -1;
-        } /* an interrupted check leaves the answer complete (the report says
-           * the check decides nothing) */
-        if (i < plan.n) {
             t_solution = ps_opt_now_s() - prog.t_start;
             cpu_solution = ps_opt_cpu_s();
         }
