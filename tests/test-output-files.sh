@@ -26,26 +26,7 @@ fail=0
 ok() { echo "  ok   $1"; pass=$((pass + 1)); }
 bad() { echo "  FAIL $1"; fail=$((fail + 1)); }
 check() { if eval "$1"; then ok "$2"; else bad "$2${3:+: $3}"; fi; }
-# Waits (up to 10 s) until process $1 runs program $2 (after the exec, not
-# the shell's fork) and catches SIGINT (/proc/PID/status SigCgt, bit 1): a
-# signal sent before the handler is installed is lost (a background job
-# starts with SIGINT ignored), so no sleep has to guess the start-up time
-# of a loaded machine.
-wait_sigint_handler() {
-    local n=0 cgt want
-    want=$(readlink -f "$2")
-    while [ $n -lt 1000 ]; do
-        if [ "$(readlink "/proc/$1/exe" 2>/dev/null)" = "$want" ]; then
-            cgt=$(sed -n 's/^SigCgt:[[:space:]]*//p' "/proc/$1/status" 2>/dev/null)
-            if [ -n "$cgt" ] && [ $((0x$cgt & 2)) -ne 0 ]; then
-                return 0
-            fi
-        fi
-        sleep 0.01
-        n=$((n + 1))
-    done
-    return 1
-}
+. "$(dirname "$0")/sigwait.sh" # wait_sigint_handler PID PROGRAM
 
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT

@@ -569,7 +569,7 @@ def pedalsim_options(tmp):
     S.check(rc == 2 and "lock-step needs --can socketcan:IFACE" in err,
             "pedalsim run --lockstep with log: -> exit 2: %s" % err.strip())
     rc, _, err = run([PEDALSIM, "run", "--table", "optimal"])
-    S.check(rc == 2 and "expected builtin, file, cruise or passive" in err,
+    S.check(rc == 2 and "expected builtin, file:PATH, file:builtin, cruise or passive" in err,
             "pedalsim run --table optimal -> exit 2: %s" % err.strip())
     rc, _, err = run([PEDALSIM, "run", "--param", "trainer_brake_max_Nm=-1"])
     S.check(rc == 2 and "trainer_brake_max_Nm" in err,
