@@ -373,6 +373,13 @@ rc=$?
 cad=$(col "$tmp/tf8.csv" cadence_rpm)
 check '[ $rc -eq 0 ] && awk -v c="$cad" "BEGIN {exit !(c > 60)}"' \
     "run --table file: 8 s, 2 s on the map after the table: still pedalling (cadence $cad rpm)" "exit $rc"
+# a table excitation that is not a multiple of 2^-15: rounded, with a warning (as sim)
+sed '15s/^0,0.998809814453125,/0,0.9988098,/' "$T" >"$tmp/round.csv"
+out=$(timeout 20 "$PS" run --fast --model track --duration 0.1 --table "file:$tmp/round.csv" \
+    --can "log:$tmp/tf.log" --quiet 2>&1)
+rc=$?
+check '[ $rc -eq 0 ] && echo "$out" | grep -q "pedalsim run: warning: .*round.csv: 1 excitations were not multiples of 2^-15"' \
+    "run --table file: excitations off the 2^-15 grid are rounded with a warning" "exit $rc: $out"
 # the trainer takes the ergometer's map from the start; --effort scales it
 for eff in 100 50; do
     timeout 60 "$PS" run --fast --model trainer --duration 5 --effort $eff \

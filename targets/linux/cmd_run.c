@@ -365,6 +365,9 @@ static int open_sim(ps_run *r, ps_rider_builtin_ctx *bctx, char *err, size_t err
         if (e != PS_OK) {
             return PS_EXIT_USAGE;
         }
+        if (r->file.replay.note[0] != '\0') { /* e.g. excitations rounded to 2^-15 */
+            fprintf(stderr, "pedalsim run: warning: %s\n", r->file.replay.note);
+        }
     }
     ps_rider_file_source(&r->file, src, avail);
     table = r->opt.table >= 0 ? r->opt.table
