@@ -175,6 +175,12 @@ if [ "$(id -u)" != "0" ]; then
     check '[ $rc -eq 2 ] && grep -q "ro/x.csv: cannot create" "$tmp/u.err"' \
         "unwritable log directory -> exit 2"
 fi
+# a folder that cannot exist (a regular file in the path): the same for root
+echo x >"$tmp/plain"
+"$PS" sim --model ergometer --duration 0.01 --log "$tmp/plain/x.csv" >/dev/null 2>"$tmp/u.err"
+rc=$?
+check '[ $rc -eq 2 ] && grep -q "plain/x.csv: Not a directory" "$tmp/u.err" && [ "$(cat "$tmp/plain")" = x ]' \
+    "log path under a regular file -> exit 2, nothing written" "exit $rc: $(head -1 "$tmp/u.err")"
 
 # --- sim: singular KKT during the run -> exit 1 with the step, nothing written ---------------
 printf 'foot_pedal_x_m = 0\nfoot_pedal_z_m = 0\nkkt_pivot_min = 1e-3\n' >"$tmp/sing.cfg"

@@ -24,7 +24,7 @@ typedef struct {
 static int outputs_finite(const ps_outputs *o)
 {
     const double *v = &o->t_s;
-    const double *end = &o->frame_x_m; /* the doubles t_s .. frame_x_m */
+    const double *end = &o->kkt_min_pivot; /* the doubles t_s .. kkt_min_pivot */
     for (; v <= end; v++) {
         if (!isfinite(*v)) {
             return 0;
