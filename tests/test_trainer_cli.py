@@ -110,8 +110,10 @@ def no_can_here():
     if rc == 0:
         S.check(True, "ps-trainer on vcan0: this kernel has SocketCAN (ran 0.3 s)")
     else:
-        S.check(rc == 1 and "socketcan:vcan0" in err and "--can log:" not in err,
-                "ps-trainer --can socketcan:vcan0 without CAN -> exit 1: %s" % err.strip())
+        S.check(rc == 1 and "socketcan:vcan0" in err and "--can log:" not in err
+                and "frames in" not in err,
+                "ps-trainer --can socketcan:vcan0 without CAN -> exit 1, the reason and no "
+                "statistics of a session that never ran: %s" % err.strip())
 
 
 def malformed_lines():
@@ -175,6 +177,20 @@ def write_errors(data, tmp):
         S.check(p.returncode == 1 and "ps-trainer: writing standard output: No space left on device"
                 in err, "stdout on a full device (%s) -> exit 1: %s" % (what, err.strip()),
                 "exit %d, %r" % (p.returncode, err))
+    # --log on a full device: said when the write fails, logging stops, the
+    # controller's frames are all written (the same as with a good log), exit 1
+    good = subprocess.run([TRAINER, "--stdio", "--quiet", "--log", os.path.join(tmp, "ok.csv")],
+                          input=data, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                          timeout=60, cwd=REPO)
+    p = subprocess.run([TRAINER, "--stdio", "--quiet", "--log", dev], input=data,
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=60, cwd=REPO)
+    err = p.stderr.decode(errors="replace")
+    S.check(good.returncode == 0 and p.returncode == 1 and p.stdout == good.stdout and
+            len(p.stdout) > 0 and
+            ("ps-trainer: --log %s: write error: No space left on device; logging stops, the "
+             "controller goes on" % dev) in err and err.count("\n") == 1,
+            "--log on a full device -> said once, logging stops, every frame still written "
+            "(%d bytes), exit 1" % len(p.stdout), "exit %d/%d, %r" % (good.returncode, p.returncode, err))
 
 
 def decode_out(db, data):

@@ -88,7 +88,8 @@ static void usage(FILE *f)
             "                         (--crr, --cdarho, --rider-mass, --bike-mass win)\n"
             "  --sim-timeout MS       fail-safe after MS ms without CrankMotion, 1..600000\n"
             "                         (default 100)\n"
-            "  --log FILE             CSV, one row per control step\n"
+            "  --log FILE             CSV, one row per control step (a write error\n"
+            "                         is said at once and stops logging; exit 1)\n"
             "  --ready FILE           create FILE once the bus is open (--can only)\n"
             "  --duration S           stop after S s of wall time, 0 < S <= 1e7 (--can\n"
             "                         only; without it: until SIGINT / SIGTERM; a replay\n"
@@ -345,6 +346,9 @@ typedef struct {
     double first_sum, first_max, first_min, t63_sum, t63_max, t63_min;
     double first_bus_sum, t63_bus_sum;
     uint64_t unticked_us;         /* replay: log time without keep-alive ticks */
+    int ran;                      /* the bus opened / the replay began: report */
+    const char *log_path;
+    int log_failed;               /* a --log write failed: logging stopped     */
 } meas;
 
 static void log_header(meas *m)
@@ -355,17 +359,32 @@ static void log_header(meas *m)
     }
 }
 
+/* A --log write that failed (e.g. a full disk): said at once, the log is
+ * closed and logging stops; the controller goes on (its output is the
+ * bus); exit 1 at the end. */
+static void log_failed(meas *m)
+{
+    fprintf(stderr, "ps-trainer: --log %s: write error: %s; logging stops, the controller "
+                    "goes on\n",
+            m->log_path, strerror(errno));
+    (void)fclose(m->log);
+    m->log = NULL;
+    m->log_failed = 1;
+}
+
 static void log_row(meas *m, const ps_tctl *t, double t_s)
 {
     if (m->log == NULL) {
         return;
     }
-    fprintf(m->log, "%llu,%.6f,%d,%d,%d,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
-            (unsigned long long)t->tick, t_s, t->cmd.mode, t->failsafe,
-            ps_brake_ctl_guard(&t->law), ps_brake_ctl_released(&t->law),
-            ps_brake_ctl_erg_target_W(&t->law), t->rev_power_W, t->cadence_rpm,
-            t->flywheel_rad_s * 60.0 / (2.0 * M_PI), t->limit_Nm, t->brake_actual_Nm,
-            t->out_torque_Nm);
+    if (fprintf(m->log, "%llu,%.6f,%d,%d,%d,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
+                (unsigned long long)t->tick, t_s, t->cmd.mode, t->failsafe,
+                ps_brake_ctl_guard(&t->law), ps_brake_ctl_released(&t->law),
+                ps_brake_ctl_erg_target_W(&t->law), t->rev_power_W, t->cadence_rpm,
+                t->flywheel_rad_s * 60.0 / (2.0 * M_PI), t->limit_Nm, t->brake_actual_Nm,
+                t->out_torque_Nm) < 0) {
+        log_failed(m);
+    }
 }
 
 static void bench_flywheel(meas *m, const ps_tctl *t, int64_t now_ns)
@@ -423,8 +442,8 @@ static int is_msg(const ps_tctl *t, const ps_can_frame *f, size_t msg)
 static void report(const ps_tctl *t, const meas *m, const opts *o)
 {
     static const char *const mode[5] = {"OFF", "TORQUE", "ERG", "SIM", "RESISTANCE"};
-    if (o->quiet) {
-        return;
+    if (o->quiet || !m->ran) {
+        return; /* nothing ran: the error said why */
     }
     fprintf(stderr,
             "ps-trainer: %llu frames in, %llu rejected, %llu App frames, %llu BrakeCommand and "
@@ -574,6 +593,7 @@ static int run_bus(ps_tctl *t, meas *m, const opts *o)
         }
         return 1;
     }
+    m->ran = 1;
     if (o->ready_path != NULL) {
         FILE *r = fopen(o->ready_path, "w");
         if (r == NULL) {
@@ -738,6 +758,7 @@ static int run_stdio(ps_tctl *t, meas *m, const opts *o)
     size_t col = 0;
     memset(&c, 0, sizeof c);
     c.m = m;
+    m->ran = 1;
     while (stop_signal == 0 && (r = read_line(line, sizeof line, &col)) != LINE_EOF) {
         ps_can_frame f;
         const char *why = "";
@@ -808,6 +829,7 @@ int main(int argc, char **argv)
         return 2;
     }
     memset(&m, 0, sizeof m);
+    m.log_path = o.log_path;
     if (o.log_path != NULL) {
         m.log = fopen(o.log_path, "w");
         if (m.log == NULL) {
@@ -824,6 +846,9 @@ int main(int argc, char **argv)
     rc = o.stdio ? run_stdio(&t, &m, &o) : run_bus(&t, &m, &o);
     if (m.log != NULL && fclose(m.log) != 0) {
         fprintf(stderr, "ps-trainer: --log %s: %s\n", o.log_path, strerror(errno));
+        rc = rc != 0 ? rc : 1;
+    }
+    if (m.log_failed) {
         rc = rc != 0 ? rc : 1;
     }
     report(&t, &m, &o);
