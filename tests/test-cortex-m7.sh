@@ -182,6 +182,14 @@ qemu_run "$tmp/hello42" 30 hello 42
 rc42=$?
 qemu_run "$tmp/usage" 30 no-such-command
 rcu=$?
+# a tick shorter than the port can serve (1 us = 25 cycles at 25 MHz) is refused
+qemu_run "$tmp/tick1" 30 tick 10 1
+rct=$?
+if [ $rct -eq 2 ] && grep -q "^error: tick: the port cannot make this period" "$tmp/tick1"; then
+    ok "a 1-us step tick (25 core cycles) is refused by the port (exit 2), not started"
+else
+    bad "tick 10 1 -> exit $rct: $(head -c 200 "$tmp/tick1")"
+fi
 if [ $rc -eq 0 ] && grep -qx 'hello from pedalsim' "$tmp/hello" && [ $rc42 -eq 42 ] && [ $rcu -eq 2 ] &&
     grep -q "^error: unknown command 'no-such-command'" "$tmp/usage"; then
     ok "semihosting console and exit status (hello: 0, hello 42: 42, bad command: 2)"

@@ -94,7 +94,8 @@ int ps_port_init(void);
 uint64_t ps_port_time_us(void);
 
 /* Step tick: start a periodic tick of period_us (PS_ERR_RANGE when the
- * hardware cannot make that period; cm7: 1 us .. 2^24 core cycles). */
+ * hardware cannot make that period; cm7: 250 .. 2^24 core cycles, i.e.
+ * 10 us .. 671 ms at 25 MHz). */
 int ps_port_tick_start(uint32_t period_us);
 
 /* Sleep until the next tick. Returns the ticks elapsed since the previous

@@ -22,6 +22,10 @@
 
 #define PS_CM7_CYCLES_PER_US (PS_CM7_CORE_HZ / 1000000u)
 #define PS_CM7_DEFAULT_PERIOD_US 1000u
+/* The shortest tick: 250 core cycles (10 us at 25 MHz), room for the
+ * handler's entry, its 64-bit adds and the exit between two ticks (a reload
+ * of a few cycles, or 0 at a 1 MHz clock, never lets the loop run). */
+#define PS_CM7_MIN_PERIOD_CYCLES 250u
 
 /* Shared with the SysTick handler (written there, read with it masked). */
 static volatile uint64_t elapsed_us; /* time at the start of the current period */
@@ -53,7 +57,8 @@ static void systick_program(uint32_t us)
 
 static int period_ok(uint32_t us)
 {
-    return us >= 1u && us <= (PS_SYST_RELOAD_MAX + 1u) / PS_CM7_CYCLES_PER_US;
+    return us >= (PS_CM7_MIN_PERIOD_CYCLES + PS_CM7_CYCLES_PER_US - 1u) / PS_CM7_CYCLES_PER_US &&
+           us <= (PS_SYST_RELOAD_MAX + 1u) / PS_CM7_CYCLES_PER_US;
 }
 
 /* Microseconds into the current period (counter counts down from RVR). */
