@@ -96,6 +96,23 @@ else
     echo "  FAIL a ${#long}-byte table path: exit $rc, command line $(sed -n 5p "$tmp/long.c" | wc -c) bytes"
     fail=$((fail + 1))
 fi
+# a path with a blank and a quote is quoted for the shell in the command:
+# the command, run by a shell as written, reproduces the source
+mkdir -p "$tmp/a b'c"
+cp results/ergometer.csv "$tmp/a b'c/e.csv"
+"$PS" table2c --out "$tmp/q.c" "$tmp/a b'c/e.csv" >"$tmp/out" 2>&1
+rc=$?
+qcmd=$(sed -n 's/^ \*   \(pedalsim table2c .*\)$/\1/p' "$tmp/q.c" | head -n 1)
+qargs=${qcmd#pedalsim table2c --out src/table_builtin.c}
+eval "set -- $qargs"
+if [ $rc -eq 0 ] && [ $# -eq 1 ] && [ "$1" = "$tmp/a b'c/e.csv" ] &&
+    "$PS" table2c --out "$tmp/q2.c" "$@" >"$tmp/out" 2>&1 && cmp -s "$tmp/q.c" "$tmp/q2.c"; then
+    echo "  ok   a table path with a blank and a quote: the command quotes it ($qargs) and reproduces the source"
+    pass=$((pass + 1))
+else
+    echo "  FAIL a path with a blank and a quote: exit $rc, command '$qcmd', $# argument(s)"
+    fail=$((fail + 1))
+fi
 
 echo "table-builtin: $pass passed, $fail failed"
 [ $fail -eq 0 ]

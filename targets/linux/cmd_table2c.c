@@ -198,9 +198,52 @@ static int comment_safe(const char *path)
     return 1;
 }
 
+/* Whether a path can stand in a shell command as it is. */
+static int shell_plain(const char *s)
+{
+    if (*s == '\0') {
+        return 0;
+    }
+    for (; *s != '\0'; s++) {
+        if (strchr("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_./:=+-@%,", *s) ==
+            NULL) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+/* Appends " PATH" to cmd at len, single-quoted for a POSIX shell when it
+ * is not plain (a quote inside written '\''); cmd has room for 4 x strlen
+ * + 3 more bytes. Returns the new length. */
+static size_t append_path(char *cmd, size_t len, const char *path)
+{
+    const char *p;
+    cmd[len++] = ' ';
+    if (shell_plain(path)) {
+        for (p = path; *p != '\0'; p++) {
+            cmd[len++] = *p;
+        }
+    } else {
+        cmd[len++] = '\'';
+        for (p = path; *p != '\0'; p++) {
+            if (*p == '\'') {
+                memcpy(cmd + len, "'\\''", 4);
+                len += 4;
+            } else {
+                cmd[len++] = *p;
+            }
+        }
+        cmd[len++] = '\'';
+    }
+    cmd[len] = '\0';
+    return len;
+}
+
 /* The regeneration command in a canonical form (the output is the
  * built-in source whatever --out named: a check may write elsewhere), on
- * the heap, whole whatever the paths' length; NULL when out of memory. */
+ * the heap, whole whatever the paths' length, paths quoted for a POSIX
+ * shell where needed; NULL when out of memory. */
 static char *regen_command(const entry *e, int n, double angle_step, double cadence_step,
                            int force)
 {
@@ -223,7 +266,7 @@ static char *regen_command(const entry *e, int n, double angle_step, double cade
     }
     size = sizeof head + len;
     for (i = 0; i < n; i++) {
-        size += 1u + strlen(e[i].path);
+        size += 3u + 4u * strlen(e[i].path);
     }
     cmd = (char *)malloc(size);
     if (cmd == NULL) {
@@ -231,7 +274,7 @@ static char *regen_command(const entry *e, int n, double angle_step, double cade
     }
     len = (size_t)snprintf(cmd, size, "%s%s", head, opts);
     for (i = 0; i < n; i++) {
-        len += (size_t)snprintf(cmd + len, size - len, " %s", e[i].path);
+        len = append_path(cmd, len, e[i].path);
     }
     return cmd;
 }
