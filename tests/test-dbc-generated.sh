@@ -164,5 +164,39 @@ for outs in "$tmp/link.dbc $tmp/o.c" "$tmp/o.h $tmp/in.dbc" "$tmp/o.h $tmp/o.h";
     fi
 done
 
+# a number beyond a double's range: refused at once (exact arithmetic on
+# 1e999999999 used to build a gigantic integer and hang)
+L=$(lineof ' SG_ CrankAngle : 32|16@1+')
+sed -e "${L}s/(0.01,0)/(1e999999999,0)/" "$DBC" >"$tmp/huge.dbc"
+msg=$(timeout 20 "$PYTHON" "$GEN" --check "$tmp/huge.dbc" 2>&1)
+rc=$?
+if [ $rc -eq 2 ] && echo "$msg" | grep -q "^$tmp/huge.dbc:$L: number 1e999999999 of CrankMotion.CrankAngle is beyond a double's range"; then
+    ok "a factor of 1e999999999 refused at once: ${msg#"$tmp/huge.dbc":}"
+else
+    bad "a factor of 1e999999999: exit $rc, '$msg'"
+fi
+
+# the pair is written as a pair: when the second output cannot be written,
+# the first keeps its old contents and no temporary file is left
+echo OLD >"$tmp/keep.h"
+msg=$("$PYTHON" "$GEN" "$DBC" "$tmp/keep.h" "$tmp/no/such/dir/o.c" 2>&1)
+rc=$?
+if [ $rc -eq 1 ] && echo "$msg" | grep -q "cannot write" && [ "$(cat "$tmp/keep.h")" = OLD ] &&
+    [ -z "$(ls "$tmp"/keep.h.tmp.* 2>/dev/null)" ]; then
+    ok "OUT_C unwritable: exit 1, OUT_H unchanged, no temporary left: $msg"
+else
+    bad "OUT_C unwritable: exit $rc, OUT_H '$(head -c 20 "$tmp/keep.h")', '$msg'"
+fi
+# through a symbolic link the link stays and its target is written
+echo OLD >"$tmp/real.h"
+ln -s real.h "$tmp/lnk.h"
+"$PYTHON" "$GEN" "$DBC" "$tmp/lnk.h" "$tmp/lnk.c" >/dev/null 2>&1
+rc=$?
+if [ $rc -eq 0 ] && [ -L "$tmp/lnk.h" ] && cmp -s "$tmp/real.h" include/pedalsim/can_db.h; then
+    ok "OUT_H a symbolic link: the link kept, its target written"
+else
+    bad "OUT_H a symbolic link: exit $rc, link $( [ -L "$tmp/lnk.h" ] && echo kept || echo replaced)"
+fi
+
 echo "dbc_generated: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -491,6 +491,10 @@ def check_message(db, m):
             if not C_DOUBLE.match(txt.lstrip("+")):
                 raise DbcError("%d: number %s of %s.%s is not a plain decimal" %
                                (s.line, txt, m.name, s.name))
+            # the exact arithmetic below would build a huge integer for 1e999999999
+            if not math.isfinite(float(txt)) or len(txt) > 64:
+                raise DbcError("%d: number %s of %s.%s is beyond a double's range (or longer "
+                               "than 64 characters)" % (s.line, txt, m.name, s.name))
         s.factor = Fraction(s.factor_txt)
         s.offset = Fraction(s.offset_txt)
         if s.factor <= 0:
@@ -1219,13 +1223,33 @@ def main(argv):
                 os.path.exists(a) and os.path.exists(b) and os.path.samefile(a, b)):
             sys.stderr.write("dbcgen: %s (%s): nothing written\n" % (what, a))
             return 2
-    for path, text in ((out_h, h), (out_c, c)):
-        try:
-            with open(path, "w", encoding="ascii", newline="\n") as f:
+    # both written to temporary files next to them first, then renamed: a
+    # failed write leaves the previous pair as it was, never a mismatched one
+    tmps = []
+    current = out_h
+    replaced = []
+    try:
+        reals = [os.path.realpath(p) for p in (out_h, out_c)]  # a link stays a link
+        for path, real, text in zip((out_h, out_c), reals, (h, c)):
+            current = path
+            tmp = "%s.tmp.%d" % (real, os.getpid())
+            tmps.append(tmp)
+            with open(tmp, "w", encoding="ascii", newline="\n") as f:
                 f.write(text)
-        except OSError as e:
-            sys.stderr.write("dbcgen: cannot write %s: %s\n" % (path, e.strerror))
-            return 1
+        for path, real, tmp in zip((out_h, out_c), reals, tmps):
+            current = path
+            os.replace(tmp, real)
+            replaced.append(path)
+    except OSError as e:
+        sys.stderr.write("dbcgen: cannot write %s: %s (%s)\n" %
+                         (current, e.strerror, "%s was written" % replaced[0] if replaced
+                          else "nothing changed"))
+        for tmp in tmps:
+            try:
+                os.unlink(tmp)
+            except OSError:
+                pass
+        return 1
     return 0
 
 
