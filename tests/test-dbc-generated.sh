@@ -176,6 +176,17 @@ else
     bad "a factor of 1e999999999: exit $rc, '$msg'"
 fi
 
+# the bus load is computed at the DBC's own Baudrate; a Baudrate of 0 is refused
+sed -e 's/^BA_ "Baudrate" 500000;/BA_ "Baudrate" 250000;/' "$DBC" >"$tmp/b250.dbc"
+msg=$("$PYTHON" "$GEN" --busload "$tmp/b250.dbc" 2>&1 | tail -n 1)
+if echo "$msg" | grep -q "= 34.91 % of 250000 bit/s"; then
+    ok "bus load at the DBC's Baudrate 250000: $msg"
+else
+    bad "bus load at Baudrate 250000: '$msg'"
+fi
+L=$(lineof 'BA_ "Baudrate" 500000;')
+expect_error "Baudrate 0" "${L}s/500000/0/" "Baudrate 0: expected a whole number of bit/s" "$L"
+
 # the pair is written as a pair: when the second output cannot be written,
 # the first keeps its old contents and no temporary file is left
 echo OLD >"$tmp/keep.h"

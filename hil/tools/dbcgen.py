@@ -434,6 +434,10 @@ def resolve(db, pending):
                 raise DbcError("%d: attribute %s is not a network attribute" % (ln, args[0]))
             once(db["net"], args[0], ln, "the network")
             db["attrs"][args[0]] = attr_value(db, args[0], args[1], ln)
+            if args[0] == "Baudrate" and not (isinstance(db["attrs"][args[0]], int) and
+                                              10000 <= db["attrs"][args[0]] <= 1000000):
+                raise DbcError("%d: Baudrate %s: expected a whole number of bit/s in "
+                               "10000..1000000 (classical CAN)" % (ln, args[1]))
         elif kind == "val":
             m, s = sig(args[0], args[1], ln)
             if s.choices:
@@ -700,7 +704,7 @@ def gen_header(db, msgs, dbc_name):
     w("#define %s_MAX_OFFSET 0x%03Xu /* largest identifier - base */" % (M, maxoff))
     w("#define %s_N_MSG %du" % (M, len(msgs)))
     w("#define %s_BITRATE %du /* bit/s the cycle times are laid out for */" %
-      (M, db["attrs"].get("Baudrate", BITRATE)))
+      (M, bitrate(db)))
     w("")
     w("/* Nodes (BU_), as bits. */")
     for i, n in enumerate(db["nodes"]):
@@ -1160,7 +1164,13 @@ def gen_source(db, msgs, dbc_name):
     return "\n".join(o) + "\n"
 
 
+def bitrate(db):
+    """The DBC's Baudrate attribute (bit/s), BITRATE when it has none."""
+    return db["attrs"].get("Baudrate", BITRATE)
+
+
 def busload(db, msgs):
+    rate = bitrate(db)
     rows = []
     tot_fps = Fraction(0)
     for m in msgs:
@@ -1177,11 +1187,11 @@ def busload(db, msgs):
     total = sum(per_node.values())
     nominal = sum(fps * frame_bits_nominal(m.dlc) for m, fps in rows)
     for n, b in per_node.items():
-        lines.append("node %-9s %10.0f bit/s = %5.2f %%" % (n, float(b), float(b) * 100 / BITRATE))
+        lines.append("node %-9s %10.0f bit/s = %5.2f %%" % (n, float(b), float(b) * 100 / rate))
     lines.append("total %.1f frames/s, %.0f bit/s worst = %.2f %% of %d bit/s (nominal %.2f %%)" %
-                 (float(tot_fps), float(total), float(total) * 100 / BITRATE, BITRATE,
-                  float(nominal) * 100 / BITRATE))
-    return "\n".join(lines), float(total) / BITRATE
+                 (float(tot_fps), float(total), float(total) * 100 / rate, rate,
+                  float(nominal) * 100 / rate))
+    return "\n".join(lines), float(total) / rate
 
 
 def load(path):
