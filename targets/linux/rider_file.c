@@ -74,25 +74,15 @@ static int file_reset(void *ctx, const ps_params *p, ps_model_kind model, double
 static int file_fill(void *ctx, const ps_rider_cmd *cmd, const ps_outputs *now, ps_inputs *in)
 {
     const ps_rider_file *f = (const ps_rider_file *)ctx;
-    double e = cmd->effort;
     int rc;
     if (!f->ready) {
         return PS_ERR_STATE;
     }
     rc = ps_table_player_u(&f->player, now, in->u);
-    if (rc != PS_OK) {
-        return rc;
+    if (rc == PS_OK) {
+        ps_rider_scale(in->u, cmd->effort);
     }
-    if (!(e >= 0.0)) { /* also NaN */
-        e = 0.0;
-    }
-    if (e < 1.0) {
-        int i;
-        for (i = 0; i < PS_N_GEN; i++) {
-            in->u[i] *= e;
-        }
-    }
-    return PS_OK;
+    return rc;
 }
 
 void ps_rider_file_source(ps_rider_file *f, ps_rider_source out[PS_RIDER_N_SOURCES],

@@ -34,24 +34,28 @@ static int builtin_reset(void *ctx, const ps_params *p, ps_model_kind model, dou
     return PS_OK;
 }
 
-static int builtin_fill(void *ctx, const ps_rider_cmd *cmd, const ps_outputs *now, ps_inputs *in)
+void ps_rider_scale(double u[PS_N_GEN], double effort)
 {
-    const ps_rider_builtin_ctx *c = (const ps_rider_builtin_ctx *)ctx;
-    double e = cmd->effort;
-    int i;
-    if (!c->ready) {
-        return PS_ERR_STATE;
-    }
+    double e = effort;
     if (!(e >= 0.0)) { /* also NaN */
         e = 0.0;
     }
-    if (e > 1.0) {
-        e = 1.0;
+    if (e < 1.0) {
+        int i;
+        for (i = 0; i < PS_N_GEN; i++) {
+            u[i] *= e;
+        }
+    }
+}
+
+static int builtin_fill(void *ctx, const ps_rider_cmd *cmd, const ps_outputs *now, ps_inputs *in)
+{
+    const ps_rider_builtin_ctx *c = (const ps_rider_builtin_ctx *)ctx;
+    if (!c->ready) {
+        return PS_ERR_STATE;
     }
     ps_excitation_builtin(&c->p, now->crank_angle_rad, in->u);
-    for (i = 0; i < PS_N_GEN; i++) {
-        in->u[i] *= e;
-    }
+    ps_rider_scale(in->u, cmd->effort);
     return PS_OK;
 }
 

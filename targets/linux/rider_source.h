@@ -72,6 +72,10 @@ typedef struct {
 typedef struct ps_rider_builtin_ctx ps_rider_builtin_ctx;
 size_t ps_rider_builtin_ctx_size(void); /* bytes to allocate for it */
 
+/* Scales u[] by the effort level clamped to [0, 1] (NaN reads as 0); at
+ * 1 the values are unchanged (BUILTIN and FILE). */
+void ps_rider_scale(double u[PS_N_GEN], double effort);
+
 /* The CRUISE rider's effort in use (0 before its first step). */
 double ps_rider_cruise_effort(const ps_rider_builtin_ctx *c);
 void ps_rider_sources(ps_rider_source out[PS_RIDER_N_SOURCES], int available[PS_RIDER_N_SOURCES],
