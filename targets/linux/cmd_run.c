@@ -9,8 +9,8 @@
  *   options; loop period and frame schedule (--rate, --can-base), the
  *   receiver; parameters (+ --param, each and together), rider source
  *   (--table), the simulator, trainer plant and scenario; the output paths
- *   (creatable, --csv not the candump file: exit 2 otherwise); --rt tried (SCHED_FIFO and
- *   back, mlockall and back); a socketcan backend (kernel support,
+ *   (creatable, --csv not the candump file: exit 2 otherwise); --rt tried
+ *   (SCHED_FIFO and back, mlockall and back); a socketcan backend (kernel support,
  *   interface, up); only then the log writer (files, thread), and the log:
  *   backend on it;
  *   signal handlers, then --rt for good (SCHED_FIFO, mlockall,
