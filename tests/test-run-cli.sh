@@ -390,6 +390,16 @@ c100=$(col "$tmp/tt100.csv" cadence_rpm)
 c50=$(col "$tmp/tt50.csv" cadence_rpm)
 check '[ "$(cat "$tmp/tt100.rc")" = 0 ] && [ "$(cat "$tmp/tt50.rc")" = 0 ] && awk -v a="$c100" -v b="$c50" "BEGIN {exit !(a > 30 && b > 0 && b < a)}"' \
     "run --model trainer --table file:ergometer.csv: the map drives the trainer (5 s: $c100 rpm; --effort 50: $c50 rpm)"
+# a scenario that switches to the table: refused without one, runs with one
+printf '0 start\n0.1 table file\n0.2 reset\n0.5 end\n' >"$tmp/tf.scn"
+out=$(timeout 20 "$PS" run --fast --model track --scenario "$tmp/tf.scn" --can "log:$tmp/tf.log" 2>&1)
+rc=$?
+out2=$(timeout 20 "$PS" run --fast --model track --scenario "$tmp/tf.scn" --table "file:$T" \
+    --can "log:$tmp/tf.log" --csv "$tmp/tfs.csv" --quiet 2>&1)
+rc2=$?
+check '[ $rc -eq 2 ] && echo "$out" | grep -q "tf.scn:2: table file: no table to replay: give --table file:PATH" && [ $rc2 -eq 0 ] && [ "$(col "$tmp/tfs.csv" table)" = 1 ]' \
+    "scenario 'table file': refused naming --table file:PATH without a table, replayed with one" \
+    "exit $rc/$rc2: $out $out2"
 # refused before anything is written, naming what to change
 refuse() { # label, fragment, args...
     local label=$1 frag=$2

@@ -34,8 +34,11 @@ int ps_scn_player_init(ps_scn_player *pl, const ps_scn *scn, uint64_t period_us,
     for (i = 0; i < scn->n; i++) {
         const ps_scn_event *e = &scn->ev[i];
         if (e->kind == PS_SCN_TABLE && !available[e->i]) {
-            (void)snprintf(err, errlen, "%s:%d: table %s: not available in this build",
-                           scn->name, e->line, tables[e->i]);
+            (void)snprintf(err, errlen, "%s:%d: table %s: %s", scn->name, e->line,
+                           tables[e->i],
+                           e->i == PS_RIDER_FILE
+                               ? "no table to replay: give --table file:PATH or file:builtin"
+                               : "not available in this build");
             return PS_ERR_FORMAT;
         }
         if (e->kind == PS_SCN_END) {
