@@ -19,3 +19,12 @@ wait_sigint_handler() {
     done
     return 1
 }
+
+# Sends signal $3 (INT, TERM) to process $1 (program $2) $4 seconds after
+# its handler is installed, and waits for it: returns its exit status.
+signal_when_ready() {
+    wait_sigint_handler "$1" "$2"
+    sleep "$4"
+    kill -"$3" "$1"
+    wait "$1"
+}

@@ -19,7 +19,7 @@ fail=0
 ok() { echo "  ok   $1"; pass=$((pass + 1)); }
 bad() { echo "  FAIL $1"; fail=$((fail + 1)); }
 check() { if eval "$1"; then ok "$2"; else bad "$2${3:+: $3}"; fi; }
-. "$(dirname "$0")/sigwait.sh" # wait_sigint_handler PID PROGRAM
+. "$(dirname "$0")/sigwait.sh" # wait_sigint_handler, signal_when_ready
 
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -278,19 +278,13 @@ check '[ $rc -eq 2 ] && grep -q "more than the limit of 1e+09 steps" "$tmp/huge.
 check '[ $? -eq 2 ]' "sim: --dt above its range still refused"
 "$PS" sim --model track --duration 1000 --dt 1e-6 --excitation none >"$tmp/lim.out" 2>&1 &
 pid=$!
-wait_sigint_handler $pid "$PS"
-sleep 0.5
-kill -INT $pid
-wait $pid
+signal_when_ready $pid "$PS" INT 0.5
 rc=$?
 check '[ $rc -eq 130 ] && grep -q "interrupted at step .* of 1000000000 " "$tmp/lim.out"' \
     "sim: exactly 1e9 steps accepted (runs until SIGINT: exit 130)" "exit $rc: $(head -c 300 "$tmp/lim.out")"
 "$PS" sim --model track --duration 10000 >"$tmp/sint.out" 2>"$tmp/sint.err" &
 pid=$!
-wait_sigint_handler $pid "$PS"
-sleep 0.5
-kill -TERM $pid
-wait $pid
+signal_when_ready $pid "$PS" TERM 0.5
 rc=$?
 check '[ $rc -eq 130 ] && grep -q "interrupted at step" "$tmp/sint.err" && ! grep -q "^distance_m" "$tmp/sint.out"' \
     "sim: SIGTERM stops the run: exit 130, 'interrupted', no summary" "exit $rc: $(cat "$tmp/sint.err")"

@@ -22,7 +22,7 @@ trap 'rm -rf "$tmp"' EXIT
 ok() { echo "  ok   $1"; pass=$((pass + 1)); }
 bad() { echo "  FAIL $1"; fail=$((fail + 1)); }
 check() { if eval "$2"; then ok "$1"; else bad "$1"; fi; }
-. "$(dirname "$0")/sigwait.sh" # wait_sigint_handler PID PROGRAM
+. "$(dirname "$0")/sigwait.sh" # wait_sigint_handler, signal_when_ready
 
 if [ ! -x "$PS" ]; then
     echo "  FAIL $PS not built"
@@ -116,10 +116,7 @@ check "a --dt other than the table's is refused" "[ $? -eq 2 ]"
 $PS optimize --model ergometer --duration 2 --budget 5 --quiet --out "$tmp/int.csv" \
     >"$tmp/int.out" 2>&1 &
 pid=$!
-wait_sigint_handler $pid "$PS"
-sleep 3
-kill -INT $pid
-wait $pid
+signal_when_ready $pid "$PS" INT 3
 rc=$?
 check "SIGINT: exit 0 and a table written" "[ $rc -eq 0 ] && [ -s '$tmp/int.csv' ]"
 check "SIGINT: the table says interrupted" "grep -q '^# solver: pedalsim optimize (interrupted)' '$tmp/int.csv'"
@@ -135,10 +132,7 @@ for d in 0.05 0.3 1.0; do
     $PS optimize --model track --duration 0.5 --budget 0.3 --threads 1 \
         --out "$tmp/early$d.csv" >"$tmp/early$d.out" 2>"$tmp/early$d.err" &
     pid=$!
-    wait_sigint_handler $pid "$PS"
-    sleep $d
-    kill -INT $pid
-    wait $pid
+    signal_when_ready $pid "$PS" INT $d
     rc=$?
     check "SIGINT after $d s: exit 0, a table, the summary says interrupted" \
         "[ $rc -eq 0 ] && [ -s '$tmp/early$d.csv' ] && grep -q '^model = track  (interrupted' '$tmp/early$d.out'"

@@ -26,7 +26,7 @@ fail=0
 ok() { echo "  ok   $1"; pass=$((pass + 1)); }
 bad() { echo "  FAIL $1"; fail=$((fail + 1)); }
 check() { if eval "$1"; then ok "$2"; else bad "$2${3:+: $3}"; fi; }
-. "$(dirname "$0")/sigwait.sh" # wait_sigint_handler PID PROGRAM
+. "$(dirname "$0")/sigwait.sh" # wait_sigint_handler, signal_when_ready
 
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -292,10 +292,7 @@ check '[ $? -eq 0 ] && [ -s "$tmp/other-log.csv" ]' "sim --table X --log Y (anot
 echo OLD >"$tmp/long.csv"
 "$PS" sim --model track --duration 1000 --log "$tmp/long.csv" >"$tmp/o" 2>"$tmp/e" &
 pid=$!
-wait_sigint_handler $pid "$PS"
-sleep 0.5
-kill -INT $pid
-wait $pid
+signal_when_ready $pid "$PS" INT 0.5
 rc=$?
 check '[ $rc -eq 130 ] && grep -q "interrupted at step .*the log was not written" "$tmp/e" && [ "$(cat "$tmp/long.csv")" = OLD ] && [ "$(leftovers)" -eq 0 ]' \
     "sim --log: SIGINT removes the temporary file, keeps the old one (exit 130)" "exit $rc: $(head -1 "$tmp/e"), $(leftovers) temporary"
