@@ -700,12 +700,27 @@ static void saturation_is_flagged_not_wrapped(void)
     PS_INFO("saturated or non-finite frames counted: %llu", (unsigned long long)tx.saturations);
 }
 
-static void crank_angle_wraps_never_reads_360(void)
+/* The CrankMotion frame a fresh transmitter sends for a rider at crank
+ * angle a (the frames in fr[]; returns how many, 1 expected). */
+static size_t crank_motion_at(double a, const ps_can_status *st,
+                              ps_can_frame fr[PS_CAN_TX_MAX_FRAMES])
 {
     ps_can_tx_config cfg;
     ps_can_tx tx;
-    ps_can_frame fr[PS_CAN_TX_MAX_FRAMES];
     ps_outputs o;
+    size_t n = 0;
+    ps_can_tx_config_default(&cfg);
+    cfg.msg_mask = 1u << PS_CAN_MSG_CRANK_MOTION;
+    (void)ps_can_tx_init(&tx, &cfg);
+    rider(0, &o);
+    o.crank_angle_rad = a;
+    (void)ps_can_tx_step(&tx, &o, st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+    return n;
+}
+
+static void crank_angle_wraps_never_reads_360(void)
+{
+    ps_can_frame fr[PS_CAN_TX_MAX_FRAMES];
     ps_can_status st;
     const double cases[] = {0.0, -0.001, TWO_PI - 1e-9, 100.0 * TWO_PI + 1e-12, -3.0 * TWO_PI,
                             1e6};
@@ -714,12 +729,7 @@ static void crank_angle_wraps_never_reads_360(void)
     ps_can_db_phys p;
     status_of(0, &st);
     for (c = 0; c < sizeof cases / sizeof cases[0]; c++) {
-        ps_can_tx_config_default(&cfg);
-        cfg.msg_mask = 1u << PS_CAN_MSG_CRANK_MOTION;
-        (void)ps_can_tx_init(&tx, &cfg);
-        rider(0, &o);
-        o.crank_angle_rad = cases[c];
-        (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+        n = crank_motion_at(cases[c], &st, fr);
         PS_CHECK_EQ_INT(n, 1);
         for (k = 0; k < n; k++) {
             decode(&fr[k], &m, &p);
@@ -854,10 +864,7 @@ static void crank_events_cost_constant_time(void)
  * float-to-integer conversion, which the sanitised build traps). */
 static void huge_crank_angles_wrap_exactly(void)
 {
-    ps_can_tx_config cfg;
-    ps_can_tx tx;
     ps_can_frame fr[PS_CAN_TX_MAX_FRAMES];
-    ps_outputs o;
     ps_can_status st;
     const double cases[] = {4e18, -4e18, 9e99, 6.2097244310190562e25, 1e300, 1.7e308, -1.7e308,
                             DBL_MAX, 2.5e15};
@@ -874,12 +881,7 @@ static void huge_crank_angles_wrap_exactly(void)
         if (want < 0.0) {
             want += 360.0;
         }
-        ps_can_tx_config_default(&cfg);
-        cfg.msg_mask = 1u << PS_CAN_MSG_CRANK_MOTION;
-        (void)ps_can_tx_init(&tx, &cfg);
-        rider(0, &o);
-        o.crank_angle_rad = cases[c];
-        (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+        n = crank_motion_at(cases[c], &st, fr);
         PS_CHECK_EQ_INT(n, 1);
         if (n != 1) {
             continue;
