@@ -555,7 +555,7 @@ static int emit_can(void *ctx, const ps_can_frame *f)
     const int rc = ps_canb_send(&c->b, f, 0);
     if (rc == PS_ERR_STATE) {
         bus_error(c, "send", errno, mono_ns());
-    } else if (rc == PS_OK) {
+    } else if (rc == PS_OK && c->failed) {
         bus_ok(c, mono_ns());
     }
     return 0;
