@@ -277,6 +277,39 @@ static void stage_thread_independent(void)
             r2.best_r.score, r1.start_score);
 }
 
+/* Every stage of the plan simulates the whole horizon: a search step
+ * divides it (5.001 s at 2.5 ms used to be 5.000 s, at 2 ms 5.002 s). */
+static void plan_steps_divide_horizon(void)
+{
+    static const double durations[] = {6.0, 5.001, 0.1005, 6.0, 0.003};
+    static const double dts[] = {1e-3, 1e-3, 5e-4, 4e-3, 1e-3};
+    size_t c;
+    int i;
+    /* the default plan's steps are the literals 2.5 ms and 2 ms */
+    PS_CHECK(ps_opt_search_step(1e-3, 6.0, 0.0025) == 0.0025);
+    PS_CHECK(ps_opt_search_step(1e-3, 6.0, 0.002) == 0.002);
+    PS_CHECK(ps_opt_search_step(4e-3, 6.0, 0.0025) == 4e-3);
+    PS_CHECK_NEAR(ps_opt_search_step(1e-3, 5.001, 0.0025), 5.001 / 2001.0, 1e-18);
+    PS_CHECK_NEAR(ps_opt_search_step(1e-3, 5.001, 0.002), 5.001 / 2501.0, 1e-18);
+    for (c = 0; c < sizeof durations / sizeof durations[0]; c++) {
+        ps_params p;
+        ps_opt_problem pb, pbs;
+        ps_opt_plan plan;
+        ps_params_default(&p);
+        ps_opt_problem_init(&pb, &p, PS_MODEL_TRACK, dts[c], durations[c]);
+        ps_opt_plan_make(&plan, dts[c], durations[c], 1.0, 1);
+        for (i = 0; i <= plan.n; i++) {
+            const ps_opt_stage *st = i < plan.n ? &plan.st[i] : &plan.check;
+            ps_opt_problem_at_dt(&pb, st->dt_s, &pbs);
+            PS_CHECK(st->dt_s >= dts[c]);
+            PS_CHECK(st->dt_s <= (dts[c] > 0.0025 ? dts[c] : 0.0025));
+            PS_CHECK_NEAR((double)pbs.n_steps * pbs.dt_s, durations[c], 1e-12 * durations[c]);
+        }
+    }
+    PS_INFO("5.001 s at 1 ms: search steps %.9g and %.9g s, every stage 5.001 s",
+            ps_opt_search_step(1e-3, 5.001, 0.0025), ps_opt_search_step(1e-3, 5.001, 0.002));
+}
+
 /* The gradient refiner on the Rosenbrock function mapped to the box. */
 static void rosen_batch(void *ctx, const double *Z, size_t count, double *F)
 {
@@ -435,6 +468,7 @@ int main(void)
     PS_RUN(evaluate_resume_exact);
     PS_RUN(stage_thread_independent);
     PS_RUN(stage_windows);
+    PS_RUN(plan_steps_divide_horizon);
     PS_RUN(lbfgs_rosenbrock);
     PS_RUN(replay_bit_exact);
     return ps_test_summary("optimize");

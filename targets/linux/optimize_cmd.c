@@ -222,14 +222,14 @@ static void progress(void *ctx, const ps_opt_stage *st, long iter, const ps_opt_
         /* a failed run's distance is that of a broken state: not a result */
         fprintf(stderr,
                 "optimize: stage %d/%d %-11s gen %4ld/%ld  best: a failed run (score %.4f)  "
-                "elapsed %6.1f s  ETA <= %5.0f s\n",
+                "elapsed %6.1f s  ETA ~%.0f s\n",
                 ps->stage, ps->n_stages, st->name, iter, ps->stage_max_iter, best->score, total,
                 eta);
         return;
     }
     fprintf(stderr,
             "optimize: stage %d/%d %-11s gen %4ld/%ld  best %9.4f m (bound excess %.2f deg)  "
-            "elapsed %6.1f s  ETA <= %5.0f s\n",
+            "elapsed %6.1f s  ETA ~%.0f s\n",
             ps->stage, ps->n_stages, st->name, iter, ps->stage_max_iter, best->distance_m,
             best->max_excess_rad * 57.29577951308232, total, eta);
 }

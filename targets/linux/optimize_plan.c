@@ -62,12 +62,28 @@ static ps_opt_stage windows(const char *name, const ps_policy_layout *lay, doubl
     return s;
 }
 
+double ps_opt_search_step(double dt_s, double duration_s, double dt_max_s)
+{
+    double n;
+    if (!(dt_s < dt_max_s)) {
+        return dt_s;
+    }
+    /* the fewest whole steps of at most dt_max_s (6 s / 2.5 ms = 2400
+     * exactly: the relative slack keeps a quotient that is a whole number
+     * but for its last bit from taking one step more) */
+    n = ceil(duration_s / dt_max_s * (1.0 - 1e-12));
+    if (n < 1.0) {
+        n = 1.0;
+    }
+    return duration_s / n > dt_s ? duration_s / n : dt_s;
+}
+
 void ps_opt_plan_make(ps_opt_plan *plan, double dt_s, double duration_s,
                       double budget, uint64_t seed)
 {
     ps_policy_layout phased, time3m, time5, time17, time33;
-    const double dt_search = dt_s > 0.0025 ? dt_s : 0.0025;
-    const double dt_fine = dt_s > 0.002 ? dt_s : 0.002;
+    const double dt_search = ps_opt_search_step(dt_s, duration_s, 0.0025);
+    const double dt_fine = ps_opt_search_step(dt_s, duration_s, 0.002);
     /* seeds of the stages: distinct, derived from the user's */
     const uint64_t s0 = seed * UINT64_C(0x9e3779b97f4a7c15);
     memset(plan, 0, sizeof *plan);

@@ -22,7 +22,9 @@
  *                  CMA-ES (optimize_stage.h: windows of 2 nodes, each
  *                  candidate resumed from the incumbent's state where its
  *                  window starts to act), 2 sweeps of 60 generations per
- *                  window from step 0.002, at dt_fine = max(dt, 2 ms);
+ *                  window from step 0.002, at dt_fine = max(dt, 2 ms)
+ *                  (ps_opt_search_step: the largest step up to that
+ *                  which divides the horizon);
  *   7 final        one windowed sweep of 20 generations at the table's dt.
  *   check (--check) the finer parametrisation, twice the node density
  *                  (33 nodes, 1193 variables), one windowed sweep of 60
@@ -42,8 +44,9 @@
  * The same plan serves both models (the ergometer passes 13 revolutions
  * on its way to 150+ rpm and needed the 17 nodes most: with 9 nodes and
  * plain CMA-ES its answer gained 0.88 % in that windowed 17-node check).
- * The search stages before the windows run at dt_search = max(dt, 2.5 ms),
- * 2.5 x cheaper than 1 ms. 2.5 ms is close to RK4's stability edge for
+ * The search stages before the windows run at dt_search = max(dt, 2.5 ms)
+ * (again the largest step up to that which divides the horizon), 2.5 x
+ * cheaper than 1 ms. 2.5 ms is close to RK4's stability edge for
  * this model: the tyres' low-speed damping at the start (eigenvalues near
  * -1300 1/s, tyre.h) and faster modes later in the run. Energy residual of
  * a good track trajectory: 0.002 J at 2 ms, 2 J at 2.5 ms; at 3 ms the run
@@ -72,6 +75,12 @@ typedef struct {
                                 (seed + 1000 c); the best chain continues    */
     ps_opt_stage check;
 } ps_opt_plan;
+
+/* The step of a search stage that should run at about dt_max_s: dt_s when
+ * that is not finer, else duration_s over the fewest whole steps of at
+ * most dt_max_s, so the stage's horizon is duration_s exactly (6 s: 2.5 ms
+ * and 2 ms; 5.001 s: 2.49925 ms, 1.9996 ms; not 5.000 and 5.002 s). */
+double ps_opt_search_step(double dt_s, double duration_s, double dt_max_s);
 
 /* Fills the plan for a problem of duration_s at step dt_s (one plan for
  * every model). */
