@@ -258,5 +258,49 @@ $PS table2c --out "$tmp/tb3.c" "$tmp/a1.csv" >"$tmp/t2c3.out" 2>&1
 check "table2c refuses a table shorter than a revolution" \
     "[ $? -eq 2 ] && grep -q 'one revolution' '$tmp/t2c3.out'"
 
+# 7. --start: a search resumed from the policy a table was made from
+check "the table carries its policy (one policy line, 17 node lines)" \
+    "[ \$(grep -c '^# policy: time free 17 ' '$tmp/a1.csv') -eq 1 ] && [ \$(grep -c '^# policy_node: ' '$tmp/a1.csv') -eq 17 ]"
+$PS optimize $quick --start "$tmp/a1.csv" --out "$tmp/st1.csv" >"$tmp/st1.out" 2>"$tmp/st1.err"
+r=$?
+$PS optimize $quick --threads 1 --start "$tmp/a1.csv" --out "$tmp/st2.csv" >"$tmp/st2.out" 2>&1
+check "--start: exit 0, the same table on 1 and 2 threads" \
+    "[ $r -eq 0 ] && [ -s '$tmp/st1.csv' ] && cmp -s '$tmp/st1.csv' '$tmp/st2.csv'"
+check "--start: only the refinement runs (windows-17 and final)" \
+    "[ \"\$(grep -o '^stage_[0-9]* = [a-z0-9-]*' '$tmp/st1.out' | tr '\n' ' ')\" = 'stage_1 = windows-17 stage_2 = final ' ]"
+check "--start: the gain is over the start, the solver line names it" \
+    "grep -q '^start_solution_m = ' '$tmp/st1.out' && grep -q '^refinement_gain_pct = .*over the start' '$tmp/st1.out' && grep -q '^# solver: .* started from the policy of a table (model ergometer, param_hash 0x' '$tmp/st1.csv'"
+check "--start --quiet: nothing on stderr" "[ ! -s '$tmp/st1.err' ]"
+printf 'rider_mass_kg = 80\n' >"$tmp/m80.cfg"
+$PS optimize --model ergometer --duration 1 --budget 0.02 --config "$tmp/m80.cfg" \
+    --start "$tmp/a1.csv" --out "$tmp/st4.csv" >"$tmp/st4.out" 2>"$tmp/st4.err"
+check "--start with other parameters: runs, and says the table was made for other parameters" \
+    "[ $? -eq 0 ] && grep -q 'starting from the policy of .*a1.csv (17 nodes; .* made for other parameters)' '$tmp/st4.err'"
+start_refused() { # name, pattern, optimize arguments...
+    local name=$1 pat=$2
+    shift 2
+    rm -f "$tmp/sr.csv"
+    $PS optimize --budget 0.02 --quiet --out "$tmp/sr.csv" "$@" >"$tmp/sr.out" 2>"$tmp/sr.err"
+    local rc=$?
+    check "--start: $name refused (exit 2, no table)" \
+        "[ $rc -eq 2 ] && grep -q -- \"$pat\" '$tmp/sr.err' && [ ! -e '$tmp/sr.csv' ]"
+}
+start_refused "a table of another model" "for the ergometer model, not track" \
+    --model track --duration 1 --start "$tmp/a1.csv"
+start_refused "a table of another horizon" "spans 0 .. 1 s, the search 0.5 s" \
+    --model ergometer --duration 0.5 --start "$tmp/a1.csv"
+grep -v '^# policy' "$tmp/a1.csv" >"$tmp/nopol.csv"
+start_refused "a table without policy lines" "no policy lines" \
+    --model ergometer --duration 1 --start "$tmp/nopol.csv"
+sed '0,/^# policy_node: /s/^# policy_node: .*/# policy_node: 0 1 2/' "$tmp/a1.csv" >"$tmp/badpol.csv"
+start_refused "a malformed policy line (file:line)" "badpol.csv:15: policy_node: expected the node and 36 values" \
+    --model ergometer --duration 1 --start "$tmp/badpol.csv"
+start_refused "a missing table" "nosuch.csv: No such file" \
+    --model ergometer --duration 1 --start "$tmp/nosuch.csv"
+cp "$tmp/a1.csv" "$tmp/same.csv"
+$PS optimize $quick --start "$tmp/same.csv" --out "$tmp/same.csv" >"$tmp/same.out" 2>&1
+check "--start: an --out that is the start table refused, the table kept" \
+    "[ $? -eq 2 ] && grep -q 'is the --start table' '$tmp/same.out' && cmp -s '$tmp/a1.csv' '$tmp/same.csv'"
+
 echo "optimize-cli: $pass passed, $fail failed"
 [ $fail -eq 0 ]

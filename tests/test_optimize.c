@@ -17,6 +17,7 @@
 #include "../targets/linux/optimize_plan.h"
 #include "../targets/linux/optimize_policy.h"
 #include "../targets/linux/optimize_stage.h"
+#include "../targets/linux/optimize_start.h"
 #include "../targets/linux/table_io.h"
 #include "../targets/linux/table_replay.h"
 #include "pedalsim/error.h"
@@ -310,6 +311,59 @@ static void plan_steps_divide_horizon(void)
             ps_opt_search_step(1e-3, 5.001, 0.0025), ps_opt_search_step(1e-3, 5.001, 0.002));
 }
 
+/* A policy written into a table's policy lines and read back: bit for bit,
+ * and refused for another model, no policy, another horizon. */
+static void policy_table_round_trip(void)
+{
+    ps_params p;
+    ps_policy_layout lay;
+    ps_policy a, b;
+    ps_table_file tf;
+    char msg[512];
+    int k, g, mirrored;
+    ps_params_default(&p);
+    for (mirrored = 0; mirrored <= 1; mirrored++) {
+        ps_opt_layout_time(&lay, mirrored ? 3 : 17, 6.0);
+        lay.mirrored = mirrored;
+        ps_policy_from_params(&lay, &p, &a);
+        a.lead_on_s = 0.0123456789012345678;
+        a.lead_off_s = -0.01;
+        a.ramp_rad = 0.3;
+        for (k = 0; k < lay.n_nodes; k++) {
+            for (g = 0; g < PS_N_GEN; g++) {
+                a.on_rad[k][g] += 0.001 * (k + 1) * (g + 1) / 3.0;
+                a.amp[k][g] = fmod(0.37 * (k + g), 1.0);
+            }
+        }
+        {
+            double v[PS_OPT_MAX_DIM], w[PS_OPT_MAX_DIM];
+            size_t n = ps_policy_dim(&lay);
+            ps_policy_pack(&a, v);
+            ps_policy_unpack(&lay, v, &a); /* mirrored: the left leg follows */
+            memset(&tf, 0, sizeof tf);
+            tf.model = PS_MODEL_TRACK;
+            ps_opt_policy_to_table(&a, &tf.policy);
+            PS_CHECK_EQ_INT(ps_opt_policy_from_table(&tf, PS_MODEL_TRACK, 6.0, &b, msg,
+                                                     sizeof msg),
+                            PS_OK);
+            ps_policy_pack(&b, w);
+            PS_CHECK(memcmp(v, w, n * sizeof(double)) == 0);
+            PS_CHECK(b.lay.n_nodes == a.lay.n_nodes && b.lay.mirrored == a.lay.mirrored);
+            PS_CHECK(memcmp(b.lay.node, a.lay.node, (size_t)a.lay.n_nodes * sizeof(double)) == 0);
+        }
+    }
+    PS_CHECK_EQ_INT(ps_opt_policy_from_table(&tf, PS_MODEL_ERGOMETER, 6.0, &b, msg, sizeof msg),
+                    PS_ERR_MISMATCH);
+    PS_CHECK(strstr(msg, "for the track model, not ergometer") != NULL);
+    PS_CHECK_EQ_INT(ps_opt_policy_from_table(&tf, PS_MODEL_TRACK, 5.0, &b, msg, sizeof msg),
+                    PS_ERR_MISMATCH);
+    PS_CHECK(strstr(msg, "spans 0 .. 6 s") != NULL);
+    tf.policy.present = 0;
+    PS_CHECK_EQ_INT(ps_opt_policy_from_table(&tf, PS_MODEL_TRACK, 6.0, &b, msg, sizeof msg),
+                    PS_ERR_FORMAT);
+    PS_CHECK(strstr(msg, "no policy lines") != NULL);
+}
+
 /* The gradient refiner on the Rosenbrock function mapped to the box. */
 static void rosen_batch(void *ctx, const double *Z, size_t count, double *F)
 {
@@ -469,6 +523,7 @@ int main(void)
     PS_RUN(stage_thread_independent);
     PS_RUN(stage_windows);
     PS_RUN(plan_steps_divide_horizon);
+    PS_RUN(policy_table_round_trip);
     PS_RUN(lbfgs_rosenbrock);
     PS_RUN(replay_bit_exact);
     return ps_test_summary("optimize");

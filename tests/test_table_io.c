@@ -438,6 +438,89 @@ static void validation_errors(void)
     free(good);
 }
 
+/* The optimiser's policy lines: written, read back bit for bit, and each
+ * malformed form refused with its line. */
+static void make_policy(ps_table_policy *pol, int mirrored, int n_nodes)
+{
+    int k, i;
+    memset(pol, 0, sizeof *pol);
+    pol->present = 1;
+    pol->mirrored = mirrored;
+    pol->n_nodes = n_nodes;
+    for (i = 0; i < PS_TABLE_POLICY_GLOBALS; i++) {
+        pol->global[i] = -0.25 + 0.1234567890123456789 * i;
+    }
+    for (k = 0; k < n_nodes; k++) {
+        pol->node[k] = 0.1 * k;
+        for (i = 0; i < (mirrored ? 18 : 36); i++) {
+            pol->value[k][i] = sin(1.0 + k * 37.0 + i) * (i % 3 == 2 ? 1.0 : 6.2);
+        }
+    }
+}
+
+static void policy_lines(void)
+{
+    ps_table_file a, b;
+    char path[300], msg[512], *good;
+    int mirrored, rc;
+    for (mirrored = 0; mirrored <= 1; mirrored++) {
+        path_of(path, sizeof path, "policy.csv");
+        make_table(&a, 20);
+        make_policy(&a.policy, mirrored, mirrored ? 1 : 3);
+        PS_CHECK_EQ_INT(ps_table_file_write(path, &a, msg, sizeof msg), 0);
+        rc = ps_table_file_load(path, &b, msg, sizeof msg);
+        if (rc != PS_OK) {
+            printf("    %s\n", msg);
+        }
+        PS_CHECK_EQ_INT(rc, PS_OK);
+        if (rc == PS_OK) {
+            PS_CHECK(memcmp(&a.policy, &b.policy, sizeof a.policy) == 0);
+            ps_table_file_free(&b);
+        }
+        ps_table_file_free(&a);
+    }
+    /* a table without policy lines loads with present = 0 */
+    make_table(&a, 20);
+    PS_CHECK_EQ_INT(ps_table_file_write(path, &a, msg, sizeof msg), 0);
+    ps_table_file_free(&a);
+    PS_CHECK_EQ_INT(ps_table_file_load(path, &b, msg, sizeof msg), PS_OK);
+    PS_CHECK_EQ_INT(b.policy.present, 0);
+    ps_table_file_free(&b);
+
+    make_table(&a, 20);
+    make_policy(&a.policy, 0, 3);
+    PS_CHECK_EQ_INT(ps_table_file_write(path, &a, msg, sizeof msg), 0);
+    ps_table_file_free(&a);
+    good = slurp(path);
+    PS_CHECK(good != NULL);
+    if (good == NULL) {
+        return;
+    }
+    /* lines: 2..13 the 12 keys, 14 policy, 15..17 its nodes, 18 columns */
+    expect_error(good, "# policy: time", "# policy: angle", "axis 'angle'", 14);
+    expect_error(good, "# policy: time free", "# policy: time both", "legs 'both'", 14);
+    expect_error(good, "# policy: time free 3", "# policy: time free 34", "nodes '34'", 14);
+    expect_error(good, "# policy: time free 3", "# policy: time free 0", "nodes '0'", 14);
+    expect_error(good, "# policy: time free 3 -0.25", "# policy: time free 3 nan", "not finite",
+                 14);
+    expect_error(good, "# policy: time free 3 -0.25", "# policy: time free 3  -0.25",
+                 "single blanks", 14);
+    expect_error(good, "# policy: time free 3", "# policy: time free 2", "more policy_node", 17);
+    expect_error(good, "# policy: time free 3", "# policy: time free 4",
+                 "4 nodes, but 3 policy_node lines", 14);
+    expect_error(good, "# policy: time free 3", "# note: time free 3",
+                 "without a policy line", 15);
+    expect_error(good, "# policy_node: 0.10000000000000001 ", "# policy_node: 0 ",
+                 "not above the previous node", 16);
+    expect_error(good, "# policy_node: 0.10000000000000001 ", "# policy_node: 0x1p-3 ",
+                 "not a number", 16);
+    expect_error(good, "# policy_node: 0.10000000000000001 ", "# policy_node: ",
+                 "the node and 36 values", 16);
+    expect_error(good, "# policy: time free 3",
+                 "# policy: time free 3 0 0 0 0 0\n# policy: time free 3", "given twice", 15);
+    free(good);
+}
+
 static void rounding_counted(void)
 {
     ps_table_file a, b;
@@ -501,6 +584,7 @@ int main(void)
     PS_RUN(write_targets);
     PS_RUN(crank_checks);
     PS_RUN(map_grid);
+    PS_RUN(policy_lines);
     PS_RUN(rounding_counted);
     PS_RUN(model_and_hash);
     snprintf(cmd, sizeof cmd, "rm -rf %s", dir);

@@ -5,10 +5,12 @@
  *
  *   pedalsim optimize --model ergometer|track [--duration S] [--dt S]
  *                     [--seed N] [--threads N] [--out FILE.csv] [--quiet]
- *                     [--config FILE] [--budget F] [--check]
+ *                     [--config FILE] [--budget F] [--check] [--start TABLE]
  *
  * Method (optimize_plan.h): CMA-ES over a crank-angle-phased excitation
- * policy, refined in richer parametrisations, polished at the table's dt.
+ * policy, refined in richer parametrisations, polished at the table's dt;
+ * with --start, only the refinement, from the policy a table was made
+ * from (optimize_start.h).
  * Progress on stderr (stage, generation, best distance, elapsed, ETA; a
  * best that is a failed run is shown as one) unless --quiet; a starting
  * policy that fails at --dt is announced (a warning) before the search.
@@ -31,8 +33,8 @@
  * also through a link) and written as out_file.h says.
  *
  * Exit status: 0 done (or interrupted, table written); 1 runtime failure
- * (write error, the final trajectory fails); 2 bad options, config or
- * output path.
+ * (write error, the final trajectory fails); 2 bad options, config,
+ * output path or --start table.
  */
 #include <inttypes.h>
 #include <limits.h>
@@ -47,6 +49,7 @@
 #include "num_parse.h"
 #include "optimize_plan.h"
 #include "optimize_report.h"
+#include "optimize_start.h"
 #include "out_file.h"
 #include "pedalsim/error.h"
 #include "table_io.h"
@@ -66,7 +69,7 @@ static void usage(FILE *f)
     fprintf(f,
             "usage: pedalsim optimize --model ergometer|track [--duration S] [--dt S] [--seed N]\n"
             "                         [--threads N] [--out FILE.csv] [--quiet] [--config FILE]\n"
-            "                         [--budget F] [--check]\n"
+            "                         [--budget F] [--check] [--start TABLE]\n"
             "  Finds the excitations that carry the rider furthest in --duration from rest\n"
             "  (track: bike distance; ergometer: crank-equivalent distance) and writes them\n"
             "  as an optimal table (README \"Optimal tables\").\n"
@@ -82,6 +85,9 @@ static void usage(FILE *f)
             "  --budget F     scales every stage's generation limit (default 1)\n"
             "  --check        afterwards, search a finer parametrisation and report its\n"
             "                 gain (the near-optimality check; slow)\n"
+            "  --start TABLE  resume from the policy TABLE was made from (a table of this\n"
+            "                 model and horizon written by optimize, e.g. for other\n"
+            "                 parameters): the refinement stages only\n"
             "  Ctrl-C stops the search and writes the best table found so far (during\n"
             "  --check: the answer's table, complete; the check then decides nothing).\n");
 }
@@ -91,7 +97,7 @@ typedef struct {
     double duration_s, dt_s, budget;
     uint64_t seed;
     int threads, quiet, check;
-    const char *out, *config;
+    const char *out, *config, *start;
 } opt_opts;
 
 static int parse_opts(int argc, char **argv, opt_opts *o)
@@ -123,7 +129,8 @@ static int parse_opts(int argc, char **argv, opt_opts *o)
         if (strcmp(opt, "--model") != 0 && strcmp(opt, "--duration") != 0 &&
             strcmp(opt, "--dt") != 0 && strcmp(opt, "--seed") != 0 &&
             strcmp(opt, "--threads") != 0 && strcmp(opt, "--out") != 0 &&
-            strcmp(opt, "--config") != 0 && strcmp(opt, "--budget") != 0) {
+            strcmp(opt, "--config") != 0 && strcmp(opt, "--budget") != 0 &&
+            strcmp(opt, "--start") != 0) {
             fprintf(stderr, "pedalsim optimize: unknown option '%s'\n", opt);
             return -1;
         }
@@ -171,6 +178,8 @@ static int parse_opts(int argc, char **argv, opt_opts *o)
             o->threads = (int)v;
         } else if (strcmp(opt, "--out") == 0) {
             o->out = val;
+        } else if (strcmp(opt, "--start") == 0) {
+            o->start = val;
         } else {
             o->config = val;
         }
@@ -363,6 +372,44 @@ static int run_chains(const ps_opt_problem *pb, const ps_opt_plan *plan, ps_pool
     return 0;
 }
 
+/* Loads the --start table's policy into *pol and *info (info->policy =
+ * pol) and says where the search starts (unless --quiet). 0, or -1 after
+ * printing why (a table that does not load, of another model or horizon,
+ * without policy lines). */
+static int load_start(const opt_opts *o, const ps_params *p, ps_policy *pol,
+                      ps_opt_start_info *info)
+{
+    ps_table_file tf;
+    ps_params pt = *p;
+    char msg[1024];
+    uint64_t h;
+    if (ps_table_file_load(o->start, &tf, msg, sizeof msg) != PS_OK) {
+        fprintf(stderr, "pedalsim optimize: --start: %s\n", msg);
+        return -1;
+    }
+    if (ps_opt_policy_from_table(&tf, (ps_model_kind)o->model, o->duration_s, pol, msg,
+                                 sizeof msg) != PS_OK) {
+        fprintf(stderr, "pedalsim optimize: --start %s: %s\n", o->start, msg);
+        ps_table_file_free(&tf);
+        return -1;
+    }
+    info->policy = pol;
+    info->param_hash = tf.param_hash;
+    info->distance_m = tf.distance_m;
+    pt.init_foot_angle_r_rad = tf.foot_r_rad;
+    pt.init_foot_angle_l_rad = tf.foot_l_rad;
+    h = ps_table_params_hash(&pt);
+    if (!o->quiet) {
+        fprintf(stderr,
+                "optimize: starting from the policy of %s (%d nodes; %.6f m, made for "
+                "%s)\n",
+                o->start, tf.policy.n_nodes, tf.distance_m,
+                h == tf.param_hash ? "the parameters in use" : "other parameters");
+    }
+    ps_table_file_free(&tf);
+    return 0;
+}
+
 int ps_cmd_optimize(int argc, char **argv)
 {
     opt_opts o;
@@ -373,6 +420,8 @@ int ps_cmd_optimize(int argc, char **argv)
     ps_policy best;
     ps_pool pool;
     ps_opt_stage_result res[PS_PLAN_MAX_STAGES + 1];
+    ps_policy start_pol;
+    ps_opt_start_info start_info;
     progress_state prog;
     ps_opt_report rep;
     char msg[1024], out_default[64];
@@ -411,13 +460,25 @@ int ps_cmd_optimize(int argc, char **argv)
                 o.out, o.config);
         return PS_EXIT_USAGE;
     }
+    if (o.start != NULL && ps_out_same_file(o.out, o.start)) {
+        fprintf(stderr, "pedalsim optimize: --out %s is the --start table %s (the same file): "
+                        "refusing to overwrite an input\n",
+                o.out, o.start);
+        return PS_EXIT_USAGE;
+    }
     /* the output must be writable before hours of search, not after */
     if (ps_out_check(o.out, msg, sizeof msg) != 0) {
         fprintf(stderr, "pedalsim optimize: --out: %s\n", msg);
         return PS_EXIT_USAGE;
     }
+    if (o.start != NULL && load_start(&o, &p, &start_pol, &start_info) != 0) {
+        return PS_EXIT_USAGE;
+    }
     ps_opt_problem_init(&pb, &p, (ps_model_kind)o.model, o.dt_s, o.duration_s);
     ps_opt_plan_make(&plan, o.dt_s, o.duration_s, o.budget, o.seed);
+    if (o.start != NULL) {
+        ps_opt_plan_from_start(&plan);
+    }
     if (ps_pool_init(&pool, o.threads) != 0) {
         fprintf(stderr, "pedalsim optimize: cannot start %d threads\n", o.threads);
         return PS_EXIT_FAIL;
@@ -429,10 +490,14 @@ int ps_cmd_optimize(int argc, char **argv)
                 pool.n_threads, o.threads, pool.n_threads);
     }
 
-    /* the start: the built-in excitation windows */
+    /* the start: the built-in excitation windows, or the --start policy */
     memset(res, 0, sizeof res);
-    ps_opt_layout_phased(&phased);
-    ps_policy_from_params(&phased, &p, &best);
+    if (o.start != NULL) {
+        best = start_pol;
+    } else {
+        ps_opt_layout_phased(&phased);
+        ps_policy_from_params(&phased, &p, &best);
+    }
     {
         /* a start that fails at the table's dt (RK4 unstable at a coarse
          * step, an odd parameter file) usually means that every candidate
@@ -442,10 +507,11 @@ int ps_cmd_optimize(int argc, char **argv)
         (void)ps_opt_evaluate(&pb, &best, &r0, NULL);
         if (r0.fail_code != PS_OK) {
             fprintf(stderr,
-                    "pedalsim optimize: warning: the starting excitation (the built-in "
-                    "windows) fails at dt %g s (%s at t = %.4g s); the search starts among "
-                    "failures and may find no trajectory that does not fail\n",
-                    o.dt_s, r0.fail_code == PS_ERR_RANGE ? "energy balance or range broken"
+                    "pedalsim optimize: warning: the starting excitation (%s) fails at dt %g "
+                    "s (%s at t = %.4g s); the search starts among failures and may find no "
+                    "trajectory that does not fail\n",
+                    o.start != NULL ? "the --start policy" : "the built-in windows", o.dt_s,
+                    r0.fail_code == PS_ERR_RANGE ? "energy balance or range broken"
                                                          : ps_strerror(r0.fail_code),
                     (double)r0.fail_step * o.dt_s);
         }
@@ -496,8 +562,8 @@ int ps_cmd_optimize(int argc, char **argv)
     /* the table: the best policy at dt, excitations rounded to the table's
      * resolution; then the report */
     rc = ps_opt_report_make(&rep, &pb, &best, &plan, res, n_run, o.check && n_run > plan.n,
-                            interrupted, o.seed, pool_threads, t_solution, cpu_solution, msg,
-                            sizeof msg);
+                            interrupted, o.seed, pool_threads, t_solution, cpu_solution,
+                            o.start != NULL ? &start_info : NULL, msg, sizeof msg);
     if (rc != 0) {
         fprintf(stderr, "pedalsim optimize: %s\n", msg);
         return PS_EXIT_FAIL;

@@ -117,3 +117,17 @@ void ps_opt_plan_make(ps_opt_plan *plan, double dt_s, double duration_s,
     plan->n = 7;
     plan->check = windows("check-finer", &time33, dt_s, 0.002, gens(60, budget), 1, s0 + 9u);
 }
+
+void ps_opt_plan_from_start(ps_opt_plan *plan)
+{
+    int first = 0, i;
+    while (first < plan->n && plan->st[first].window_nodes == 0) {
+        first++;
+    }
+    for (i = first; i < plan->n; i++) {
+        plan->st[i - first] = plan->st[i];
+    }
+    plan->n -= first;
+    plan->chains = 1;
+    plan->chain_len = 0;
+}

@@ -87,6 +87,13 @@ double ps_opt_search_step(double dt_s, double duration_s, double dt_max_s);
 void ps_opt_plan_make(ps_opt_plan *plan, double dt_s, double duration_s,
                       double budget, uint64_t seed);
 
+/* The plan of a search that starts from a table's policy (optimize
+ * --start, optimize_start.h): the stages before the first windowed one
+ * (the phased chains and the coarse time-node stages, which find a basin)
+ * are dropped; the windowed 17-node sweeps, the final stage and the check
+ * stay as they are. */
+void ps_opt_plan_from_start(ps_opt_plan *plan);
+
 /* The crank-angle-phased layout of stages 1 and 2. */
 void ps_opt_layout_phased(ps_policy_layout *lay);
 

@@ -130,7 +130,8 @@ double ps_opt_table_score(const ps_opt_problem *pb, const ps_policy *pol)
 int ps_opt_report_make(ps_opt_report *rep, const ps_opt_problem *pb, const ps_policy *best,
                        const ps_opt_plan *plan, const ps_opt_stage_result *res, int n_run,
                        int have_check, int interrupted, uint64_t seed, int threads,
-                       double elapsed_s, double cpu_s, char *msg, size_t msg_size)
+                       double elapsed_s, double cpu_s, const ps_opt_start_info *start,
+                       char *msg, size_t msg_size)
 {
     int i;
     size_t len = 0;
@@ -139,6 +140,7 @@ int ps_opt_report_make(ps_opt_report *rep, const ps_opt_problem *pb, const ps_po
         ps_opt_report_free(rep);
         return -1;
     }
+    ps_opt_policy_to_table(best, &rep->table.policy);
     rep->model = pb->model;
     rep->n_stages = n_run;
     rep->elapsed_s = elapsed_s;
@@ -171,7 +173,10 @@ int ps_opt_report_make(ps_opt_report *rep, const ps_opt_problem *pb, const ps_po
      * phased layout) at the table's conditions; the answer itself when no
      * later stage ran (an interrupt: the answer is then the phased
      * policy kept, which may be another chain's or the start) */
-    {
+    rep->from_start = start != NULL;
+    if (start != NULL) {
+        table_result(pb, start->policy, &rep->phased_r);
+    } else {
         int last = -1, last_search = -1;
         for (i = 0; i < n_run && i < plan->n; i++) {
             last_search = i;
@@ -199,6 +204,13 @@ int ps_opt_report_make(ps_opt_report *rep, const ps_opt_problem *pb, const ps_po
                             "pedalsim optimize%s: maximise distance in %.17g s;",
                             interrupted ? " (interrupted)" : "",
                             (double)pb->n_steps * pb->dt_s);
+    if (start != NULL) {
+        len += (size_t)snprintf(rep->table.solver + len, sizeof rep->table.solver - len,
+                                " started from the policy of a table (model %s, param_hash "
+                                "0x%016" PRIx64 ", distance %.17g m);",
+                                ps_table_model_name(pb->model), start->param_hash,
+                                start->distance_m);
+    }
     for (i = 0; i < plan->n && len < sizeof rep->table.solver; i++) {
         const ps_opt_stage *st = &plan->st[i];
         char how[64];
@@ -261,7 +273,29 @@ void ps_opt_report_print(FILE *f, const ps_opt_report *rep, const char *out_path
                 r->evals, r->failed, r->elapsed_s, r->stop_name != NULL ? r->stop_name : "-",
                 r->best_r.score);
     }
-    if (rep->phased_r.fail_code != PS_OK) {
+    if (rep->from_start) {
+        /* the gain over where this search started */
+        const double st = rep->phased_r.distance_m;
+        if (rep->phased_r.fail_code != PS_OK) {
+            fprintf(f, "start_solution_m = -  (the --start policy fails at dt %g s under these "
+                       "parameters)\n",
+                    rep->table.dt_s);
+            fprintf(f, "refinement_gain_pct = -  (no start distance to compare with)\n");
+        } else {
+            fprintf(f,
+                    "start_solution_m = %.6f  (the --start policy at dt %g s under these "
+                    "parameters; score %.6f)\n",
+                    st, rep->table.dt_s, rep->phased_r.score);
+            if (st > 0.0) {
+                fprintf(f, "refinement_gain_pct = %.3f  (in distance, over the start; %+.6f m)\n",
+                        100.0 * (rep->final_r.distance_m - st) / st, rep->final_r.distance_m - st);
+            } else {
+                fprintf(f, "refinement_gain_pct = -  (the start distance is not positive; "
+                           "%+.6f m)\n",
+                        rep->final_r.distance_m - st);
+            }
+        }
+    } else if (rep->phased_r.fail_code != PS_OK) {
         fprintf(f, "phased_solution_m = -  (the phased parametrisation's best fails at dt %g s)\n",
                 rep->table.dt_s);
         fprintf(f, "refinement_gain_pct = -  (no phased distance to compare with)\n");

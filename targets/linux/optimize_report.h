@@ -14,7 +14,9 @@
  * its score, printed beside it); "-" when the phased trajectory fails or
  * its distance is not positive (a percentage of it would mean nothing).
  * When no stage after the phased ones ran (an interrupt) the phased
- * solution is the answer itself: gain 0.
+ * solution is the answer itself: gain 0. A search started from a table's
+ * policy (optimize --start) has no phased stage: the gain is then over
+ * the start policy under the parameters in use (start_solution_m).
  */
 #ifndef PS_OPTIMIZE_REPORT_H
 #define PS_OPTIMIZE_REPORT_H
@@ -23,13 +25,16 @@
 #include <stdio.h>
 
 #include "optimize_plan.h"
+#include "optimize_start.h"
 #include "table_io.h"
 
 typedef struct {
     ps_table_file table;
     ps_opt_result final_r;        /* the table's trajectory (rounded u)         */
     ps_opt_result phased_r;       /* the phased stage's best at dt (rounded u);
-                                     the answer's own when no later stage ran  */
+                                     the answer's own when no later stage ran;
+                                     with a start table: the start policy's    */
+    int from_start;               /* the search started from a table's policy   */
     double check_m;               /* the finer parametrisation's best at dt     */
     int have_check;
     int check_interrupted;        /* the check stopped by an interrupt: its
@@ -53,12 +58,15 @@ typedef struct {
  * the check stage when have_check; after an interrupt, the last is the
  * interrupted one). interrupted: the answer's search was interrupted (the
  * table says so); a check stage that was (stop -1) is reported as
- * undecided. threads: the threads that actually ran. Returns 0,
- * or -1 with msg (out of memory, the final simulation failed). */
+ * undecided. threads: the threads that actually ran. start: NULL, or the
+ * table the search started from (optimize --start; named in the solver
+ * line). The table gets best's policy lines. Returns 0, or -1 with msg
+ * (out of memory, the final simulation failed). */
 int ps_opt_report_make(ps_opt_report *rep, const ps_opt_problem *pb, const ps_policy *best,
                        const ps_opt_plan *plan, const ps_opt_stage_result *res, int n_run,
                        int have_check, int interrupted, uint64_t seed, int threads,
-                       double elapsed_s, double cpu_s, char *msg, size_t msg_size);
+                       double elapsed_s, double cpu_s, const ps_opt_start_info *start,
+                       char *msg, size_t msg_size);
 
 /* The score (distance less the joint-bound penalty, table.h's objective)
  * of pol under the table's conditions: pb's dt and full penalty, the

@@ -14,6 +14,7 @@
 #include "out_file.h"
 #include "pedalsim/error.h"
 #include "pedalsim/rk.h"
+#include "table_policy.h"
 
 /* the joint count as a size (the macro multiplies ints) */
 #define N_JOINT ((size_t)PS_N_JOINT)
@@ -122,6 +123,7 @@ int ps_table_file_write(const char *path, const ps_table_file *tf, char *msg, si
     if (tf->solver[0] != '\0') {
         fprintf(f, "# solver: %s\n", tf->solver);
     }
+    ps_table_policy_write(f, &tf->policy);
     for (c = 0; c < PS_TABLE_FILE_COLUMNS; c++) {
         fprintf(f, "%s%s", c > 0 ? "," : "", ps_table_column_name(c));
     }

@@ -17,6 +17,9 @@
  *   # end_cadence_rpm: 59.2
  *   # seed: 1                                optional: optimiser seed
  *   # solver: ...                            optional: free text, one line
+ *   # policy: time free 17 fr fl lon loff r  optional: the optimiser's policy
+ *   # policy_node: s v1 ... v36                (with one policy_node line per
+ *                                              node; see "Policy" below)
  *   # note: ...                              optional, repeatable, ignored
  *   t_s,u_r_hip_ext,...,cadence_rpm          the column names, exactly
  *   0,0,0.5,...                              one row per simulation step
@@ -62,6 +65,21 @@
  *   a multiple of 2^-15 is rounded to the nearest one and counted
  *   (rounded_u; the CLI warns).
  *
+ * Policy (optional; written by `pedalsim optimize`, read by its --start)
+ *   The decision variables the table was made from (optimize_policy.h), so
+ *   a later search can resume from them. "# policy: AXIS LEGS N FR FL LON
+ *   LOFF RAMP": AXIS time (nodes in s) or cadence (rpm), LEGS mirrored or
+ *   free, N nodes (1 .. PS_TABLE_POLICY_MAX_NODES), then the initial foot
+ *   angles (rad), the lead times of the rising and falling edges (s) and
+ *   the edge width (rad). Then exactly N lines "# policy_node: S V...", in
+ *   strictly increasing S (the node's time or cadence), each with 3 values
+ *   per generator (on rad, len rad, amp), 6 generators (right leg) when
+ *   mirrored, else 12 (sim.h order). Numbers %.17g, single blanks between
+ *   them. Refused on load: a malformed or non-finite number, a wrong count,
+ *   an unknown axis or legs word, policy_node lines without a policy line
+ *   before them, more or fewer than N, node values not increasing. The
+ *   values are not range-checked here: a search clips them to its boxes.
+ *
  * Model and parameters (ps_table_file_match)
  *   A table made for another model kind is refused. A table whose parameter
  *   hash differs from the parameters in use (after setting the table's
@@ -91,6 +109,20 @@
 #define PS_TABLE_FILE_MAX_CADENCE_RPM 600.0
 #define PS_TABLE_FILE_CRANK_TOL 6.283185307179586 /* rad/s: a tenth of 600 rpm */
 #define PS_TABLE_SOLVER_MAX 2048
+#define PS_TABLE_POLICY_MAX_NODES 33   /* = PS_POLICY_MAX_NODES     */
+#define PS_TABLE_POLICY_NODE_VALUES 36 /* 12 generators x 3 values */
+#define PS_TABLE_POLICY_GLOBALS 5      /* foot r, l, leads, ramp   */
+
+/* The optimiser's policy a table was made from (see "Policy" above). */
+typedef struct {
+    int present;                 /* 0: the file has no policy lines      */
+    int axis;                    /* 0 time (s), 1 cadence (rpm)          */
+    int mirrored;                /* 1: 6 generators per node, else 12     */
+    int n_nodes;                 /* 1 .. PS_TABLE_POLICY_MAX_NODES       */
+    double global[PS_TABLE_POLICY_GLOBALS];
+    double node[PS_TABLE_POLICY_MAX_NODES];
+    double value[PS_TABLE_POLICY_MAX_NODES][PS_TABLE_POLICY_NODE_VALUES];
+} ps_table_policy;
 
 typedef struct {
     ps_model_kind model;
@@ -104,6 +136,7 @@ typedef struct {
     int have_seed;
     uint64_t seed;
     char solver[PS_TABLE_SOLVER_MAX];
+    ps_table_policy policy;
     /* columns, n_steps rows each */
     double *t_s;
     double *u;             /* n_steps x PS_N_GEN (= u_q / 2^15)     */

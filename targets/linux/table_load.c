@@ -14,6 +14,7 @@
 #include "pedalsim/rk.h"
 #include "num_parse.h"
 #include "table_io.h"
+#include "table_policy.h"
 
 /* the joint count as a size (the macro multiplies ints) */
 #define N_JOINT ((size_t)PS_N_JOINT)
@@ -50,6 +51,8 @@ typedef struct {
     char *msg;
     size_t msg_size;
     long key_line[K_COUNT]; /* the line of each header key seen */
+    long policy_line;       /* the policy line (0: none yet)      */
+    int policy_nodes;       /* policy_node lines read             */
 } loader;
 
 static int fail(const loader *ld, const char *fmt, ...)
@@ -211,6 +214,21 @@ static int header_line(loader *ld, ps_table_file *tf, char *line, int *seen)
     key = line + 2;
     val = colon + 2;
     if (strcmp(key, "note") == 0) {
+        return PS_OK;
+    }
+    if (strcmp(key, "policy") == 0 || strcmp(key, "policy_node") == 0) {
+        char why[256];
+        const int head = strcmp(key, "policy") == 0;
+        if (head && ld->policy_line != 0) {
+            return fail(ld, "header key 'policy' given twice");
+        }
+        if (head ? ps_table_policy_head(val, &tf->policy, why, sizeof why)
+                 : ps_table_policy_node(val, &tf->policy, &ld->policy_nodes, why, sizeof why)) {
+            return fail(ld, "%s: %s", key, why);
+        }
+        if (head) {
+            ld->policy_line = ld->line;
+        }
         return PS_OK;
     }
     for (k = 0; k < K_COUNT; k++) {
@@ -477,6 +495,13 @@ static int load(FILE *f, loader *ld, ps_table_file *tf)
             rc = fail(ld, "header key '%s' missing", key_names[required[i]]);
         }
     }
+    if (rc == PS_OK && hdr.policy.present && ld->policy_nodes != hdr.policy.n_nodes) {
+        const long at = ld->line;
+        ld->line = ld->policy_line;
+        rc = fail(ld, "policy: %d nodes, but %d policy_node lines follow", hdr.policy.n_nodes,
+                  ld->policy_nodes);
+        ld->line = at;
+    }
     if (rc == PS_OK) {
         rc = column_line(ld, line);
     }
@@ -554,6 +579,8 @@ int ps_table_file_load(const char *path, ps_table_file *tf, char *msg, size_t ms
     ld.msg = msg;
     ld.msg_size = msg_size;
     memset(ld.key_line, 0, sizeof ld.key_line);
+    ld.policy_line = 0;
+    ld.policy_nodes = 0;
     f = fopen(path, "r");
     if (f == NULL) {
         snprintf(msg, msg_size, "%s: %s", path, strerror(errno));
