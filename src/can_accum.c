@@ -51,15 +51,21 @@ void ps_can_accum_reset(ps_can_tx *tx)
     tx->power_events = 0;
 }
 
-static void rebase(ps_can_tx *tx, const ps_outputs *out)
+/* Keeps out as the previous outputs the next step integrates from. */
+static void keep_prev(ps_can_tx *tx, const ps_outputs *out)
 {
-    tx->have_prev = true;
     tx->prev_step = out->step;
     tx->prev_t_s = out->t_s;
     tx->prev_angle_rad = out->crank_angle_rad;
     tx->prev_torque_Nm = out->crank_torque_total_Nm;
     tx->prev_power_W = out->crank_power_W;
     tx->prev_distance_m = out->distance_m;
+}
+
+static void rebase(ps_can_tx *tx, const ps_outputs *out)
+{
+    tx->have_prev = true;
+    keep_prev(tx, out);
     /* the next multiple of 2 pi strictly above the present angle */
     tx->next_event_angle_rad =
         (ps_floor(out->crank_angle_rad / PS_CAN_TWO_PI) + 1.0) * PS_CAN_TWO_PI;
@@ -135,11 +141,6 @@ bool ps_can_accum_update(ps_can_tx *tx, const ps_outputs *out)
     tx->accum_torque_Nm = wrap_span(tx->accum_torque_Nm + dtorque, TORQUE_SPAN_NM);
     tx->energy_J = energy;
     tx->distance_m = distance;
-    tx->prev_step = out->step;
-    tx->prev_t_s = out->t_s;
-    tx->prev_angle_rad = out->crank_angle_rad;
-    tx->prev_torque_Nm = out->crank_torque_total_Nm;
-    tx->prev_power_W = out->crank_power_W;
-    tx->prev_distance_m = out->distance_m;
+    keep_prev(tx, out);
     return false;
 }
