@@ -198,7 +198,7 @@ int ps_lbfgs_minimize(size_t n, double *z, const ps_lbfgs_opts *o, ps_lbfgs_batc
     unsigned char *act;
     const double t0 = now_s();
     size_t i;
-    int small = 0, fails = 0;
+    int small = 0, fails = 0, rc = 0;
     memset(r, 0, sizeof *r);
     if (n == 0 || o->memory < 1 || o->memory > 32 || !(o->fd_step > 0.0) || o->ls_batch < 1 ||
         o->max_iter < 0) {
@@ -222,19 +222,8 @@ int ps_lbfgs_minimize(size_t n, double *z, const ps_lbfgs_opts *o, ps_lbfgs_batc
     if (mem.s == NULL || mem.y == NULL || mem.rho == NULL || Z == NULL || F == NULL ||
         g == NULL || g_new == NULL || d == NULL || s == NULL || y == NULL || alpha == NULL ||
         act == NULL) {
-        free(mem.s);
-        free(mem.y);
-        free(mem.rho);
-        free(Z);
-        free(F);
-        free(g);
-        free(g_new);
-        free(d);
-        free(s);
-        free(y);
-        free(alpha);
-        free(act);
-        return -1;
+        rc = -1;
+        goto done;
     }
     for (i = 0; i < n; i++) {
         z[i] = clip01(z[i]);
@@ -309,6 +298,7 @@ int ps_lbfgs_minimize(size_t n, double *z, const ps_lbfgs_opts *o, ps_lbfgs_batc
         r->stop = PS_LBFGS_STOP_MAXITER;
     }
     r->f = fz;
+done:
     free(mem.s);
     free(mem.y);
     free(mem.rho);
@@ -321,5 +311,5 @@ int ps_lbfgs_minimize(size_t n, double *z, const ps_lbfgs_opts *o, ps_lbfgs_batc
     free(y);
     free(alpha);
     free(act);
-    return 0;
+    return rc;
 }
