@@ -124,12 +124,7 @@ void ps_plot_stroke_mean(const ps_plot_data *d, int j, size_t n_bins, double *an
             mean[b] = NAN;
             sd[b] = NAN;
         }
-        free(sum);
-        free(cnt);
-        free(m1);
-        free(m2);
-        free(ns);
-        return;
+        goto done;
     }
     for (k = 0; k <= d->n; k++) {
         const long s = k < d->n ? (long)floor(d->crank_rad[k] / TWO_PI) : stroke + 1;
@@ -168,6 +163,7 @@ void ps_plot_stroke_mean(const ps_plot_data *d, int j, size_t n_bins, double *an
             sd[b] = NAN;
         }
     }
+done:
     free(sum);
     free(cnt);
     free(m1);
