@@ -9,6 +9,8 @@
 #ifndef PS_CLI_H
 #define PS_CLI_H
 
+#include <signal.h>
+
 #define PS_EXIT_OK 0
 #define PS_EXIT_FAIL 1
 #define PS_EXIT_USAGE 2
@@ -32,6 +34,17 @@ int ps_cli_number(const char *cmd, const char *opt, const char *s, double lo, do
  * '<val>' is an option; ...)"; a file name starting with -- can be written
  * ./--NAME) on stderr with -1; 0 when val is a value (cli_value.c). */
 int ps_cli_value(const char *cmd, const char *opt, const char *val);
+
+/* 0 until SIGINT or SIGTERM arrives after ps_cli_catch_interrupt(), then
+ * 1 (cli_signal.c; one flag for the process, as signals are). */
+extern volatile sig_atomic_t ps_cli_interrupted;
+
+/* Catches SIGINT and SIGTERM for a command that stops itself at its next
+ * step or generation (sim, optimize): the handler only sets
+ * ps_cli_interrupted, which the command polls. No SA_RESTART; the other
+ * signal is not blocked during the handler (setting the flag twice is
+ * harmless). `run` has its own handler: it reports which signal came. */
+void ps_cli_catch_interrupt(void);
 
 typedef struct {
     const char *name;

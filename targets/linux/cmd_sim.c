@@ -25,7 +25,6 @@
  * link), more than SIM_MAX_STEPS steps: nothing is written; 130 interrupted
  * (SIGINT or SIGTERM; the log is not written).
  */
-#include <signal.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -48,14 +47,6 @@ int ps_cmd_sim(int argc, char **argv);
 
 /* the exit status of an interrupted run (128 + SIGINT, the shell's) */
 #define SIM_EXIT_INTERRUPTED 130
-
-static volatile sig_atomic_t g_interrupt;
-
-static void on_signal(int sig)
-{
-    (void)sig;
-    g_interrupt = 1;
-}
 
 static void usage(FILE *f)
 {
@@ -333,14 +324,7 @@ int ps_cmd_sim(int argc, char **argv)
         }
         logging = 1;
     }
-    {
-        struct sigaction sa;
-        memset(&sa, 0, sizeof sa);
-        sa.sa_handler = on_signal;
-        sigemptyset(&sa.sa_mask);
-        sigaction(SIGINT, &sa, NULL);
-        sigaction(SIGTERM, &sa, NULL);
-    }
+    ps_cli_catch_interrupt();
     memset(&in, 0, sizeof in);
     in.brake_torque_Nm = o.brake_Nm;
     out = *ps_sim_outputs(&sim);
@@ -349,7 +333,7 @@ int ps_cmd_sim(int argc, char **argv)
         ps_csv_row(&csv, &out, &in);
     }
     for (i = 0; i < n; i++) {
-        if (g_interrupt) {
+        if (ps_cli_interrupted) {
             fprintf(stderr, "pedalsim sim: interrupted at step %llu of %llu (t = %.6g s)%s\n", i,
                     n, out.t_s, logging ? "; the log was not written" : "");
             if (logging) {

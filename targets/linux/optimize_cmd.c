@@ -39,7 +39,6 @@
 #include <inttypes.h>
 #include <limits.h>
 #include <math.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -55,14 +54,6 @@
 #include "table_io.h"
 
 int ps_cmd_optimize(int argc, char **argv);
-
-static volatile sig_atomic_t g_interrupt;
-
-static void on_signal(int sig)
-{
-    (void)sig;
-    g_interrupt = 1;
-}
 
 static void usage(FILE *f)
 {
@@ -252,7 +243,7 @@ static int run_stage(const ps_opt_problem *pb, const ps_opt_stage *st, const ps_
     prog->cost_stage = ps_opt_stage_cost(st, (double)pb->n_steps * pb->dt_s);
     prog->stage_max_iter = ps_opt_stage_max_gens(st);
     prog->last_print = 0.0;
-    if (ps_opt_run_stage(pb, st, start, pool, &g_interrupt, progress, prog, r) != 0) {
+    if (ps_opt_run_stage(pb, st, start, pool, &ps_cli_interrupted, progress, prog, r) != 0) {
         fprintf(stderr, "pedalsim optimize: stage %s could not start (out of memory)\n",
                 st->name);
         return -1;
@@ -425,17 +416,12 @@ int ps_cmd_optimize(int argc, char **argv)
     progress_state prog;
     ps_opt_report rep;
     char msg[1024], out_default[64];
-    struct sigaction sa;
     int rc, i, n_run = 0, interrupted = 0, pool_threads;
     double cost_all = 0.0, t_solution = 0.0, cpu_solution = 0.0;
 
     /* from the start: a signal before the search makes it stop at once
      * (the starting policy's table), never kills the command */
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
+    ps_cli_catch_interrupt();
     rc = parse_opts(argc, argv, &o);
     if (rc != 0) {
         if (rc < 0) {
