@@ -204,9 +204,11 @@ check '[ $rc -eq 1 ] && grep -qE "stopped at step [0-9]+ .*non-finite" "$tmp/u.e
 # revolution, so no map: a warning at open; a run longer than the table is
 # refused before it starts and the old log is kept, no temporary file left
 R=results/track.csv
-ec=$(sed -n 115p "$R" | cut -d, -f32)
-ed=$(sed -n 115p "$R" | cut -d, -f33)
-head -n 114 "$R" | sed "s/^# steps: 6000/# steps: 100/; s/^# end_crank_angle_rad: .*/# end_crank_angle_rad: $ec/; s/^# end_cadence_rpm: .*/# end_cadence_rpm: $ed/" >"$tmp/short.csv"
+# the header (its policy lines included) and the column line, then rows
+nh=$(( $(grep -c '^#' "$R") + 1 ))
+ec=$(sed -n "$((nh + 101))p" "$R" | cut -d, -f32)
+ed=$(sed -n "$((nh + 101))p" "$R" | cut -d, -f33)
+head -n "$((nh + 100))" "$R" | sed "s/^# steps: 6000/# steps: 100/; s/^# end_crank_angle_rad: .*/# end_crank_angle_rad: $ec/; s/^# end_cadence_rpm: .*/# end_cadence_rpm: $ed/" >"$tmp/short.csv"
 echo GOOD >"$tmp/keep.csv"
 "$PS" sim --model track --table "$tmp/short.csv" --duration 0.2 --log "$tmp/keep.csv" >"$tmp/u.out" 2>"$tmp/u.err"
 rc=$?
@@ -221,7 +223,7 @@ check '[ $rc -eq 0 ] && grep -q "warning: .*no crank-angle x cadence map" "$tmp/
 
 # --- table excitation rounding, optimize horizon, plot tables -------------------------------
 # a table excitation that is not a multiple of 2^-15 is rounded, with a warning
-sed '15s/^0,0.998809814453125,/0,0.9988098,/' results/track.csv >"$tmp/round.csv"
+sed 's/^0,0.998809814453125,/0,0.9988098,/' results/track.csv >"$tmp/round.csv"
 "$PS" sim --model track --table "$tmp/round.csv" --duration 0.01 >"$tmp/u.out" 2>"$tmp/u.err"
 rc=$?
 check '[ $rc -eq 0 ] && grep -q "warning: .*round.csv: 1 excitations were not multiples of 2^-15" "$tmp/u.err"' \

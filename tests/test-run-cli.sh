@@ -374,7 +374,7 @@ cad=$(col "$tmp/tf8.csv" cadence_rpm)
 check '[ $rc -eq 0 ] && awk -v c="$cad" "BEGIN {exit !(c > 60)}"' \
     "run --table file: 8 s, 2 s on the map after the table: still pedalling (cadence $cad rpm)" "exit $rc"
 # a table excitation that is not a multiple of 2^-15: rounded, with a warning (as sim)
-sed '15s/^0,0.998809814453125,/0,0.9988098,/' "$T" >"$tmp/round.csv"
+sed 's/^0,0.998809814453125,/0,0.9988098,/' "$T" >"$tmp/round.csv"
 out=$(timeout 20 "$PS" run --fast --model track --duration 0.1 --table "file:$tmp/round.csv" \
     --can "log:$tmp/tf.log" --quiet 2>&1)
 rc=$?
@@ -423,9 +423,11 @@ refuse "--table file: at 500 Hz, a 1-ms table -> exit 2 naming the rate" "give -
     --model track --rate 500 --table "file:$T"
 refuse "--table file: with --rk rk3, an rk4 table -> exit 2" "give --rate 1000 --rk rk4" \
     --model track --rk rk3 --table "file:$T"
-ec=$(sed -n 115p "$T" | cut -d, -f32)
-ed=$(sed -n 115p "$T" | cut -d, -f33)
-head -n 114 "$T" | sed "s/^# steps: 6000/# steps: 100/; s/^# end_crank_angle_rad: .*/# end_crank_angle_rad: $ec/; s/^# end_cadence_rpm: .*/# end_cadence_rpm: $ed/" >"$tmp/short.csv"
+# the header (its policy lines included) and the column line, then rows
+nh=$(( $(grep -c '^#' "$T") + 1 ))
+ec=$(sed -n "$((nh + 101))p" "$T" | cut -d, -f32)
+ed=$(sed -n "$((nh + 101))p" "$T" | cut -d, -f33)
+head -n "$((nh + 100))" "$T" | sed "s/^# steps: 6000/# steps: 100/; s/^# end_crank_angle_rad: .*/# end_crank_angle_rad: $ec/; s/^# end_cadence_rpm: .*/# end_cadence_rpm: $ed/" >"$tmp/short.csv"
 refuse "--table file: a table of less than one revolution (no map) -> exit 2" "no crank-angle x cadence map" \
     --model track --table "file:$tmp/short.csv"
 
