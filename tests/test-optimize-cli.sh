@@ -297,6 +297,14 @@ start_refused "a malformed policy line (file:line)" "badpol.csv:15: policy_node:
     --model ergometer --duration 1 --start "$tmp/badpol.csv"
 start_refused "a missing table" "nosuch.csv: No such file" \
     --model ergometer --duration 1 --start "$tmp/nosuch.csv"
+# a table of a search interrupted in its opening: a phased (one-node)
+# policy, constant in time, starts a search of any horizon
+check "an early-interrupted table carries a one-node mirrored policy" \
+    "grep -q '^# policy: time mirrored 1 ' '$tmp/early0.05.csv'"
+$PS optimize --model track --duration 0.6 --budget 0.02 --quiet --start "$tmp/early0.05.csv" \
+    --out "$tmp/st5.csv" >"$tmp/st5.out" 2>&1
+check "--start from a one-node policy (0.5-s table, 0.6-s search): exit 0, a 17-node table" \
+    "[ $? -eq 0 ] && grep -q '^# policy: time free 17 ' '$tmp/st5.csv'"
 cp "$tmp/a1.csv" "$tmp/same.csv"
 $PS optimize $quick --start "$tmp/same.csv" --out "$tmp/same.csv" >"$tmp/same.out" 2>&1
 check "--start: an --out that is the start table refused, the table kept" \

@@ -358,6 +358,13 @@ static void policy_table_round_trip(void)
     PS_CHECK_EQ_INT(ps_opt_policy_from_table(&tf, PS_MODEL_TRACK, 5.0, &b, msg, sizeof msg),
                     PS_ERR_MISMATCH);
     PS_CHECK(strstr(msg, "spans 0 .. 6 s") != NULL);
+    /* one node (a phased policy): constant in time, any horizon */
+    ps_opt_layout_phased(&lay);
+    ps_policy_from_params(&lay, &p, &a);
+    ps_opt_policy_to_table(&a, &tf.policy);
+    PS_CHECK_EQ_INT(ps_opt_policy_from_table(&tf, PS_MODEL_TRACK, 5.0, &b, msg, sizeof msg),
+                    PS_OK);
+    PS_CHECK(b.lay.n_nodes == 1 && b.lay.mirrored == 1 && b.amp[0][6] == a.amp[0][0]);
     tf.policy.present = 0;
     PS_CHECK_EQ_INT(ps_opt_policy_from_table(&tf, PS_MODEL_TRACK, 6.0, &b, msg, sizeof msg),
                     PS_ERR_FORMAT);

@@ -63,8 +63,11 @@ int ps_opt_policy_from_table(const ps_table_file *tf, ps_model_kind model, doubl
                                 "from a policy with nodes in time");
         return PS_ERR_FORMAT;
     }
-    if (tp->node[0] != 0.0 ||
-        !(fabs(tp->node[tp->n_nodes - 1] - duration_s) <= 1e-9 * duration_s)) {
+    /* one node: the same excitation windows all along (the phased
+     * policy of a search interrupted early), valid for any horizon */
+    if (tp->n_nodes > 1 &&
+        (tp->node[0] != 0.0 ||
+         !(fabs(tp->node[tp->n_nodes - 1] - duration_s) <= 1e-9 * duration_s))) {
         snprintf(msg, msg_size,
                  "the table's policy spans %.17g .. %.17g s, the search %.17g s from 0: give "
                  "--duration %.17g or a table made for this horizon",
