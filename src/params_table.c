@@ -113,8 +113,10 @@ const ps_param_desc ps_param_table[] = {
     P(tyre_kz_N_m, "N/m", 1.5e5, 1.0e3, 1.0e7, R, "est. (docs/model.md 7)"),
     P(tyre_cz_Ns_m, "N*s/m", 1000.0, 0.0, 1.0e5, R, "est. (docs/model.md 7)"),
     P(tyre_mf_b, "1", 10.0, 0.1, 100.0, R, "est. (docs/model.md 7): Magic Formula B"),
-    P(tyre_mf_c, "1", 1.9, 0.1, 3.0, R, "est. (docs/model.md 7): Magic Formula C"),
-    P(tyre_mf_d, "1", 0.9, 0.0, 3.0, R, "est. (docs/model.md 7): Magic Formula D (peak mu)"),
+    /* C < 2 and D > 0: what the tyre model accepts (tyre.h: no force
+     * reversal at large slip; a tyre without grip is tyre_friction_enable 0) */
+    P(tyre_mf_c, "1", 1.9, 0.1, 1.99, R, "est. (docs/model.md 7): Magic Formula C"),
+    P(tyre_mf_d, "1", 0.9, 0.01, 3.0, R, "est. (docs/model.md 7): Magic Formula D (peak mu)"),
     P(tyre_mf_e, "1", 0.97, -10.0, 1.0, R, "est. (docs/model.md 7): Magic Formula E"),
     P(tyre_relax_m, "m", 0.3, 0.01, 2.0, R, "[Jansen18] relaxation length"),
     P(tyre_damp_ramp_m, "m", 1.0e-3, 0.0, 0.05, R,

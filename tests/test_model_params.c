@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "pedalsim/error.h"
+#include "pedalsim/model.h"
 #include "pedalsim/muscle.h"
 #include "pedalsim/params.h"
 #include "pedalsim/tyre.h"
@@ -108,6 +109,41 @@ static void relations_are_checked(void)
     PS_CHECK(strcmp(ps_params_desc_at(bad)->name, "rider_mass_kg") == 0);
 }
 
+/* Every entry at its min and at its max (the others at their defaults):
+ * unless a relation between parameters refuses it, every model kind builds
+ * (its sub-models' own checks, tyre.h and muscle.h, accept the table's whole
+ * range; tyre_mf_c up to 3 and tyre_mf_d 0 passed the table but not the
+ * tyre model). The initial state may still be out of the legs' reach. */
+static void every_limit_builds_every_model(void)
+{
+    static ps_model m; /* large: static storage */
+    size_t i, n_ok = 0, n_rel = 0;
+    int k, kind;
+    for (i = 0; i < ps_params_count(); i++) {
+        const ps_param_desc *d = ps_params_desc_at(i);
+        for (k = 0; k < 2; k++) {
+            const double v = k == 0 ? d->min : d->max;
+            ps_params p;
+            ps_params_default(&p);
+            PS_CHECK_EQ_INT(ps_params_set(&p, d->name, v), PS_OK);
+            if (ps_params_check(&p, NULL) != PS_OK) {
+                n_rel++;
+                continue;
+            }
+            for (kind = 0; kind < 3; kind++) {
+                const int rc = ps_model_init(&m, &p, (ps_model_kind)kind);
+                PS_CHECK_EQ_INT(rc, PS_OK);
+                if (rc != PS_OK) {
+                    printf("       %s = %g: model kind %d: %s\n", d->name, v, kind,
+                           ps_strerror(rc));
+                }
+                n_ok += rc == PS_OK;
+            }
+        }
+    }
+    PS_INFO("%zu limit x model builds, %zu limits refused by a relation", n_ok, n_rel);
+}
+
 static void derived_matches_model_md(void)
 {
     ps_params p;
@@ -173,6 +209,7 @@ int main(void)
     PS_RUN(defaults_are_in_range_and_match_table);
     PS_RUN(set_is_checked);
     PS_RUN(relations_are_checked);
+    PS_RUN(every_limit_builds_every_model);
     PS_RUN(derived_matches_model_md);
     PS_RUN(defaults_agree_with_sub_models);
     return ps_test_summary("model_params");
