@@ -139,6 +139,16 @@ expect_nolog "sim --duration -1" "--duration: -1 out of range" --model track --d
 expect_nolog "sim --dt hex float" "--dt: not a finite number: '0x1p-10'" --model track --dt 0x1p-10
 expect_nolog "sim --duration 1e-400 (underflow)" "--duration: '1e-400' is below the smallest normal" \
     --model track --duration 1e-400
+expect_nolog "sim --duration 0.0015 at 1 ms (1.5 steps)" \
+    "--duration 0.0015 s is not a whole number of --dt 0.001 s steps (1.5)" \
+    --model track --duration 0.0015
+expect_nolog "sim --duration 0.0004 at 1 ms (0.4 steps)" "is not a whole number of --dt" \
+    --model track --duration 0.0004
+expect_nolog "sim --duration 1 at --dt 0.0003 (3333.3 steps)" "is not a whole number of --dt" \
+    --model ergometer --duration 1 --dt 0.0003
+expect_nolog "sim --table: --duration 0.0105 at the table's 1 ms" \
+    "is not a whole number of the table's dt 0.001 s steps" --model track --table builtin \
+    --duration 0.0105
 expect_nolog "sim --method rk5" "unknown method 'rk5'" --model track --method rk5
 expect_nolog "sim --excitation file" "--excitation: unknown 'table.csv'" --model track \
     --excitation table.csv

@@ -11,8 +11,9 @@
  * integrator and initial foot angles; the run's distance then equals the
  * table's exactly (printed as a check).
  *
- * At most SIM_MAX_STEPS steps (--duration / --dt): a longer run is refused
- * before it starts. SIGINT/SIGTERM stop the run at the next step: the log
+ * --duration must be a whole number of --dt steps (within 1e-9 relative),
+ * at most SIM_MAX_STEPS of them: anything else is refused before the run
+ * starts. SIGINT/SIGTERM stop the run at the next step: the log
  * is abandoned (its temporary file removed, an old file at the path kept),
  * no summary is printed.
  *
@@ -22,7 +23,8 @@
  * names option/file/line/key), an unusable --log path (checked before the
  * run: a folder, a missing or unwritable folder, a file the final rename
  * could not replace, the --config or --table file itself, also through a
- * link), more than SIM_MAX_STEPS steps: nothing is written; 130 interrupted
+ * link), a duration that is not a whole number of steps, more than
+ * SIM_MAX_STEPS steps: nothing is written; 130 interrupted
  * (SIGINT or SIGTERM; the log is not written).
  */
 #include <math.h>
@@ -56,7 +58,7 @@ static void usage(FILE *f)
             "                    [--config FILE] [--log FILE.csv] [--every N] [--brake NM]\n"
             "                    [--table FILE|builtin [--force]]\n"
             "  Runs the model from its initial state (model.h) as fast as possible.\n"
-            "  --duration S    simulated time, s (default 6)\n"
+            "  --duration S    simulated time, s (default 6), a whole number of --dt steps\n"
             "  --dt S          step, s (default 0.001)\n"
             "  --method M      Runge-Kutta method (default rk4)\n"
             "  --excitation E  builtin: crank-angle-phased pattern (excitation.h); none: u = 0\n"
@@ -285,6 +287,20 @@ int ps_cmd_sim(int argc, char **argv)
                             "(%u steps, %g s) and there is no map to continue with\n",
                     o.duration_s, rp.table.n_steps, (double)rp.table.n_steps * rp.table.dt_s);
             ps_replay_close(&rp);
+            return PS_EXIT_USAGE;
+        }
+    }
+    {
+        /* n whole steps: a duration between two steps would be rounded
+         * silently (0.0015 s at 1 ms ran 2 steps, 0.0004 s none) */
+        const double steps = o.duration_s / o.dt_s;
+        if (fabs(steps - floor(steps + 0.5)) > 1e-9 * steps) {
+            fprintf(stderr, "pedalsim sim: --duration %g s is not a whole number of %s %g s "
+                            "steps (%.6g)\n",
+                    o.duration_s, o.table != NULL ? "the table's dt" : "--dt", o.dt_s, steps);
+            if (o.table != NULL) {
+                ps_replay_close(&rp);
+            }
             return PS_EXIT_USAGE;
         }
     }
