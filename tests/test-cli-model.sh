@@ -149,6 +149,17 @@ expect_nolog "sim --duration 1 at --dt 0.0003 (3333.3 steps)" "is not a whole nu
 expect_nolog "sim --table: --duration 0.0105 at the table's 1 ms" \
     "is not a whole number of the table's dt 0.001 s steps" --model track --table builtin \
     --duration 0.0105
+# an option that cannot act is refused, not ignored
+expect_nolog "sim --force without --table" "--force only applies to --table" --model track \
+    --duration 0.01 --force
+expect_nolog "sim --excitation with --table" "--excitation and --table exclude each other" \
+    --model track --table builtin --excitation none
+expect_nolog "sim --brake on the track model" "--brake: the track model has no brake" \
+    --model track --duration 0.01 --brake 20
+"$PS" sim --model track --duration 0.01 --every 5 >"$tmp/u.out" 2>"$tmp/u.err"
+rc=$?
+check '[ $rc -eq 2 ] && grep -q "every only applies to --log" "$tmp/u.err" && [ ! -s "$tmp/u.out" ]' \
+    "sim --every without --log: exit 2, nothing run" "exit $rc: $(head -1 "$tmp/u.err")"
 expect_nolog "sim --method rk5" "unknown method 'rk5'" --model track --method rk5
 expect_nolog "sim --excitation file" "--excitation: unknown 'table.csv'" --model track \
     --excitation table.csv

@@ -11,6 +11,10 @@
  * integrator and initial foot angles; the run's distance then equals the
  * table's exactly (printed as a check).
  *
+ * An option that cannot act on the run is refused (exit 2), not ignored:
+ * --excitation with --table, --force without --table, --every without
+ * --log, --brake with the track model (which has no brake input).
+ *
  * --duration must be a whole number of --dt steps (within 1e-9 relative),
  * at most SIM_MAX_STEPS of them: anything else is refused before the run
  * starts. SIGINT/SIGTERM stop the run at the next step: the log
@@ -66,14 +70,17 @@ static void usage(FILE *f)
             "  --log FILE.csv  CSV log, one row per --every N steps (default 1); written to\n"
             "                  a temporary file renamed into place at the end (a device or\n"
             "                  FIFO is written directly; a symbolic link is followed)\n"
-            "  --brake NM      constant brake torque (ergometer/trainer), N*m (default 0)\n"
+            "  --brake NM      constant brake torque (ergometer/trainer only), N*m\n"
+            "                  (default 0)\n"
             "  --table T       replay an optimal table file, or `builtin` (the model's\n"
             "                  built-in table): its excitations, dt, method and initial foot\n"
             "                  angles; after its end the crank-angle x cadence map drives.\n"
             "                  Duration defaults to the table's. A table made for other\n"
             "                  parameters (hash mismatch) is refused unless --force. A table\n"
             "                  whose map cannot be built (less than one revolution) is\n"
-            "                  replayed with a warning, and no longer than itself\n"
+            "                  replayed with a warning, and no longer than itself.\n"
+            "                  Not with --excitation; --force only with --table,\n"
+            "                  --every only with --log\n"
             "  At most 1e9 steps (--duration / --dt). Ctrl-C (SIGINT) or SIGTERM stops the\n"
             "  run: the log is not written (an old file at its path is kept).\n"
             "  Exit status: 0 done; 1 the run failed or the log could not be written;\n"
@@ -103,6 +110,7 @@ typedef struct {
     const char *config, *log;
     const char *table;           /* --table FILE|builtin (NULL: none)        */
     int force, dt_set, method_set, duration_set;
+    int excitation_set, every_set, brake_set;
 } sim_opts;
 
 static int parse_opts(int argc, char **argv, sim_opts *o)
@@ -119,6 +127,7 @@ static int parse_opts(int argc, char **argv, sim_opts *o)
     o->log = NULL;
     o->table = NULL;
     o->force = o->dt_set = o->method_set = o->duration_set = 0;
+    o->excitation_set = o->every_set = o->brake_set = 0;
     for (a = 1; a < argc; a++) {
         const char *opt = argv[a], *val = a + 1 < argc ? argv[a + 1] : NULL;
         double v;
@@ -162,6 +171,7 @@ static int parse_opts(int argc, char **argv, sim_opts *o)
                 return -1;
             }
         } else if (strcmp(opt, "--excitation") == 0) {
+            o->excitation_set = 1;
             if (strcmp(val, "builtin") == 0) {
                 o->excitation = 1;
             } else if (strcmp(val, "none") == 0) {
@@ -181,10 +191,12 @@ static int parse_opts(int argc, char **argv, sim_opts *o)
                 return -1;
             }
         } else if (strcmp(opt, "--brake") == 0) {
+            o->brake_set = 1;
             if (ps_cli_number("pedalsim sim", opt, val, 0.0, 1.0e4, &o->brake_Nm) != 0) {
                 return -1;
             }
         } else if (strcmp(opt, "--every") == 0) {
+            o->every_set = 1;
             if (ps_cli_number("pedalsim sim", opt, val, 1.0, 1.0e9, &v) != 0) {
                 return -1;
             }
@@ -201,6 +213,27 @@ static int parse_opts(int argc, char **argv, sim_opts *o)
     }
     if (o->model < 0) {
         fprintf(stderr, "pedalsim sim: --model is required (ergometer, track, trainer)\n");
+        return -1;
+    }
+    /* an option that cannot act on this run is refused, not ignored */
+    if (o->force && o->table == NULL) {
+        fprintf(stderr, "pedalsim sim: --force only applies to --table (it accepts a table "
+                        "made for other parameters)\n");
+        return -1;
+    }
+    if (o->excitation_set && o->table != NULL) {
+        fprintf(stderr, "pedalsim sim: --excitation and --table exclude each other (the "
+                        "table's excitations drive the run)\n");
+        return -1;
+    }
+    if (o->every_set && o->log == NULL) {
+        fprintf(stderr, "pedalsim sim: --every only applies to --log (the log's row "
+                        "interval)\n");
+        return -1;
+    }
+    if (o->brake_set && o->model == PS_MODEL_TRACK) {
+        fprintf(stderr, "pedalsim sim: --brake: the track model has no brake (ergometer and "
+                        "trainer only)\n");
         return -1;
     }
     return 0;
