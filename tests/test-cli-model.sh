@@ -160,6 +160,17 @@ expect_nolog "sim --brake on the track model" "--brake: the track model has no b
 rc=$?
 check '[ $rc -eq 2 ] && grep -q "every only applies to --log" "$tmp/u.err" && [ ! -s "$tmp/u.out" ]' \
     "sim --every without --log: exit 2, nothing run" "exit $rc: $(head -1 "$tmp/u.err")"
+# parameters that pass the reader but that the model cannot start from: the cause
+printf 'gravity_m_s2 = 0\n' >"$tmp/g0.cfg"
+expect_nolog "sim track, gravity 0: the tyre equilibrium named" \
+    "value out of range (no static equilibrium on both tyres" --model track --config "$tmp/g0.cfg"
+"$PS" params --model track --config "$tmp/g0.cfg" >"$tmp/u.out" 2>"$tmp/u.err"
+rc=$?
+check '[ $rc -eq 2 ] && [ ! -s "$tmp/u.out" ] && grep -q "params: --model track: cannot set up the initial state: value out of range (no static equilibrium" "$tmp/u.err"' \
+    "params --model track with parameters it cannot start from: exit 2, nothing printed" \
+    "exit $rc: $(head -1 "$tmp/u.err")"
+"$PS" params --config "$tmp/g0.cfg" >"$tmp/u.out" 2>"$tmp/u.err"
+check '[ $? -eq 0 ] && grep -q "^gravity_m_s2 = 0 " "$tmp/u.out"' "params without --model lists the same file"
 expect_nolog "sim --method rk5" "unknown method 'rk5'" --model track --method rk5
 expect_nolog "sim --excitation file" "--excitation: unknown 'table.csv'" --model track \
     --excitation table.csv
@@ -186,8 +197,9 @@ printf 'rider_stature_m 1.8\n' >"$tmp/mal.cfg"
 expect_nolog "sim malformed line" "$tmp/mal.cfg:1: malformed line" --model track \
     --config "$tmp/mal.cfg"
 printf 'hip_z_m = 1.2\n' >"$tmp/reach.cfg"
-expect_nolog "sim pedal out of reach" "cannot set up the ergometer model" --model ergometer \
-    --config "$tmp/reach.cfg"
+expect_nolog "sim pedal out of reach" \
+    "cannot set up the ergometer model: value out of range (a pedal out of the leg's reach" \
+    --model ergometer --config "$tmp/reach.cfg"
 mkdir -p "$tmp/ro"
 chmod 555 "$tmp/ro"
 if [ "$(id -u)" != "0" ]; then

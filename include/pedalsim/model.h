@@ -181,7 +181,8 @@ int ps_model_init(ps_model *m, const ps_params *p, ps_model_kind kind);
  * speed, tyre deflections 0), activations and quadratures 0. Track: z and
  * pitch at the static equilibrium of the tyre springs under the whole
  * weight (Newton on the 2x2 system). x has m->nx entries.
- * PS_OK, PS_ERR_RANGE (a pedal out of the leg's reach), PS_ERR_SINGULAR. */
+ * PS_OK, PS_ERR_RANGE (a pedal out of the leg's reach; track: a wheel off
+ * the ground at that equilibrium), PS_ERR_SINGULAR. */
 int ps_model_initial_state(const ps_model *m, double *x);
 
 /* x' = f(x) with inputs in (u, command torques, brake) held. ev may be NULL.

@@ -4,6 +4,8 @@
  * (SI units, %.17g), then the derived quantities (marked `# derived: ...`,
  * not settable), then, with --model, the model's initial state.
  * The parameter lines are themselves a valid config file.
+ * Exit 2, nothing printed, when the config file is refused or, with
+ * --model, the model cannot be set up from the parameters.
  */
 #include <stdio.h>
 #include <string.h>
@@ -13,6 +15,7 @@
 #include "pedalsim/error.h"
 #include "pedalsim/params.h"
 #include "pedalsim/sim.h"
+#include "sim_why.h"
 
 int ps_cmd_params(int argc, char **argv);
 
@@ -23,16 +26,13 @@ static void usage(FILE *f)
                "  derived segment geometry and inertias, and with --model the initial state.\n");
 }
 
-static void print_state(const ps_params *p, ps_model_kind kind, const char *kname)
+static ps_sim sim; /* several kB: not on the stack */
+
+/* The model's initial state (ps_sim_init has succeeded on sim). */
+static void print_state(ps_model_kind kind, const char *kname)
 {
-    static ps_sim sim; /* several kB: not on the stack */
     const ps_outputs *o;
-    int rc, i;
-    rc = ps_sim_init(&sim, p, kind, 1e-3, PS_RK_RK4);
-    if (rc != PS_OK) {
-        printf("# initial state (model %s): cannot be set up: %s\n", kname, ps_strerror(rc));
-        return;
-    }
+    int i;
     o = ps_sim_outputs(&sim);
     printf("# initial state (model %s): computed, not settable\n", kname);
     printf("#   crank_angle_rad = %.17g rad\n", o->crank_angle_rad);
@@ -95,6 +95,18 @@ int ps_cmd_params(int argc, char **argv)
         fprintf(stderr, "pedalsim params: %s\n", msg);
         return PS_EXIT_USAGE;
     }
+    if (kind >= 0) {
+        /* before any output: parameters the model cannot start from are bad
+         * input (exit 2, nothing printed), as for `pedalsim sim` */
+        const int rc = ps_sim_init(&sim, &p, (ps_model_kind)kind, 1e-3, PS_RK_RK4);
+        if (rc != PS_OK) {
+            const char *why = ps_sim_init_why(&p, (ps_model_kind)kind, rc);
+            fprintf(stderr, "pedalsim params: --model %s: cannot set up the initial state: "
+                            "%s%s%s\n",
+                    model, ps_strerror(rc), why[0] != '\0' ? " " : "", why);
+            return PS_EXIT_USAGE;
+        }
+    }
     printf("# pedalsim parameters (SI units)%s%s\n", config != NULL ? ", config " : "",
            config != NULL ? config : "");
     for (i = 0; i < ps_params_count(); i++) {
@@ -108,7 +120,7 @@ int ps_cmd_params(int argc, char **argv)
         printf("%s = %.17g %s  # derived: %s\n", e->name, ps_derived_get(&d, e), e->unit, e->note);
     }
     if (kind >= 0) {
-        print_state(&p, (ps_model_kind)kind, model);
+        print_state((ps_model_kind)kind, model);
     }
     return PS_EXIT_OK;
 }

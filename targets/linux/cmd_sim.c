@@ -43,6 +43,7 @@
 #include "pedalsim/error.h"
 #include "pedalsim/excitation.h"
 #include "pedalsim/sim.h"
+#include "sim_why.h"
 #include "table_replay.h"
 
 int ps_cmd_sim(int argc, char **argv);
@@ -352,11 +353,9 @@ int ps_cmd_sim(int argc, char **argv)
             fprintf(stderr, "pedalsim sim: parameter %s: %s\n",
                     ps_params_desc_at(sim.bad_param)->name, ps_strerror(rc));
         } else {
-            fprintf(stderr, "pedalsim sim: cannot set up the %s model: %s%s\n",
-                    model_name(o.model), ps_strerror(rc),
-                    rc == PS_ERR_RANGE ? " (a pedal out of the leg's reach at the initial crank "
-                                         "and foot angles?)"
-                                       : "");
+            const char *why = ps_sim_init_why(&p, (ps_model_kind)o.model, rc);
+            fprintf(stderr, "pedalsim sim: cannot set up the %s model: %s%s%s\n",
+                    model_name(o.model), ps_strerror(rc), why[0] != '\0' ? " " : "", why);
         }
         if (o.table != NULL) {
             ps_replay_close(&rp);
