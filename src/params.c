@@ -138,7 +138,7 @@ int ps_params_check(const ps_params *p, size_t *bad_index)
     }
     /* The legs must leave a positive HAT mass. */
     leg_frac = 2.0 * (p->thigh_mass_frac + p->shank_mass_frac + p->foot_mass_frac);
-    if (!(leg_frac < 0.9)) {
+    if (!(leg_frac < PS_PARAMS_LEG_MASS_FRAC_MAX)) {
         if (bad_index != NULL) {
             *bad_index = index_of(offsetof(ps_params, thigh_mass_frac));
         }

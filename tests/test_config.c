@@ -76,8 +76,20 @@ static void bad_input_is_refused(void)
     bad("muscles_enable = 0.5\n", "t.cfg:1: muscles_enable: 0.5 out of range (a switch: 0 or 1)");
     bad("proj_max_iter = 2.5\n", "t.cfg:1: proj_max_iter: 2.5 out of range (a whole number");
     bad("thigh_length_m = 0.4\n", "t.cfg:1: thigh_length_m: derived quantity, not settable");
+    bad("rider_mass_kg = 80\nrider_mass_kg = 81\n", "duplicate key (first set on line 1)");
+    /* relations: named at the line that set the last entry involved, with
+     * what must hold */
     bad("anderson_hip_ext_c5_rad_s = 1.0\n",
-        "t.cfg: anderson_hip_ext_c5_rad_s: value out of range (inconsistent with the other");
+        "t.cfg:1: anderson_hip_ext_c5_rad_s: anderson_hip_ext_c5_rad_s (1) must be above "
+        "anderson_hip_ext_c4_rad_s (1.578)");
+    bad("gear_ratio = 4\nanderson_knee_flex_c4_rad_s = 9\n",
+        "t.cfg:2: anderson_knee_flex_c4_rad_s: anderson_knee_flex_c5_rad_s (5.233) must be "
+        "above anderson_knee_flex_c4_rad_s (9)");
+    bad("# legs\nthigh_mass_frac = 0.3\nshank_mass_frac = 0.2\n",
+        "t.cfg:3: shank_mass_frac: the legs' mass fractions 2 x (thigh 0.3 + shank 0.2 + foot "
+        "0.0137) = 1.0274 must be below 0.9 (a positive HAT mass)");
+    bad("shank_mass_frac = 0.2\nthigh_mass_frac = 0.3\n",
+        "t.cfg:2: thigh_mass_frac: the legs' mass fractions");
 }
 
 static void unreadable_file_is_refused(void)

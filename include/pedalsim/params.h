@@ -203,10 +203,17 @@ int ps_params_check_value(const ps_param_desc *d, double value);
  * unchanged. PS_ERR_UNKNOWN for an unknown name, PS_ERR_ARG for NULL. */
 int ps_params_set(ps_params *p, const char *name, double value);
 
+/* Largest 2 * (thigh_mass_frac + shank_mass_frac + foot_mass_frac): the legs
+ * leave at least a tenth of the rider's mass to the HAT. */
+#define PS_PARAMS_LEG_MASS_FRAC_MAX 0.9
+
 /* Checks every entry of *p; on failure *bad_index (if not NULL) receives the
- * offending table index. Also checks relations between parameters (e.g. the
- * de Leva fractions leave a positive HAT mass, the Anderson rows pass
- * ps_anderson_check); those report bad_index = the first entry involved. */
+ * offending table index. Then the relations between parameters, each
+ * PS_ERR_RANGE with bad_index = the entry named here:
+ *   2 * (thigh_mass_frac + shank_mass_frac + foot_mass_frac) below
+ *   PS_PARAMS_LEG_MASS_FRAC_MAX (bad_index thigh_mass_frac);
+ *   anderson_*_c5_rad_s above that row's anderson_*_c4_rad_s (bad_index the
+ *   c5 entry), as ps_anderson_check requires. */
 int ps_params_check(const ps_params *p, size_t *bad_index);
 
 /* Derived quantities. p must pass ps_params_check. */

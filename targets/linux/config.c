@@ -6,6 +6,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -39,9 +40,10 @@ static int is_derived(const char *name)
     return 0;
 }
 
-/* One line [b, e); lineno for messages. Returns 0 or -1 with msg set. */
+/* One line [b, e); lineno for messages, recorded in line_of[entry] for the
+ * entry it sets (0: not set). Returns 0 or -1 with msg set. */
 static int parse_line(const char *b, const char *e, const char *name, unsigned long lineno,
-                      ps_params *p, unsigned char *seen, char *msg, size_t msg_size)
+                      ps_params *p, unsigned long *line_of, char *msg, size_t msg_size)
 {
     const char *eq, *kb, *ke, *vb, *ve, *hash;
     char key[128], val[128];
@@ -102,11 +104,12 @@ static int parse_line(const char *b, const char *e, const char *name, unsigned l
         return -1;
     }
     idx = (size_t)(d - ps_params_desc_at(0));
-    if (seen[idx]) {
-        snprintf(msg, msg_size, "%s:%lu: %s: duplicate key", name, lineno, key);
+    if (line_of[idx] != 0) {
+        snprintf(msg, msg_size, "%s:%lu: %s: duplicate key (first set on line %lu)", name,
+                 lineno, key, line_of[idx]);
         return -1;
     }
-    seen[idx] = 1;
+    line_of[idx] = lineno;
     {
         /* the number, then optionally the unit as `pedalsim params` prints it
          * (no unit starts with a character a number can hold) */
@@ -161,18 +164,70 @@ static int parse_line(const char *b, const char *e, const char *name, unsigned l
     return 0;
 }
 
+/* Table index of the entry stored at byte offset `offset` of ps_params. */
+static size_t index_at(size_t offset)
+{
+    size_t i;
+    for (i = 0; i < ps_params_count(); i++) {
+        if (ps_params_desc_at(i)->offset == offset) {
+            break;
+        }
+    }
+    return i;
+}
+
+/* A relation of ps_params_check (params.h) that *p breaks, reported there
+ * with bad_index `bad`: the entries involved into idx[0..*n_idx - 1] and
+ * what must hold into buf. Returns 0, or -1 when `bad` names no relation
+ * (then a value of its own is wrong). */
+int ps_config_relation(const ps_params *p, size_t bad, size_t idx[3], size_t *n_idx, char *buf,
+                       size_t buf_size)
+{
+    const ps_param_desc *d = ps_params_desc_at(bad);
+    const size_t a0 = offsetof(ps_params, anderson);
+    *n_idx = 0;
+    if (d == NULL) {
+        return -1;
+    }
+    if (d->offset == offsetof(ps_params, thigh_mass_frac)) {
+        idx[0] = index_at(offsetof(ps_params, thigh_mass_frac));
+        idx[1] = index_at(offsetof(ps_params, shank_mass_frac));
+        idx[2] = index_at(offsetof(ps_params, foot_mass_frac));
+        *n_idx = 3;
+        snprintf(buf, buf_size,
+                 "the legs' mass fractions 2 x (thigh %.10g + shank %.10g + foot %.10g) = "
+                 "%.10g must be below %g (a positive HAT mass)",
+                 p->thigh_mass_frac, p->shank_mass_frac, p->foot_mass_frac,
+                 2.0 * (p->thigh_mass_frac + p->shank_mass_frac + p->foot_mass_frac),
+                 PS_PARAMS_LEG_MASS_FRAC_MAX);
+        return 0;
+    }
+    if (d->offset >= a0 && d->offset < a0 + sizeof p->anderson) {
+        const size_t row = (d->offset - a0) / sizeof(ps_params_anderson);
+        const size_t r0 = a0 + row * sizeof(ps_params_anderson);
+        idx[0] = index_at(r0 + offsetof(ps_params_anderson, c5_rad_s));
+        idx[1] = index_at(r0 + offsetof(ps_params_anderson, c4_rad_s));
+        *n_idx = 2;
+        snprintf(buf, buf_size, "%s (%.10g) must be above %s (%.10g)",
+                 ps_params_desc_at(idx[0])->name, p->anderson[row].c5_rad_s,
+                 ps_params_desc_at(idx[1])->name, p->anderson[row].c4_rad_s);
+        return 0;
+    }
+    return -1;
+}
+
 int ps_config_parse(const char *text, size_t len, const char *name, ps_params *p, char *msg,
                     size_t msg_size)
 {
     ps_params work = *p;
-    unsigned char *seen;
+    unsigned long *line_of;
     const char *b = text, *end = text + len;
     unsigned long lineno = 0;
     size_t bad;
     int rc = 0;
 
-    seen = calloc(ps_params_count(), 1);
-    if (seen == NULL) {
+    line_of = calloc(ps_params_count(), sizeof *line_of);
+    if (line_of == NULL) {
         snprintf(msg, msg_size, "%s: out of memory", name);
         return -1;
     }
@@ -180,20 +235,38 @@ int ps_config_parse(const char *text, size_t len, const char *name, ps_params *p
         const char *nl = memchr(b, '\n', (size_t)(end - b));
         const char *le = nl != NULL ? nl : end;
         lineno++;
-        rc = parse_line(b, le, name, lineno, &work, seen, msg, msg_size);
+        rc = parse_line(b, le, name, lineno, &work, line_of, msg, msg_size);
         b = nl != NULL ? nl + 1 : end;
     }
-    free(seen);
     if (rc != 0) {
+        free(line_of);
         return -1;
     }
     rc = ps_params_check(&work, &bad);
     if (rc != PS_OK) {
-        const ps_param_desc *d = ps_params_desc_at(bad);
-        snprintf(msg, msg_size, "%s: %s: %s (inconsistent with the other parameters)", name,
-                 d != NULL ? d->name : "?", ps_strerror(rc));
+        /* named at the line of the file that set the last entry involved */
+        size_t idx[3], n_idx = 0, i, at = bad;
+        char what[256];
+        if (rc != PS_ERR_RANGE ||
+            ps_config_relation(&work, bad, idx, &n_idx, what, sizeof what) != 0) {
+            snprintf(what, sizeof what, "%s", ps_strerror(rc));
+        }
+        for (i = 0; i < n_idx; i++) {
+            if (idx[i] < ps_params_count() && line_of[idx[i]] > line_of[at]) {
+                at = idx[i];
+            }
+        }
+        if (at < ps_params_count() && line_of[at] != 0) {
+            snprintf(msg, msg_size, "%s:%lu: %s: %s", name, line_of[at],
+                     ps_params_desc_at(at)->name, what);
+        } else {
+            snprintf(msg, msg_size, "%s: %s: %s", name,
+                     bad < ps_params_count() ? ps_params_desc_at(bad)->name : "?", what);
+        }
+        free(line_of);
         return -1;
     }
+    free(line_of);
     *p = work;
     return 0;
 }

@@ -14,7 +14,8 @@
  *   the number other than the unit), unknown key (also: a derived quantity), duplicate key,
  *   non-finite value, value outside the table's [min, max] or not 0/1 for a
  *   switch or not whole for an integer, and relations between parameters
- *   (ps_params_check). The message names file:line: key.
+ *   (ps_params_check: named at the line that set the last entry involved,
+ *   with what must hold). The message names file:line: key.
  */
 #ifndef PS_CONFIG_H
 #define PS_CONFIG_H
@@ -31,5 +32,14 @@ int ps_config_load(const char *path, ps_params *p, char *msg, size_t msg_size);
 /* The same for text already in memory; name is used in messages. */
 int ps_config_parse(const char *text, size_t len, const char *name, ps_params *p, char *msg,
                     size_t msg_size);
+
+/* A relation between parameters (params.h ps_params_check) that *p breaks,
+ * reported by ps_params_check with PS_ERR_RANGE and bad_index `bad`: the
+ * table indexes of the entries involved into idx[0..*n_idx - 1] (at most 3)
+ * and what must hold, with the values, into buf ("the legs' mass fractions
+ * ... must be below 0.9 ...", "anderson_..._c5_rad_s (...) must be
+ * above anderson_..._c4_rad_s (...)"). Returns 0, or -1 (*n_idx = 0) when `bad` names no relation. */
+int ps_config_relation(const ps_params *p, size_t bad, size_t idx[3], size_t *n_idx, char *buf,
+                       size_t buf_size);
 
 #endif /* PS_CONFIG_H */
