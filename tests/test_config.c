@@ -92,6 +92,30 @@ static void bad_input_is_refused(void)
         "t.cfg:2: thigh_mass_frac: the legs' mass fractions");
 }
 
+/* Bytes that are not text: named with line and column, even in a comment
+ * (the key or value would otherwise carry them into the message). */
+static void non_text_bytes_are_refused(void)
+{
+    static const char nul[] = "gear_ratio = 3 # a\0b\n";
+    ps_params p, d;
+    char msg[512] = "";
+    bad("\xEF\xBB\xBFgear_ratio = 3\n",
+        "t.cfg:1: the file starts with a UTF-8 byte-order mark (save it without one)");
+    bad("# ok\ngear_ratio = 3 # \x1B[31m\n",
+        "t.cfg:2: column 18: control character 0x1B (not a text line)");
+    bad("gear_ratio = 3\rrider_mass_kg = 80\r",
+        "t.cfg:1: column 15: carriage return (CR) inside the line (not a text line)");
+    bad("gear_ratio\v= 3\n", "t.cfg:1: column 11: control character 0x0B");
+    ps_params_default(&p);
+    d = p;
+    PS_CHECK_EQ_INT(ps_config_parse(nul, sizeof nul - 1, "t.cfg", &p, msg, sizeof msg), -1);
+    PS_CHECK(strstr(msg, "t.cfg:1: column 19: NUL byte (not a text line)") != NULL);
+    PS_CHECK(memcmp(&p, &d, sizeof p) == 0);
+    /* what passes: CR LF line ends, UTF-8 in comments */
+    PS_CHECK_EQ_INT(parse("gear_ratio = 3\r\n# 20 \xC2\xB0" "C\r\n", &p, msg), 0);
+    PS_CHECK(p.gear_ratio == 3.0);
+}
+
 static void unreadable_file_is_refused(void)
 {
     ps_params p, d;
@@ -122,6 +146,7 @@ int main(void)
 {
     PS_RUN(good_file_applies);
     PS_RUN(bad_input_is_refused);
+    PS_RUN(non_text_bytes_are_refused);
     PS_RUN(unreadable_file_is_refused);
     return ps_test_summary("config");
 }

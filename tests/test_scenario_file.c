@@ -147,6 +147,14 @@ static void bad_input(void)
     expect_error("1 end\n2 start\n", "bad.scn:2: event after 'end'");
     expect_error("0 sim 1 crr 0 cda 0 wind 0 crr 0 cda 0\n",
                  "bad.scn:1: too many words on the line (at most 12)");
+    /* bytes that are not text, named instead of echoed inside a token */
+    expect_error("\xEF\xBB\xBF" "0 start\n",
+                 "bad.scn:1: the file starts with a UTF-8 byte-order mark (save it without one)");
+    expect_error("0 start\n1 erg 2\x1B[0m\n",
+                 "bad.scn:2: column 8: control character 0x1B (not a text line)");
+    expect_error("0 start\r1 stop\r\n",
+                 "bad.scn:1: column 8: carriage return (CR) inside the line (not a text line)");
+    expect_error("0 erg\f100\n", "bad.scn:1: column 6: control character 0x0C (not a text line)");
 }
 
 static void long_lines_nul_and_files(void)

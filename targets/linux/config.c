@@ -3,6 +3,7 @@
  */
 #include "config.h"
 #include "num_parse.h"
+#include "text_line.h"
 
 #include <errno.h>
 #include <math.h>
@@ -59,10 +60,6 @@ static int parse_line(const char *b, const char *e, const char *name, unsigned l
     trim(&b, &e);
     if (b == e) {
         return 0;
-    }
-    if (memchr(b, '\0', (size_t)(e - b)) != NULL) {
-        snprintf(msg, msg_size, "%s:%lu: malformed line (NUL byte)", name, lineno);
-        return -1;
     }
     eq = memchr(b, '=', (size_t)(e - b));
     if (eq == NULL) {
@@ -231,10 +228,24 @@ int ps_config_parse(const char *text, size_t len, const char *name, ps_params *p
         snprintf(msg, msg_size, "%s: out of memory", name);
         return -1;
     }
+    if (ps_text_has_bom(text, len)) {
+        snprintf(msg, msg_size,
+                 "%s:1: the file starts with a UTF-8 byte-order mark (save it without one)",
+                 name);
+        rc = -1;
+    }
     while (b < end && rc == 0) {
         const char *nl = memchr(b, '\n', (size_t)(end - b));
         const char *le = nl != NULL ? nl : end;
+        size_t col;
+        char what[64];
         lineno++;
+        if (ps_text_bad_byte(b, (size_t)(le - b), &col, what, sizeof what)) {
+            snprintf(msg, msg_size, "%s:%lu: column %zu: %s (not a text line)", name, lineno,
+                     col, what);
+            rc = -1;
+            break;
+        }
         rc = parse_line(b, le, name, lineno, &work, line_of, msg, msg_size);
         b = nl != NULL ? nl + 1 : end;
     }

@@ -10,7 +10,9 @@
  * value is ignored. Each name may appear once.
  *
  * Errors (the first one found is reported, nothing is applied):
- *   unreadable file, malformed line (no '=', empty name or value, text after
+ *   unreadable file, a UTF-8 byte-order mark or a control character (NUL,
+ *   a CR not ending the line, ...: text_line.h; comments included),
+ *   malformed line (no '=', empty name or value, text after
  *   the number other than the unit), unknown key (also: a derived quantity), duplicate key,
  *   non-finite value, value outside the table's [min, max] or not 0/1 for a
  *   switch or not whole for an integer, and relations between parameters

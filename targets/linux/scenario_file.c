@@ -14,6 +14,7 @@
 #include "pedalsim/sim.h"
 #include "pedalsim/trainer_ctl.h"
 #include "rider_source.h"
+#include "text_line.h"
 
 #define MAX_TOK 12
 
@@ -319,13 +320,21 @@ int ps_scn_parse(ps_scn *s, const char *name, const char *text, char *err, size_
     c.err = err;
     c.errlen = errlen;
     c.line = 0;
+    if (ps_text_has_bom(text, strlen(text))) {
+        c.line = 1;
+        return fail(&c, "the file starts with a UTF-8 byte-order mark (save it without one)");
+    }
     while (*p != '\0') {
         const char *nl = strchr(p, '\n');
-        size_t len = nl != NULL ? (size_t)(nl - p) : strlen(p);
+        size_t len = nl != NULL ? (size_t)(nl - p) : strlen(p), col;
+        char what[64];
         int rc;
         c.line++;
         if (len > PS_SCN_MAX_LINE) {
             return fail(&c, "line longer than %d characters", PS_SCN_MAX_LINE);
+        }
+        if (ps_text_bad_byte(p, len, &col, what, sizeof what)) {
+            return fail(&c, "column %zu: %s (not a text line)", col, what);
         }
         memcpy(line, p, len);
         line[len] = '\0';

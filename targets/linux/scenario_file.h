@@ -53,6 +53,7 @@
  *   "FILE:LINE: what" in err (unknown command, missing or extra value, a
  *   value that is not a number or out of range, time going backwards, an
  *   event after `end`, a line over PS_SCN_MAX_LINE characters, a NUL byte,
+ *   a UTF-8 byte-order mark or another control character (text_line.h),
  *   more than PS_SCN_MAX_EVENTS events), PS_ERR_STATE with "FILE: cannot
  *   read: reason" when the file cannot be read, PS_ERR_ARG for NULL.
  *
