@@ -160,6 +160,17 @@ expect_nolog "sim --brake on the track model" "--brake: the track model has no b
 rc=$?
 check '[ $rc -eq 2 ] && grep -q "every only applies to --log" "$tmp/u.err" && [ ! -s "$tmp/u.out" ]' \
     "sim --every without --log: exit 2, nothing run" "exit $rc: $(head -1 "$tmp/u.err")"
+# a long path: the message holds it whole, and what is wrong after it
+deep="$tmp/$(printf 'd%.0s' $(seq 1 60))"
+deep="$deep/$(basename "$deep")/$(basename "$deep")/$(basename "$deep")/$(basename "$deep")"
+deep="$deep/$(basename "$deep")/$(basename "$deep")/$(basename "$deep")/$(basename "$deep")"
+mkdir -p "$deep"
+printf 'gear_ratio = 30\n' >"$deep/range.cfg"
+expect_nolog "sim --config PATH of ${#deep} characters: the whole message" \
+    "$deep/range.cfg:1: gear_ratio: 30 out of range [1, 8] 1" --model track --config "$deep/range.cfg"
+"$PS" params --config "$deep/range.cfg" >/dev/null 2>"$tmp/u.err"
+check '[ $? -eq 2 ] && grep -qF "$deep/range.cfg:1: gear_ratio: 30 out of range [1, 8] 1" "$tmp/u.err"' \
+    "params --config PATH of ${#deep} characters: the whole message"
 # parameters that pass the reader but that the model cannot start from: the cause
 printf 'gravity_m_s2 = 0\n' >"$tmp/g0.cfg"
 expect_nolog "sim track, gravity 0: the tyre equilibrium named" \

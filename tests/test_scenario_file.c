@@ -183,11 +183,41 @@ static void long_lines_nul_and_files(void)
     PS_CHECK_EQ_INT((long long)s.n, 0);
 }
 
+/* Messages hold the whole file name (a path up to PATH_MAX) and a whole
+ * quoted line: a 300-byte path was cut to 255 bytes, naming another file,
+ * and a long word cut off the end of its message. */
+static void long_names_and_words_in_messages(void)
+{
+    static char name[PS_SCN_MAX_NAME + 1], text[1100], err[PS_SCN_ERR_MAX], want[PS_SCN_ERR_MAX];
+    size_t n;
+    memset(name, 'd', 300);
+    name[0] = '/';
+    memcpy(name + 296, ".scn", 5);
+    PS_CHECK_EQ_INT(ps_scn_parse(&s, name, "0 erg 5000\n", err, sizeof err), PS_ERR_FORMAT);
+    (void)snprintf(want, sizeof want, "%s:1: erg 5000: out of range 0..4000 W", name);
+    PS_CHECK(strcmp(err, want) == 0);
+    PS_CHECK(strcmp(s.name, name) == 0);
+    memset(name, 'd', PS_SCN_MAX_NAME);
+    name[PS_SCN_MAX_NAME] = '\0'; /* one byte more than any path */
+    PS_CHECK_EQ_INT(ps_scn_parse(&s, name, "0 start\n", err, sizeof err), PS_ERR_ARG);
+    name[PS_SCN_MAX_NAME - 1] = '\0';
+    PS_CHECK_EQ_INT(ps_scn_parse(&s, name, "0 start\n", err, sizeof err), PS_OK);
+    memcpy(text, "0 ", 2);
+    memset(text + 2, 'x', 1000);
+    memcpy(text + 1002, "\n", 2);
+    PS_CHECK_EQ_INT(ps_scn_parse(&s, "w.scn", text, err, sizeof err), PS_ERR_FORMAT);
+    n = strlen(err);
+    PS_CHECK(n > 1000 && strcmp(err + n - 15, "brake or param)") == 0 &&
+             strncmp(err, "w.scn:1: unknown command 'xxx", 29) == 0);
+    PS_INFO("a 1000-character command: a message of %zu characters", n);
+}
+
 int main(void)
 {
     PS_RUN(every_command);
     PS_RUN(shipped_scenarios);
     PS_RUN(bad_input);
     PS_RUN(long_lines_nul_and_files);
+    PS_RUN(long_names_and_words_in_messages);
     return ps_test_summary("test_scenario_file");
 }

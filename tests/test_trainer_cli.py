@@ -578,6 +578,15 @@ def pedalsim_options(tmp):
     rc, _, err = run([PEDALSIM, "run", "--scenario", bad, "--can", sink])
     S.check(rc == 2 and "%s:2: erg 5000: out of range 0..4000 W" % bad in err,
             "pedalsim run --scenario with a bad line -> exit 2: %s" % err.strip())
+    deep = os.path.join(tmp, *(["d" * 60] * 6))
+    os.makedirs(deep, exist_ok=True)
+    with open(os.path.join(deep, "bad.scn"), "w") as fh:
+        fh.write("0 start\n1 erg 5000\n")
+    rc, _, err = run([PEDALSIM, "run", "--scenario", os.path.join(deep, "bad.scn"), "--can",
+                      sink])
+    S.check(rc == 2 and "%s:2: erg 5000: out of range 0..4000 W" % os.path.join(deep, "bad.scn")
+            in err, "pedalsim run --scenario PATH of %d characters: the message names it whole"
+            % len(os.path.join(deep, "bad.scn")), err.strip()[-200:])
     rc, _, err = run([PEDALSIM, "run", "--scenario", os.path.join(tmp, "none.scn")])
     S.check(rc == 1 and "none.scn: cannot read" in err,
             "pedalsim run --scenario missing file -> exit 1: %s" % err.strip())

@@ -58,7 +58,7 @@ int ps_cmd_params(int argc, char **argv)
     ps_params p;
     ps_derived d;
     const char *config = NULL, *model = NULL;
-    char msg[512];
+    char msg[PS_CONFIG_MSG_MAX];
     size_t i;
     int a, kind = -1;
 

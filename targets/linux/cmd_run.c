@@ -428,7 +428,7 @@ int ps_cmd_run(int argc, char **argv)
 {
     ps_run *r;
     ps_rider_builtin_ctx *bctx;
-    char err[512] = "";
+    char err[PS_SCN_ERR_MAX] = ""; /* a scenario's message names its path and line */
     char why[128];
     int rc, status = PS_EXIT_OK, log_open = 0, can_open = 0, is_log, log_failed;
 

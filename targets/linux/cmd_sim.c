@@ -253,7 +253,7 @@ int ps_cmd_sim(int argc, char **argv)
     ps_inputs in;
     ps_outputs out;
     ps_csv csv;
-    char msg[512];
+    char msg[PS_CONFIG_MSG_MAX];
     unsigned long long n, i;
     double peak_p = 0.0, peak_t = 0.0, max_pos = 0.0, max_drift = 0.0, max_res = 0.0;
     int rc, logging = 0;

@@ -26,6 +26,10 @@
 
 #include "pedalsim/params.h"
 
+/* A message buffer of this size holds every message whole, with a path of
+ * up to PATH_MAX (4096) bytes. */
+#define PS_CONFIG_MSG_MAX (4096 + 640)
+
 /* Applies the file at path to *p (which holds the starting values, e.g. the
  * defaults). On success returns 0. On error returns -1, leaves *p unchanged
  * and writes a one-line message "path:line: key: what" (no newline) to msg. */

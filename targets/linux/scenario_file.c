@@ -36,7 +36,7 @@ typedef struct {
 
 static int fail(const ctx *c, const char *fmt, ...)
 {
-    char msg[384];
+    char msg[PS_SCN_MAX_LINE + 512]; /* a whole line quoted, and the words around */
     va_list ap;
     va_start(ap, fmt);
     (void)vsnprintf(msg, sizeof msg, fmt, ap);
@@ -310,7 +310,7 @@ int ps_scn_parse(ps_scn *s, const char *name, const char *text, char *err, size_
     char line[PS_SCN_MAX_LINE + 2];
     double prev_t = 0.0;
     const char *p = text;
-    if (s == NULL || name == NULL || text == NULL) {
+    if (s == NULL || name == NULL || text == NULL || strlen(name) >= sizeof s->name) {
         return PS_ERR_ARG;
     }
     s->n = 0;

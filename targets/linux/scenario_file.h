@@ -55,7 +55,8 @@
  *   event after `end`, a line over PS_SCN_MAX_LINE characters, a NUL byte,
  *   a UTF-8 byte-order mark or another control character (text_line.h),
  *   more than PS_SCN_MAX_EVENTS events), PS_ERR_STATE with "FILE: cannot
- *   read: reason" when the file cannot be read, PS_ERR_ARG for NULL.
+ *   read: reason" when the file cannot be read, PS_ERR_ARG for NULL or a
+ *   name of PS_SCN_MAX_NAME bytes or more (messages name the whole path).
  *
  * Memory
  *   ps_scn holds every event (PS_SCN_MAX_EVENTS x 64 bytes, about 256 kB):
@@ -70,6 +71,7 @@
 #define PS_SCN_MAX_EVENTS 4096
 #define PS_SCN_MAX_LINE 1024
 #define PS_SCN_MAX_TIME_S 1e7
+#define PS_SCN_MAX_NAME 4096 /* PATH_MAX: the longest path open() takes */
 
 typedef enum {
     PS_SCN_START = 0,
@@ -100,11 +102,14 @@ typedef struct {
 } ps_scn_event;
 
 typedef struct {
-    char name[256];    /* file name as given (for messages)                */
+    char name[PS_SCN_MAX_NAME]; /* file name as given (for messages)       */
     size_t n;
     int has_end;
     ps_scn_event ev[PS_SCN_MAX_EVENTS];
 } ps_scn;
+
+/* An err buffer of this size holds every message whole. */
+#define PS_SCN_ERR_MAX (PS_SCN_MAX_NAME + PS_SCN_MAX_LINE + 512)
 
 /* Reads and parses the file at path. */
 int ps_scn_load(ps_scn *s, const char *path, char *err, size_t errlen);
