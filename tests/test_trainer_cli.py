@@ -588,8 +588,11 @@ def pedalsim_options(tmp):
             in err, "pedalsim run --scenario PATH of %d characters: the message names it whole"
             % len(os.path.join(deep, "bad.scn")), err.strip()[-200:])
     rc, _, err = run([PEDALSIM, "run", "--scenario", os.path.join(tmp, "none.scn")])
-    S.check(rc == 1 and "none.scn: cannot read" in err,
-            "pedalsim run --scenario missing file -> exit 1: %s" % err.strip())
+    S.check(rc == 2 and "none.scn: cannot read: No such file or directory" in err,
+            "pedalsim run --scenario missing file -> exit 2 (bad input): %s" % err.strip())
+    rc, _, err = run([PEDALSIM, "run", "--scenario", tmp, "--can", sink])
+    S.check(rc == 2 and "%s: cannot read: Is a directory" % tmp in err,
+            "pedalsim run --scenario FOLDER -> exit 2: %s" % err.strip())
     rc, _, err = run([PEDALSIM, "run", "--lockstep", "100"])
     S.check(rc == 2 and "lock-step needs --can socketcan:IFACE" in err,
             "pedalsim run --lockstep with log: -> exit 2: %s" % err.strip())

@@ -259,7 +259,9 @@ int ps_run_hil_open(ps_run *r, const ps_params *p, const ps_trainer_params *tp,
         }
         rc = ps_scn_load(h->scn, r->opt.scenario_path, err, errlen);
         if (rc != PS_OK) {
-            return rc == PS_ERR_FORMAT ? PS_EXIT_USAGE : PS_EXIT_FAIL;
+            /* a bad or unreadable file is bad input (exit 2, as for --table
+             * and the parameter files); only a lack of memory is not */
+            return rc == PS_ERR_FORMAT || rc == PS_ERR_STATE ? PS_EXIT_USAGE : PS_EXIT_FAIL;
         }
     }
     rc = ps_scn_player_init(&h->player, h->scn, r->period_us, available, &end_tick, err, errlen);

@@ -355,7 +355,7 @@ int ps_scn_load(ps_scn *s, const char *path, char *err, size_t errlen)
     FILE *f;
     char *buf;
     size_t n, cap = 1u << 16, used = 0;
-    int rc;
+    int rc, too_large = 0;
     if (s == NULL || path == NULL) {
         return PS_ERR_ARG;
     }
@@ -368,7 +368,12 @@ int ps_scn_load(ps_scn *s, const char *path, char *err, size_t errlen)
     while (buf != NULL && (n = fread(buf + used, 1, cap - used, f)) > 0) {
         used += n;
         if (used == cap) {
-            char *b2 = cap < (64u << 20) ? (char *)realloc(buf, 2 * cap + 1) : NULL;
+            char *b2;
+            if (cap >= (64u << 20)) {
+                too_large = 1;
+                break;
+            }
+            b2 = (char *)realloc(buf, 2 * cap + 1);
             if (b2 == NULL) {
                 free(buf);
                 buf = NULL;
@@ -378,9 +383,14 @@ int ps_scn_load(ps_scn *s, const char *path, char *err, size_t errlen)
             cap *= 2;
         }
     }
-    if (buf == NULL || ferror(f)) {
+    if (buf == NULL) {
+        (void)snprintf(err, errlen, "%s: out of memory for its text", path);
+        (void)fclose(f);
+        return PS_ERR_FULL;
+    }
+    if (too_large || ferror(f)) {
         (void)snprintf(err, errlen, "%s: cannot read: %s", path,
-                       buf == NULL ? "too large or out of memory" : strerror(errno));
+                       too_large ? "larger than 64 MiB (not a scenario)" : strerror(errno));
         free(buf);
         (void)fclose(f);
         return PS_ERR_STATE;

@@ -55,8 +55,10 @@
  *   event after `end`, a line over PS_SCN_MAX_LINE characters, a NUL byte,
  *   a UTF-8 byte-order mark or another control character (text_line.h),
  *   more than PS_SCN_MAX_EVENTS events), PS_ERR_STATE with "FILE: cannot
- *   read: reason" when the file cannot be read, PS_ERR_ARG for NULL or a
- *   name of PS_SCN_MAX_NAME bytes or more (messages name the whole path).
+ *   read: reason" when the file cannot be read (missing, a folder,
+ *   unreadable, larger than 64 MiB), PS_ERR_FULL when memory for its text
+ *   cannot be allocated, PS_ERR_ARG for NULL or a name of PS_SCN_MAX_NAME
+ *   bytes or more (messages name the whole path).
  *
  * Memory
  *   ps_scn holds every event (PS_SCN_MAX_EVENTS x 64 bytes, about 256 kB):
