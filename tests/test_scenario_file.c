@@ -144,6 +144,18 @@ static void bad_input(void)
                                                    "range 30..200 kg");
     }
     expect_error("0 param gear_ratio two\n", "bad.scn:1: param gear_ratio 'two': not a number");
+    /* a switch, a whole number, a number too small for a double: said so */
+    expect_error("0 param muscles_enable 0.5\n",
+                 "bad.scn:1: param muscles_enable 0.5: a switch: 0 or 1");
+    expect_error("0 param proj_max_iter 2.5\n",
+                 "bad.scn:1: param proj_max_iter 2.5: not a whole number in 1..50");
+    expect_error("0 param proj_max_iter 60\n",
+                 "bad.scn:1: param proj_max_iter 60: not a whole number in 1..50");
+    expect_error("0 param init_cadence_rpm 1e-310\n",
+                 "bad.scn:1: param init_cadence_rpm '1e-310': below the smallest normal double "
+                 "(2.2e-308)");
+    expect_error("0 erg 1e-400\n",
+                 "bad.scn:1: erg '1e-400': below the smallest normal double (2.2e-308)");
     expect_error("1 end\n2 start\n", "bad.scn:2: event after 'end'");
     expect_error("0 sim 1 crr 0 cda 0 wind 0 crr 0 cda 0\n",
                  "bad.scn:1: too many words on the line (at most 12)");

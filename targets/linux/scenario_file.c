@@ -53,11 +53,21 @@ static int number(const char *s, double *v)
     return ps_num_double(s, v) == PS_NUM_OK;
 }
 
+/* The message for a token that is not a finite decimal number. */
+static int not_a_number(const ctx *c, const char *what, const char *tok)
+{
+    double x;
+    if (ps_num_double(tok, &x) == PS_NUM_TINY) {
+        return fail(c, "%s '%s': below the smallest normal double (2.2e-308)", what, tok);
+    }
+    return fail(c, "%s '%s': not a number", what, tok);
+}
+
 static int value(const ctx *c, const char *what, const char *tok, double lo, double hi,
                  const char *unit, double *v)
 {
     if (!number(tok, v)) {
-        return fail(c, "%s '%s': not a number", what, tok);
+        return not_a_number(c, what, tok);
     }
     if (!(*v >= lo && *v <= hi)) {
         return fail(c, "%s %s: out of range %g..%g%s%s", what, tok, lo, hi, unit[0] ? " " : "",
@@ -223,11 +233,17 @@ static int command(const ctx *c, char **a, int na, ps_scn_event *e)
                         a[0]);
         }
         if (!number(a[1], &e->v[0])) {
-            return fail(c, "param %s '%s': not a number", a[0], a[1]);
+            char what[160];
+            (void)snprintf(what, sizeof what, "param %s", a[0]);
+            return not_a_number(c, what, a[1]);
         }
         if (ps_params_check_value(d, e->v[0]) != PS_OK) {
-            return fail(c, "param %s %s: out of range %g..%g%s%s", a[0], a[1], d->min, d->max,
-                        strcmp(d->unit, "1") != 0 ? " " : "",
+            if (d->kind == PS_PARAM_SWITCH) {
+                return fail(c, "param %s %s: a switch: 0 or 1", a[0], a[1]);
+            }
+            return fail(c, "param %s %s: %s %g..%g%s%s", a[0], a[1],
+                        d->kind == PS_PARAM_INT ? "not a whole number in" : "out of range",
+                        d->min, d->max, strcmp(d->unit, "1") != 0 ? " " : "",
                         strcmp(d->unit, "1") != 0 ? d->unit : "");
         }
         for (k = 0; ps_params_desc_at(k) != d; k++) {
