@@ -587,6 +587,20 @@ def pedalsim_options(tmp):
     S.check(rc == 2 and "%s:2: erg 5000: out of range 0..4000 W" % os.path.join(deep, "bad.scn")
             in err, "pedalsim run --scenario PATH of %d characters: the message names it whole"
             % len(os.path.join(deep, "bad.scn")), err.strip()[-200:])
+    rel = os.path.join(tmp, "rel.scn")
+    with open(rel, "w") as fh:
+        fh.write("0 param thigh_mass_frac 0.3\n0 param shank_mass_frac 0.2\n0.1 reset\n"
+                 "0.2 start\n0.5 end\n")
+    keep = os.path.join(tmp, "keep.csv")
+    with open(keep, "w") as fh:
+        fh.write("old\n")
+    rc, _, err = run([PEDALSIM, "run", "--fast", "--scenario", rel, "--can", sink, "--csv", keep])
+    with open(keep) as fh:
+        kept = fh.read() == "old\n"
+    S.check(rc == 2 and kept and "%s:3: reset: the parameters set so far break a relation "
+            "(param shank_mass_frac on line 2): the legs' mass fractions" % rel in err,
+            "pedalsim run --scenario whose param lines break a relation at a reset -> exit 2 "
+            "before the run, the CSV untouched: %s" % err.strip())
     rc, _, err = run([PEDALSIM, "run", "--scenario", os.path.join(tmp, "none.scn")])
     S.check(rc == 2 and "none.scn: cannot read: No such file or directory" in err,
             "pedalsim run --scenario missing file -> exit 2 (bad input): %s" % err.strip())

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "config.h"
 #include "pedalsim/error.h"
 #include "run.h"
 
@@ -234,6 +235,54 @@ void ps_run_scenario_period(ps_run *r, uint64_t t_us)
 
 /* ---- set-up and report ---------------------------------------------------------- */
 
+/* The param lines take effect at the next re-initialisation, which a reset
+ * (or a start that changes the model or rider source) does: there the
+ * parameters so far, from p0 (defaults, --param, the table's foot angles),
+ * must keep the relations of ps_params_check, so a scenario whose param
+ * lines break one is refused before the run, at the line of that reset and
+ * the param line that set the last entry involved. */
+static int check_params(const ps_scn *scn, const ps_params *p0, char *err, size_t errlen)
+{
+    ps_params p = *p0;
+    size_t i;
+    for (i = 0; i < scn->n; i++) {
+        const ps_scn_event *e = &scn->ev[i];
+        size_t bad = 0, idx[3], n_idx = 0, k, j;
+        char what[256];
+        if (e->kind == PS_SCN_PARAM) {
+            (void)ps_params_set(&p, ps_params_desc_at((size_t)e->i)->name, e->v[0]);
+            continue;
+        }
+        if ((e->kind != PS_SCN_RESET && e->kind != PS_SCN_START) ||
+            ps_params_check(&p, &bad) == PS_OK) {
+            continue;
+        }
+        if (ps_config_relation(&p, bad, idx, &n_idx, what, sizeof what) != 0) {
+            (void)snprintf(what, sizeof what, "%s: value out of range",
+                           ps_params_desc_at(bad) != NULL ? ps_params_desc_at(bad)->name : "?");
+        }
+        for (j = i; j-- > 0;) { /* the last param line that set an entry involved */
+            const ps_scn_event *q = &scn->ev[j];
+            for (k = 0; q->kind == PS_SCN_PARAM && k < n_idx && q->i != (int)idx[k]; k++) {
+            }
+            if (q->kind == PS_SCN_PARAM && k < n_idx) {
+                break;
+            }
+        }
+        if (j != (size_t)-1) {
+            (void)snprintf(err, errlen, "%s:%d: %s: the parameters set so far break a relation "
+                                        "(param %s on line %d): %s",
+                           scn->name, e->line, ps_scn_kind_name(e->kind),
+                           ps_params_desc_at((size_t)scn->ev[j].i)->name, scn->ev[j].line, what);
+        } else {
+            (void)snprintf(err, errlen, "%s:%d: %s: the parameters set so far break a relation: %s",
+                           scn->name, e->line, ps_scn_kind_name(e->kind), what);
+        }
+        return PS_ERR_FORMAT;
+    }
+    return PS_OK;
+}
+
 int ps_run_hil_open(ps_run *r, const ps_params *p, const ps_trainer_params *tp,
                     const int *available, char *err, size_t errlen)
 {
@@ -262,6 +311,9 @@ int ps_run_hil_open(ps_run *r, const ps_params *p, const ps_trainer_params *tp,
             /* a bad or unreadable file is bad input (exit 2, as for --table
              * and the parameter files); only a lack of memory is not */
             return rc == PS_ERR_FORMAT || rc == PS_ERR_STATE ? PS_EXIT_USAGE : PS_EXIT_FAIL;
+        }
+        if (check_params(h->scn, p, err, errlen) != PS_OK) {
+            return PS_EXIT_USAGE;
         }
     }
     rc = ps_scn_player_init(&h->player, h->scn, r->period_us, available, &end_tick, err, errlen);

@@ -22,7 +22,11 @@
  *     model ergometer|track|trainer     at the next reset / start from idle
  *     table builtin|file|cruise|passive rider source, likewise
  *     param NAME VALUE                  a model parameter (`pedalsim params`),
- *                                       likewise (e.g. param gear_ratio 2)
+ *                                       likewise (e.g. param gear_ratio 2);
+ *                                       pedalsim run refuses a scenario whose
+ *                                       params break a relation between
+ *                                       parameters (params.h) at a reset or
+ *                                       start, before the run
  *     end                               the run ends after this period
  *   Rider (rider_source.h; optional `ramp S`: linear change over S s):
  *     effort PCT [ramp S]      effort level 0..100 % (the ceiling in cadence
