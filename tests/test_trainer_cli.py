@@ -601,6 +601,15 @@ def pedalsim_options(tmp):
             "(param shank_mass_frac on line 2): the legs' mass fractions" % rel in err,
             "pedalsim run --scenario whose param lines break a relation at a reset -> exit 2 "
             "before the run, the CSV untouched: %s" % err.strip())
+    g0 = os.path.join(tmp, "g0.scn")
+    with open(g0, "w") as fh:
+        fh.write("0 param gravity_m_s2 0\n0 model track\n0.1 reset\n0.2 start\n0.5 end\n")
+    rc, _, err = run([PEDALSIM, "run", "--fast", "--scenario", g0, "--can", sink])
+    S.check(rc == 1 and "simulation fault: at a reset the track model cannot be set up: value "
+            "out of range (no static equilibrium on both tyres" in err and
+            "scenario: first refused: %s:3: reset: value out of range" % g0 in err,
+            "pedalsim run --scenario: a reset the model cannot start from is reported with its "
+            "cause and line (exit 1)", err.strip()[-600:])
     rc, _, err = run([PEDALSIM, "run", "--scenario", os.path.join(tmp, "none.scn")])
     S.check(rc == 2 and "none.scn: cannot read: No such file or directory" in err,
             "pedalsim run --scenario missing file -> exit 2 (bad input): %s" % err.strip())

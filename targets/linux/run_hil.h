@@ -62,6 +62,9 @@ typedef struct {
     uint8_t alive[PS_CAN_N_MSG];
     uint64_t applied;           /* events applied                             */
     uint64_t refused;           /* run-control events the state refused       */
+    int refused_line;           /* source line of the first one (0 = none)    */
+    int refused_kind;           /* its command (ps_scn_kind)                  */
+    int refused_code;           /* and the error ps_run_state_control gave    */
     uint64_t app_frames;        /* App frames sent                            */
     uint64_t app_send_errors;   /* App frames the backend refused             */
 } ps_scn_player;

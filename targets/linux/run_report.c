@@ -7,6 +7,7 @@
 
 #include "pedalsim/error.h"
 #include "run.h"
+#include "sim_why.h"
 
 static const char *const state_names[5] = {"INIT", "IDLE", "RUNNING", "STOPPED", "FAULT"};
 
@@ -36,7 +37,25 @@ void ps_run_report(const ps_run *r, FILE *f, const char *why)
                " steps in all\n",
             ps_run_model_name(rs->model), state_names[rs->state < 5 ? rs->state : 0],
             rs->out.step, rs->out.t_s, rs->steps_total);
-    if (rs->fault_code != 0) {
+    if (rs->fault_code != 0 && rs->fault_step == 0u) {
+        /* a re-initialisation (reset, or start with another model or rider
+         * source) failed: the simulator, or the rider source, could not be
+         * set up from the parameters; which one and why, on a probe */
+        static ps_sim probe; /* several kB: not on the stack; after the loop */
+        const int rc = ps_sim_init(&probe, &rs->params, rs->next_model, rs->dt_s, rs->rk_method);
+        if (rc != PS_OK) {
+            const ps_param_desc *d = ps_params_desc_at(probe.bad_param);
+            const char *hint = ps_sim_init_why(&rs->params, rs->next_model, rc);
+            fprintf(f, "  simulation fault: at a reset the %s model cannot be set up: %s%s%s%s%s\n",
+                    ps_run_model_name(rs->next_model), ps_strerror(rc), hint[0] != '\0' ? " " : "",
+                    hint, d != NULL ? ": parameter " : "", d != NULL ? d->name : "");
+        } else {
+            fprintf(f, "  simulation fault: at a reset the %s rider source refused the %s model: "
+                       "%s\n",
+                    ps_run_table_name(rs->next_table), ps_run_model_name(rs->next_model),
+                    ps_strerror(rs->fault_code));
+        }
+    } else if (rs->fault_code != 0) {
         fprintf(f, "  simulation fault: %s at step %" PRIu64 "\n", ps_strerror(rs->fault_code),
                 rs->fault_step);
     }

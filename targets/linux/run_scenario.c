@@ -51,7 +51,7 @@ int ps_scn_player_init(ps_scn_player *pl, const ps_scn *scn, uint64_t period_us,
 
 /* ---- applying events ---------------------------------------------------------- */
 
-static void control(ps_run *r, int command)
+static void control(ps_run *r, int command, const ps_scn_event *e)
 {
     ps_run_state *rs = &r->rs;
     const ps_rider_cmd keep = rs->cmd; /* exact values, not Control's resolution */
@@ -62,8 +62,17 @@ static void control(ps_run *r, int command)
     c.table = rs->next_table;
     c.effort_level = rs->cmd.effort * 100.0;
     c.target_cadence = rs->cmd.target_cadence_rpm;
-    if (ps_run_state_control(rs, &c) != PS_OK) {
-        r->hil.player.refused++;
+    {
+        const int rc = ps_run_state_control(rs, &c);
+        ps_scn_player *pl = &r->hil.player;
+        if (rc != PS_OK) {
+            if (pl->refused == 0u) { /* the first one is the cause of the others */
+                pl->refused_line = e->line;
+                pl->refused_kind = e->kind;
+                pl->refused_code = rc;
+            }
+            pl->refused++;
+        }
     }
     rs->cmd = keep;
 }
@@ -148,13 +157,13 @@ static void apply(ps_run *r, const ps_scn_event *e, uint64_t t_us)
     memset(&ph, 0, sizeof ph);
     switch (e->kind) {
     case PS_SCN_START:
-        control(r, PS_CAN_CONTROL_COMMAND_START_CHOICE);
+        control(r, PS_CAN_CONTROL_COMMAND_START_CHOICE, e);
         break;
     case PS_SCN_STOP:
-        control(r, PS_CAN_CONTROL_COMMAND_STOP_CHOICE);
+        control(r, PS_CAN_CONTROL_COMMAND_STOP_CHOICE, e);
         break;
     case PS_SCN_RESET:
-        control(r, PS_CAN_CONTROL_COMMAND_RESET_CHOICE);
+        control(r, PS_CAN_CONTROL_COMMAND_RESET_CHOICE, e);
         break;
     case PS_SCN_MODEL:
         rs->next_model = (ps_model_kind)e->i;
@@ -355,6 +364,11 @@ void ps_run_hil_report(const ps_run *r, FILE *f)
                 " App frames sent (%" PRIu64 " failed)\n",
                 h->player.scn->name, h->player.next, h->player.scn->n, h->player.refused,
                 h->player.app_frames, h->player.app_send_errors);
+        if (h->player.refused > 0u) {
+            fprintf(f, "  scenario: first refused: %s:%d: %s: %s\n", h->player.scn->name,
+                    h->player.refused_line, ps_scn_kind_name(h->player.refused_kind),
+                    ps_strerror(h->player.refused_code));
+        }
     }
     if (h->lockstep_ms > 0) {
         fprintf(f,
