@@ -126,6 +126,8 @@ static void unreadable_file_is_refused(void)
     d = p;
     PS_CHECK_EQ_INT(ps_config_load("/nonexistent/dir/x.cfg", &p, msg, sizeof msg), -1);
     PS_CHECK(strstr(msg, "/nonexistent/dir/x.cfg: cannot open") != NULL);
+    PS_CHECK_EQ_INT(ps_config_load("", &p, msg, sizeof msg), -1);
+    PS_CHECK(strcmp(msg, "'': cannot open: an empty file name") == 0);
     PS_CHECK_EQ_INT(ps_config_load("/tmp", &p, msg, sizeof msg), -1); /* a directory */
     PS_CHECK(strstr(msg, "/tmp: read error") != NULL);
     PS_CHECK(memcmp(&p, &d, sizeof p) == 0);

@@ -190,6 +190,8 @@ static void long_lines_nul_and_files(void)
     }
     PS_CHECK_EQ_INT(ps_scn_load(&s, "build/no/such.scn", err, sizeof err), PS_ERR_STATE);
     PS_CHECK(strstr(err, "build/no/such.scn: cannot read: No such file or directory") != NULL);
+    PS_CHECK_EQ_INT(ps_scn_load(&s, "", err, sizeof err), PS_ERR_STATE);
+    PS_CHECK(strcmp(err, "'': cannot read: an empty file name") == 0);
     PS_CHECK_EQ_INT(ps_scn_parse(&s, "x", NULL, err, sizeof err), PS_ERR_ARG);
     PS_CHECK_EQ_INT(ps_scn_parse(&s, "empty.scn", "", err, sizeof err), PS_OK);
     PS_CHECK_EQ_INT((long long)s.n, 0);

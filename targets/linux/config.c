@@ -284,10 +284,15 @@ int ps_config_parse(const char *text, size_t len, const char *name, ps_params *p
 
 int ps_config_load(const char *path, ps_params *p, char *msg, size_t msg_size)
 {
-    FILE *f = fopen(path, "rb");
+    FILE *f;
     char *buf = NULL;
     size_t len = 0, cap = 0;
     int rc;
+    if (path[0] == '\0') {
+        snprintf(msg, msg_size, "'': cannot open: an empty file name");
+        return -1;
+    }
+    f = fopen(path, "rb");
     if (f == NULL) {
         snprintf(msg, msg_size, "%s: cannot open: %s", path, strerror(errno));
         return -1;

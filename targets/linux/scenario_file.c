@@ -375,6 +375,10 @@ int ps_scn_load(ps_scn *s, const char *path, char *err, size_t errlen)
     if (s == NULL || path == NULL) {
         return PS_ERR_ARG;
     }
+    if (path[0] == '\0') {
+        (void)snprintf(err, errlen, "'': cannot read: an empty file name");
+        return PS_ERR_STATE;
+    }
     f = fopen(path, "rb");
     if (f == NULL) {
         (void)snprintf(err, errlen, "%s: cannot read: %s", path, strerror(errno));
