@@ -119,6 +119,8 @@ static void bad_input(void)
     expect_error("0 cadence 251\n", "bad.scn:1: cadence 251: out of range 0..250 rpm");
     expect_error("0 effort 50 ramp -1\n", "bad.scn:1: ramp -1: out of range 0..3600 s");
     expect_error("0 sim 3 crr\n", "bad.scn:1: 'sim': 'crr' needs a value");
+    expect_error("0 sim 3 crr 0.005 wind 1 crr 0.006\n", "bad.scn:1: 'sim': 'crr' given twice");
+    expect_error("0 brake sim 3 cda 0.4 cda 0.5\n", "bad.scn:1: 'brake sim': 'cda' given twice");
     expect_error("0 sim 3 drag 1\n",
                  "bad.scn:1: 'sim': unknown option 'drag' (expected crr, cda or wind)");
     expect_error("0 sim 201\n", "bad.scn:1: grade 201: out of range -200..200 %");

@@ -118,9 +118,16 @@ static int rider_value(const ctx *c, const char *cmd, char **a, int na, double h
 /* GRADE [crr C] [cda K] [wind V] into v[0..3] */
 static int sim_args(const ctx *c, const char *cmd, char **a, int na, ps_scn_event *e)
 {
-    int rc = want_args(c, cmd, na, 1, 7), k;
+    int rc = want_args(c, cmd, na, 1, 7), k, j;
     if (rc != PS_OK) {
         return rc;
+    }
+    for (k = 1; k < na; k += 2) { /* each option once: a second would silently win */
+        for (j = 1; j < k; j += 2) {
+            if (strcmp(a[j], a[k]) == 0) {
+                return fail(c, "'%s': '%s' given twice", cmd, a[k]);
+            }
+        }
     }
     rc = value(c, "grade", a[0], -200.0, 200.0, "%", &e->v[0]);
     e->v[1] = 0.004;

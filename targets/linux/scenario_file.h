@@ -37,7 +37,7 @@
  *   Training application (sent on the bus as the APP node's frames, repeated
  *   every 1 s as applications do, so the controller under test gets them):
  *     erg W                    AppErg: target power 0..4000 W
- *     sim GRADE [crr C] [cda K] [wind V]
+ *     sim GRADE [crr C] [cda K] [wind V]   (each option at most once)
  *                              AppSim: grade -200..200 %, Crr 0..0.01275
  *                              (default 0.004), Cd*A*rho 0..2.55 kg/m
  *                              (default 0.51), head wind -32.768..32.767 m/s
