@@ -112,8 +112,10 @@ usage_case "--rate '400': expected a number in 500..10000" --rate 400
 usage_case "valid rates: 500, 1000, 2000, 2500, 4000, 5000, 8000, 10000 Hz" --rate 625 --duration 0.01
 usage_case "--log-iface" --log-iface ''
 usage_case "--table 'file': the table replay is file:PATH or file:builtin" --table file --duration 0.01
-usage_case "--param: thigh_mass_frac = 0.3" --duration 0.01 --param thigh_mass_frac=0.3 \
-    --param shank_mass_frac=0.15 --param foot_mass_frac=0.1
+usage_case "--param: the parameters break a relation: the legs' mass fractions 2 x (thigh 0.3 + shank 0.15 + foot 0.1) = 1.1 must be below 0.9" \
+    --duration 0.01 --param thigh_mass_frac=0.3 --param shank_mass_frac=0.15 --param foot_mass_frac=0.1
+usage_case "--param: the parameters break a relation: anderson_hip_flex_c5_rad_s (2) must be above anderson_hip_flex_c4_rad_s (2.095)" \
+    --duration 0.01 --param anderson_hip_flex_c5_rad_s=2
 help=$(timeout 10 "$PS" run --help 2>&1 | tr -s ' \n' ' ')
 rates_ok=1
 for hz in 500 1000 2000 2500 4000 5000 8000 10000; do

@@ -44,6 +44,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "config.h"
 #include "num_parse.h"
 #include "pedalsim/error.h"
 #include "pedalsim/trainer.h"
@@ -342,11 +343,13 @@ static int open_sim(ps_run *r, ps_rider_builtin_ctx *bctx, char *err, size_t err
      * (e.g. the leg mass fractions) are checked here, by name */
     if (ps_params_check(&p, &bad) != PS_OK) {
         const ps_param_desc *d = ps_params_desc_at(bad);
-        (void)snprintf(err, errlen,
-                       "--param: %s = %g is refused together with the other parameters "
-                       "(a relation between parameters fails, e.g. the de Leva mass "
-                       "fractions must leave a positive trunk mass; pedalsim/params.h)",
-                       d != NULL ? d->name : "?", d != NULL ? ps_params_get(&p, d) : 0.0);
+        size_t idx[3], n_idx;
+        char what[256];
+        if (ps_config_relation(&p, bad, idx, &n_idx, what, sizeof what) != 0) {
+            (void)snprintf(what, sizeof what, "%s = %g: value out of range",
+                           d != NULL ? d->name : "?", d != NULL ? ps_params_get(&p, d) : 0.0);
+        }
+        (void)snprintf(err, errlen, "--param: the parameters break a relation: %s", what);
         return PS_EXIT_USAGE;
     }
     if (ps_trainer_params_check(&tp, &bad) != PS_OK) {
