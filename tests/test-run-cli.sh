@@ -153,6 +153,20 @@ keep_case 2 --param thigh_mass_frac=0.3 --param shank_mass_frac=0.15 --param foo
 keep_case 2 --can "log:$tmp/k.csv"
 keep_case 1 --can socketcan:nosuch0 --candump "$tmp/k.log"
 keep_case 2 --can "log:$tmp/k.log" --csv /nonexistent-dir/x.csv
+# an output naming an input file (links followed) is refused; the input is kept
+printf '0 effort 50\n0.05 end\n' >"$tmp/in.scn"
+ln -sf "$tmp/in.scn" "$tmp/in-link.scn"
+cp results/track.csv "$tmp/in-table.csv"
+for outopt in "--csv $tmp/in-link.scn" "--can log:$tmp/in.scn" "--can socketcan:nosuch0 --candump $tmp/in.scn" \
+              "--csv $tmp/in-table.csv"; do
+    # shellcheck disable=SC2086
+    timeout 10 "$PS" run --fast --duration 0.01 --model track --scenario "$tmp/in.scn" \
+        --table "file:$tmp/in-table.csv" $outopt >/dev/null 2>"$tmp/in.err"
+    rc=$?
+    check '[ $rc -eq 2 ] && grep -q "(the same file): refusing to overwrite an input" "$tmp/in.err" && [ "$(cat "$tmp/in.scn")" = "$(printf "0 effort 50\n0.05 end")" ] && cmp -s results/track.csv "$tmp/in-table.csv"' \
+        "run $outopt: an output that is the scenario or table file is refused, the input kept" \
+        "exit $rc: $(head -n 1 "$tmp/in.err")"
+done
 
 out=$(timeout 10 "$PS" run --help 2>&1)
 rc=$?

@@ -46,6 +46,7 @@
 #include "cli.h"
 #include "config.h"
 #include "num_parse.h"
+#include "out_file.h"
 #include "pedalsim/error.h"
 #include "pedalsim/trainer.h"
 #include "run.h"
@@ -299,6 +300,33 @@ static int output_ok(const char *path, const char *what, char *err, size_t errle
     return 0;
 }
 
+/* An output that would write one of the run's input files (the scenario,
+ * the replayed table; links followed): refused before anything is opened,
+ * as every pedalsim command does (out_file.h). */
+static int not_an_input(const ps_run *r, const char *out, const char *what, char *err,
+                        size_t errlen)
+{
+    const char *in = NULL, *in_what = NULL;
+    if (strcmp(out, "-") == 0) {
+        return 0;
+    }
+    if (r->opt.scenario_path != NULL && ps_out_same_file(out, r->opt.scenario_path)) {
+        in = r->opt.scenario_path;
+        in_what = "--scenario";
+    } else if (r->opt.table_file != NULL && strcmp(r->opt.table_file, "builtin") != 0 &&
+               ps_out_same_file(out, r->opt.table_file)) {
+        in = r->opt.table_file;
+        in_what = "--table";
+    }
+    if (in != NULL) {
+        (void)snprintf(err, errlen, "%s '%s' is the %s file %s (the same file): refusing to "
+                                    "overwrite an input",
+                       what, out, in_what, in);
+        return PS_EXIT_USAGE;
+    }
+    return 0;
+}
+
 /* The files the log writer will open, before any is. */
 static int check_outputs(const ps_run *r, char *err, size_t errlen)
 {
@@ -314,7 +342,15 @@ static int check_outputs(const ps_run *r, char *err, size_t errlen)
         return PS_EXIT_USAGE;
     }
     if (candump != NULL) {
+        rc = not_an_input(r, candump, strncmp(r->opt.can_spec, "log:", 4) == 0 ? "--can log:" :
+                                                                               "--candump",
+                          err, errlen);
+    }
+    if (rc == 0 && candump != NULL) {
         rc = output_ok(candump, "candump log", err, errlen);
+    }
+    if (rc == 0 && r->opt.csv_path != NULL) {
+        rc = not_an_input(r, r->opt.csv_path, "--csv", err, errlen);
     }
     if (rc == 0 && r->opt.csv_path != NULL) {
         rc = output_ok(r->opt.csv_path, "CSV log", err, errlen);
