@@ -228,7 +228,7 @@ static void stage_windows(void)
     ps_opt_problem pb;
     ps_opt_stage st;
     ps_policy start;
-    ps_opt_stage_result r1, r2;
+    ps_opt_stage_result r1, r2, r3;
     ps_opt_result check;
     ps_opt_problem pbs;
     ps_params_default(&p);
@@ -256,6 +256,20 @@ static void stage_windows(void)
     PS_INFO("2 windows x 2 sweeps x 3 generations: %.9f -> %.9f m, %ld evaluations,"
             " 1 = 2 threads, full re-evaluation identical",
             r1.start_score, r1.best_r.score, r1.evals);
+    /* a sweep that gains less than sweep_gain_min of the score is the last:
+     * the same as a stage of one sweep, stop "sweepgain" */
+    st.sweeps = 1;
+    run_on_1_and_2_threads(&pb, &st, &start, &r1, &r2);
+    st.sweeps = 3;
+    st.sweep_gain_min = 1e9;
+    run_on_1_and_2_threads(&pb, &st, &start, &r2, &r3);
+    PS_CHECK_EQ_INT(r2.iters, 6);
+    PS_CHECK(r2.stop_name != NULL && strcmp(r2.stop_name, "sweepgain") == 0);
+    PS_CHECK(memcmp(&r1.best_r.score, &r2.best_r.score, sizeof(double)) == 0);
+    /* and a sweep that gains more lets the next one run */
+    st.sweep_gain_min = 1e-12;
+    run_on_1_and_2_threads(&pb, &st, &start, &r2, &r3);
+    PS_CHECK(r2.iters > 6);
 }
 
 /* The same stage on 1 and 2 threads: identical results. */

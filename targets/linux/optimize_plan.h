@@ -90,8 +90,10 @@ void ps_opt_plan_make(ps_opt_plan *plan, double dt_s, double duration_s,
 /* The plan of a search that starts from a table's policy (optimize
  * --start, optimize_start.h): the stages before the first windowed one
  * (the phased chains and the coarse time-node stages, which find a basin)
- * are dropped; the windowed 17-node sweeps, the final stage and the check
- * stay as they are. */
+ * are dropped; the windowed 17-node stage makes up to 3 sweeps, a next one
+ * only after a sweep that raised the score by at least 0.5 % (a start near
+ * the new answer stops after 2, one far from it goes on); the final stage
+ * and the check stay as they are. */
 void ps_opt_plan_from_start(ps_opt_plan *plan);
 
 /* The crank-angle-phased layout of stages 1 and 2. */

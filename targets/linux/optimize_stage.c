@@ -324,6 +324,7 @@ static int run_windows(space *c, const ps_opt_stage *st, ps_pool *pool,
         goto done;
     }
     for (sw = 0; sw < sweeps && c->out->stop != -1 && rc == 0; sw++) {
+        const double before = -c->best_f; /* the score at the sweep's start */
         for (w = 0; w < n_win && c->out->stop != -1; w++) {
             ps_cmaes es;
             ps_cmaes_opts o;
@@ -353,6 +354,11 @@ static int run_windows(space *c, const ps_opt_stage *st, ps_pool *pool,
             }
             run_generations(c, st, pool, &es, base, off, Xw, X, interrupt);
             ps_cmaes_free(&es);
+        }
+        if (st->sweep_gain_min > 0.0 && c->out->stop != -1 && sw + 1 < sweeps &&
+            -c->best_f - before < st->sweep_gain_min * fabs(before)) {
+            c->out->stop_name = "sweepgain";
+            break;
         }
     }
 done:

@@ -77,6 +77,10 @@ typedef struct {
     int window_nodes;        /* 0: CMA-ES over all the variables; W > 0 (time
                                 nodes only): windowed, see above           */
     int sweeps;              /* windowed: passes over the windows; 0 = 1   */
+    double sweep_gain_min;   /* windowed: no further sweep after one that
+                                raised the score by less than this fraction
+                                of its start score (stop "sweepgain"); 0 =
+                                every sweep runs                           */
     double box_penalty_m;
     /* L-BFGS */
     double fd_step;          /* normalised units                            */
