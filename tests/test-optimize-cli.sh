@@ -287,7 +287,7 @@ start_refused() { # name, pattern, optimize arguments...
 }
 start_refused "a table of another model" "for the ergometer model, not track" \
     --model track --duration 1 --start "$tmp/a1.csv"
-start_refused "a table of another horizon" "spans 0 .. 1 s, the search 0.5 s" \
+start_refused "a table of another horizon" "spans 0 .. 1 s, the search 0 .. 0.5 s" \
     --model ergometer --duration 0.5 --start "$tmp/a1.csv"
 grep -v '^# policy' "$tmp/a1.csv" >"$tmp/nopol.csv"
 start_refused "a table without policy lines" "no policy lines" \

@@ -239,6 +239,30 @@ int ps_opt_report_make(ps_opt_report *rep, const ps_opt_problem *pb, const ps_po
     return 0;
 }
 
+/* The reference distance (phased_r: the phased best, or the --start
+ * policy) and the refinement's gain over it, distance against distance. */
+static void print_gain(FILE *f, const ps_opt_report *rep, const char *name, const char *key,
+                       const char *what, const char *cond, const char *over)
+{
+    const double ref = rep->phased_r.distance_m;
+    if (rep->phased_r.fail_code != PS_OK) {
+        fprintf(f, "%s = -  (%s fails at dt %g s%s%s)\n", key, what, rep->table.dt_s,
+                cond != NULL ? " " : "", cond != NULL ? cond : "");
+        fprintf(f, "refinement_gain_pct = -  (no %s distance to compare with)\n", name);
+        return;
+    }
+    fprintf(f, "%s = %.6f  (%s at dt %g s%s%s; score %.6f)\n", key, ref, what, rep->table.dt_s,
+            cond != NULL ? " " : "", cond != NULL ? cond : "", rep->phased_r.score);
+    if (ref > 0.0) {
+        fprintf(f, "refinement_gain_pct = %.3f  (in distance%s; %+.6f m)\n",
+                100.0 * (rep->final_r.distance_m - ref) / ref, over,
+                rep->final_r.distance_m - ref);
+    } else {
+        fprintf(f, "refinement_gain_pct = -  (the %s distance is not positive; %+.6f m)\n", name,
+                rep->final_r.distance_m - ref);
+    }
+}
+
 void ps_opt_report_print(FILE *f, const ps_opt_report *rep, const char *out_path)
 {
     static const char *const jn[3] = {"hip_flexion", "knee_flexion", "ankle_dorsiflexion"};
@@ -275,45 +299,13 @@ void ps_opt_report_print(FILE *f, const ps_opt_report *rep, const char *out_path
     }
     if (rep->from_start) {
         /* the gain over where this search started */
-        const double st = rep->phased_r.distance_m;
-        if (rep->phased_r.fail_code != PS_OK) {
-            fprintf(f, "start_solution_m = -  (the --start policy fails at dt %g s under these "
-                       "parameters)\n",
-                    rep->table.dt_s);
-            fprintf(f, "refinement_gain_pct = -  (no start distance to compare with)\n");
-        } else {
-            fprintf(f,
-                    "start_solution_m = %.6f  (the --start policy at dt %g s under these "
-                    "parameters; score %.6f)\n",
-                    st, rep->table.dt_s, rep->phased_r.score);
-            if (st > 0.0) {
-                fprintf(f, "refinement_gain_pct = %.3f  (in distance, over the start; %+.6f m)\n",
-                        100.0 * (rep->final_r.distance_m - st) / st, rep->final_r.distance_m - st);
-            } else {
-                fprintf(f, "refinement_gain_pct = -  (the start distance is not positive; "
-                           "%+.6f m)\n",
-                        rep->final_r.distance_m - st);
-            }
-        }
-    } else if (rep->phased_r.fail_code != PS_OK) {
-        fprintf(f, "phased_solution_m = -  (the phased parametrisation's best fails at dt %g s)\n",
-                rep->table.dt_s);
-        fprintf(f, "refinement_gain_pct = -  (no phased distance to compare with)\n");
+        print_gain(f, rep, "start", "start_solution_m", "the --start policy",
+                   "under these parameters", ", over the start");
     } else {
         /* distance against distance (each trajectory's own joint-bound
          * penalty is in its score, printed too) */
-        const double ph = rep->phased_r.distance_m;
-        fprintf(f,
-                "phased_solution_m = %.6f  (the phased parametrisation's best at dt %g s; "
-                "score %.6f)\n",
-                ph, rep->table.dt_s, rep->phased_r.score);
-        if (ph > 0.0) {
-            fprintf(f, "refinement_gain_pct = %.3f  (in distance; %+.6f m)\n",
-                    100.0 * (rep->final_r.distance_m - ph) / ph, rep->final_r.distance_m - ph);
-        } else {
-            fprintf(f, "refinement_gain_pct = -  (the phased distance is not positive; %+.6f m)\n",
-                    rep->final_r.distance_m - ph);
-        }
+        print_gain(f, rep, "phased", "phased_solution_m", "the phased parametrisation's best",
+                   NULL, "");
     }
     if (rep->have_check) {
         const double g = 100.0 * (rep->check_m - rep->final_r.score) / rep->final_r.score;

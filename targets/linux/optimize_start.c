@@ -69,7 +69,7 @@ int ps_opt_policy_from_table(const ps_table_file *tf, ps_model_kind model, doubl
         (tp->node[0] != 0.0 ||
          !(fabs(tp->node[tp->n_nodes - 1] - duration_s) <= 1e-9 * duration_s))) {
         snprintf(msg, msg_size,
-                 "the table's policy spans %.17g .. %.17g s, the search %.17g s from 0: give "
+                 "the table's policy spans %.17g .. %.17g s, the search 0 .. %.17g s: give "
                  "--duration %.17g or a table made for this horizon",
                  tp->node[0], tp->node[tp->n_nodes - 1], duration_s, tp->node[tp->n_nodes - 1]);
         return PS_ERR_MISMATCH;
