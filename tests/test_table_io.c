@@ -311,16 +311,29 @@ static void expect_error(const char *good, const char *from, const char *to, con
 
 #define ROW2 "\n0.002,0.05963134765625,"
 
-static void validation_errors(void)
+static void make_policy(ps_table_policy *pol, int mirrored, int n_nodes);
+
+/* The text of a valid 20-row table written to name (with a free 3-node
+ * policy when with_policy), or NULL (a failed check). */
+static char *good_text(const char *name, int with_policy)
 {
     ps_table_file a;
-    char path[300], msg[512], *good;
-    path_of(path, sizeof path, "good.csv");
+    char path[300], msg[512], *text;
+    path_of(path, sizeof path, name);
     make_table(&a, 20);
+    if (with_policy) {
+        make_policy(&a.policy, 0, 3);
+    }
     PS_CHECK_EQ_INT(ps_table_file_write(path, &a, msg, sizeof msg), 0);
     ps_table_file_free(&a);
-    good = slurp(path);
-    PS_CHECK(good != NULL);
+    text = slurp(path);
+    PS_CHECK(text != NULL);
+    return text;
+}
+
+static void validation_errors(void)
+{
+    char *good = good_text("good.csv", 0);
     if (good == NULL) {
         return;
     }
@@ -487,12 +500,7 @@ static void policy_lines(void)
     PS_CHECK_EQ_INT(b.policy.present, 0);
     ps_table_file_free(&b);
 
-    make_table(&a, 20);
-    make_policy(&a.policy, 0, 3);
-    PS_CHECK_EQ_INT(ps_table_file_write(path, &a, msg, sizeof msg), 0);
-    ps_table_file_free(&a);
-    good = slurp(path);
-    PS_CHECK(good != NULL);
+    good = good_text("policy.csv", 1);
     if (good == NULL) {
         return;
     }
