@@ -6,7 +6,10 @@
 #     near-optimality criterion);
 #  2. the same problem on 1 thread: single-core time to solution, and the
 #     table must be byte-identical to the 2-thread one (determinism);
-#  3. the 6-s ergometer problem on 2 threads with --check.
+#  3. the 6-s ergometer problem on 2 threads with --check;
+#  4. recomputing from the committed track table for an 80-kg rider
+#     (--start results/track.csv, rider_mass_kg = 80) on 2 threads with
+#     --check: its time to solution, the gain over the start.
 # The machine's load average is printed with each run: the reference
 # machine has 2 cores shared with other work, and the times scale with it.
 # BENCH_OPT_QUICK=1 runs with --budget 0.1 (a smoke run of the script).
@@ -22,11 +25,12 @@ figure() { # file key
     grep "^$2 = " "$1" | head -n 1 | sed "s/^$2 = //"
 }
 
-run() { # name model threads check-flag
+run() { # name model threads check-flag [more optimize arguments]
     local name=$1 model=$2 threads=$3 check=$4
+    shift 4
     echo "== $name: load average $(cut -d' ' -f1-3 /proc/loadavg), $(nproc) cores"
     "$PS" optimize --model "$model" --threads "$threads" --budget "$budget" --quiet $check \
-        --out "$tmp/$name.csv" >"$tmp/$name.out" 2>&1
+        --out "$tmp/$name.csv" "$@" >"$tmp/$name.out" 2>&1
     local rc=$?
     if [ $rc -ne 0 ]; then
         echo "   FAILED (exit $rc)"
@@ -36,7 +40,12 @@ run() { # name model threads check-flag
     echo "   distance:            $(figure "$tmp/$name.out" distance_m)"
     echo "   peak power:          $(figure "$tmp/$name.out" peak_power_W) W"
     echo "   cadence at the end:  $(figure "$tmp/$name.out" cadence_end_rpm) rpm"
-    echo "   refinement gain:     $(figure "$tmp/$name.out" refinement_gain_pct) % over the phased solution"
+    if grep -q '^start_solution_m = ' "$tmp/$name.out"; then
+        echo "   start policy:        $(figure "$tmp/$name.out" start_solution_m | cut -d' ' -f1) m under these parameters"
+        echo "   refinement gain:     $(figure "$tmp/$name.out" refinement_gain_pct | cut -d" " -f1) % over the start"
+    else
+        echo "   refinement gain:     $(figure "$tmp/$name.out" refinement_gain_pct | cut -d" " -f1) % over the phased solution"
+    fi
     echo "   time to solution:    $(figure "$tmp/$name.out" time_to_solution_s)"
     if [ -n "$check" ]; then
         echo "   finer parametrisation: $(figure "$tmp/$name.out" finer_parametrisation_m) m, gain $(figure "$tmp/$name.out" finer_parametrisation_gain_pct | cut -d' ' -f1) % (criterion < 0.5 %)"
@@ -52,3 +61,5 @@ else
     echo "   1-thread table byte-identical to the 2-thread one: NO"
 fi
 run ergometer-2threads ergometer 2 --check
+printf 'rider_mass_kg = 80\n' >"$tmp/m80.cfg"
+run track-start-80kg track 2 --check --config "$tmp/m80.cfg" --start results/track.csv
