@@ -111,6 +111,12 @@ usage_case "--rate '40': expected a number in 500..10000" --rate 40
 usage_case "--rate '400': expected a number in 500..10000" --rate 400
 usage_case "valid rates: 500, 1000, 2000, 2500, 4000, 5000, 8000, 10000 Hz" --rate 625 --duration 0.01
 usage_case "--log-iface" --log-iface ''
+# --duration: a whole number of loop periods, never rounded (1.5 periods ran 2)
+usage_case "--duration 0.0015 s is not a whole number of loop periods (--rate 1000 Hz: 0.001 s; 1.5 periods)" \
+    --fast --duration 0.0015 --can log:-
+usage_case "--duration 0.001 s is not a whole number of loop periods (--rate 500 Hz" \
+    --fast --duration 0.001 --rate 500 --can log:-
+usage_case "not a whole number of loop periods" --fast --duration 1e-5 --can log:-
 usage_case "--table 'file': the table replay is file:PATH or file:builtin" --table file --duration 0.01
 usage_case "--param: the parameters break a relation: the legs' mass fractions 2 x (thigh 0.3 + shank 0.15 + foot 0.1) = 1.1 must be below 0.9" \
     --duration 0.01 --param thigh_mass_frac=0.3 --param shank_mass_frac=0.15 --param foot_mass_frac=0.1
@@ -121,7 +127,7 @@ rates_ok=1
 for hz in 500 1000 2000 2500 4000 5000 8000 10000; do
     timeout 20 "$PS" run --fast --duration 0.01 --rate $hz --can "log:$tmp/rate.log" --quiet || rates_ok=0
 done
-check '[ $rates_ok -eq 1 ] && echo "$help" | grep -q "500, 1000, 2000, 2500, 4000, 5000, 8000 or 10000 Hz" && echo "$help" | grep -q "0 < S <= 1e7 (without --duration: run until stopped"' \
+check '[ $rates_ok -eq 1 ] && echo "$help" | grep -q "500, 1000, 2000, 2500, 4000, 5000, 8000 or 10000 Hz" && echo "$help" | grep -q "0 < S <= 1e7, a whole number of loop periods (without --duration: run until stopped"' \
     "--help lists the 8 loop rates the schedule accepts (each runs) and --duration's range"
 # --can-base takes decimal or 0x hex, like ps-trainer's
 timeout 10 "$PS" run --fast --duration 0.001 --can-base 0x200 --can "log:$tmp/base.log" --quiet

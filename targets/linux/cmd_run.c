@@ -489,10 +489,19 @@ int ps_cmd_run(int argc, char **argv)
     if (rc == 0) {
         /* --duration > 0 (run_opts.c); not given: until stopped */
         const double periods = r->opt.duration_s * 1e9 / (double)r->period_ns;
-        r->max_periods = (uint64_t)ceil(periods - 1e-9);
-        if (r->opt.duration_s > 0.0 && r->max_periods == 0) {
-            r->max_periods = 1;
+        r->max_periods = (uint64_t)floor(periods + 0.5);
+        /* a whole number of loop periods, as `sim` asks a whole number of
+         * steps (0.0015 s at 1 kHz used to run 2 periods) */
+        if (r->opt.duration_s > 0.0 &&
+            (r->max_periods == 0 || fabs(periods - (double)r->max_periods) > 1e-9 * periods)) {
+            (void)snprintf(err, sizeof err,
+                           "--duration %g s is not a whole number of loop periods (--rate %g Hz: "
+                           "%g s; %.6g periods)",
+                           r->opt.duration_s, r->opt.rate_hz, (double)r->period_ns * 1e-9, periods);
+            rc = PS_EXIT_USAGE;
         }
+    }
+    if (rc == 0) {
         rc = open_sim(r, bctx, err, sizeof err);
     }
     if (rc == 0) {
