@@ -145,6 +145,17 @@ int ps_model_initial_state(const ps_model *m, double *x)
             return rc;
         }
     }
+    /* the knee-forward branch exists for a hip far too low or too close to
+     * the crank, with the thigh folded back through the trunk (hip_z_m =
+     * 0.3: hip flexion -176 deg), where the passive moments reach MN*m and
+     * the run became non-finite within 3 steps */
+    {
+        double ang[PS_N_JOINT], rate[PS_N_JOINT];
+        ps_model_joints(m, x, ang, rate);
+        if (ps_model_outside_range(ang) >= 0) {
+            return PS_ERR_RANGE;
+        }
+    }
     if (m->q_rear >= 0) {
         q[m->q_rear] = m->p.gear_ratio * q[m->q_crank];
         qd[m->q_rear] = m->p.gear_ratio * w;
@@ -157,5 +168,39 @@ int ps_model_initial_state(const ps_model *m, double *x)
             return rc;
         }
     }
+    return PS_OK;
+}
+
+int ps_model_outside_range(const double angle_rad[PS_N_JOINT])
+{
+    static const double lo[3] = {PS_MODEL_HIP_MIN_RAD, PS_MODEL_KNEE_MIN_RAD,
+                                 PS_MODEL_ANKLE_MIN_RAD};
+    static const double hi[3] = {PS_MODEL_HIP_MAX_RAD, PS_MODEL_KNEE_MAX_RAD,
+                                 PS_MODEL_ANKLE_MAX_RAD};
+    int j;
+    for (j = 0; j < PS_N_JOINT; j++) {
+        if (!(angle_rad[j] >= lo[j % 3] && angle_rad[j] <= hi[j % 3])) {
+            return j;
+        }
+    }
+    return -1;
+}
+
+int ps_model_initial_posture(const ps_model *m, double angle_rad[PS_N_JOINT])
+{
+    double x[PS_MODEL_MAX_X], rate[PS_N_JOINT];
+    const double foot[2] = {m->p.init_foot_angle_r_rad, m->p.init_foot_angle_l_rad};
+    int i, side;
+    for (i = 0; i < m->nx; i++) {
+        x[i] = 0.0;
+    }
+    for (side = 0; side < 2; side++) {
+        const int rc = ps_model_leg_ik(m, side, m->p.init_crank_angle_rad, foot[side],
+                                       x + m->x_q + m->q_leg[side]);
+        if (rc != PS_OK) {
+            return rc;
+        }
+    }
+    ps_model_joints(m, x, angle_rad, rate);
     return PS_OK;
 }

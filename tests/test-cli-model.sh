@@ -211,6 +211,12 @@ printf 'hip_z_m = 1.2\n' >"$tmp/reach.cfg"
 expect_nolog "sim pedal out of reach" \
     "cannot set up the ergometer model: value out of range (a pedal out of the leg's reach" \
     --model ergometer --config "$tmp/reach.cfg"
+# the legs close, but only with the thigh folded back through the trunk: refused
+# up front (it ran into MN*m passive moments and a non-finite state at step 3)
+printf 'hip_z_m = 0.3\n' >"$tmp/fold.cfg"
+expect_nolog "sim posture outside the human range" \
+    "cannot set up the track model: value out of range (the legs close at the initial crank and foot angles only with the right hip flexion at -176.0 deg, outside the human range -30..150 deg" \
+    --model track --config "$tmp/fold.cfg"
 mkdir -p "$tmp/ro"
 chmod 555 "$tmp/ro"
 if [ "$(id -u)" != "0" ]; then

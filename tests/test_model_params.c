@@ -144,6 +144,45 @@ static void every_limit_builds_every_model(void)
     PS_INFO("%zu limit x model builds, %zu limits refused by a relation", n_ok, n_rel);
 }
 
+/* The initial posture: the defaults well inside the human range; a hip
+ * 0.3 m above the bracket closes the legs only with the thigh folded back
+ * through the trunk, and ps_model_initial_state refuses it. */
+static void initial_posture_in_human_range(void)
+{
+    static ps_model m; /* large: static storage */
+    static double x[PS_MODEL_MAX_X];
+    double ang[PS_N_JOINT];
+    const double nan_angles[PS_N_JOINT] = {0.5, 1.0, 0.0, 0.5, NAN, 0.0};
+    ps_params p;
+    int j;
+    ps_params_default(&p);
+    PS_CHECK_EQ_INT(ps_model_init(&m, &p, PS_MODEL_TRACK), PS_OK);
+    PS_CHECK_EQ_INT(ps_model_initial_posture(&m, ang), PS_OK);
+    PS_CHECK_EQ_INT(ps_model_outside_range(ang), -1);
+    PS_CHECK_EQ_INT(ps_model_initial_state(&m, x), PS_OK);
+    for (j = 0; j < PS_N_JOINT; j += 3) { /* at least 20 deg inside */
+        PS_CHECK(ang[j] > PS_MODEL_HIP_MIN_RAD + 0.35 && ang[j] < PS_MODEL_HIP_MAX_RAD - 0.35);
+        PS_CHECK(ang[j + 1] > PS_MODEL_KNEE_MIN_RAD + 0.35 &&
+                 ang[j + 1] < PS_MODEL_KNEE_MAX_RAD - 0.35);
+        PS_CHECK(ang[j + 2] > PS_MODEL_ANKLE_MIN_RAD + 0.35 &&
+                 ang[j + 2] < PS_MODEL_ANKLE_MAX_RAD - 0.35);
+    }
+    PS_INFO("default initial posture (deg): right %.1f %.1f %.1f, left %.1f %.1f %.1f",
+            ang[0] * 57.29578, ang[1] * 57.29578, ang[2] * 57.29578, ang[3] * 57.29578,
+            ang[4] * 57.29578, ang[5] * 57.29578);
+    PS_CHECK_EQ_INT(ps_params_set(&p, "hip_z_m", 0.3), PS_OK);
+    PS_CHECK_EQ_INT(ps_model_init(&m, &p, PS_MODEL_TRACK), PS_OK);
+    PS_CHECK_EQ_INT(ps_model_initial_posture(&m, ang), PS_OK);
+    PS_CHECK_EQ_INT(ps_model_outside_range(ang), 0); /* the right hip */
+    PS_CHECK(ang[0] < PS_MODEL_HIP_MIN_RAD);
+    PS_CHECK_EQ_INT(ps_model_initial_state(&m, x), PS_ERR_RANGE);
+    PS_CHECK_EQ_INT(ps_model_outside_range(nan_angles), 4);
+    /* out of reach: the posture cannot be formed at all */
+    PS_CHECK_EQ_INT(ps_params_set(&p, "hip_z_m", 1.2), PS_OK);
+    PS_CHECK_EQ_INT(ps_model_init(&m, &p, PS_MODEL_ERGOMETER), PS_OK);
+    PS_CHECK_EQ_INT(ps_model_initial_posture(&m, ang), PS_ERR_RANGE);
+}
+
 static void derived_matches_model_md(void)
 {
     ps_params p;
@@ -210,6 +249,7 @@ int main(void)
     PS_RUN(set_is_checked);
     PS_RUN(relations_are_checked);
     PS_RUN(every_limit_builds_every_model);
+    PS_RUN(initial_posture_in_human_range);
     PS_RUN(derived_matches_model_md);
     PS_RUN(defaults_agree_with_sub_models);
     return ps_test_summary("model_params");

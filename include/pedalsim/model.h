@@ -181,9 +181,32 @@ int ps_model_init(ps_model *m, const ps_params *p, ps_model_kind kind);
  * speed, tyre deflections 0), activations and quadratures 0. Track: z and
  * pitch at the static equilibrium of the tyre springs under the whole
  * weight (Newton on the 2x2 system). x has m->nx entries.
- * PS_OK, PS_ERR_RANGE (a pedal out of the leg's reach; track: a wheel off
- * the ground at that equilibrium), PS_ERR_SINGULAR. */
+ * PS_OK, PS_ERR_RANGE (a pedal out of the leg's reach; a joint angle of
+ * the closed legs outside the human range below; track: a wheel off the
+ * ground at that equilibrium), PS_ERR_SINGULAR. */
 int ps_model_initial_state(const ps_model *m, double *x);
+
+/* The human range of the initial posture's joint angles (rad; hip flexion,
+ * knee flexion, ankle dorsiflexion, as ps_model_joints): wider than any
+ * physiological range of motion (the optimiser's bounds are -15..135,
+ * 10..130 and -50..20 deg), so it refuses only postures no rider can take,
+ * such as a thigh folded back through the trunk. In degrees: hip -30..150,
+ * knee -10..160, ankle -70..50. */
+#define PS_MODEL_HIP_MIN_RAD (-0.52359877559829882)   /* -30 deg */
+#define PS_MODEL_HIP_MAX_RAD 2.6179938779914944       /* 150 deg */
+#define PS_MODEL_KNEE_MIN_RAD (-0.17453292519943295)  /* -10 deg */
+#define PS_MODEL_KNEE_MAX_RAD 2.7925268031909272      /* 160 deg */
+#define PS_MODEL_ANKLE_MIN_RAD (-1.2217304763960306)  /* -70 deg */
+#define PS_MODEL_ANKLE_MAX_RAD 0.87266462599716477    /* 50 deg */
+
+/* The first joint (index side*3 + joint, as ps_model_joints) whose angle
+ * is outside that range (or NaN); -1 if none. */
+int ps_model_outside_range(const double angle_rad[PS_N_JOINT]);
+
+/* The joint angles (as ps_model_joints) of the legs closed at the initial
+ * crank and foot angles, the posture ps_model_initial_state starts from:
+ * PS_OK, or PS_ERR_RANGE (a pedal out of the leg's reach). */
+int ps_model_initial_posture(const ps_model *m, double angle_rad[PS_N_JOINT]);
 
 /* x' = f(x) with inputs in (u, command torques, brake) held. ev may be NULL.
  * PS_OK; PS_ERR_SINGULAR (KKT pivot below kkt_pivot_min);

@@ -3,12 +3,14 @@
  * ps_params_check, as one phrase for the command line's messages
  * (`pedalsim sim`, `pedalsim params --model`).
  *
- * ps_sim_init returns PS_ERR_RANGE both when a pedal is out of the leg's
- * reach at the initial crank and foot angles and, for the track model, when
- * the static equilibrium on the tyre springs leaves a wheel off the ground
- * (model.h ps_model_initial_state). The two are told apart through the
- * public model API: the legs close on the ergometer (no tyres) exactly when
- * they close on the track model, whose legs, hip and cranks are the same.
+ * ps_sim_init returns PS_ERR_RANGE when a pedal is out of the leg's reach
+ * at the initial crank and foot angles, when the closed legs have a joint
+ * outside the human range, and, for the track model, when the static
+ * equilibrium on the tyre springs leaves a wheel off the ground (model.h
+ * ps_model_initial_state). They are told apart through the public model
+ * API (ps_model_initial_posture, ps_model_outside_range): the legs close on
+ * the ergometer (no tyres) exactly as on the track model, whose legs, hip
+ * and cranks are the same.
  *
  * Cost: one ps_model_init and one ps_model_initial_state (microseconds);
  * uses static storage for the model (not reentrant; the command line is one
@@ -22,7 +24,8 @@
 
 /* The reason for error rc of ps_sim_init(p, kind): a phrase starting with
  * "(" and ending with ")", or "" when there is nothing to add to
- * ps_strerror(rc). Never NULL; static storage. */
+ * ps_strerror(rc). Never NULL; static storage (overwritten by the next
+ * call). */
 const char *ps_sim_init_why(const ps_params *p, ps_model_kind kind, int rc);
 
 #endif /* PS_SIM_WHY_H */
