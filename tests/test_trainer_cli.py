@@ -37,6 +37,9 @@
     character device 1,7 made in the test's folder when running as root, so
     the test never opens the system's /dev/full or /dev/null): exit 1, the reason;
   - timestamps beyond 9e9 s: exit 2 and why, no undefined behaviour (ASan + UBSan);
+  - outputs that are inputs: --log naming standard input's or standard
+    output's file, standard output appended to the replayed log, --ready
+    naming the --log file (links followed): exit 2, nothing overwritten;
   - the ASan + UBSan build gives the same output bytes;
   - pedalsim run: bad --scenario / --table / --lockstep usage, scenario end.
 Run with /usr/bin/python3 (Debian's: canmatrix).
@@ -191,6 +194,46 @@ def write_errors(data, tmp):
              "controller goes on" % dev) in err and err.count("\n") == 1,
             "--log on a full device -> said once, logging stops, every frame still written "
             "(%d bytes), exit 1" % len(p.stdout), "exit %d/%d, %r" % (good.returncode, p.returncode, err))
+
+
+def same_files(data, tmp):
+    """An output that is an input (or the other output) is refused before anything is
+    written: exit 2, the input intact."""
+    src = os.path.join(tmp, "same-in.log")
+    link = os.path.join(tmp, "same-link.log")
+    os.symlink(src, link)
+    for what, args, redirect, want in [
+            ("--log FILE with FILE on standard input", ["--log", src], None,
+             "--log %s is standard input's file (the same file)" % src),
+            ("--log LINK to standard input's file", ["--log", link], None,
+             "--log %s is standard input's file (the same file)" % link),
+            ("standard output appended to standard input's file", [], "append",
+             "standard output is standard input's file (the same file)"),
+            ("--log FILE with FILE on standard output", ["--log", "OUT"], "out",
+             "(the same file): refusing to overwrite it")]:
+        with open(src, "wb") as fh:
+            fh.write(data)
+        out_path = os.path.join(tmp, "same-out.log")
+        with open(out_path, "wb") as fh:
+            fh.write(b"old\n")
+        args = [out_path if a == "OUT" else a for a in args]
+        with open(src, "rb") as inp, open(src if redirect == "append" else out_path, "ab") as out:
+            p = subprocess.run([TRAINER, "--stdio", "--quiet"] + args, stdin=inp, stdout=out,
+                               stderr=subprocess.PIPE, timeout=60, cwd=REPO)
+        err = p.stderr.decode(errors="replace")
+        with open(src, "rb") as fh:
+            kept = fh.read() == data
+        with open(out_path, "rb") as fh:
+            kept = kept and fh.read() == b"old\n"
+        S.check(p.returncode == 2 and want in err and kept,
+                "%s -> exit 2, the files untouched: %s" % (what, err.strip()),
+                "exit %d, input intact %s, %r" % (p.returncode, kept, err))
+    log = os.path.join(tmp, "same-ready.csv")
+    rc, _, err = run([TRAINER, "--can", "socketcan:vcan0", "--duration", "0.1", "--log", log,
+                      "--ready", os.path.join(tmp, ".", "same-ready.csv")])
+    S.check(rc == 2 and "is the --log file %s (the same file)" % log in err,
+            "--ready naming the --log file -> exit 2 before the bus opens: %s" % err.strip(),
+            "exit %d, %r" % (rc, err))
 
 
 def decode_out(db, data):
@@ -647,6 +690,7 @@ def main():
         data, out = replay(db, tmp)
         failsafe(db, data)
         write_errors(data, tmp)
+        same_files(data, tmp)
         stop_restart(db, tmp)
         replay_start(db)
         large_timestamps(db)

@@ -16,7 +16,8 @@
  * ENETDOWN: reported when it starts and when the bus works again; the
  * controller keeps retrying every 10 ms and resumes), standard input cannot
  * be read, or standard output / the --log file cannot be written (what and
- * why on stderr); 2: bad usage or a
+ * why on stderr); 2: bad usage (an output that is an input or the other
+ * output: refused before anything is written) or a
  * malformed input line (its line number named: not a candump -L line, a
  * NUL byte, more than 510 characters, a timestamp going back).
  * `ps-trainer --help` lists the options.
@@ -28,7 +29,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "../../targets/linux/can_backend.h"
 #include "../../targets/linux/num_parse.h"
@@ -809,6 +812,45 @@ static int run_stdio(ps_tctl *t, meas *m, const opts *o)
     return 0;
 }
 
+/* Whether two examined files are one regular file (device and inode). */
+static int same_regular(const struct stat *a, const struct stat *b)
+{
+    return S_ISREG(a->st_mode) && S_ISREG(b->st_mode) && a->st_dev == b->st_dev &&
+           a->st_ino == b->st_ino;
+}
+
+/* An output that would write one of the session's inputs or another output
+ * (links followed): with --stdio the --log file or standard output being
+ * standard input's file (fopen "w" would empty the log being replayed,
+ * standard output would append the controller's frames to it), the --log
+ * file being standard output's. Refused before anything is written: 2,
+ * said on stderr; 0 otherwise. Only regular files count (a terminal or
+ * /dev/null may well be shared). */
+static int not_an_input(const opts *o)
+{
+    struct stat in, out, lg;
+    const int have_in = o->stdio && fstat(STDIN_FILENO, &in) == 0;
+    const int have_out = o->stdio && fstat(STDOUT_FILENO, &out) == 0;
+    const int have_log = o->log_path != NULL && stat(o->log_path, &lg) == 0;
+    const char *what = NULL;
+    if (have_in && have_out && same_regular(&in, &out)) {
+        fprintf(stderr, "ps-trainer: standard output is standard input's file (the same file): "
+                        "refusing to write the controller's frames into the log it replays\n");
+        return 2;
+    }
+    if (have_log && have_in && same_regular(&lg, &in)) {
+        what = "standard input's file";
+    } else if (have_log && have_out && same_regular(&lg, &out)) {
+        what = "standard output's file";
+    }
+    if (what != NULL) {
+        fprintf(stderr, "ps-trainer: --log %s is %s (the same file): refusing to overwrite it\n",
+                o->log_path, what);
+        return 2;
+    }
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     static ps_tctl t;
@@ -828,6 +870,10 @@ int main(int argc, char **argv)
                 ps_strerror(rc));
         return 2;
     }
+    rc = not_an_input(&o);
+    if (rc != 0) {
+        return rc;
+    }
     memset(&m, 0, sizeof m);
     m.log_path = o.log_path;
     if (o.log_path != NULL) {
@@ -835,6 +881,17 @@ int main(int argc, char **argv)
         if (m.log == NULL) {
             fprintf(stderr, "ps-trainer: --log %s: %s\n", o.log_path, strerror(errno));
             return 1;
+        }
+        if (o.ready_path != NULL) {
+            /* --ready would empty the log just opened (links followed) */
+            struct stat lg, rd;
+            if (fstat(fileno(m.log), &lg) == 0 && stat(o.ready_path, &rd) == 0 &&
+                same_regular(&lg, &rd)) {
+                fprintf(stderr, "ps-trainer: --ready %s is the --log file %s (the same file)\n",
+                        o.ready_path, o.log_path);
+                (void)fclose(m.log);
+                return 2;
+            }
         }
         log_header(&m);
     }
