@@ -31,6 +31,9 @@
   - --param trainer_crr, trainer_rider_mass_kg... are SIM's road as --crr,
     --rider-mass... are (which win when both are given); an unknown name
     lists the trainer parameters;
+  - frames the receiver refuses (a wrong Crc or length, a repeated counter, a
+    frame of another base) and an AppSim grade of 150 % (in DBC range): the
+    statistics name each reason, its count and its first line;
   - AppUser: a rider of 0 kg (or masses outside --rider-mass / --bike-mass's
     ranges) is a counted rejection that changes nothing;
   - standard output that cannot be written (a full device: a private
@@ -467,6 +470,32 @@ def crank_events(db, tmp):
                 "exit %d, %s, last row %s" % (rc, err.strip(), rows[-1] if rows else None))
 
 
+def refused_frames(db):
+    """A frame the receiver refuses is counted by reason in the statistics, with the first
+    line of each reason: not only "N rejected"."""
+    lines = crafted(db, riding(0, 1)).splitlines(keepends=True)   # lines 1..200
+    text = list(lines)
+    motion = lines[11]                                               # -:12, a CrankMotion
+    text[11] = motion[:-3] + (b"00" if motion[-3:-1] != b"00" else b"01") + b"\n"
+    text[40] = lines[40][:-3] + b"\n"                               # -:41, 7 data bytes
+    text.insert(60, lines[59])                                       # -:61, a copy of -:60
+    text.append(crafted(db, [(1_000_000, "AppSim", {"Grade": 150.0, "Crr": 0.004,
+                                                    "CdARho": 0.5, "WindSpeed": 0.0})]))
+    text = b"".join(text)
+    rc, _, err = run([TRAINER, "--stdio"], stdin=text)
+    want = ("frames the receiver refused or does not consume: 1 bad dlc (first on line -:41), "
+            "1 bad crc (first on line -:12), 1 repeated counter (first on line -:61)")
+    S.check(rc == 0 and want in err and "1 AppSim refused (a grade beyond +-100 %)" in err and
+            "4 rejected" in err,
+            "refused frames: the statistics name the reasons and lines: %s" % err.strip(),
+            "exit %d, %r" % (rc, err))
+    rc, _, err = run([TRAINER, "--stdio", "--can-base", "0x200"], stdin=b"".join(lines))
+    S.check(rc == 0 and "200 rejected" in err and
+            "does not consume: 200 unknown id (first on line -:1)" in err,
+            "a log of another base: 200 frames refused as unknown id, said: %s" % err.strip(),
+            "exit %d, %r" % (rc, err))
+
+
 def app_user(db, tmp):
     """AppUser sets rider + bike; a rider of 0 kg (or a mass out of range) is a counted
     rejection that changes nothing, never a partial total. Seen in SIM at 5 %: the torque
@@ -696,6 +725,7 @@ def main():
         large_timestamps(db)
         long_gaps(db)
         crank_events(db, tmp)
+        refused_frames(db)
         app_user(db, tmp)
         param_road(db, tmp)
         asan_same(data, out)

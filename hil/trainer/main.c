@@ -352,6 +352,9 @@ typedef struct {
     int ran;                      /* the bus opened / the replay began: report */
     const char *log_path;
     int log_failed;               /* a --log write failed: logging stopped     */
+    unsigned long lineno;         /* replay: the input line being fed (0: bus) */
+    unsigned long first_line[PS_CAN_RX_N_REASON]; /* replay: first line refused
+                                                     by the receiver, by reason */
 } meas;
 
 static void log_header(meas *m)
@@ -456,6 +459,33 @@ static void report(const ps_tctl *t, const meas *m, const opts *o)
             (unsigned long long)t->status_sent, (unsigned long long)t->failsafes,
             (unsigned long long)t->sim_stops,
             t->failsafe ? " (in fail-safe)" : "", mode[t->cmd.mode >= 0 && t->cmd.mode < 5 ? t->cmd.mode : 0]);
+    if (t->rx.rejected_total > 0) {
+        /* what the receiver refused (e.g. a wrong Crc, length or base), by reason */
+        char buf[512];
+        size_t n = 0, r;
+        for (r = 0; r < (size_t)PS_CAN_RX_N_REASON && n < sizeof buf; r++) {
+            const uint32_t k = ps_can_rx_rejected(&t->rx, (ps_can_rx_reason)r);
+            int w = 0;
+            if (k == 0) {
+                continue;
+            }
+            if (m->first_line[r] > 0) {
+                w = snprintf(buf + n, sizeof buf - n, "%s%lu %s (first on line -:%lu)",
+                             n > 0 ? ", " : "", (unsigned long)k,
+                             ps_can_rx_reason_name((ps_can_rx_reason)r), m->first_line[r]);
+            } else {
+                w = snprintf(buf + n, sizeof buf - n, "%s%lu %s", n > 0 ? ", " : "",
+                             (unsigned long)k, ps_can_rx_reason_name((ps_can_rx_reason)r));
+            }
+            n += w > 0 ? (size_t)w : 0;
+        }
+        fprintf(stderr, "ps-trainer: frames the receiver refused or does not consume: %s\n",
+                n < sizeof buf ? buf : "?");
+    }
+    if (t->road_rejected > 0) {
+        fprintf(stderr, "ps-trainer: %llu AppSim refused (a grade beyond +-100 %%)\n",
+                (unsigned long long)t->road_rejected);
+    }
     if (t->ev_too_fast + t->ev_too_strong + t->user_rejected > 0) {
         fprintf(stderr,
                 "ps-trainer: rejected as implausible: %llu CrankEvent (revolution faster than "
@@ -493,11 +523,16 @@ static int feed(ps_tctl *t, meas *m, const opts *o, const ps_can_frame *f, int64
     ps_can_frame out[PS_TCTL_MAX_OUT];
     size_t n = 0, i;
     const uint64_t tick = t->tick;
+    const uint32_t refused = t->rx.rejected_total;
     int rc = 0;
     if (o->have_bench && is_msg(t, f, PS_CAN_MSG_CRANK_MOTION)) {
         bench_schedule(m, t, o, now_ns);
     }
     (void)ps_tctl_frame(t, f, now_ns, out, &n);
+    if (t->rx.rejected_total != refused && (size_t)t->rx_reason < (size_t)PS_CAN_RX_N_REASON &&
+        m->first_line[t->rx_reason] == 0) {
+        m->first_line[t->rx_reason] = m->lineno;
+    }
     for (i = 0; i < n && rc == 0; i++) {
         rc = emit(ctx, &out[i]);
     }
@@ -800,6 +835,7 @@ static int run_stdio(ps_tctl *t, meas *m, const opts *o)
         }
         c.iface = o->iface != NULL ? o->iface : iface;
         c.lineno = lineno;
+        m->lineno = lineno;
         if (replay_clock(t, t_us, &c) != 0 ||
             feed(t, m, o, &f, (int64_t)t_us * 1000, (double)t_us * 1e-6, emit_stdio, &c) != 0) {
             return 1; /* emit_stdio said why */

@@ -136,6 +136,7 @@ static void app_frame(ps_tctl *t, size_t msg, const ps_can_db_phys *ph)
     if (ps_road_check(&c.road) == PS_OK) { /* e.g. a grade beyond +-100 % is refused */
         t->cmd = c;
     } else {
+        t->road_rejected++;
         t->rejected++;
     }
 }
@@ -232,7 +233,7 @@ int ps_tctl_frame(ps_tctl *t, const ps_can_frame *f, int64_t now_ns, ps_can_fram
     }
     *n_out = 0;
     t->frames_in++;
-    if (ps_can_rx_accept(&t->rx, f, t->tick, &msg, &ph, NULL) != PS_OK) {
+    if (ps_can_rx_accept(&t->rx, f, t->tick, &msg, &ph, &t->rx_reason) != PS_OK) {
         t->rejected++;
         return PS_OK;
     }

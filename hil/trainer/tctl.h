@@ -7,7 +7,9 @@
  *   CrankMotion, Flywheel, CrankEvent, Speed, Status) and the training
  *   application's (AppErg, AppSim, AppResistance, AppUser), each validated
  *   by the core's receiver (pedalsim/can_stream.h: length, Crc, alive
- *   counter, ranges), and answers every accepted CrankMotion frame with one
+ *   counter, ranges; a frame it refuses, or one of a message this node
+ *   does not consume, is counted in rejected, by reason in rx, the last
+ *   reason in rx_reason), and answers every accepted CrankMotion frame with one
  *   BrakeCommand (TORQUE, the flywheel torque of the control law; 10 ms,
  *   the DBC cycle) and every 10th with a TrainerStatus (100 ms), sent just
  *   before that BrakeCommand.
@@ -27,6 +29,9 @@
  *               PS_TCTL_*_KG ranges below; otherwise the frame is a counted
  *               rejection (rejected, user_rejected) and changes nothing
  *               (never a partial total);
+ *   AppSim      a road that ps_road_check refuses (a grade beyond
+ *               +-100 %, which the DBC's range allows) is a counted
+ *               rejection (rejected, road_rejected) that changes nothing;
  *   TORQUE      a fixed flywheel torque (a test mode);
  *   OFF         0.
  *   Measurements: cadence (CrankMotion), flywheel speed and the plant's
@@ -139,6 +144,10 @@ typedef struct {
     uint64_t ev_too_fast;       /* CrankEvents rejected: above PS_TCTL_MAX_CADENCE_RPM */
     uint64_t ev_too_strong;     /* ... a revolution above PS_ERG_MAX_W          */
     uint64_t user_rejected;     /* AppUser frames with masses out of range      */
+    uint64_t road_rejected;     /* AppSim frames whose road ps_road_check refuses
+                                   (a grade beyond +-100 %, in DBC range)       */
+    ps_can_rx_reason rx_reason; /* the receiver's reason for the last frame it
+                                   rejected (rx.rejected_total counts them)     */
     uint64_t failsafes;         /* FAILSAFE entries on stale CrankMotion        */
     uint64_t sim_stops;         /* ... on a Status STOPPED / FAULT              */
 } ps_tctl;
