@@ -198,6 +198,17 @@ if [ $rc -eq 1 ] && echo "$msg" | grep -q "cannot write" && [ "$(cat "$tmp/keep.
 else
     bad "OUT_C unwritable: exit $rc, OUT_H '$(head -c 20 "$tmp/keep.h")', '$msg'"
 fi
+# OUT_C a folder: refused before OUT_H is replaced (the rename onto the
+# folder used to fail after OUT_H had been written)
+mkdir "$tmp/cdir"
+msg=$("$PYTHON" "$GEN" "$DBC" "$tmp/keep.h" "$tmp/cdir" 2>&1)
+rc=$?
+if [ $rc -eq 1 ] && echo "$msg" | grep -q "cannot write $tmp/cdir: Is a directory (nothing changed)" &&
+    [ "$(cat "$tmp/keep.h")" = OLD ] && [ -z "$(ls "$tmp"/keep.h.tmp.* "$tmp"/cdir.tmp.* 2>/dev/null)" ]; then
+    ok "OUT_C a folder: exit 1, OUT_H unchanged: $msg"
+else
+    bad "OUT_C a folder: exit $rc, OUT_H '$(head -c 20 "$tmp/keep.h")', '$msg'"
+fi
 # through a symbolic link the link stays and its target is written
 echo OLD >"$tmp/real.h"
 ln -s real.h "$tmp/lnk.h"

@@ -1233,6 +1233,12 @@ def main(argv):
                 os.path.exists(a) and os.path.exists(b) and os.path.samefile(a, b)):
             sys.stderr.write("dbcgen: %s (%s): nothing written\n" % (what, a))
             return 2
+    # a folder cannot be replaced by the rename below: refused before either
+    # output is touched (else OUT_H would be replaced and OUT_C not)
+    for path in (out_h, out_c):
+        if os.path.isdir(path):
+            sys.stderr.write("dbcgen: cannot write %s: Is a directory (nothing changed)\n" % path)
+            return 1
     # both written to temporary files next to them first, then renamed: a
     # failed write leaves the previous pair as it was, never a mismatched one
     tmps = []
