@@ -131,6 +131,8 @@ def malformed_lines():
         (b"(1.000000) can0 800#00\n", "11-bit identifier above 7FF"),
         (b"(1.000000) can0 111#R\n", "remote frame"),
         (b"(1.000000) can0 111##100\n", "CAN FD frame"),
+        (b"(1.000000) can0 20000080#0000000000000000\n",
+         "error frame (CAN_ERR_FLAG 20000000 in the identifier)"),
         (b"(1.000000) can0 111#001\n", "data: an odd number of hex digits"),
         (b"(1.000000) can0 111#000102030405060708\n", "data: more than 8 bytes"),
         (b"(1.000000) can0 111#00 x\n", "unexpected characters after the data"),

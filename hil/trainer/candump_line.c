@@ -85,6 +85,10 @@ int ps_candump_parse(const char *line, uint64_t *t_us, char *iface, size_t cap,
     if (n == 3 && id > PS_CAN_SFF_MASK) {
         return bad(why, "11-bit identifier above 7FF");
     }
+    if (n == 8 && (id & 0x20000000u) != 0) {
+        /* how candump -L writes an error frame (candump -e): CAN_ERR_FLAG in the id */
+        return bad(why, "error frame (CAN_ERR_FLAG 20000000 in the identifier)");
+    }
     if (n == 8 && id > 0x1FFFFFFFu) {
         return bad(why, "29-bit identifier above 1FFFFFFF");
     }

@@ -10,8 +10,9 @@
  * fraction digits (beyond 6 truncated to microseconds), an interface name of
  * 1..15 characters without spaces, a 3-digit (11-bit) or 8-digit (29-bit,
  * flagged PS_CAN_EFF_FLAG) hexadecimal identifier, '#', 0..8 data bytes as
- * pairs of hex digits; trailing white space. Remote ("#R") and CAN FD
- * ("##") frames are rejected with their own reason.
+ * pairs of hex digits; trailing white space. Remote ("#R"), CAN FD
+ * ("##") and error frames (candump -e: an 8-digit identifier with
+ * CAN_ERR_FLAG 0x20000000) are rejected with their own reason.
  */
 #ifndef PS_CANDUMP_LINE_H
 #define PS_CANDUMP_LINE_H
