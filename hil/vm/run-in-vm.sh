@@ -98,7 +98,9 @@ timing=${PS_VM_TIMING:-0}
 rw_dirs=()
 user_env=()
 
-is_uint() { case $1 in '' | *[!0-9]*) return 1 ;; *) return 0 ;; esac; }
+# a whole number of at most 9 digits (beyond, test's -ge would fail with
+# "integer expression expected" instead of the message naming the value)
+is_uint() { case $1 in '' | *[!0-9]*) return 1 ;; *) [ ${#1} -le 9 ] ;; esac; }
 
 while [ $# -gt 0 ]; do
     case $1 in
