@@ -98,6 +98,14 @@ usage_case "--param" --param exc_level
 usage_case "--param" --param no_such_parameter=1
 usage_case "--bogus" --bogus
 usage_case "--csv" --csv - --can log:-
+# the CSV and the candump log named differently but one file (neither exists
+# yet: it used to pass and then fail on the log's lock, "another process")
+ln -s same.log "$tmp/same2.log"
+usage_case "--csv '$tmp/./same.log': the same file as the candump log '$tmp/same.log'" \
+    --fast --duration 0.01 --can "log:$tmp/same.log" --csv "$tmp/./same.log"
+usage_case "--csv '$tmp/same.log': the same file as the candump log '$tmp/same2.log'" \
+    --fast --duration 0.01 --can "log:$tmp/same2.log" --csv "$tmp/same.log"
+check '[ ! -e "$tmp/same.log" ]' "the same file under two names: nothing written"
 usage_case "--rt" --rt --fast
 usage_case "--candump" --candump x.log --can log:-
 usage_case "--can-base" --can-base 0x800

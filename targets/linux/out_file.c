@@ -338,6 +338,58 @@ int ps_out_same_file(const char *out_path, const char *in_path)
     return same;
 }
 
+/* The folder of a resolved path that does not exist (stat), and its last
+ * component. 0, or -1 if the folder cannot be examined. */
+static int folder_of(const char *p, struct stat *dir_st, const char **base)
+{
+    const char *slash = strrchr(p, '/');
+    int rc;
+    if (slash == NULL) {
+        *base = p;
+        return stat(".", dir_st);
+    }
+    *base = slash + 1;
+    if (slash == p) {
+        return stat("/", dir_st);
+    }
+    {
+        char *dir = dup_str(p);
+        if (dir == NULL) {
+            return -1;
+        }
+        dir[slash - p] = '\0';
+        rc = stat(dir, dir_st);
+        free(dir);
+    }
+    return rc;
+}
+
+int ps_out_same_output(const char *a_path, const char *b_path)
+{
+    struct stat a_st, b_st;
+    char *a = NULL, *b = NULL, msg[16];
+    int a_exists = 0, b_exists = 0, same = 0;
+    if (resolve(a_path, &a, &a_exists, &a_st, msg, sizeof msg) != 0) {
+        return 0;
+    }
+    if (resolve(b_path, &b, &b_exists, &b_st, msg, sizeof msg) != 0) {
+        free(a);
+        return 0;
+    }
+    if (a_exists && b_exists) {
+        same = a_st.st_dev == b_st.st_dev && a_st.st_ino == b_st.st_ino;
+    } else if (!a_exists && !b_exists) {
+        const char *a_base, *b_base;
+        if (folder_of(a, &a_st, &a_base) == 0 && folder_of(b, &b_st, &b_base) == 0) {
+            same = a_st.st_dev == b_st.st_dev && a_st.st_ino == b_st.st_ino &&
+                   strcmp(a_base, b_base) == 0;
+        }
+    }
+    free(a);
+    free(b);
+    return same;
+}
+
 int ps_out_stdout_status(int rc, const char *cmd)
 {
     int bad, err;

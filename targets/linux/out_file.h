@@ -71,6 +71,13 @@ int ps_out_check(const char *path, char *msg, size_t msg_size);
  * A few system calls. */
 int ps_out_same_file(const char *out_path, const char *in_path);
 
+/* Whether two output paths would write the same file (links followed, as
+ * ps_out_open would): the same device and inode when both exist, the same
+ * folder (device and inode) and name when neither does. 1 or 0; 0 also
+ * when one exists and the other not, or either cannot be examined. A few
+ * system calls. */
+int ps_out_same_output(const char *a_path, const char *b_path);
+
 /* The end of a command: flushes standard output and checks it for errors
  * (a full disk, a closed pipe). Returns rc when all went well; otherwise
  * prints "pedalsim CMD: standard output: write error: ..." on stderr and
