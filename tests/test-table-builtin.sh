@@ -68,6 +68,21 @@ refuse "--cadence-step 0.001 refused" "expected a number in [0.01, 100]" \
 refuse "--cadence-step 0.05: more rows than the map holds, the cadence it could cover named" \
     "the map holds at most 1000 rows, which cover up to 49.9 rpm" \
     --cadence-step 0.05 results/track.csv
+# the smallest step the refusal names is accepted as printed (it was
+# rounded to the nearest 6 digits: 0.0635661 rpm, itself refused with the
+# same advice)
+for t in track ergometer; do
+    "$PS" table2c --out "$tmp/e.c" --cadence-step 0.05 results/$t.csv >"$tmp/out" 2>&1
+    step=$(sed -n 's/.*a step of at least \([0-9.e+-]*\) rpm covers this table.*/\1/p' "$tmp/out")
+    if [ -n "$step" ] && "$PS" table2c --out "$tmp/e.c" --cadence-step "$step" results/$t.csv \
+        >"$tmp/out" 2>&1; then
+        echo "  ok   $t: the suggested --cadence-step $step is accepted"
+        pass=$((pass + 1))
+    else
+        echo "  FAIL $t: the suggested --cadence-step '$step' is refused: $(head -n 1 "$tmp/out")"
+        fail=$((fail + 1))
+    fi
+done
 refuse "--angle-step 1e-300 refused" "expected a number in [0.1, 180]" \
     --angle-step 1e-300 results/track.csv
 refuse "--angle-step 7 refused" "does not divide 360" --angle-step 7 results/track.csv

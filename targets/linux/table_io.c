@@ -145,6 +145,31 @@ int ps_table_file_write(const char *path, const ps_table_file *tf, char *msg, si
     return ps_out_commit(&out, msg, msg_size);
 }
 
+/* The map rows a cadence step needs to reach cmax (one row above it). */
+static double map_rows(double cmax, double cadence_step_rpm)
+{
+    return ceil(cmax / cadence_step_rpm) + 2.0;
+}
+
+/* The smallest cadence step, written with 6 significant digits, whose map
+ * reaches cmax within PS_TABLE_MAX_CADENCE rows, as the text `text` (what
+ * a user would give to --cadence-step: the suggestion must be accepted
+ * as printed, so it is rounded up, never to the nearest). */
+static void covering_step(double cmax, char *text, size_t size)
+{
+    double s = cmax / (double)(PS_TABLE_MAX_CADENCE - 2u);
+    int i;
+    for (i = 0; i < 10; i++) {
+        double v;
+        snprintf(text, size, "%.6g", s);
+        v = strtod(text, NULL);
+        if (!(v > 0.0) || map_rows(cmax, v) <= (double)PS_TABLE_MAX_CADENCE) {
+            return;
+        }
+        s = v + pow(10.0, floor(log10(v)) - 5.0); /* one unit in the 6th digit up */
+    }
+}
+
 int ps_table_file_map_grid(const ps_table_file *tf, double angle_step_deg,
                            double cadence_step_rpm, ps_table_map *m, char *msg, size_t msg_size)
 {
@@ -172,15 +197,16 @@ int ps_table_file_map_grid(const ps_table_file *tf, double angle_step_deg,
             cmax = tf->cadence_rpm[k];
         }
     }
-    rows = ceil(cmax / cadence_step_rpm) + 2.0;
+    rows = map_rows(cmax, cadence_step_rpm);
     if (!(rows <= (double)PS_TABLE_MAX_CADENCE)) {
+        char covers[32];
+        covering_step(cmax, covers, sizeof covers);
         snprintf(msg, msg_size,
                  "cadence step %g rpm needs %.0f map rows to reach the trajectory's highest "
                  "cadence %.6g rpm; the map holds at most %u rows, which cover up to %g rpm at "
-                 "this step (a step of at least %.6g rpm covers this table)",
+                 "this step (a step of at least %s rpm covers this table)",
                  cadence_step_rpm, rows, cmax, PS_TABLE_MAX_CADENCE,
-                 (double)(PS_TABLE_MAX_CADENCE - 2u) * cadence_step_rpm,
-                 cmax / (double)(PS_TABLE_MAX_CADENCE - 2u));
+                 (double)(PS_TABLE_MAX_CADENCE - 2u) * cadence_step_rpm, covers);
         return PS_ERR_RANGE;
     }
     m->n_angle = (uint32_t)floor(cols + 0.5); /* in [2, 3600] */

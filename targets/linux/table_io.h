@@ -188,7 +188,9 @@ int ps_table_file_match(const ps_table_file *tf, ps_model_kind model, ps_params 
  * trajectory (cadence_step_rpm in [0.01, 100]). PS_OK, or PS_ERR_RANGE
  * with msg: an option out of range, or a step that would need more than
  * PS_TABLE_MAX_CADENCE rows (the message gives the largest cadence that
- * step could cover, (PS_TABLE_MAX_CADENCE - 2) * step). */
+ * step could cover, (PS_TABLE_MAX_CADENCE - 2) * step, and the smallest
+ * step of 6 significant digits that covers the table, accepted as
+ * printed). */
 int ps_table_file_map_grid(const ps_table_file *tf, double angle_step_deg,
                            double cadence_step_rpm, ps_table_map *m, char *msg, size_t msg_size);
 
