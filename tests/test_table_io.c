@@ -3,6 +3,7 @@
  * write/load round trip and every validation error of the loader, each with
  * its file:line message; model and parameter-hash matching.
  */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -447,6 +448,16 @@ static void validation_errors(void)
         spit(p2, "");
         PS_CHECK_EQ_INT(ps_table_file_load(p2, &tf, m2, sizeof m2), PS_ERR_FORMAT);
         PS_CHECK(strstr(m2, "empty.csv:1: empty file") != NULL);
+        /* an empty name and a folder say so (they said ": No such file or
+         * directory" and "DIR:1: read error") */
+        PS_CHECK_EQ_INT(ps_table_file_load("", &tf, m2, sizeof m2), PS_ERR_FORMAT);
+        PS_CHECK(strcmp(m2, "'': cannot open: an empty file name") == 0);
+        PS_INFO("empty name: %s", m2);
+        path_of(p2, sizeof p2, "folder.csv");
+        PS_CHECK(mkdir(p2, 0777) == 0 || errno == EEXIST);
+        PS_CHECK_EQ_INT(ps_table_file_load(p2, &tf, m2, sizeof m2), PS_ERR_FORMAT);
+        PS_CHECK(strstr(m2, "folder.csv: is a folder, not a table file") != NULL);
+        PS_INFO("a folder: %s", m2);
     }
     free(good);
 }

@@ -164,7 +164,9 @@ void ps_table_file_view(const ps_table_file *tf, ps_table *t);
 int ps_table_file_write(const char *path, const ps_table_file *tf, char *msg, size_t msg_size);
 
 /* Loads and validates path. PS_OK, or PS_ERR_FORMAT with msg =
- * "path:line: what" (tf is then empty). */
+ * "path:line: what", or "path: what" when it cannot be opened or is a
+ * folder, "'': cannot open: an empty file name" for "" (tf is then
+ * empty). */
 int ps_table_file_load(const char *path, ps_table_file *tf, char *msg, size_t msg_size);
 
 /* Checks tf against the model kind and parameters in use: *p gets the

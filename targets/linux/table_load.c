@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "pedalsim/error.h"
 #include "pedalsim/rk.h"
@@ -432,6 +433,13 @@ static int read_line(FILE *f, char *buf, size_t size)
     return n == 0 || ferror(f) ? 0 : LINE_UNENDED;
 }
 
+/* A read that failed (ferror), with errno's reason. */
+static int read_error(const loader *ld)
+{
+    const int e = errno;
+    return fail(ld, "read error: %s", strerror(e));
+}
+
 /* The refusal of a line read_line could not give. */
 static int line_error(const loader *ld, int got)
 {
@@ -462,8 +470,8 @@ static int load(FILE *f, loader *ld, ps_table_file *tf)
     got = read_line(f, line, LINE_MAX_LEN);
     if (got <= 0) {
         free(line);
-        return got == 0 ? fail(ld, ferror(f) ? "read error"
-                                             : "empty file (expected '# pedalsim-table v1')")
+        return got == 0 ? (ferror(f) ? read_error(ld)
+                                     : fail(ld, "empty file (expected '# pedalsim-table v1')"))
                         : line_error(ld, got);
     }
     if (strncmp(line, "# pedalsim-table v", 18) != 0) {
@@ -481,8 +489,8 @@ static int load(FILE *f, loader *ld, ps_table_file *tf)
             break;
         }
         if (got == 0) {
-            rc = fail(ld, ferror(f) ? "read error"
-                                    : "file ends in the header (no column names, no data)");
+            rc = ferror(f) ? read_error(ld)
+                           : fail(ld, "file ends in the header (no column names, no data)");
             break;
         }
         if (line[0] != '#') {
@@ -532,7 +540,7 @@ static int load(FILE *f, loader *ld, ps_table_file *tf)
         }
         if (got == 0) {
             if (ferror(f)) {
-                rc = fail(ld, "read error");
+                rc = read_error(ld);
             } else if (k < tf->n_steps) {
                 ld->line--;
                 rc = fail(ld, "truncated: the header says %" PRIu32 " steps, the file ends "
@@ -581,10 +589,23 @@ int ps_table_file_load(const char *path, ps_table_file *tf, char *msg, size_t ms
     memset(ld.key_line, 0, sizeof ld.key_line);
     ld.policy_line = 0;
     ld.policy_nodes = 0;
+    if (path[0] == '\0') {
+        snprintf(msg, msg_size, "'': cannot open: an empty file name");
+        return PS_ERR_FORMAT;
+    }
     f = fopen(path, "r");
     if (f == NULL) {
         snprintf(msg, msg_size, "%s: %s", path, strerror(errno));
         return PS_ERR_FORMAT;
+    }
+    {
+        /* a folder opens for reading, then reads fail (EISDIR) */
+        struct stat st;
+        if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
+            snprintf(msg, msg_size, "%s: is a folder, not a table file", path);
+            fclose(f);
+            return PS_ERR_FORMAT;
+        }
     }
     rc = load(f, &ld, tf);
     fclose(f);
