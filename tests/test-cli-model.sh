@@ -171,6 +171,58 @@ expect_nolog "sim --config PATH of ${#deep} characters: the whole message" \
 "$PS" params --config "$deep/range.cfg" >/dev/null 2>"$tmp/u.err"
 check '[ $? -eq 2 ] && grep -qF "$deep/range.cfg:1: gear_ratio: 30 out of range [1, 8] 1" "$tmp/u.err"' \
     "params --config PATH of ${#deep} characters: the whole message"
+# optimize, plot, table2c: paths beyond 1 kB (messages were cut at 1023
+# bytes, before the file name and what is wrong; plot refused a folder of
+# about 1000 characters as too long, after making it)
+deep2="$deep/$(basename "$deep")/$(basename "$deep")/$(basename "$deep")/$(basename "$deep")"
+deep2="$deep2/$(basename "$deep")/$(basename "$deep")/$(basename "$deep")/$(basename "$deep")"
+deep2="$deep2/$(basename "$deep")/$(basename "$deep")/$(basename "$deep")/$(basename "$deep")"
+mkdir -p "$deep2"
+cp "$deep/range.cfg" "$deep2/range.cfg"
+head -n 5 results/track.csv >"$deep2/cut.csv"
+long_msg() { # label, expected message, command...
+    local label=$1 frag=$2
+    shift 2
+    "$@" >"$tmp/u.out" 2>"$tmp/u.err"
+    local rc=$?
+    if [ $rc -eq 2 ] && grep -qF -- "$frag" "$tmp/u.err"; then
+        ok "$label"
+    else
+        bad "$label: exit $rc, stderr ends: $(head -1 "$tmp/u.err" | tail -c 120)"
+    fi
+}
+long_msg "optimize --config PATH of ${#deep2} characters: the whole message" \
+    "$deep2/range.cfg:1: gear_ratio: 30 out of range [1, 8] 1" \
+    "$PS" optimize --model track --duration 0.5 --config "$deep2/range.cfg" --out "$tmp/o.csv"
+long_msg "optimize --start PATH of ${#deep2} characters: the whole message" \
+    "$deep2/cut.csv:6: file ends in the header" \
+    "$PS" optimize --model track --duration 0.5 --start "$deep2/cut.csv" --out "$tmp/o.csv"
+long_msg "optimize --out PATH of ${#deep2} characters: the whole message" \
+    "$deep2/no/o.csv: cannot create a file in its folder" \
+    "$PS" optimize --model track --duration 0.5 --out "$deep2/no/o.csv"
+long_msg "plot --table PATH of ${#deep2} characters: the whole message" \
+    "$deep2/cut.csv:6: file ends in the header" \
+    "$PS" plot --table "$deep2/cut.csv" --out "$tmp/lfig"
+long_msg "plot --config PATH of ${#deep2} characters: the whole message" \
+    "$deep2/range.cfg:1: gear_ratio: 30 out of range [1, 8] 1" \
+    "$PS" plot --table builtin --config "$deep2/range.cfg" --out "$tmp/lfig"
+long_msg "table2c TABLE of ${#deep2} characters: the whole message" \
+    "$deep2/cut.csv:6: file ends in the header" "$PS" table2c --out "$tmp/l.c" "$deep2/cut.csv"
+long_msg "table2c --out PATH of ${#deep2} characters: the whole message" \
+    "$deep2/no/l.c: cannot create a file in its folder" \
+    "$PS" table2c --out "$deep2/no/l.c" results/track.csv
+"$PS" plot --table builtin --out "$deep2/figs" >"$tmp/u.out" 2>"$tmp/u.err"
+rc=$?
+check '[ $rc -eq 0 ] && [ "$(ls "$deep2/figs" | grep -c "\.svg$")" -eq 3 ]' \
+    "plot --out FOLDER of $((${#deep2} + 5)) characters: the three figures" \
+    "exit $rc: $(head -1 "$tmp/u.err" | tail -c 120)"
+# a folder whose figure paths exceed PATH_MAX: refused before it is made
+far=$(printf './%.0s' $(seq 1 2040))far
+(cd "$tmp" && "$psabs" plot --table builtin --out "$far" >"$tmp/u.out" 2>"$tmp/u.err")
+rc=$?
+check '[ $rc -eq 2 ] && grep -q "joint_angles.svg: path too long (more than 4095 bytes)" "$tmp/u.err" && [ ! -e "$tmp/far" ]' \
+    "plot --out FOLDER of ${#far} characters (figures beyond PATH_MAX): exit 2, no folder made" \
+    "exit $rc, $(ls -d "$tmp/far" 2>&1): $(head -1 "$tmp/u.err" | tail -c 120)"
 # parameters that pass the reader but that the model cannot start from: the cause
 printf 'gravity_m_s2 = 0\n' >"$tmp/g0.cfg"
 expect_nolog "sim track, gravity 0: the tyre equilibrium named" \

@@ -17,6 +17,16 @@
 
 typedef int (*ps_cmd_fn)(int argc, char **argv);
 
+/* A message buffer of this size holds every message of a command whole
+ * with paths of up to PATH_MAX (4096) bytes: a file's problem after its
+ * path (table_io.h, out_file.h), or an output and its folder (a file of
+ * another user in a sticky folder). */
+#define PS_CLI_MSG_MAX (2 * 4096 + 640)
+
+/* A buffer of this size holds any path the kernel takes (PATH_MAX, 4096
+ * bytes with the terminating NUL). */
+#define PS_CLI_PATH_MAX 4096
+
 /* The number of option `opt` from its text s: the whole text a finite
  * decimal number (num_parse.h) within [lo, hi]. Otherwise prints
  *   "<cmd>: <opt>: not a finite number: '<s>'"   or

@@ -26,7 +26,8 @@
  * The summary of each replay goes to stdout.
  *
  * Every input (the tables, --config) is read and checked first, so a bad
- * one creates nothing; then DIR is created if missing, and DIR and every
+ * one creates nothing; so is the length of every figure path (at most
+ * PATH_MAX, 4096 bytes); then DIR is created if missing, and DIR and every
  * figure path are checked by the rule of out_file.h before any replay: a
  * DIR that cannot be made or is not a folder, a figure that cannot be
  * written (a folder of that name, ...) and a figure that is one of the
@@ -79,7 +80,8 @@ static void usage(FILE *f)
 static int path_in(char *buf, size_t n, const char *dir, const char *name)
 {
     if (snprintf(buf, n, "%s/%s", dir, name) >= (int)n) {
-        fprintf(stderr, "pedalsim plot: path too long: %s/%s\n", dir, name);
+        fprintf(stderr, "pedalsim plot: --out: %s/%s: path too long (more than %zu bytes)\n",
+                dir, name, n - 1u);
         return -1;
     }
     return 0;
@@ -132,7 +134,7 @@ static int fig_joint_angles(const char *dir, ps_plot_data *d, const char *const 
     static const char *const yl[3] = {"hip flexion (deg)", "knee flexion (deg)",
                                       "ankle dorsiflexion (deg)"};
     enum { NB = 72 };
-    char path[1024];
+    char path[PS_CLI_PATH_MAX];
     ps_svg s;
     int j, t;
     if (path_in(path, sizeof path, dir, "joint_angles.svg") != 0) {
@@ -185,7 +187,7 @@ static int fig_crank(const char *dir, const ps_plot_data *d, const char *label)
     static const char *const titles[3] = {"Cadence", "Crank torque (both legs)", "Crank power"};
     static const char *const yl[3] = {"cadence (rpm)", "torque (N m)", "power (W)"};
     const double *ys[3];
-    char path[1024], name[64];
+    char path[PS_CLI_PATH_MAX], name[64];
     ps_svg s;
     int i;
     ys[0] = d->cadence_rpm;
@@ -224,7 +226,7 @@ static int fig_joint_torque(const char *dir, const ps_plot_data *d, const char *
     static const char *const leg_names[2] = {"right leg", "left leg"};
     static const char *const leg_dash[2] = {NULL, "6,3"};
     const char *leg_cols[2];
-    char path[1024], name[64];
+    char path[PS_CLI_PATH_MAX], name[64];
     double *y = (double *)malloc(d->n * sizeof(double));
     ps_svg s;
     int j, side;
@@ -357,7 +359,7 @@ static int parse_args(int argc, char **argv, plot_opts *o)
 static int table_model(plot_opts *o, int i)
 {
     plot_table *t = &o->t[i];
-    char msg[1024];
+    char msg[PS_CLI_MSG_MAX];
     int j;
     t->model = (ps_model_kind)o->builtin_model;
     t->spec = t->arg;
@@ -394,7 +396,7 @@ static int table_model(plot_opts *o, int i)
 static int open_table(plot_opts *o, int i, const ps_params *base)
 {
     plot_table *t = &o->t[i];
-    char msg[1024];
+    char msg[PS_CLI_MSG_MAX];
     int warned;
     if (table_model(o, i) != 0) {
         return -1;
@@ -424,7 +426,7 @@ static int open_table(plot_opts *o, int i, const ps_params *base)
  * and must be writable. 0 or -1 (message printed). */
 static int check_figure(const plot_opts *o, const char *path)
 {
-    char msg[1024];
+    char msg[PS_CLI_MSG_MAX];
     int i;
     for (i = 0; i < o->n; i++) {
         if (strcmp(o->t[i].spec, "builtin") != 0 && ps_out_same_file(path, o->t[i].arg)) {
@@ -447,16 +449,36 @@ static int check_figure(const plot_opts *o, const char *path)
     return 0;
 }
 
+/* The path of figure f of DIR (0: joint_angles.svg; 1 + 2 i: table i's
+ * crank figure, 2 + 2 i: its joint torques) into buf. 0, or -1 when it
+ * does not fit (message printed). */
+static int figure_path(const plot_opts *o, int f, char *buf, size_t n)
+{
+    char name[64];
+    if (f == 0) {
+        return path_in(buf, n, o->dir, "joint_angles.svg");
+    }
+    snprintf(name, sizeof name, "%s_%s.svg", f % 2 == 1 ? "crank" : "joint_torque",
+             ps_table_model_name(o->t[(f - 1) / 2].model));
+    return path_in(buf, n, o->dir, name);
+}
+
 /* Creates DIR if missing and checks every figure it will hold, before any
- * replay. 0 or -1 (message printed). */
+ * replay (a figure path too long is refused before DIR is made). 0 or -1
+ * (message printed). */
 static int prepare_out(const plot_opts *o)
 {
     struct stat st;
-    char path[1024], name[64];
-    int i, k;
+    char path[PS_CLI_PATH_MAX];
+    int f;
     if (o->dir[0] == '\0') {
         fprintf(stderr, "pedalsim plot: --out: empty folder path\n");
         return -1;
+    }
+    for (f = 0; f < 1 + 2 * o->n; f++) {
+        if (figure_path(o, f, path, sizeof path) != 0) {
+            return -1;
+        }
     }
     if (mkdir(o->dir, 0777) != 0 && errno != EEXIST) {
         fprintf(stderr, "pedalsim plot: --out: %s: %s\n", o->dir, strerror(errno));
@@ -466,16 +488,9 @@ static int prepare_out(const plot_opts *o)
         fprintf(stderr, "pedalsim plot: --out: %s: not a folder\n", o->dir);
         return -1;
     }
-    if (path_in(path, sizeof path, o->dir, "joint_angles.svg") != 0 || check_figure(o, path) != 0) {
-        return -1;
-    }
-    for (i = 0; i < o->n; i++) {
-        for (k = 0; k < 2; k++) {
-            snprintf(name, sizeof name, "%s_%s.svg", k == 0 ? "crank" : "joint_torque",
-                     ps_table_model_name(o->t[i].model));
-            if (path_in(path, sizeof path, o->dir, name) != 0 || check_figure(o, path) != 0) {
-                return -1;
-            }
+    for (f = 0; f < 1 + 2 * o->n; f++) {
+        if (figure_path(o, f, path, sizeof path) != 0 || check_figure(o, path) != 0) {
+            return -1;
         }
     }
     return 0;
@@ -485,7 +500,7 @@ static int prepare_out(const plot_opts *o)
  * printed). */
 static int record_table(plot_table *t, ps_plot_data *d)
 {
-    char msg[1024];
+    char msg[PS_CLI_MSG_MAX];
     ps_plot_revs rv;
     if (ps_plot_record(d, &t->r, &t->p, t->model, msg, sizeof msg) != 0) {
         fprintf(stderr, "pedalsim plot: %s: %s\n", t->arg, msg);
@@ -519,7 +534,7 @@ int ps_cmd_plot(int argc, char **argv)
     ps_plot_data data[MAX_TABLES];
     const char *label_ptr[MAX_TABLES];
     ps_params base;
-    char msg[1024];
+    char msg[PS_CLI_MSG_MAX];
     int i, rc = PS_EXIT_OK, recorded = 0;
     memset(&o, 0, sizeof o);
     o.builtin_model = PS_MODEL_TRACK;

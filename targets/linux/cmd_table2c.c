@@ -320,7 +320,7 @@ int ps_cmd_table2c(int argc, char **argv)
     entry e[MAX_TABLES];
     const char *out = NULL;
     double angle_step = 5.0, cadence_step = 5.0;
-    char msg[1024], *cmdline;
+    char msg[PS_CLI_MSG_MAX], *cmdline;
     int a, n = 0, force = 0, i, rc = PS_EXIT_OK;
     memset(e, 0, sizeof e);
     for (a = 1; a < argc; a++) {

@@ -372,7 +372,7 @@ static int load_start(const opt_opts *o, const ps_params *p, ps_policy *pol,
 {
     ps_table_file tf;
     ps_params pt = *p;
-    char msg[1024];
+    char msg[PS_CLI_MSG_MAX];
     uint64_t h;
     if (ps_table_file_load(o->start, &tf, msg, sizeof msg) != PS_OK) {
         fprintf(stderr, "pedalsim optimize: --start: %s\n", msg);
@@ -415,7 +415,7 @@ int ps_cmd_optimize(int argc, char **argv)
     ps_opt_start_info start_info;
     progress_state prog;
     ps_opt_report rep;
-    char msg[1024], out_default[64];
+    char msg[PS_CLI_MSG_MAX], out_default[64];
     int rc, i, n_run = 0, interrupted = 0, pool_threads;
     double cost_all = 0.0, t_solution = 0.0, cpu_solution = 0.0;
 

@@ -35,7 +35,9 @@ typedef struct {
     ps_out out;
     double width, height;
     int error;
-    char msg[320]; /* "path: what" after a failed open or close */
+    /* "path: what" after a failed open or close, whole with a path of up
+     * to PATH_MAX (4096) bytes */
+    char msg[4096 + 320];
 } ps_svg;
 
 /* Opens path and writes the SVG header. 0, or -1 (reason in s->msg). */
