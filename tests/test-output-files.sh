@@ -114,6 +114,17 @@ if mknod -m 666 "$tmp/nul" c 1 3 2>/dev/null && mknod -m 666 "$tmp/full" c 1 7 2
     check '[ $rc -eq 1 ] && grep -q "standard output: write error" "$tmp/o"' \
         "plot with standard output on a full device: exit 1 and a message" \
         "exit $rc: $(head -1 "$tmp/o")"
+    # a figure on a full device in a folder of 400 characters: the
+    # message holds the whole path and the error (it was cut at 319 bytes)
+    lfig="$tmp/$(printf 'f%.0s' $(seq 1 100))"
+    lfig="$lfig/$(basename "$lfig")/$(basename "$lfig")/$(basename "$lfig")"
+    mkdir -p "$lfig"
+    mknod -m 666 "$lfig/crank_track.svg" c 1 7
+    "$PS" plot --table builtin --out "$lfig" >"$tmp/o" 2>&1
+    rc=$?
+    check '[ $rc -eq 1 ] && grep -qF "$lfig/crank_track.svg: write error: No space left on device" "$tmp/o" && [ -c "$lfig/crank_track.svg" ]' \
+        "plot: a figure on a full device in a folder of ${#lfig} characters: exit 1, the whole message" \
+        "exit $rc: $(grep crank_track "$tmp/o" | tail -c 120)"
 else
     echo "  note: mknod not permitted; the device checks did not run"
 fi

@@ -3,16 +3,26 @@
  */
 #include "svg.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #define FONT "font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\""
 
+/* The first failed write: its reason is kept for ps_svg_close. */
+static void write_failed(ps_svg *s)
+{
+    if (!s->error) {
+        s->error = 1;
+        s->error_errno = errno;
+    }
+}
+
 static void out(ps_svg *s, const char *text)
 {
     if (fputs(text, s->f) < 0) {
-        s->error = 1;
+        write_failed(s);
     }
 }
 
@@ -20,7 +30,7 @@ static void out(ps_svg *s, const char *text)
 static void num(ps_svg *s, double v)
 {
     if (fprintf(s->f, "%.2f", v) < 0) {
-        s->error = 1;
+        write_failed(s);
     }
 }
 
@@ -100,7 +110,7 @@ static void escaped(ps_svg *s, const char *text)
                 out(s, "\xEF\xBF\xBD"); /* U+FFFD REPLACEMENT CHARACTER */
                 n = 1;
             } else if (fwrite(p, 1, n, s->f) != n) {
-                s->error = 1;
+                write_failed(s);
             }
         }
         p += n;
@@ -146,7 +156,9 @@ int ps_svg_close(ps_svg *s)
     out(s, "</svg>\n");
     s->f = NULL;
     if (s->error) {
-        (void)snprintf(s->msg, sizeof s->msg, "%s: write error", s->out.path);
+        (void)snprintf(s->msg, sizeof s->msg, "%s: write error%s%s", s->out.path,
+                       s->error_errno != 0 ? ": " : "",
+                       s->error_errno != 0 ? strerror(s->error_errno) : "");
         ps_out_abort(&s->out);
         return -1;
     }

@@ -19,7 +19,8 @@
  * temporary file renamed by ps_svg_close, so a failed figure leaves the old
  * one; a link is followed; a device or FIFO is written directly).
  * Errors: the file's write errors are collected and reported by
- * ps_svg_close (0 ok, -1 error, with the reason in msg). Not thread-safe
+ * ps_svg_close (0 ok, -1 error, with msg "path: write error: REASON",
+ * the reason of the first failed write). Not thread-safe
  * per document.
  */
 #ifndef PS_SVG_H
@@ -34,7 +35,8 @@ typedef struct {
     FILE *f;
     ps_out out;
     double width, height;
-    int error;
+    int error;       /* a write failed                          */
+    int error_errno; /* errno of the first failed write (or 0)  */
     /* "path: what" after a failed open or close, whole with a path of up
      * to PATH_MAX (4096) bytes */
     char msg[4096 + 320];
