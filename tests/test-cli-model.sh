@@ -336,9 +336,16 @@ expect_usage "optimize --dt 0.003 --duration 0.1 (33.3 steps) refused" "not a wh
     "$PS" optimize --model track --duration 0.1 --dt 0.003 --quiet --out "$tmp/o.csv"
 expect_usage "plot: two tables of one model refused (same figure names)" "a second track table" \
     "$PS" plot --table builtin --table builtin --out "$tmp/figs"
+# --model only chooses the model of a plain `builtin`: with table files
+# or builtin:MODEL only it cannot act (it was ignored: a track table
+# plotted with --model ergometer), refused
+expect_usage "plot --model with no plain builtin table refused" \
+    "--model only applies to a plain --table builtin" \
+    "$PS" plot --table results/track.csv --model ergometer --out "$tmp/figs"
 # a bad table, --config or model refuses the plot before its folder is made
 for args in "--table $tmp/bad1.cfg" "--table builtin --config $tmp/bad1.cfg" \
-    "--table builtin:bike" "--table builtin:trainer" "--table builtin --table builtin"; do
+    "--table builtin:bike" "--table builtin:trainer" "--table builtin --table builtin" \
+    "--table builtin:track --model ergometer"; do
     rm -rf "$tmp/nofig"
     # shellcheck disable=SC2086
     "$PS" plot $args --out "$tmp/nofig" >"$tmp/u.out" 2>"$tmp/u.err"

@@ -7,7 +7,8 @@
  *
  * Each table is replayed through the simulator (table_replay.h; a file
  * names its model, `builtin:MODEL` is that model's built-in table, plain
- * `builtin` uses --model, default track; at most one table per model, as
+ * `builtin` uses --model, default track, and --model without a plain
+ * `builtin` cannot act and is refused; at most one table per model, as
  * the per-model figures are named after it) and recorded at every step.
  * Figures written to DIR:
  *   joint_angles.svg         right-leg hip, knee and ankle angles over a
@@ -68,7 +69,8 @@ static void usage(FILE *f)
             "  DIR/joint_angles.svg, DIR/crank_<model>.svg, DIR/joint_torque_<model>.svg.\n"
             "  --table T      a table file, builtin:MODEL, or builtin (the --model's);\n"
             "                 at most one per model\n"
-            "  --model M      model of plain `builtin` tables (default track)\n"
+            "  --model M      model of plain `builtin` tables (default track; refused\n"
+            "                 without one)\n"
             "  --config FILE  parameter file (see `pedalsim params`)\n"
             "  --force        replay tables made for other parameters (warning)\n"
             "  The inputs are checked first, then DIR and every figure path (a figure\n"
@@ -301,7 +303,7 @@ typedef struct {
     plot_table t[MAX_TABLES];
     int n;
     const char *dir, *config;
-    int force, builtin_model;
+    int force, builtin_model, model_given;
 } plot_opts;
 
 /* Options into o. 0, 1 after --help, or -1 (message printed). */
@@ -339,6 +341,7 @@ static int parse_args(int argc, char **argv, plot_opts *o)
         } else if (strcmp(opt, "--config") == 0) {
             o->config = argv[a];
         } else {
+            o->model_given = 1;
             o->builtin_model = ps_model_kind_from_name(argv[a]);
             if (o->builtin_model < 0) {
                 fprintf(stderr, "pedalsim plot: --model: unknown model '%s'\n", argv[a]);
@@ -350,6 +353,18 @@ static int parse_args(int argc, char **argv, plot_opts *o)
         fprintf(stderr, "pedalsim plot: --table and --out are required\n");
         usage(stderr);
         return -1;
+    }
+    if (o->model_given) {
+        /* an option that cannot act is refused, not ignored */
+        int i, plain = 0;
+        for (i = 0; i < o->n; i++) {
+            plain |= strcmp(o->t[i].arg, "builtin") == 0;
+        }
+        if (!plain) {
+            fprintf(stderr, "pedalsim plot: --model only applies to a plain --table builtin "
+                            "(a table file names its model, builtin:MODEL names it)\n");
+            return -1;
+        }
     }
     return 0;
 }
