@@ -211,6 +211,8 @@ long_msg "table2c TABLE of ${#deep2} characters: the whole message" \
 long_msg "table2c --out PATH of ${#deep2} characters: the whole message" \
     "$deep2/no/l.c: cannot create a file in its folder" \
     "$PS" table2c --out "$deep2/no/l.c" results/track.csv
+long_msg "sim --table PATH of ${#deep2} characters: the whole message" \
+    "$deep2/cut.csv:" "$PS" sim --model track --table "$deep2/cut.csv"
 "$PS" plot --table builtin --out "$deep2/figs" >"$tmp/u.out" 2>"$tmp/u.err"
 rc=$?
 check '[ $rc -eq 0 ] && [ "$(ls "$deep2/figs" | grep -c "\.svg$")" -eq 3 ]' \

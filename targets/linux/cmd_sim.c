@@ -291,7 +291,7 @@ int ps_cmd_sim(int argc, char **argv)
     }
     if (o.table != NULL) {
         int warned;
-        char tmsg[1024];
+        char tmsg[PS_CLI_MSG_MAX];
         if (ps_replay_open(&rp, o.table, (ps_model_kind)o.model, &p, o.force, &warned, tmsg,
                            sizeof tmsg) != PS_OK) {
             fprintf(stderr, "pedalsim sim: --table: %s\n", tmsg);
