@@ -13,8 +13,8 @@
 #   - a failed write to standard output is an error (exit 1);
 #   - another user's file in a sticky folder (not replaceable by a rename)
 #     and an output that is one of the command's inputs (a plot figure too)
-#     are refused up front (exit 2); an interrupted sim --log leaves no
-#     temporary file.
+#     are refused up front (exit 2); an interrupted sim --log, or a
+#     table2c ended by a signal mid-write, leaves no temporary file.
 # Device nodes are made inside the temporary folder (mknod, root only);
 # without the privilege those checks are reported as not run.
 # Last line: "output-files: N passed, M failed".
@@ -307,6 +307,32 @@ signal_when_ready $pid "$PS" INT 0.5
 rc=$?
 check '[ $rc -eq 130 ] && grep -q "interrupted at step .*the log was not written" "$tmp/e" && [ "$(cat "$tmp/long.csv")" = OLD ] && [ "$(leftovers)" -eq 0 ]' \
     "sim --log: SIGINT removes the temporary file, keeps the old one (exit 130)" "exit $rc: $(head -1 "$tmp/e"), $(leftovers) temporary"
+
+# table2c and plot do not catch signals: a SIGTERM (or SIGINT, SIGHUP) while
+# the file is written still ends the process, but the temporary file goes
+# first (a 16-MB source used to leave its partial .tmp file). The process is
+# stopped as soon as the temporary file appears, so the signal lands mid-write.
+echo OLD >"$tmp/big.c"
+"$PS" table2c --out "$tmp/big.c" --angle-step 1 --cadence-step 0.1 results/track.csv \
+    >"$tmp/o" 2>"$tmp/e" &
+pid=$!
+seen=0
+for _ in $(seq 1 6000); do
+    if compgen -G "$tmp/big.c.tmp.*" >/dev/null; then
+        kill -STOP $pid
+        seen=1
+        break
+    fi
+    kill -0 $pid 2>/dev/null || break
+    sleep 0.005
+done
+kill -TERM $pid 2>/dev/null
+kill -CONT $pid 2>/dev/null
+wait $pid
+rc=$?
+check '[ $seen -eq 1 ] && [ $rc -eq 143 ] && [ "$(cat "$tmp/big.c")" = OLD ] && [ "$(leftovers)" -eq 0 ]' \
+    "table2c: SIGTERM mid-write removes the temporary file, keeps the old one (killed by the signal)" \
+    "seen $seen, exit $rc, $(leftovers) temporary"
 
 echo "output-files: $pass passed, $fail failed"
 [ $fail -eq 0 ]

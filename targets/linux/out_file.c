@@ -6,6 +6,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -192,6 +193,94 @@ static int make_temp(const char *target, char **tmp, char *msg, size_t msg_size)
     return fd;
 }
 
+/* Temporary files being written, removed by on_fatal if SIGINT, SIGTERM or
+ * SIGHUP ends the process with its default action (a command without its
+ * own handler: plot, table2c; sim and optimize catch them and abort). */
+#define MAX_PENDING 8
+static const char *volatile pending[MAX_PENDING];
+static const int fatal_sig[3] = {SIGINT, SIGTERM, SIGHUP};
+static int ours[3]; /* on_fatal installed for fatal_sig[k] */
+
+static void on_fatal(int sig)
+{
+    const int saved = errno;
+    int i;
+    for (i = 0; i < MAX_PENDING; i++) {
+        const char *t = pending[i];
+        if (t != NULL) {
+            (void)unlink(t);
+        }
+    }
+    errno = saved;
+    /* SA_RESETHAND | SA_NODEFER: the default action, now, as if not caught */
+    (void)raise(sig);
+}
+
+static void block_fatal(sigset_t *old)
+{
+    sigset_t set;
+    int k;
+    sigemptyset(&set);
+    for (k = 0; k < 3; k++) {
+        sigaddset(&set, fatal_sig[k]);
+    }
+    (void)pthread_sigmask(SIG_BLOCK, &set, old);
+}
+
+static void restore_mask(const sigset_t *old)
+{
+    (void)pthread_sigmask(SIG_SETMASK, old, NULL);
+}
+
+/* With the fatal signals blocked: tmp is removed if one ends the process. */
+static void track(const char *tmp)
+{
+    int i, k;
+    for (i = 0; i < MAX_PENDING && pending[i] != NULL; i++) {
+    }
+    if (i == MAX_PENDING) {
+        return; /* more than MAX_PENDING at once: not covered (none writes so many) */
+    }
+    pending[i] = tmp;
+    for (k = 0; k < 3; k++) {
+        struct sigaction cur;
+        if (!ours[k] && sigaction(fatal_sig[k], NULL, &cur) == 0 &&
+            !(cur.sa_flags & SA_SIGINFO) && cur.sa_handler == SIG_DFL) {
+            struct sigaction sa;
+            memset(&sa, 0, sizeof sa);
+            sa.sa_handler = on_fatal;
+            sa.sa_flags = (int)(SA_RESETHAND | SA_NODEFER);
+            sigemptyset(&sa.sa_mask);
+            ours[k] = sigaction(fatal_sig[k], &sa, NULL) == 0;
+        }
+    }
+}
+
+static void untrack(const char *tmp)
+{
+    sigset_t old;
+    int i, k, left = 0;
+    block_fatal(&old);
+    for (i = 0; i < MAX_PENDING; i++) {
+        if (pending[i] == tmp) {
+            pending[i] = NULL;
+        }
+        left += pending[i] != NULL;
+    }
+    for (k = 0; k < 3 && left == 0; k++) {
+        struct sigaction cur;
+        if (ours[k] && sigaction(fatal_sig[k], NULL, &cur) == 0 && cur.sa_handler == on_fatal) {
+            struct sigaction sa;
+            memset(&sa, 0, sizeof sa);
+            sa.sa_handler = SIG_DFL;
+            sigemptyset(&sa.sa_mask);
+            (void)sigaction(fatal_sig[k], &sa, NULL);
+        }
+        ours[k] = 0;
+    }
+    restore_mask(&old);
+}
+
 int ps_out_open(ps_out *o, const char *path, char *msg, size_t msg_size)
 {
     struct stat st;
@@ -208,7 +297,13 @@ int ps_out_open(ps_out *o, const char *path, char *msg, size_t msg_size)
     }
     if (!exists || S_ISREG(st.st_mode)) {
         mode_t mode;
+        sigset_t old;
+        block_fatal(&old); /* no signal between its creation and track */
         fd = make_temp(o->path, &o->tmp, msg, msg_size);
+        if (fd >= 0) {
+            track(o->tmp);
+        }
+        restore_mask(&old);
         if (fd < 0) {
             free(o->path);
             o->path = NULL;
@@ -274,6 +369,9 @@ int ps_out_commit(ps_out *o, char *msg, size_t msg_size)
         ps_out_abort(o);
         return -1;
     }
+    if (o->tmp != NULL) {
+        untrack(o->tmp);
+    }
     release(o);
     return 0;
 }
@@ -285,6 +383,7 @@ void ps_out_abort(ps_out *o)
     }
     if (o->tmp != NULL) {
         unlink(o->tmp);
+        untrack(o->tmp);
     }
     release(o);
 }
@@ -311,15 +410,19 @@ int ps_out_check(const char *path, char *msg, size_t msg_size)
         free(p);
         return 0;
     }
-    fd = make_temp(p, &tmp, msg, msg_size);
-    free(p);
-    if (fd < 0) {
-        return -1;
+    {
+        sigset_t old;
+        block_fatal(&old); /* the probe file never outlives a signal */
+        fd = make_temp(p, &tmp, msg, msg_size);
+        if (fd >= 0) {
+            close(fd);
+            unlink(tmp);
+            free(tmp);
+        }
+        restore_mask(&old);
     }
-    close(fd);
-    unlink(tmp);
-    free(tmp);
-    return 0;
+    free(p);
+    return fd < 0 ? -1 : 0;
 }
 
 int ps_out_same_file(const char *out_path, const char *in_path)

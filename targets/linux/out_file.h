@@ -14,7 +14,12 @@
  *     user's), and renamed onto the target by ps_out_commit. A failed or
  *     interrupted write leaves the old file (or no file) in place and
  *     removes the temporary one. A replaced file keeps its permission
- *     bits; a new one gets 0666 minus the umask;
+ *     bits; a new one gets 0666 minus the umask. A command that does not
+ *     catch SIGINT, SIGTERM or SIGHUP itself (their action is the default
+ *     when the file is opened) still dies of them, but the temporary file
+ *     goes first (a handler, installed from ps_out_open to the commit or
+ *     abort, removes it and re-raises the signal); one that catches them
+ *     aborts the file itself;
  *   - anything else that can be opened for writing (a character device
  *     such as /dev/null, a FIFO, a terminal; a block device): written to
  *     directly, without a temporary file or a rename, so the node stays
