@@ -11,8 +11,9 @@
  * policy, refined in richer parametrisations, polished at the table's dt;
  * with --start, only the refinement, from the policy a table was made
  * from (optimize_start.h).
- * Progress on stderr (stage, generation, best distance, elapsed, ETA; a
- * best that is a failed run is shown as one) unless --quiet; a starting
+ * Progress on stderr (stage, generation, best distance, elapsed, ETA: of
+ * the planned stages, counting a --start run's further sweeps as they
+ * begin; a best that is a failed run is shown as one) unless --quiet; a starting
  * policy that fails at --dt is announced (a warning) before the search.
  * SIGINT/SIGTERM stop the search between generations and
  * the best policy so far is rendered and written (the table's solver line
@@ -202,7 +203,24 @@ typedef struct {
     double cost_total;     /* all stages' planned cost                                 */
     double cost_stage;     /* this stage's planned cost                                */
     long stage_max_iter;
+    /* a stage whose further sweeps depend on the previous one's gain
+     * (sweep_gain_min): planned one sweep at a time, as they start */
+    double sweep_cost;     /* one sweep's cost, or 0                                   */
+    long sweep_gens, sweeps;
 } progress_state;
+
+/* The planned cost of stage st: of its first sweep only when the others
+ * depend on the gain (a --start run usually stops after one or two). */
+static double planned_cost(const ps_opt_stage *st, double duration_s, double *sweep_cost)
+{
+    const double cost = ps_opt_stage_cost(st, duration_s);
+    if (st->window_nodes > 0 && st->sweeps > 1 && st->sweep_gain_min > 0.0) {
+        *sweep_cost = cost / (double)st->sweeps;
+        return *sweep_cost;
+    }
+    *sweep_cost = 0.0;
+    return cost;
+}
 
 static void progress(void *ctx, const ps_opt_stage *st, long iter, const ps_opt_result *best,
                      double elapsed_s)
@@ -215,8 +233,21 @@ static void progress(void *ctx, const ps_opt_stage *st, long iter, const ps_opt_
         return;
     }
     ps->last_print = now;
-    frac = (ps->cost_done + ps->cost_stage * (double)iter / (double)ps->stage_max_iter) /
-           ps->cost_total;
+    if (ps->sweep_cost > 0.0) {
+        long started = iter > 0 ? (iter - 1) / ps->sweep_gens + 1 : 1;
+        if (started > ps->sweeps) {
+            started = ps->sweeps;
+        }
+        if ((double)started * ps->sweep_cost > ps->cost_stage) { /* a further sweep began */
+            ps->cost_total += (double)started * ps->sweep_cost - ps->cost_stage;
+            ps->cost_stage = (double)started * ps->sweep_cost;
+        }
+        frac = (ps->cost_done + ps->sweep_cost * (double)iter / (double)ps->sweep_gens) /
+               ps->cost_total;
+    } else {
+        frac = (ps->cost_done + ps->cost_stage * (double)iter / (double)ps->stage_max_iter) /
+               ps->cost_total;
+    }
     eta = frac > 0.0 ? total * (1.0 - frac) / frac : 0.0;
     if (best->fail_code != PS_OK) {
         /* a failed run's distance is that of a broken state: not a result */
@@ -240,8 +271,10 @@ static int run_stage(const ps_opt_problem *pb, const ps_opt_stage *st, const ps_
                      int quiet, ps_opt_stage_result *r)
 {
     prog->stage = number;
-    prog->cost_stage = ps_opt_stage_cost(st, (double)pb->n_steps * pb->dt_s);
+    prog->cost_stage = planned_cost(st, (double)pb->n_steps * pb->dt_s, &prog->sweep_cost);
     prog->stage_max_iter = ps_opt_stage_max_gens(st);
+    prog->sweeps = st->sweeps > 1 ? st->sweeps : 1;
+    prog->sweep_gens = prog->stage_max_iter / prog->sweeps;
     prog->last_print = 0.0;
     if (ps_opt_run_stage(pb, st, start, pool, &ps_cli_interrupted, progress, prog, r) != 0) {
         fprintf(stderr, "pedalsim optimize: stage %s could not start (out of memory)\n",
@@ -507,7 +540,8 @@ int ps_cmd_optimize(int argc, char **argv)
     prog.n_stages = plan.n + (o.check ? 1 : 0);
     prog.t_start = ps_opt_now_s();
     for (i = 0; i < plan.n; i++) {
-        cost_all += ps_opt_stage_cost(&plan.st[i], o.duration_s) *
+        double sweep_cost;
+        cost_all += planned_cost(&plan.st[i], o.duration_s, &sweep_cost) *
                     (i < plan.chain_len && plan.chains > 1 ? (double)plan.chains : 1.0);
     }
     if (o.check) {
