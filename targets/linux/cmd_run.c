@@ -53,14 +53,21 @@
 
 int ps_cmd_run(int argc, char **argv);
 
+/* Set by on_signal on this (the loop) thread, read by the log writer
+ * thread too (logwriter.h stop_request): stored and read there with
+ * __atomic builtins, as a volatile sig_atomic_t alone is only safe
+ * between a handler and the thread it interrupted. */
 static volatile sig_atomic_t stop_signal;
 
 /* The first signal is the one that stopped the run (and is reported); a
- * second one (SIGTERM after SIGINT) changes nothing. */
+ * second one (SIGTERM after SIGINT) changes nothing. Runs on the loop
+ * thread only (the writer thread blocks every signal) with both signals
+ * blocked, so the test and the store cannot interleave with another
+ * store; the store is a lock-free atomic, async-signal-safe. */
 static void on_signal(int sig)
 {
     if (stop_signal == 0) {
-        stop_signal = sig;
+        __atomic_store_n(&stop_signal, sig, __ATOMIC_RELEASE);
     }
 }
 

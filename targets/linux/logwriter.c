@@ -72,7 +72,8 @@ static int64_t now_ns(void)
 
 static int stop_requested(const ps_logwriter *w)
 {
-    return w->stop_request != NULL && *w->stop_request != 0;
+    /* atomic: the flag is set by another thread's signal handler */
+    return w->stop_request != NULL && __atomic_load_n(w->stop_request, __ATOMIC_ACQUIRE) != 0;
 }
 
 static uint64_t count_nl(const char *p, size_t n)

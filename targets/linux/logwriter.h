@@ -60,7 +60,8 @@
  * Threading
  *   open / close from the producer thread, outside the loop; push from that
  *   thread only. The writer thread blocks every signal, so SIGINT / SIGTERM
- *   reach the loop thread; it only reads *stop_request.
+ *   reach the loop thread; it only reads *stop_request
+ *   (an atomic load, see ps_logwriter_config).
  */
 #ifndef PS_LOGWRITER_H
 #define PS_LOGWRITER_H
@@ -100,7 +101,11 @@ typedef struct {
     size_t row_capacity;         /* power of two; 0 = default              */
     int wait_when_full;          /* see "Full rings"                       */
     const volatile sig_atomic_t *stop_request; /* non-zero: the run is being
-                                    stopped (see above); NULL = never      */
+                                    stopped (see above); NULL = never. Read
+                                    by both threads with __atomic_load_n:
+                                    set it with __atomic_store_n (a signal
+                                    handler may: lock-free), never with a
+                                    plain store                           */
 } ps_logwriter_config;
 
 /* One output file, owned by the thread between open and close. */
