@@ -4,6 +4,7 @@
  */
 #include "optimize_pool.h"
 
+#include <signal.h>
 #include <string.h>
 
 /* Takes and runs jobs of the current batch until none is left; called with
@@ -45,6 +46,7 @@ static void *helper(void *arg)
 
 int ps_pool_init(ps_pool *pool, int n_threads)
 {
+    sigset_t all, old;
     int i;
     memset(pool, 0, sizeof *pool);
     if (n_threads < 1 || n_threads > PS_POOL_MAX_THREADS) {
@@ -54,6 +56,12 @@ int ps_pool_init(ps_pool *pool, int n_threads)
     pthread_cond_init(&pool->work_cv, NULL);
     pthread_cond_init(&pool->done_cv, NULL);
     pool->n_threads = 1;
+    /* The helpers block every signal (they inherit the mask at creation),
+     * so SIGINT / SIGTERM are handled on the calling thread, which polls
+     * the handler's flag: a volatile sig_atomic_t is safe only between a
+     * handler and the thread it interrupted. */
+    (void)sigfillset(&all);
+    (void)pthread_sigmask(SIG_SETMASK, &all, &old);
     for (i = 1; i < n_threads; i++) {
         if (pthread_create(&pool->th[pool->n_started], NULL, helper, pool) != 0) {
             break;
@@ -61,6 +69,7 @@ int ps_pool_init(ps_pool *pool, int n_threads)
         pool->n_started++;
         pool->n_threads++;
     }
+    (void)pthread_sigmask(SIG_SETMASK, &old, NULL);
     return 0;
 }
 

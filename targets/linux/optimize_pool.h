@@ -15,6 +15,11 @@
  *   joined by ps_pool_free; per batch one mutex/condition round trip per
  *   job. Jobs are taken in index order by whichever thread is free.
  *   One pool is driven from one thread.
+ *
+ * Signals
+ *   The helpers block every signal, so a SIGINT / SIGTERM handler runs on
+ *   the thread that drives the pool (an interrupt flag it sets is polled
+ *   by that thread only).
  */
 #ifndef PS_OPTIMIZE_POOL_H
 #define PS_OPTIMIZE_POOL_H
