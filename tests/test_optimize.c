@@ -292,6 +292,44 @@ static void stage_thread_independent(void)
             r2.best_r.score, r1.start_score);
 }
 
+/* An L-BFGS stage on 1 and 3 threads: identical results. Its line search
+ * tries a batch of step lengths at once and keeps the best of the batch,
+ * so the batch size must not follow the pool (3 threads used to try 3
+ * step lengths a round, 1 and 2 threads 2). */
+static void stage_lbfgs_thread_independent(void)
+{
+    ps_params p;
+    ps_opt_problem pb;
+    ps_opt_plan plan;
+    ps_policy start;
+    ps_opt_stage st;
+    ps_opt_stage_result r1, r3;
+    ps_pool pool1, pool3;
+    ps_params_default(&p);
+    ps_opt_problem_init(&pb, &p, PS_MODEL_ERGOMETER, 2e-3, 0.6);
+    ps_opt_plan_make(&plan, 2e-3, 0.6, 0.02, 7);
+    st = plan.st[1];
+    st.name = "lbfgs";
+    st.method = PS_OPT_LBFGS;
+    st.max_iter = 6;
+    st.tol_m = 0.0;
+    st.fd_step = 1e-3;
+    ps_policy_from_params(&st.lay, &p, &start);
+    PS_CHECK(ps_pool_init(&pool1, 1) == 0 && ps_pool_init(&pool3, 3) == 0);
+    PS_CHECK(ps_opt_run_stage(&pb, &st, &start, &pool1, NULL, NULL, NULL, &r1) == 0);
+    PS_CHECK(ps_opt_run_stage(&pb, &st, &start, &pool3, NULL, NULL, NULL, &r3) == 0);
+    PS_CHECK(memcmp(&r1.best, &r3.best, sizeof r1.best) == 0);
+    PS_CHECK(memcmp(&r1.best_r.score, &r3.best_r.score, sizeof(double)) == 0);
+    PS_CHECK_EQ_INT(r1.evals, r3.evals);
+    PS_CHECK_EQ_INT(r1.iters, r3.iters);
+    PS_CHECK(r1.best_r.score > r1.start_score);
+    PS_INFO("L-BFGS, %ld iterations, %ld evaluations: %.9f -> %.9f m on 1 thread, %.9f m "
+            "(%ld evaluations) on 3",
+            r1.iters, r1.evals, r1.start_score, r1.best_r.score, r3.best_r.score, r3.evals);
+    ps_pool_free(&pool1);
+    ps_pool_free(&pool3);
+}
+
 /* Every stage of the plan simulates the whole horizon: a search step
  * divides it (5.001 s at 2.5 ms used to be 5.000 s, at 2 ms 5.002 s). */
 static void plan_steps_divide_horizon(void)
@@ -543,6 +581,7 @@ int main(void)
     PS_RUN(evaluate_resume_exact);
     PS_RUN(stage_thread_independent);
     PS_RUN(stage_windows);
+    PS_RUN(stage_lbfgs_thread_independent);
     PS_RUN(plan_steps_divide_horizon);
     PS_RUN(policy_table_round_trip);
     PS_RUN(lbfgs_rosenbrock);

@@ -413,7 +413,7 @@ static int run_lbfgs(space *c, const ps_opt_stage *st, ps_pool *pool, double *z,
     o.memory = 10;
     o.fd_step = st->fd_step > 0.0 ? st->fd_step : 1e-5;
     o.ftol = st->tol_m;
-    o.ls_batch = pool->n_threads > 1 ? pool->n_threads : 2;
+    o.ls_batch = PS_OPT_LS_BATCH; /* never the pool's size: see optimize_stage.h */
     l.c = c;
     l.pool = pool;
     pg.c = c;

@@ -112,6 +112,12 @@ int ps_opt_run_stage(const ps_opt_problem *pb, const ps_opt_stage *st, const ps_
 
 #define PS_OPT_MAX_DIM 1200
 
+/* Step lengths an L-BFGS line-search round tries at once (a batch on the
+ * pool). The search keeps the best acceptable step of a round, so the
+ * batch size decides which point comes next: it is fixed, not the number
+ * of threads, or the result would depend on --threads. */
+#define PS_OPT_LS_BATCH 2
+
 /* Windows of a windowed stage (1 otherwise). */
 int ps_opt_stage_windows(const ps_opt_stage *st);
 
