@@ -363,6 +363,21 @@ stall_case() { # label, first signal, second signal or "", extra options...
 }
 stall_case "--fast, stalled CSV reader, SIGINT" INT "" --fast
 stall_case "paced, stalled CSV reader, SIGINT then SIGTERM 0.2 s later" INT TERM
+# the run had done all its periods when the signal came: it says so (it
+# said "stopped by SIGINT")
+rm -f "$tmp/st.fifo" && mkfifo "$tmp/st.fifo"
+(sleep 4; cat) <"$tmp/st.fifo" >"$tmp/st.csv" &
+rdr=$!
+"$PS" run --duration 0.5 --can "log:$tmp/st.log" --csv "$tmp/st.fifo" 2>"$tmp/st.err" &
+pid=$!
+sleep 1.5
+kill -INT "$pid"
+wait "$pid"
+rc=$?
+wait "$rdr"
+check '[ $rc -eq 0 ] && grep -q "finished (--duration 0.5 s), then SIGINT while the logs were written" "$tmp/st.err" && grep -q "periods: 500 of" "$tmp/st.err"' \
+    "paced --duration 0.5, stalled reader, SIGINT after the last period: 'finished, then SIGINT while the logs were written'" \
+    "exit $rc: $(grep -E "finished|stopped" "$tmp/st.err" | tr '\n' ' ')"
 
 # --- two runs on the same log file: the second is refused, the first's file untouched ----------------
 "$PS" run --duration 3 --can "log:$tmp/lk.log" --csv "$tmp/lk.csv" 2>"$tmp/lk1.err" &

@@ -475,7 +475,8 @@ int ps_cmd_run(int argc, char **argv)
     ps_run *r;
     ps_rider_builtin_ctx *bctx;
     char err[PS_SCN_ERR_MAX] = ""; /* a scenario's message names its path and line */
-    char why[128];
+    char why[160];
+    int loop_signal;
     int rc, status = PS_EXIT_OK, log_open = 0, can_open = 0, is_log, log_failed;
 
     r = (ps_run *)calloc(1, sizeof *r);
@@ -561,6 +562,7 @@ int ps_cmd_run(int argc, char **argv)
     }
 
     log_failed = run_loop(r) == 1;
+    loop_signal = stop_signal; /* a later one only cut the logs' draining short */
     ps_run_final_status(r);
 
     if (r->pmqos_fd >= 0) {
@@ -575,13 +577,20 @@ int ps_cmd_run(int argc, char **argv)
     }
     if (log_failed) {
         (void)snprintf(why, sizeof why, "stopped by a log write error (--fast)");
-    } else if (stop_signal != 0) {
+    } else if (loop_signal != 0) {
         (void)snprintf(why, sizeof why, "stopped by %s",
-                       stop_signal == SIGINT ? "SIGINT" : "SIGTERM");
-    } else if (r->hil.end_tick != 0 && r->tick == r->hil.end_tick) {
-        (void)snprintf(why, sizeof why, "finished (scenario end)");
+                       loop_signal == SIGINT ? "SIGINT" : "SIGTERM");
     } else {
-        (void)snprintf(why, sizeof why, "finished (--duration %g s)", r->opt.duration_s);
+        const int late = stop_signal;
+        const char *tail = late == 0        ? ""
+                           : late == SIGINT ? ", then SIGINT while the logs were written"
+                                            : ", then SIGTERM while the logs were written";
+        if (r->hil.end_tick != 0 && r->tick == r->hil.end_tick) {
+            (void)snprintf(why, sizeof why, "finished (scenario end)%s", tail);
+        } else {
+            (void)snprintf(why, sizeof why, "finished (--duration %g s)%s", r->opt.duration_s,
+                           tail);
+        }
     }
     if (r->rs.state == PS_RUN_FAULT) {
         status = PS_EXIT_FAIL;
