@@ -198,6 +198,18 @@ else
     cat "$tmp/hello" "$tmp/hello.err" | sed 's/^/       /'
 fi
 
+# a command line longer than the port's 255 bytes is refused (exit 2), not
+# dropped (an empty line would run the whole replay and exit 0)
+long=$(printf 'x%.0s' $(seq 1 300))
+qemu_run "$tmp/longcmd" 30 hello "$long"
+rcl=$?
+if [ $rcl -eq 2 ] && grep -qx 'error: command line longer than 255 bytes' "$tmp/longcmd" &&
+    ! grep -q '^scenario ' "$tmp/longcmd"; then
+    ok "a 319-byte command line: refused with its limit named (exit 2)"
+else
+    bad "a 319-byte command line: exit $rcl: $(head -c 200 "$tmp/longcmd")"
+fi
+
 # ---- faults ---------------------------------------------------------------------------------
 qemu_run "$tmp/div0" 30 fault-test div0
 rcd=$?

@@ -66,6 +66,13 @@ void ps_cm7_console_flush(void);
 
 /* port_cm7.c: the SysTick handler (vector 15). */
 void ps_cm7_systick_isr(void);
+/* The longest command line the port takes from the debugger (bytes,
+ * program name and separators included). */
+#define PS_CM7_CMDLINE_MAX 255u
+/* Non-zero when the debugger's command line was longer than
+ * PS_CM7_CMDLINE_MAX: ps_port_cmdline() is then "", and main refuses to
+ * run (exit 2) instead of running the replay. */
+int ps_cm7_cmdline_refused(void);
 
 /* fault.c: exception handlers (the vector table points at them). */
 void ps_cm7_nmi_handler(void);

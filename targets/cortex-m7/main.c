@@ -59,7 +59,14 @@ void ps_cm7_main(void)
         ps_cm7_fatal("port init", (uint32_t)-rc, PS_CM7_EXIT_FAULT);
     }
     cmd = ps_port_cmdline();
-    if (starts_with(cmd, "fault-test ")) {
+    if (ps_cm7_cmdline_refused()) {
+        ps_fmt_init(&b, line, sizeof line);
+        ps_fmt_str(&b, "error: command line longer than ");
+        ps_fmt_u64(&b, PS_CM7_CMDLINE_MAX);
+        ps_fmt_str(&b, " bytes\n");
+        ps_port_console_write(line, b.len);
+        status = PS_APP_EXIT_USAGE;
+    } else if (starts_with(cmd, "fault-test ")) {
         status = fault_test(cmd + 11);
     } else {
         status = ps_app_main(cmd);

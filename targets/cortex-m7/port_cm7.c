@@ -35,8 +35,9 @@ static volatile uint32_t period_us;  /* current SysTick period                  
 /* Main loop only. */
 static uint64_t ticks_seen;
 static int tick_running;
-static char cmdline[256];
+static char cmdline[PS_CM7_CMDLINE_MAX + 1u];
 static const char *cmdline_args = "";
+static int cmdline_refused; /* the host's line did not fit cmdline[] */
 
 void ps_cm7_systick_isr(void)
 {
@@ -73,7 +74,10 @@ int ps_port_init(void)
     ps_cm7_console_init();
     /* argv[0] is the program name (QEMU: the first arg=); the rest is the
      * application's command line. */
-    if (ps_sh_get_cmdline(cmdline, sizeof cmdline) > 0) {
+    /* QEMU's SYS_GET_CMDLINE fails only when the line does not fit (it
+     * passes "" when there is none): never run a cut or empty line. */
+    cmdline_refused = ps_sh_get_cmdline(cmdline, sizeof cmdline) < 0;
+    if (!cmdline_refused && cmdline[0] != '\0') {
         p = cmdline;
         while (*p != '\0' && *p != ' ') {
             p++;
@@ -166,6 +170,11 @@ void ps_port_console_write(const char *s, size_t n)
 const char *ps_port_cmdline(void)
 {
     return cmdline_args;
+}
+
+int ps_cm7_cmdline_refused(void)
+{
+    return cmdline_refused;
 }
 
 void ps_port_exit(int status)

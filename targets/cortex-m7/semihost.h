@@ -62,8 +62,10 @@ int32_t ps_sh_open_console(void);
 int32_t ps_sh_write(int32_t handle, const void *buf, size_t n);
 
 /* Copy the command line the host passed (QEMU: -semihosting-config
- * arg=...) into buf as a NUL-terminated string. Returns its length, or -1
- * when the host has none or it does not fit (buf is then ""). */
+ * arg=...) into buf as a NUL-terminated string. Returns its length (0 when
+ * the host has none: QEMU and OpenOCD then pass ""), or -1 when the call
+ * failed, which QEMU and OpenOCD do only when the line and its NUL do not
+ * fit in size bytes (buf is then ""). */
 int32_t ps_sh_get_cmdline(char *buf, size_t size);
 
 /* Non-zero when the host supports SYS_EXIT_EXTENDED (reads the
