@@ -210,6 +210,24 @@ else
     bad "a 319-byte command line: exit $rcl: $(head -c 200 "$tmp/longcmd")"
 fi
 
+# a console the host cannot write (QEMU's standard output over the file
+# size limit: SYS_WRITE reports bytes not written) is a runtime failure, as
+# on the host twin: exit 1 and the error on standard error, never exit 0
+# with a truncated output. ulimit -f counts 1024-byte blocks; SIGXFSZ is
+# ignored, so write() fails with EFBIG.
+(
+    trap '' XFSZ
+    ulimit -f 16
+    qemu_run "$tmp/short" 30 selftest
+)
+rcs=$?
+got=$(wc -c <"$tmp/short")
+if [ $rcs -eq 1 ] && [ "$got" -le 16384 ] && grep -qx 'pedalsim-cm7: write error on the console' "$tmp/short.err"; then
+    ok "selftest into a file over the size limit: exit 1, write error on stderr ($got bytes written)"
+else
+    bad "selftest into a file over the size limit: exit $rcs ($got bytes), stderr: $(head -c 200 "$tmp/short.err")"
+fi
+
 # ---- faults ---------------------------------------------------------------------------------
 qemu_run "$tmp/div0" 30 fault-test div0
 rcd=$?

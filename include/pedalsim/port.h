@@ -126,7 +126,9 @@ void ps_port_can_get_counters(ps_port_can_counters *c);
 int ps_port_can_set_loopback(int on);
 
 /* Diagnostic console (semihosting, UART, stdout): writes n bytes, may
- * block; keep it out of time-critical code on real hardware. */
+ * block; keep it out of time-critical code on real hardware. Cannot fail
+ * by contract: a write the platform reports as failed or incomplete is
+ * remembered for ps_port_exit(). */
 void ps_port_console_write(const char *s, size_t n);
 
 /* The application's command line, "" when the platform has none (a board
@@ -136,7 +138,10 @@ void ps_port_console_write(const char *s, size_t n);
  * it with an error line naming its limit and exit status 2. */
 const char *ps_port_cmdline(void);
 
-/* End the program with a status (0 = success). Flushes the console. Bare
+/* End the program with a status (0 = success, at most 255: a POSIX host
+ * keeps only the low 8 bits). Flushes the console; when any console
+ * output was lost, names that where it can (host and QEMU: standard error)
+ * and turns status 0 into 1, so an incomplete output never passes. Bare
  * metal: reported to the debugger / QEMU, else the core halts. */
 PS_PORT_NORETURN void ps_port_exit(int status);
 

@@ -39,6 +39,9 @@
 #define PS_CM7_EXIT_ASSERT 70 /* PS_ASSERT failed in the core        */
 #define PS_CM7_EXIT_FAULT 71  /* CPU fault (HardFault, BusFault ...) */
 #define PS_CM7_EXIT_STACK 72  /* stack guard overwritten             */
+/* A run that would have exited 0 but could not write all its console
+ * output exits 1 (the application's "a check failed"), as the host twin. */
+#define PS_CM7_EXIT_OUTPUT 1
 
 /* Linker-script symbols (cm7.ld). */
 extern uint32_t __stack_bottom[];
@@ -63,6 +66,11 @@ void ps_cm7_console_init(void);
 void ps_cm7_console_write(const char *s, size_t n);
 void ps_cm7_console_str(const char *s);
 void ps_cm7_console_flush(void);
+/* 0 when a console write since ps_cm7_console_init() was incomplete. */
+int ps_cm7_console_ok(void);
+/* Write a NUL-terminated message to the host's standard error (not the
+ * console: for reporting that the console failed). */
+void ps_cm7_console_error(const char *s);
 
 /* port_cm7.c: the SysTick handler (vector 15). */
 void ps_cm7_systick_isr(void);

@@ -184,5 +184,12 @@ void ps_port_exit(int status)
         status = PS_CM7_EXIT_STACK;
     }
     ps_cm7_console_flush();
+    if (!ps_cm7_console_ok()) {
+        /* The output is incomplete: not a success (as on the host twin). */
+        ps_cm7_console_error("pedalsim-cm7: write error on the console\n");
+        if (status == 0) {
+            status = PS_CM7_EXIT_OUTPUT;
+        }
+    }
     ps_sh_exit(status);
 }

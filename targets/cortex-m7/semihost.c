@@ -16,11 +16,21 @@ void ps_sh_write0(const char *s)
     (void)ps_sh_call(PS_SH_SYS_WRITE0, (uintptr_t)s);
 }
 
-int32_t ps_sh_open_console(void)
+static int32_t open_tt(uint32_t mode)
 {
     static const char tt[] = ":tt";
-    const uint32_t block[3] = {(uint32_t)(uintptr_t)tt, PS_SH_MODE_W, (uint32_t)(sizeof tt - 1u)};
+    const uint32_t block[3] = {(uint32_t)(uintptr_t)tt, mode, (uint32_t)(sizeof tt - 1u)};
     return ps_sh_call(PS_SH_SYS_OPEN, (uintptr_t)block);
+}
+
+int32_t ps_sh_open_console(void)
+{
+    return open_tt(PS_SH_MODE_W);
+}
+
+int32_t ps_sh_open_console_err(void)
+{
+    return open_tt(PS_SH_MODE_A);
 }
 
 int32_t ps_sh_write(int32_t handle, const void *buf, size_t n)

@@ -43,8 +43,11 @@
 #define PS_SH_ADP_STOPPED_APPLICATION_EXIT 0x20026u
 #define PS_SH_ADP_STOPPED_RUNTIME_ERROR_UNKNOWN 0x20023u
 
-/* SYS_OPEN mode 4 = "w"; the special file ":tt" is the host's console. */
+/* SYS_OPEN mode 4 = "w", 8 = "a"; the special file ":tt" is the host's
+ * console: opened "w" its standard output, "a" its standard error (the
+ * SH_EXT_STDOUT_STDERR extension; QEMU implements it). */
 #define PS_SH_MODE_W 4u
+#define PS_SH_MODE_A 8u
 #define PS_SH_MODE_R 0u
 
 /* One semihosting call: op in r0, arg in r1; returns the host's r0. */
@@ -56,6 +59,8 @@ void ps_sh_write0(const char *s);
 /* Open the console for writing (":tt", mode "w"); returns a handle >= 0
  * or -1. */
 int32_t ps_sh_open_console(void);
+/* Open the host's standard error (":tt", mode "a"); a handle >= 0 or -1. */
+int32_t ps_sh_open_console_err(void);
 
 /* Write n bytes to handle (SYS_WRITE). Returns 0 when all were written,
  * else the number of bytes NOT written (the semihosting convention). */
