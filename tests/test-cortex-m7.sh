@@ -291,6 +291,38 @@ if compare selftest 120 selftest; then
     fi
 fi
 
+# bad command lines: the same error line and exit 2 on both (words longer
+# than the parser's 15 characters among them: the image once printed the
+# stack bytes after such a word)
+usage_same=1
+while IFS= read -r args; do
+    # shellcheck disable=SC2086
+    qemu_run "$tmp/usage.cm7" 30 $args
+    rcc=$?
+    # shellcheck disable=SC2086
+    "$HOST" $args 2>/dev/null | grep -v '^#' >"$tmp/usage.host"
+    rch=${PIPESTATUS[0]}
+    grep -v '^#' "$tmp/usage.cm7" >"$tmp/usage.cm7.cmp"
+    if [ $rcc -ne 2 ] || [ $rch -ne 2 ] || ! cmp -s "$tmp/usage.cm7.cmp" "$tmp/usage.host" ||
+        ! grep -q '^error: ' "$tmp/usage.host"; then
+        echo "       '$args': image exit $rcc '$(head -c 90 "$tmp/usage.cm7.cmp")', host exit $rch '$(head -c 90 "$tmp/usage.host")'"
+        usage_same=0
+    fi
+done <<'EOF'
+hello 1 aaaaaaaaaaaaaaaaaaaaaaaaaaaa
+tick 1 1000 bbbbbbbbbbbbbbbbbbbbbbbbbbbb
+replay cccccccccccccccccccccccccccc
+no-such-command-longer-than-16
+hello 99999999999999999999
+bench -1
+tick 10
+EOF
+if [ $usage_same -eq 1 ]; then
+    ok "bad command lines: image and host twin print the same error line, exit 2"
+else
+    bad "bad command lines: image and host twin differ"
+fi
+
 # ---- step tick ----------------------------------------------------------------------------------
 # 1000 scenario steps paced by SysTick at 1 kHz (1 s of QEMU's clock), and
 # the same on the host twin (clock_nanosleep): both outputs equal, and their

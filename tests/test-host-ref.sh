@@ -60,6 +60,33 @@ if [ $usage_ok -eq 1 ]; then
 else
     bad "bad commands and arguments"
 fi
+# the error names the offending word; one longer than the 15 characters the
+# parser holds is shown by its first 12 and "..." (it was printed
+# unterminated: what followed on the stack came out with it)
+names_ok=1
+while IFS='|' read -r args want; do
+    # shellcheck disable=SC2086
+    "$HOST" $args >"$tmp/out" 2>"$tmp/err"
+    rc=$?
+    got=$(head -n 1 "$tmp/out" | sed 's/; usage: .*//')
+    if [ "$rc" -ne 2 ] || [ "$got" != "$want" ]; then
+        echo "       '$args': exit $rc: '$got', want '$want'"
+        names_ok=0
+    fi
+done <<'EOF'
+hello 1 aaaaaaaaaaaaaaaaaaaaaaaaaaaa|error: too many arguments at 'aaaaaaaaaaaa...'
+no-such-command-longer-than-16|error: unknown command 'no-such-comm...'
+tick 18446744073709551617 1|error: not a decimal number of at most 9 digits '184467440737...'
+hello 0000000001|error: not a decimal number of at most 9 digits '0000000001'
+bench -1|error: bench STEPS: not a decimal number of at most 9 digits '-1'
+bench 1 simulation-of-the-start|error: bench: second argument must be scenario or sim, not 'simulation-o...'
+tick 10|error: tick needs STEPS PERIOD_US
+EOF
+if [ $names_ok -eq 1 ]; then
+    ok "errors name the offending word (long words cut to 12 characters and ...)"
+else
+    bad "errors do not name the offending word"
+fi
 long=$(printf 'x%.0s' $(seq 1 1100))
 "$HOST" hello "$long" >"$tmp/out" 2>"$tmp/err"
 rc=$?

@@ -106,11 +106,14 @@ __attribute__((noinline)) void ps_app_bench_end(void)
     __asm__ volatile("" ::: "memory");
 }
 
-/* Split the next space-separated word off *p into word[size]. Returns 0
- * when there is none, -1 when it does not fit. */
+/* Split the next space-separated word off *p into word[size] (size >= 5),
+ * always NUL-terminated. Returns 0 when there is none, 1 when it fits, -1
+ * when it does not: word then holds its first size - 4 characters and
+ * "..." (for the error message), and *p is past the whole word. */
 static int next_word(const char **p, char *word, size_t size)
 {
     size_t n = 0u;
+    int fits = 1;
     while (**p == ' ') {
         (*p)++;
     }
@@ -118,14 +121,21 @@ static int next_word(const char **p, char *word, size_t size)
         return 0;
     }
     while (**p != '\0' && **p != ' ') {
-        if (n + 1u >= size) {
-            return -1;
+        if (n + 1u < size) {
+            word[n++] = **p;
+        } else {
+            fits = 0;
         }
-        word[n++] = **p;
         (*p)++;
     }
+    if (!fits) {
+        n = size - 4u;
+        word[n++] = '.';
+        word[n++] = '.';
+        word[n++] = '.';
+    }
     word[n] = '\0';
-    return 1;
+    return fits ? 1 : -1;
 }
 
 static int streq(const char *a, const char *b)
@@ -178,9 +188,13 @@ static int usage(const char *what, const char *word)
     return PS_APP_EXIT_USAGE;
 }
 
-/* At least n_required and at most n numeric arguments into v[]. Returns
- * how many were given, or -1 (usage already printed). */
-static int numeric_args(const char **p, unsigned long *v, size_t n_required, size_t n)
+#define PS_APP_NOT_A_NUMBER "not a decimal number of at most 9 digits"
+
+/* At least n_required and at most n numeric arguments into v[]; `missing`
+ * is the error when fewer are given. Returns how many were given, or -1
+ * (usage already printed). */
+static int numeric_args(const char **p, unsigned long *v, size_t n_required, size_t n,
+                        const char *missing)
 {
     char word[16];
     size_t i;
@@ -190,11 +204,11 @@ static int numeric_args(const char **p, unsigned long *v, size_t n_required, siz
             if (i >= n_required) {
                 return (int)i;
             }
-            (void)usage("missing argument", NULL);
+            (void)usage(missing, NULL);
             return -1;
         }
         if (w < 0 || parse_ulong(word, &v[i]) != 0) {
-            (void)usage("not a number (0..999999999)", w < 0 ? NULL : word);
+            (void)usage(PS_APP_NOT_A_NUMBER, word);
             return -1;
         }
     }
@@ -212,16 +226,16 @@ int ps_app_main(const char *cmdline)
     unsigned long v[2] = {0u, 0u};
     const int w = next_word(&p, cmd, sizeof cmd);
     if (w < 0) {
-        return usage("unknown command", NULL);
+        return usage("unknown command", cmd);
     }
     if (w == 0 || streq(cmd, "replay")) {
-        if (w != 0 && numeric_args(&p, v, 0u, 0u) != 0) {
+        if (w != 0 && numeric_args(&p, v, 0u, 0u, NULL) != 0) {
             return PS_APP_EXIT_USAGE;
         }
         return ps_app_replay();
     }
     if (streq(cmd, "hello")) {
-        if (numeric_args(&p, v, 0u, 1u) < 0) {
+        if (numeric_args(&p, v, 0u, 1u, NULL) < 0) {
             return PS_APP_EXIT_USAGE;
         }
         if (v[0] > 255u) {
@@ -231,7 +245,7 @@ int ps_app_main(const char *cmdline)
         return (int)v[0];
     }
     if (streq(cmd, "selftest")) {
-        if (numeric_args(&p, v, 0u, 0u) != 0) {
+        if (numeric_args(&p, v, 0u, 0u, NULL) != 0) {
             return PS_APP_EXIT_USAGE;
         }
         return ps_app_selftest();
@@ -239,23 +253,27 @@ int ps_app_main(const char *cmdline)
     if (streq(cmd, "bench")) {
         char word[16];
         int sim_only = 0;
+        const int w1 = next_word(&p, word, sizeof word);
         int w2;
-        if (next_word(&p, word, sizeof word) <= 0 || parse_ulong(word, &v[0]) != 0) {
+        if (w1 == 0) {
             return usage("bench needs STEPS (1..999999999)", NULL);
+        }
+        if (w1 < 0 || parse_ulong(word, &v[0]) != 0) {
+            return usage("bench STEPS: " PS_APP_NOT_A_NUMBER, word);
         }
         w2 = next_word(&p, word, sizeof word);
         if (w2 > 0 && streq(word, "sim")) {
             sim_only = 1;
         } else if (w2 != 0 && !(w2 > 0 && streq(word, "scenario"))) {
-            return usage("bench: second argument must be scenario or sim, not", w2 > 0 ? word : NULL);
+            return usage("bench: second argument must be scenario or sim, not", word);
         }
-        if (numeric_args(&p, v + 1, 0u, 0u) != 0) {
+        if (numeric_args(&p, v + 1, 0u, 0u, NULL) != 0) {
             return PS_APP_EXIT_USAGE;
         }
         return ps_app_bench(v[0], sim_only);
     }
     if (streq(cmd, "tick")) {
-        if (numeric_args(&p, v, 2u, 2u) != 2) {
+        if (numeric_args(&p, v, 2u, 2u, "tick needs STEPS PERIOD_US") != 2) {
             return PS_APP_EXIT_USAGE;
         }
         return ps_app_tick(v[0], v[1]);
