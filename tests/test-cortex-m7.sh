@@ -244,6 +244,19 @@ else
     cat "$tmp/div0" "$tmp/udf" "$tmp/assert" | sed 's/^/       /'
 fi
 
+# a KIND that is not one of the three words, or has a word after it, is a
+# usage error (the prefix "div0" of "div0x" once provoked the fault)
+qemu_run "$tmp/ftx" 30 fault-test div0x
+rcx=$?
+qemu_run "$tmp/fta" 30 fault-test assert now
+rcn=$?
+if [ $rcx -eq 2 ] && grep -qx "error: fault-test KIND: div0 | udf | assert, not 'div0x'" "$tmp/ftx" &&
+    [ $rcn -eq 2 ] && grep -qx "error: fault-test KIND: div0 | udf | assert, not 'assert now'" "$tmp/fta"; then
+    ok "fault-test div0x and fault-test assert now: refused with the KIND named (exit 2)"
+else
+    bad "fault-test div0x -> exit $rcx, fault-test assert now -> exit $rcn: $(head -c 120 "$tmp/ftx") $(head -c 120 "$tmp/fta")"
+fi
+
 # ---- compare a command between the image and the host twin --------------------------------
 # compare NAME TIMEOUT ARG... : both exit 0, outputs without '#' lines equal.
 compare() {

@@ -7,7 +7,8 @@
  * so the test can check the fault path end to end (handler, report line,
  * exit status): KIND = div0 (integer division by zero, trapped: UsageFault),
  * udf (undefined instruction: UsageFault), assert (the core's assertion
- * hook, ps_assert_failed).
+ * hook, ps_assert_failed). Anything else after `fault-test` (no KIND, an
+ * unknown one, a word after it) is a usage error, exit 2.
  */
 #include <stdint.h>
 
@@ -28,9 +29,32 @@ static int starts_with(const char *s, const char *prefix)
     return 1;
 }
 
+/* s is exactly `word`, then nothing but spaces. */
+static int is_only_word(const char *s, const char *word)
+{
+    while (*s == ' ') {
+        s++;
+    }
+    while (*word != '\0') {
+        if (*s++ != *word++) {
+            return 0;
+        }
+    }
+    while (*s == ' ') {
+        s++;
+    }
+    return *s == '\0';
+}
+
+/* `fault-test` then nothing or a space: the target-only command. */
+static int is_fault_test(const char *cmd)
+{
+    return starts_with(cmd, "fault-test") && (cmd[10] == '\0' || cmd[10] == ' ');
+}
+
 static int fault_test(const char *kind)
 {
-    if (starts_with(kind, "div0")) {
+    if (is_only_word(kind, "div0")) {
         /* Both operands volatile: GCC turns 1 / x into a compare, and a
          * constant numerator could be folded. */
         volatile int32_t num = 7;
@@ -39,12 +63,17 @@ static int fault_test(const char *kind)
         /* cppcheck-suppress zerodiv */
         volatile int32_t r = num / zero; /* NOLINT(clang-analyzer-core.DivideZero): SDIV traps */
         (void)r;
-    } else if (starts_with(kind, "udf")) {
+    } else if (is_only_word(kind, "udf")) {
         __asm__ volatile("udf #0");
-    } else if (starts_with(kind, "assert")) {
+    } else if (is_only_word(kind, "assert")) {
         ps_assert_failed(__FILE__, __LINE__);
     }
-    ps_app_puts("error: fault-test KIND: div0 | udf | assert\n");
+    while (*kind == ' ') {
+        kind++;
+    }
+    ps_app_puts("error: fault-test KIND: div0 | udf | assert, not '");
+    ps_app_puts(kind);
+    ps_app_puts("'\n");
     return PS_APP_EXIT_USAGE;
 }
 
@@ -66,8 +95,8 @@ void ps_cm7_main(void)
         ps_fmt_str(&b, " bytes\n");
         ps_port_console_write(line, b.len);
         status = PS_APP_EXIT_USAGE;
-    } else if (starts_with(cmd, "fault-test ")) {
-        status = fault_test(cmd + 11);
+    } else if (is_fault_test(cmd)) {
+        status = fault_test(cmd + 10);
     } else {
         status = ps_app_main(cmd);
     }
