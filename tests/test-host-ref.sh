@@ -90,10 +90,18 @@ fi
 long=$(printf 'x%.0s' $(seq 1 1100))
 "$HOST" hello "$long" >"$tmp/out" 2>"$tmp/err"
 rc=$?
-if [ $rc -eq 2 ] && grep -q 'longer than 1 KiB' "$tmp/err"; then
-    ok "a command line over 1 KiB: exit 2"
+# the limit is exact: 1023 bytes run ("hello" and spaces), 1024 do not
+max=$(printf 'hello%1018s' '')
+"$HOST" "$max" >"$tmp/out.max" 2>"$tmp/err.max"
+rcm=$?
+"$HOST" "$max" x >"$tmp/out.over" 2>"$tmp/err.over"
+rco=$?
+if [ $rc -eq 2 ] && grep -qx 'pedalsim-host-ref: command line longer than 1023 bytes' "$tmp/err" &&
+    [ $rcm -eq 0 ] && grep -qx 'hello from pedalsim' "$tmp/out.max" &&
+    [ $rco -eq 2 ] && grep -q 'longer than 1023 bytes' "$tmp/err.over"; then
+    ok "command line: 1023 bytes run, 1025 and 1106 refused with the limit named (exit 2)"
 else
-    bad "a command line over 1 KiB: exit $rc"
+    bad "command line limit: 1106 bytes exit $rc, 1023 bytes exit $rcm, 1025 bytes exit $rco: $(head -c 100 "$tmp/err.max")"
 fi
 
 # ---- statuses of good runs ----------------------------------------------------------

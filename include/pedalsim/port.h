@@ -133,7 +133,7 @@ void ps_port_console_write(const char *s, size_t n);
 
 /* The application's command line, "" when the platform has none (a board
  * without a debugger). Static storage, valid until exit. A line longer
- * than the port holds (cm7: 255 bytes with the program name, host: 1 KiB)
+ * than the port holds (cm7: 255 bytes with the program name, host: 1023)
  * is never passed on cut or as "" ("" runs the replay): the port refuses
  * it with an error line naming its limit and exit status 2. */
 const char *ps_port_cmdline(void);

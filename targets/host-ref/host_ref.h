@@ -7,7 +7,7 @@
  * Exit status: the application's (0 ok, 1 a check failed, 2 bad command
  * line, hello's STATUS), 70 a core assertion; 1 also when standard output
  * could not be written (the error is named on stderr), 2 for a command
- * line over 1 KiB.
+ * line over PS_HOST_CMDLINE_MAX bytes.
  */
 #ifndef PS_HOST_REF_H
 #define PS_HOST_REF_H
@@ -15,8 +15,12 @@
 /* Same status as the image's PS_CM7_EXIT_ASSERT, so both fail alike. */
 #define PS_HOST_EXIT_ASSERT 70
 
+/* The longest command line (argv[1..] joined by single spaces), bytes. */
+#define PS_HOST_CMDLINE_MAX 1023u
+
 /* Join argv[1..] with single spaces into the command line the application
- * reads through ps_port_cmdline(). PS_OK or PS_ERR_LENGTH (over 1 KiB). */
+ * reads through ps_port_cmdline(). PS_OK or PS_ERR_LENGTH (longer than
+ * PS_HOST_CMDLINE_MAX; the line is then ""). */
 int ps_host_set_cmdline(int argc, char **argv);
 
 #endif /* PS_HOST_REF_H */

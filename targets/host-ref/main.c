@@ -11,7 +11,8 @@ int main(int argc, char **argv)
 {
     int status;
     if (ps_host_set_cmdline(argc, argv) != PS_OK) {
-        fprintf(stderr, "pedalsim-host-ref: command line longer than 1 KiB\n");
+        fprintf(stderr, "pedalsim-host-ref: command line longer than %u bytes\n",
+                PS_HOST_CMDLINE_MAX);
         return PS_APP_EXIT_USAGE;
     }
     if (ps_port_init() != PS_OK) {

@@ -23,7 +23,7 @@ static struct timespec t0;
 static struct timespec next_tick;
 static long tick_period_ns;
 static int tick_running;
-static char cmdline[1024];
+static char cmdline[PS_HOST_CMDLINE_MAX + 1u];
 static int out_errno; /* errno of the first failed console write, 0 = none */
 
 static uint64_t ns_since(const struct timespec *a, const struct timespec *b)
@@ -48,7 +48,9 @@ int ps_host_set_cmdline(int argc, char **argv)
     cmdline[0] = '\0';
     for (i = 1; i < argc; i++) {
         const size_t n = strlen(argv[i]);
-        if (len + n + 2u > sizeof cmdline) {
+        const size_t sep = i > 1 ? 1u : 0u;
+        if (n > PS_HOST_CMDLINE_MAX - len || sep > PS_HOST_CMDLINE_MAX - len - n) {
+            cmdline[0] = '\0';
             return PS_ERR_LENGTH;
         }
         if (i > 1) {
