@@ -90,18 +90,22 @@ typedef struct {
 int ps_port_init(void);
 
 /* Time base: microseconds since ps_port_init(), monotonic, never wraps
- * (64 bits); callable from interrupts. Resolution: the port's (cm7: 1 us). */
+ * (64 bits); callable from interrupts. Resolution: the port's (cm7 and
+ * host: 1 us, truncated). Changing the tick period keeps it continuous. */
 uint64_t ps_port_time_us(void);
 
-/* Step tick: start a periodic tick of period_us (PS_ERR_RANGE when the
- * hardware cannot make that period; cm7: 250 .. 2^24 core cycles, i.e.
- * 10 us .. 671 ms at 25 MHz). */
+/* Step tick: start a periodic tick of period_us, the first one period_us
+ * from now. PS_OK, or PS_ERR_RANGE when the port cannot make that period
+ * (0 always; cm7: 250 .. 2^24 core cycles, i.e. 10 .. 671,088 us at
+ * 25 MHz; host: 1 .. 1,000,000 us); a refused period leaves the tick as it
+ * was. Called again while running, it restarts the tick at the new period
+ * (ticks of the old one not yet waited for are dropped). */
 int ps_port_tick_start(uint32_t period_us);
 
 /* Sleep until the next tick. Returns the ticks elapsed since the previous
  * return (or since ps_port_tick_start()): 1 = on time, n > 1 = the loop
  * overran by n - 1 periods (missed ticks are not queued up), 0 = the tick
- * is not running. */
+ * is not running (never started, or stopped: returns at once). */
 uint32_t ps_port_tick_wait(void);
 
 void ps_port_tick_stop(void);
@@ -111,13 +115,14 @@ void ps_port_tick_stop(void);
  * bits / 29 bits with PS_CAN_EFF_FLAG, or PS_CAN_ERR_FLAG set). */
 int ps_port_can_send(const ps_port_can_msg *m);
 
-/* Take the oldest received frame: PS_OK, or PS_ERR_EMPTY. */
+/* Take the oldest received frame: PS_OK, PS_ERR_EMPTY (nothing received),
+ * or PS_ERR_ARG (NULL m). */
 int ps_port_can_recv(ps_port_can_msg *m);
 
 /* Service the controller from the main loop; call once per step. */
 void ps_port_can_poll(void);
 
-/* The counters above. */
+/* Copy the counters above into *c (NULL: nothing). */
 void ps_port_can_get_counters(ps_port_can_counters *c);
 
 /* Route transmitted frames back into the RX ring as well (the controller's
