@@ -9,7 +9,6 @@
 const char *ps_sim_init_why(const ps_params *p, ps_model_kind kind, int rc)
 {
     static ps_model m; /* several kB: not on the stack */
-    static char msg[320];
     static const char *const joint[3] = {"hip flexion", "knee flexion", "ankle dorsiflexion"};
     static const char *const range[3] = {"-30..150", "-10..160", "-70..50"};
     double ang[PS_N_JOINT];
@@ -29,6 +28,7 @@ const char *ps_sim_init_why(const ps_params *p, ps_model_kind kind, int rc)
     }
     j = ps_model_outside_range(ang);
     if (j >= 0) {
+        static char msg[320];
         (void)snprintf(msg, sizeof msg,
                        "(the legs close at the initial crank and foot angles only with the %s "
                        "%s at %.1f deg, outside the human range %s deg: see hip_x_m / hip_z_m, "
