@@ -99,12 +99,21 @@ uint32_t ps_port_tick_wait(void)
     }
     while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next_tick, NULL) == EINTR) {
     }
-    /* Ticks that passed while the loop overran are skipped, not queued. */
+    /* Ticks that passed while the loop overran are skipped, not queued:
+     * counted at once (a long stall at a 1-us tick would take as many
+     * iterations), saturating at 0xFFFFFFFF like the M7 port's count
+     * (wrapping could give 0, "not running"). */
     (void)clock_gettime(CLOCK_MONOTONIC, &now);
     ts_add_ns(&next_tick, tick_period_ns);
-    while (ns_since(&next_tick, &now) > 0u) {
-        ts_add_ns(&next_tick, tick_period_ns);
-        n++;
+    {
+        const uint64_t behind = ns_since(&next_tick, &now);
+        if (behind > 0u) {
+            const uint64_t skip = (behind - 1u) / (uint64_t)tick_period_ns + 1u;
+            const uint64_t add = skip * (uint64_t)tick_period_ns;
+            next_tick.tv_sec += (time_t)(add / 1000000000u);
+            ts_add_ns(&next_tick, (long)(add % 1000000000u));
+            n = skip >= 0xFFFFFFFFu ? 0xFFFFFFFFu : (uint32_t)skip + 1u;
+        }
     }
     return n;
 }
