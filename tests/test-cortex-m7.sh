@@ -185,7 +185,7 @@ rcu=$?
 # a tick shorter than the port can serve (1 us = 25 cycles at 25 MHz) is refused
 qemu_run "$tmp/tick1" 30 tick 10 1
 rct=$?
-if [ $rct -eq 2 ] && grep -q "^error: tick: the port cannot make this period" "$tmp/tick1"; then
+if [ $rct -eq 2 ] && grep -q "^error: tick: the port cannot make this period: 1 us$" "$tmp/tick1"; then
     ok "a 1-us step tick (25 core cycles) is refused by the port (exit 2), not started"
 else
     bad "tick 10 1 -> exit $rct: $(head -c 200 "$tmp/tick1")"

@@ -58,7 +58,11 @@ int ps_app_tick(unsigned long steps, unsigned long period_us)
         return PS_APP_EXIT_FAIL;
     }
     if (ps_port_tick_start((uint32_t)period_us) != PS_OK) {
-        ps_app_puts("error: tick: the port cannot make this period\n");
+        ps_app_line l;
+        ps_app_line_start(&l, "error: tick: the port cannot make this period:");
+        ps_app_line_u64(&l, period_us);
+        ps_fmt_str(&l.b, " us");
+        (void)ps_app_line_end(&l);
         return PS_APP_EXIT_USAGE;
     }
     t_start = ps_port_time_us();
@@ -78,6 +82,12 @@ int ps_app_tick(unsigned long steps, unsigned long period_us)
         }
         rc = ps_scenario_step(&ps_app_scenario, frames, PS_CAN_TX_MAX_FRAMES, &n);
         if (rc != PS_OK) {
+            ps_app_line l;
+            ps_app_line_start(&l, "error: tick: the simulation failed at step");
+            ps_app_line_u64(&l, done + 1u);
+            ps_fmt_str(&l.b, ": ");
+            ps_fmt_str(&l.b, ps_strerror(rc));
+            (void)ps_app_line_end(&l);
             break;
         }
         for (i = 0u; i < n; i++) {
