@@ -34,7 +34,7 @@ int ps_trainer_init(ps_trainer *tr, const ps_trainer_params *tp, const ps_params
         return rc;
     }
     if (!ps_isfinite(dt_s) || !ps_isfinite(p->gear_ratio) ||
-        !ps_isfinite(p->rear_wheel_inertia_kgm2) || !ps_isfinite(p->trainer_inertia_kgm2)) {
+        !ps_isfinite(p->trainer_inertia_kgm2)) {
         return PS_ERR_NONFINITE;
     }
     if (!(dt_s >= 1e-6 && dt_s <= 0.02) || !(p->gear_ratio > 0.0)) {
@@ -44,7 +44,8 @@ int ps_trainer_init(ps_trainer *tr, const ps_trainer_params *tp, const ps_params
     tr->dt_s = dt_s;
     tr->lag = ps_exp(-dt_s / tp->trainer_brake_tau_s);
     tr->gear = p->gear_ratio;
-    tr->axle_inertia_kgm2 = p->rear_wheel_inertia_kgm2 + p->trainer_inertia_kgm2;
+    /* the model's direct-drive trainer spins no rear wheel (model.h) */
+    tr->axle_inertia_kgm2 = p->trainer_inertia_kgm2;
     ps_trainer_reset(tr);
     return PS_OK;
 }

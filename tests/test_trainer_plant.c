@@ -244,6 +244,39 @@ static void plant_drives_model(void)
             out.cadence_rpm, out.loss_brake_J, work);
 }
 
+/* The inertia the plant reports (what SIM's inertia emulation subtracts)
+ * is the one the trainer model spins at the axle, measured from the model's
+ * kinetic energy: at the same initial state, lowering trainer_inertia_kgm2
+ * by dI lowers E by dI w_axle^2 / 2, so I_axle = I_low + 2 dE / w_axle^2.
+ * The model's direct-drive trainer has no rear wheel (model.h): the rear
+ * wheel's inertia is no part of it. */
+static ps_sim sim_lo;
+static void plant_inertia_is_the_models(void)
+{
+    ps_params p, lo;
+    ps_trainer_params tp;
+    ps_trainer tr;
+    double w_axle, de, i_model;
+    ps_params_default(&p);
+    p.init_cadence_rpm = 90.0;
+    p.rear_wheel_inertia_kgm2 = 0.5; /* a heavy wheel that is not on the trainer */
+    lo = p;
+    lo.trainer_inertia_kgm2 = 0.001;
+    ps_trainer_params_default(&tp);
+    PS_CHECK_EQ_INT(ps_sim_init(&sim, &p, PS_MODEL_TRAINER, 1e-3, 3), PS_OK);
+    PS_CHECK_EQ_INT(ps_sim_init(&sim_lo, &lo, PS_MODEL_TRAINER, 1e-3, 3), PS_OK);
+    PS_CHECK_EQ_INT(ps_trainer_init(&tr, &tp, &p, 1e-3), PS_OK);
+    w_axle = ps_sim_outputs(&sim)->crank_rate_rad_s * p.gear_ratio;
+    PS_CHECK(w_axle > 30.0);
+    PS_CHECK(ps_sim_outputs(&sim_lo)->crank_rate_rad_s * p.gear_ratio == w_axle);
+    de = ps_sim_outputs(&sim)->energy_J - ps_sim_outputs(&sim_lo)->energy_J;
+    i_model = lo.trainer_inertia_kgm2 + 2.0 * de / (w_axle * w_axle);
+    PS_CHECK_NEAR(i_model, p.trainer_inertia_kgm2, 1e-9);
+    PS_CHECK_NEAR(tr.axle_inertia_kgm2, i_model, 1e-9);
+    PS_INFO("axle inertia: model %.6f kg*m^2 (from its kinetic energy at %.1f rad/s), plant %.6f",
+            i_model, w_axle, tr.axle_inertia_kgm2);
+}
+
 int main(void)
 {
     PS_RUN(params_table);
@@ -251,5 +284,6 @@ int main(void)
     PS_RUN(lag_limit_and_speed);
     PS_RUN(road_physics);
     PS_RUN(plant_drives_model);
+    PS_RUN(plant_inertia_is_the_models);
     return ps_test_summary("test_trainer_plant");
 }

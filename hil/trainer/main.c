@@ -82,7 +82,7 @@ static void usage(FILE *f)
             "  --torque NM            TORQUE mode flywheel torque, 0..655 N*m (default 0)\n"
             "  --guard RPM            ERG low-cadence guard, 0..250 rpm (default 60)\n"
             "  --ramp W_S             ERG target slew rate, 0..100000 W/s (default 200)\n"
-            "  --flywheel-inertia I   flywheel + wheel at the axle, kg*m^2 (default 2.4225)\n"
+            "  --flywheel-inertia I   flywheel at the axle, kg*m^2 (default 2.3225)\n"
             "  --param NAME=VALUE     a trainer plant parameter (pedalsim/trainer.h; the\n"
             "                         error message lists them); trainer_crr,\n"
             "                         trainer_cda_rho_kg_m, trainer_rider_mass_kg,\n"

@@ -19,7 +19,7 @@ void ps_tctl_config_default(ps_tctl_config *c)
     c->mode = PS_BRAKE_ERG;
     ps_trainer_params_default(&c->tp);
     ps_erg_params_default(&c->ep);
-    c->axle_inertia_kgm2 = p.trainer_inertia_kgm2 + p.rear_wheel_inertia_kgm2;
+    c->axle_inertia_kgm2 = p.trainer_inertia_kgm2; /* direct drive: no rear wheel */
     c->cmd.mode = PS_BRAKE_ERG;
     c->cmd.erg_power_W = 200.0;
     ps_road_from_params(&c->cmd.road, &c->tp, &p);

@@ -105,12 +105,12 @@ typedef struct {
     ps_brake_cmd cmd;           /* targets at start (road masses included)     */
     ps_trainer_params tp;       /* plant model the laws assume                 */
     ps_erg_params ep;
-    double axle_inertia_kgm2;   /* flywheel (+ wheel) at the axle, for SIM     */
+    double axle_inertia_kgm2;   /* flywheel at the axle, for SIM               */
     double sim_timeout_ms;      /* fail-safe after this long without CrankMotion */
 } ps_tctl_config;
 
-/* Defaults: ERG 200 W, the parameter defaults, I_fw = 2.4225 kg*m^2 (the
- * trainer model's trainer_inertia_kgm2 + rear_wheel_inertia_kgm2), road
+/* Defaults: ERG 200 W, the parameter defaults, I_fw = 2.3225 kg*m^2 (the
+ * trainer model's trainer_inertia_kgm2; direct drive, no rear wheel), road
  * masses 75 + 10 kg (FE-C defaults), fail-safe 100 ms. */
 void ps_tctl_config_default(ps_tctl_config *c);
 

@@ -9,8 +9,9 @@
  *   the bike's gear (ps_params gear_ratio, default 4:1) with the drive
  *   efficiency, and the flywheel turns with the rear axle (direct drive:
  *   flywheel_ratio = 1; a belt- or roller-driven flywheel has its own ratio
- *   here). Its inertia (ps_params trainer_inertia_kgm2 + rear_wheel_inertia_kgm2,
- *   rear-axle equivalent) and bearing friction are in the model. This module
+ *   here). Its inertia (ps_params trainer_inertia_kgm2, rear-axle
+ *   equivalent: flywheel, rotor and cassette; the rear wheel is off the
+ *   bike) and bearing friction are in the model. This module
  *   is what sits between a brake command and the model's brake input
  *   (ps_inputs.brake_torque_Nm, a resisting torque at the rear axle):
  *
@@ -175,7 +176,7 @@ typedef struct {
     double dt_s;
     double lag;            /* exp(-dt / brake_tau_s)                            */
     double gear;           /* ps_params gear_ratio (crank -> axle)               */
-    double axle_inertia_kgm2; /* I_fw at the axle: rear wheel + trainer flywheel */
+    double axle_inertia_kgm2; /* I_fw at the axle: trainer_inertia_kgm2      */
     double torque_cmd_Nm;  /* command of the last step, clamped, at the flywheel */
     double torque_lag_Nm;  /* actuator state T_a                                 */
     double torque_Nm;      /* applied over the last step, at the flywheel        */

@@ -149,7 +149,7 @@ typedef struct {
 typedef struct {
     ps_trainer_params tp;
     ps_erg_params ep;
-    double axle_inertia_kgm2; /* I_fw: flywheel (+ wheel) at the rear axle      */
+    double axle_inertia_kgm2; /* I_fw: everything spinning with the axle      */
     int last_mode;
     /* ERG */
     double target_W;       /* target last given                                */
