@@ -277,6 +277,76 @@ static void plant_inertia_is_the_models(void)
             i_model, w_axle, tr.axle_inertia_kgm2);
 }
 
+/* Energy through the gear, reconstructed on the axle side from the model's
+ * outputs alone (not its loss quadratures): the crank passes
+ * P_ch = P_crank - J_c w_c a_c to the chain; the axle receives eta P_ch when
+ * the crank drives and P_ch / eta when the flywheel back-drives the legs
+ * (dead centres); that must equal the flywheel's kinetic-energy change plus
+ * the brake's and the bearing's work (model.h friction law). Trapezoids of
+ * step-end samples, 1 kHz; the rider on the built-in pattern at 0.2, the
+ * brake 8 +- 4 N*m at 0.7 Hz (the flywheel slows down). */
+static void axle_energy_balance(void)
+{
+    ps_params p;
+    ps_trainer_params tp;
+    ps_trainer tr;
+    ps_inputs in;
+    ps_outputs out;
+    const double dt = 1e-3;
+    double w_ax = 0.0, w_sink = 0.0, back = 0.0, prev_ax = 0.0, prev_sink = 0.0, ke0 = 0.0;
+    double b = 0.0, ke, w, eta;
+    int k, g, rc = PS_OK;
+    ps_params_default(&p);
+    p.init_cadence_rpm = 90.0;
+    eta = p.drive_efficiency;
+    ps_trainer_params_default(&tp);
+    PS_CHECK_EQ_INT(ps_sim_init(&sim, &p, PS_MODEL_TRAINER, dt, 3), PS_OK);
+    PS_CHECK_EQ_INT(ps_trainer_init(&tr, &tp, &p, dt), PS_OK);
+    memset(&in, 0, sizeof in);
+    out = *ps_sim_outputs(&sim);
+    for (k = 0; k <= 4000 && rc == PS_OK; k++) {
+        const double pch = out.crank_power_W -
+                           p.crank_inertia_kgm2 * out.crank_rate_rad_s * out.crank_accel_rad_s2;
+        const double pax = pch > 0.0 ? eta * pch : pch / eta;
+        double sm;
+        w = out.crank_rate_rad_s * p.gear_ratio;
+        sm = w / sqrt(w * w + p.friction_smooth_rad_s * p.friction_smooth_rad_s);
+        /* brake held over the step just taken, bearing at the step's end */
+        const double sink = (b + p.trainer_coulomb_Nm) * w * sm + p.trainer_viscous_Nms * w * w;
+        if (k == 1000) { /* from 1 s: turning forward under load */
+            ke0 = 0.5 * p.trainer_inertia_kgm2 * w * w;
+            w_ax = w_sink = 0.0;
+        } else if (k > 1000) {
+            w_ax += 0.5 * (prev_ax + pax) * dt;
+            w_sink += 0.5 * (prev_sink + sink) * dt;
+            back += pch < 0.0 ? dt : 0.0;
+        }
+        prev_ax = pax;
+        /* the next step's brake, and the brake part of prev_sink for it */
+        b = ps_trainer_step(&tr, 8.0 + 4.0 * sin(2.0 * M_PI * 0.7 * out.t_s), &out);
+        prev_sink = (b + p.trainer_coulomb_Nm) * w * sm + p.trainer_viscous_Nms * w * w;
+        if (k == 4000) {
+            break;
+        }
+        ps_excitation_builtin(&p, out.crank_angle_rad, in.u);
+        for (g = 0; g < PS_N_GEN; g++) {
+            in.u[g] *= 0.2;
+        }
+        in.brake_torque_Nm = b;
+        rc = ps_sim_step(&sim, &in, &out);
+    }
+    PS_CHECK_EQ_INT(rc, PS_OK);
+    w = out.crank_rate_rad_s * p.gear_ratio;
+    ke = 0.5 * p.trainer_inertia_kgm2 * w * w;
+    PS_CHECK(back > 0.01); /* the back-driven branch is exercised */
+    PS_CHECK(w_sink > 500.0);
+    /* 1e-4: measured 2e-5; eta on both branches alike would give 1.1e-4 */
+    PS_CHECK_NEAR(w_ax, ke - ke0 + w_sink, 1e-4 * w_ax);
+    PS_INFO("1..4 s: axle work %.2f J = flywheel dKE %.2f J + brake and bearing %.2f J "
+            "(difference %.3f J); back-driven %.2f s of 3",
+            w_ax, ke - ke0, w_sink, w_ax - (ke - ke0 + w_sink), back);
+}
+
 int main(void)
 {
     PS_RUN(params_table);
@@ -285,5 +355,6 @@ int main(void)
     PS_RUN(road_physics);
     PS_RUN(plant_drives_model);
     PS_RUN(plant_inertia_is_the_models);
+    PS_RUN(axle_energy_balance);
     return ps_test_summary("test_trainer_plant");
 }
