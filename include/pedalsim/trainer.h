@@ -42,7 +42,7 @@
  *   Defaults (est.): T_pk = 60 N*m at the flywheel, omega_c = 300 rpm
  *   (37.7 km/h of virtual speed on a 0.334-m wheel): the 2000-2200 W
  *   maximum that direct-drive trainers quote at 40 km/h is ~60 N*m at the
- *   axle. Near standstill the brake cannot hold the crank (0.7 N*m at 2 rpm
+ *   axle. Near standstill the brake cannot hold the crank (0.8 N*m at 2 rpm
  *   of flywheel): a rider can always start, and ERG torque demand at low
  *   flywheel speed meets this limit first (what users see as "ERG does not
  *   work at low cadence / in a low gear").
