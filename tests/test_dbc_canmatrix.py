@@ -218,6 +218,13 @@ def main():
     le = all(s.is_little_endian for f in db.frames for s in f.signals)
     case("every signal little-endian (Intel) for canmatrix", le)
 
+    limits = undocumented_limits(db)
+    for u in limits:
+        print("       " + u)
+    case("every counter, accumulator and time the simulator sends says what happens at its "
+         "limit (rolls over / saturates)", not limits,
+         "%d without" % len(limits))
+
     meta = metadata_diffs(db)
     for d in meta[:10]:
         print("       " + d)
@@ -226,6 +233,29 @@ def main():
 
     print("dbc_canmatrix: %d passed, %d failed" % (passed, failed))
     return 0 if failed == 0 else 1
+
+
+def undocumented_limits(db):
+    """Signals of the simulator's messages that grow with the run or measure
+    a time (unit s or us; Count, Counter, Accum, Revolutions or Distance in
+    the name; AliveCounter is specified in the general comment) whose own
+    comment or message comment, as canmatrix reads them, does not say
+    whether the value rolls over or saturates at its limit."""
+    out = []
+    for f in db.frames:
+        if "PEDALSIM" not in f.transmitters:
+            continue
+        for s in f.signals:
+            if s.name == "AliveCounter":
+                continue
+            grows = any(w in s.name for w in ("Count", "Accum", "Revolutions", "Distance"))
+            if not (grows or s.unit in ("s", "us")):
+                continue
+            text = ((s.comment or "") + " " + (f.comment or "")).lower()
+            if "rolls over" not in text and "saturates" not in text:
+                out.append("%s.%s [%s..%s %s]: no roll-over or saturation stated" %
+                           (f.name, s.name, s.min, s.max, s.unit))
+    return out
 
 
 def metadata_diffs(db):

@@ -699,7 +699,11 @@ typedef struct {
 } ps_can_status_t;
 
 typedef struct {
-    /* Simulation time = step counter * step period (not wall-clock). */
+    /*
+     * Simulation time = step counter * step period (not wall-clock);
+     * saturates at 4294967.295 s (49.7 days), each such frame counted as a
+     * saturation (SATURATED in the next FaultFlags).
+     */
     double sim_time; /* s, [0|4294967.295] */
     /* Run state of the simulator. */
     double state; /* no unit, [0|4] */
@@ -800,7 +804,8 @@ bool ps_can_run_info_crc_is_in_range(uint8_t raw);
 
 /* ---- Timing (0x11A, PEDALSIM -> TRAINER,APP, 100 ms) ----------------------
  * Real-time figures of the runner over the 100 ms since the previous Timing
- * frame (0 in batch mode).
+ * frame (0 in batch mode). Each saturates at 8191 us: a longer time is sent
+ * as 8191 and counted as a saturation (SATURATED in Status.FaultFlags).
  */
 #define PS_CAN_TIMING_OFFSET 0x01Au
 #define PS_CAN_TIMING_FRAME_ID 0x11Au

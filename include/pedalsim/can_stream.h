@@ -167,7 +167,8 @@ typedef struct {
     double brake_torque_Nm;     /* brake torque the plant applies, >= 0              */
     double brake_limit_Nm;      /* plant's brake torque limit at this speed, >= 0    */
     uint32_t step_compute_mean_us; /* real-time figures over the last 100 ms; */
-    uint32_t step_compute_max_us;  /* 0 when not measured (batch runs)      */
+    uint32_t step_compute_max_us;  /* 0 when not measured (batch runs); sent
+                                      saturated at 8191 us (SATURATED)      */
     uint32_t wake_latency_mean_us;
     uint32_t wake_latency_max_us;
     uint64_t overruns;          /* cumulative counts; sent modulo 65536              */
