@@ -104,6 +104,26 @@ static void percentile_matches_sorted_data(void)
  * same grid, so the end is start + (N + skipped) * period, checked on every
  * run; the latency statistics saw every period. No timing bound is asserted
  * (a shared machine): only the figures printed. */
+/* The Timing frame's microsecond figures: rounded, and saturated rather
+ * than wrapped for a wake-up more than 71.6 min late (a stopped process). */
+static void microseconds_saturate_not_wrap(void)
+{
+    const int64_t top_ns = (int64_t)UINT32_MAX * 1000; /* 4294967295 us */
+    PS_CHECK_EQ_INT(ps_rt_us_u32(-1), 0);
+    PS_CHECK_EQ_INT(ps_rt_us_u32(INT64_MIN), 0);
+    PS_CHECK_EQ_INT(ps_rt_us_u32(0), 0);
+    PS_CHECK_EQ_INT(ps_rt_us_u32(499), 0);
+    PS_CHECK_EQ_INT(ps_rt_us_u32(500), 1);
+    PS_CHECK_EQ_INT(ps_rt_us_u32(8191499), 8191);
+    PS_CHECK(ps_rt_us_u32(top_ns - 501) == UINT32_MAX - 1u);
+    PS_CHECK(ps_rt_us_u32(top_ns - 500) == UINT32_MAX);
+    PS_CHECK(ps_rt_us_u32(top_ns + 1000) == UINT32_MAX); /* was 0: 2^32 us wrapped */
+    PS_CHECK(ps_rt_us_u32((int64_t)5000 * 1000000000) == UINT32_MAX); /* 83 min */
+    PS_CHECK(ps_rt_us_u32(INT64_MAX) == UINT32_MAX); /* no overflow of ns + 500 */
+    PS_INFO("83 min -> %u us (UINT32_MAX), 8.1915 ms -> %u us",
+            (unsigned)ps_rt_us_u32((int64_t)5000 * 1000000000), (unsigned)ps_rt_us_u32(8191500));
+}
+
 static void loop_keeps_absolute_grid(void)
 {
     static ps_rt_loop l;
@@ -177,6 +197,7 @@ int main(void)
     PS_RUN(bins_tile_the_range);
     PS_RUN(values_land_in_their_bin);
     PS_RUN(percentile_matches_sorted_data);
+    PS_RUN(microseconds_saturate_not_wrap);
     PS_RUN(loop_keeps_absolute_grid);
     PS_RUN(fast_mode_does_not_wait);
     PS_RUN(paced_loop_asks_for_minimal_timer_slack);

@@ -122,3 +122,14 @@ ps_rt_summary ps_rt_stats_summary(const ps_rt_stats *s)
     r.p99_ns = ps_rt_stats_percentile(s, 0.99);
     return r;
 }
+
+uint32_t ps_rt_us_u32(int64_t ns)
+{
+    if (ns <= 0) {
+        return 0u;
+    }
+    if (ns >= (int64_t)UINT32_MAX * 1000 - 500) {
+        return UINT32_MAX; /* also keeps ns + 500 below from overflowing */
+    }
+    return (uint32_t)((ns + 500) / 1000);
+}

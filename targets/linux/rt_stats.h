@@ -54,6 +54,12 @@ double ps_rt_stats_percentile(const ps_rt_stats *s, double q);
 /* n, min, mean, p99 and max. */
 ps_rt_summary ps_rt_stats_summary(const ps_rt_stats *s);
 
+/* A duration for a 32-bit microsecond field (the CAN Timing figures):
+ * ns rounded to the nearest us; 0 for ns <= 0; UINT32_MAX (about 71.6 min)
+ * for every duration that rounds to it or beyond, never wrapped modulo
+ * 2^32. */
+uint32_t ps_rt_us_u32(int64_t ns);
+
 /* Bin index of a value and the bin's [lo, hi) edges: exposed for tests. */
 unsigned ps_rt_stats_bin_of(uint64_t ns);
 uint64_t ps_rt_stats_bin_lo(unsigned bin);

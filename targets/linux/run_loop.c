@@ -4,14 +4,10 @@
 #include <string.h>
 
 #include "pedalsim/error.h"
+#include "rt_stats.h"
 
 /* Pedal-loop closure error above which Status raises CONSTRAINT. */
 #define CONSTRAINT_LIMIT_M 1e-4
-
-static uint32_t us_of(int64_t ns)
-{
-    return ns <= 0 ? 0u : (uint32_t)((ns + 500) / 1000);
-}
 
 uint64_t ps_run_tx_drops(const ps_run *r)
 {
@@ -123,12 +119,12 @@ static void fill_status(ps_run *r)
     st->target_cadence_rpm = rs->cmd.target_cadence_rpm;
     ps_run_trainer_status(&r->hil.trainer, &rs->out, st); /* brake, flywheel, BRAKE_FALLBACK */
     if (r->win.n_comp > 0) {
-        st->step_compute_mean_us = us_of(r->win.sum_comp_ns / (int64_t)r->win.n_comp);
-        st->step_compute_max_us = us_of(r->win.max_comp_ns);
+        st->step_compute_mean_us = ps_rt_us_u32(r->win.sum_comp_ns / (int64_t)r->win.n_comp);
+        st->step_compute_max_us = ps_rt_us_u32(r->win.max_comp_ns);
     }
     if (r->win.n_lat > 0) {
-        st->wake_latency_mean_us = us_of(r->win.sum_lat_ns / (int64_t)r->win.n_lat);
-        st->wake_latency_max_us = us_of(r->win.max_lat_ns);
+        st->wake_latency_mean_us = ps_rt_us_u32(r->win.sum_lat_ns / (int64_t)r->win.n_lat);
+        st->wake_latency_max_us = ps_rt_us_u32(r->win.max_lat_ns);
     }
     st->overruns = r->loop.overruns;
     st->tx_drops = drops;
