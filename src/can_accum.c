@@ -3,6 +3,8 @@
  * ("Accumulators") for the definitions. */
 #include "can_stream_internal.h"
 
+#include <float.h>
+
 #include "pedalsim/math.h"
 
 /* AccumTorque rolls over at 2048 N*m (65536 / 32); the running sum is kept
@@ -51,21 +53,22 @@ void ps_can_accum_reset(ps_can_tx *tx)
     tx->power_events = 0;
 }
 
-/* Keeps out as the previous outputs the next step integrates from. */
-static void keep_prev(ps_can_tx *tx, const ps_outputs *out)
+/* Keeps out (with its torque and power limited to their signals' ranges)
+ * as the previous outputs the next step integrates from. */
+static void keep_prev(ps_can_tx *tx, const ps_outputs *out, double torque, double power)
 {
     tx->prev_step = out->step;
     tx->prev_t_s = out->t_s;
     tx->prev_angle_rad = out->crank_angle_rad;
-    tx->prev_torque_Nm = out->crank_torque_total_Nm;
-    tx->prev_power_W = out->crank_power_W;
+    tx->prev_torque_Nm = torque;
+    tx->prev_power_W = power;
     tx->prev_distance_m = out->distance_m;
 }
 
-static void rebase(ps_can_tx *tx, const ps_outputs *out)
+static void rebase(ps_can_tx *tx, const ps_outputs *out, double torque, double power)
 {
     tx->have_prev = true;
-    keep_prev(tx, out);
+    keep_prev(tx, out, torque, power);
     /* the next multiple of 2 pi strictly above the present angle */
     tx->next_event_angle_rad =
         (ps_floor(out->crank_angle_rad / PS_CAN_TWO_PI) + 1.0) * PS_CAN_TWO_PI;
@@ -109,9 +112,44 @@ static void crank_events(ps_can_tx *tx, double angle, double dtheta, double dt, 
     tx->next_event_angle_rad = last + PS_CAN_TWO_PI;
 }
 
+/* x limited to [lo, hi]; *limited set when it was outside. The ranges
+ * below are the generated codec's (encoding -DBL_MAX and DBL_MAX saturates
+ * to the DBC's [min|max]), so they follow the DBC. */
+static double to_range(double x, double lo, double hi, bool *limited)
+{
+    if (x < lo) {
+        *limited = true;
+        return lo;
+    }
+    if (x > hi) {
+        *limited = true;
+        return hi;
+    }
+    return x;
+}
+
+static double torque_in_range(double x, bool *limited)
+{
+    int16_t lo, hi;
+    (void)ps_can_crank_torque_torque_total_encode(-DBL_MAX, &lo);
+    (void)ps_can_crank_torque_torque_total_encode(DBL_MAX, &hi);
+    return to_range(x, ps_can_crank_torque_torque_total_decode(lo),
+                    ps_can_crank_torque_torque_total_decode(hi), limited);
+}
+
+static double power_in_range(double x, bool *limited)
+{
+    int16_t lo, hi;
+    (void)ps_can_crank_motion_crank_power_encode(-DBL_MAX, &lo);
+    (void)ps_can_crank_motion_crank_power_encode(DBL_MAX, &hi);
+    return to_range(x, ps_can_crank_motion_crank_power_decode(lo),
+                    ps_can_crank_motion_crank_power_decode(hi), limited);
+}
+
 bool ps_can_accum_update(ps_can_tx *tx, const ps_outputs *out)
 {
-    double dtheta, dt, dtorque, energy, distance;
+    double dtheta, dt, dtorque, energy, distance, torque, power;
+    bool limited = false;
     if (!ps_isfinite(out->t_s) || !ps_isfinite(out->crank_angle_rad) ||
         !ps_isfinite(out->crank_torque_total_Nm) || !ps_isfinite(out->crank_power_W) ||
         !ps_isfinite(out->distance_m) ||
@@ -121,15 +159,22 @@ bool ps_can_accum_update(ps_can_tx *tx, const ps_outputs *out)
     if (tx->have_prev && out->step == tx->prev_step) {
         return false; /* stopped: no progress */
     }
+    /* torque and power as the CrankTorque / CrankMotion frames can carry
+     * them (a value beyond is limited and counts as a saturation): an
+     * increment then stays far inside the accumulator's roll-over (at most
+     * 655.36 of 2048 N*m per revolution, 8192 of 65536 W per power event),
+     * so a receiver's difference never aliases */
+    torque = torque_in_range(out->crank_torque_total_Nm, &limited);
+    power = power_in_range(out->crank_power_W, &limited);
     if (!tx->have_prev || out->step != tx->prev_step + 1u) {
-        rebase(tx, out);
-        return false;
+        rebase(tx, out, torque, power);
+        return limited;
     }
     dtheta = out->crank_angle_rad - tx->prev_angle_rad;
     dt = out->t_s - tx->prev_t_s;
     /* sum of mean torque per revolution = integral of torque d(theta) / 2 pi */
-    dtorque = 0.5 * (tx->prev_torque_Nm + out->crank_torque_total_Nm) * dtheta / PS_CAN_TWO_PI;
-    energy = tx->energy_J + 0.5 * (tx->prev_power_W + out->crank_power_W) * dt;
+    dtorque = 0.5 * (tx->prev_torque_Nm + torque) * dtheta / PS_CAN_TWO_PI;
+    energy = tx->energy_J + 0.5 * (tx->prev_power_W + power) * dt;
     distance = tx->distance_m + (out->distance_m - tx->prev_distance_m);
     if (!ps_isfinite(dt) || !ps_isfinite(dtorque) || !ps_isfinite(energy) ||
         !ps_isfinite(distance)) {
@@ -141,6 +186,6 @@ bool ps_can_accum_update(ps_can_tx *tx, const ps_outputs *out)
     tx->accum_torque_Nm = wrap_span(tx->accum_torque_Nm + dtorque, TORQUE_SPAN_NM);
     tx->energy_J = energy;
     tx->distance_m = distance;
-    keep_prev(tx, out);
-    return false;
+    keep_prev(tx, out, torque, power);
+    return limited;
 }

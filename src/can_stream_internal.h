@@ -14,7 +14,8 @@ void ps_can_accum_reset(ps_can_tx *tx);
 
 /* Integrates the accumulators from out (see pedalsim/can_stream.h,
  * "Accumulators"). Returns true when out held a non-finite value the
- * accumulators skipped. */
+ * accumulators skipped, or a torque or power they limited to its signal's
+ * range. */
 bool ps_can_accum_update(ps_can_tx *tx, const ps_outputs *out);
 
 /* floor(x) modulo m (m a power of two <= 2^32), in 0..m-1; non-finite x

@@ -700,6 +700,71 @@ static void saturation_is_flagged_not_wrapped(void)
     PS_INFO("saturated or non-finite frames counted: %llu", (unsigned long long)tx.saturations);
 }
 
+/* A torque and power spike far beyond the DBC ranges for one step between
+ * two CrankTorque / CrankMotion frames (so no instantaneous frame sees it):
+ * the accumulators integrate it limited to those ranges and flag it, so a
+ * receiver's per-event differences never alias modulo the roll-over. */
+static void accumulator_increments_never_alias(void)
+{
+    ps_can_tx_config cfg;
+    ps_can_tx tx;
+    ps_can_frame fr[PS_CAN_TX_MAX_FRAMES];
+    ps_outputs o;
+    ps_can_status st;
+    size_t n, k, m;
+    long t;
+    ps_can_db_phys p;
+    double prev_power = -1.0, prev_torque = -1.0, prev_revs = -1.0;
+    double worst_power = 0.0, worst_torque = 0.0;
+    int sat_seen = 0, events = 0;
+    ps_can_tx_config_default(&cfg);
+    (void)ps_can_tx_init(&tx, &cfg);
+    status_of(0, &st);
+    for (t = 0; t < 2000; t++) {
+        rider((uint64_t)t, &o);
+        if (t == 1005) { /* CrankTorque / CrankMotion go out at t = 1000, 1010 */
+            o.crank_power_W = 2e6;          /* 40 kJ per 20 ms event: 100000 W */
+            o.crank_torque_total_Nm = 2e6;  /* 3000 N*m in the revolution      */
+        }
+        (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+        for (k = 0; k < n; k++) {
+            decode(&fr[k], &m, &p);
+            if (m == PS_CAN_MSG_POWER_ACCUM) {
+                if (prev_power >= 0.0) {
+                    double d = mod_diff(p.power_accum.accum_power, prev_power, 65536.0);
+                    worst_power = d > worst_power ? d : worst_power;
+                }
+                prev_power = p.power_accum.accum_power;
+            }
+            if (m == PS_CAN_MSG_CRANK_EVENT) {
+                if (prev_revs >= 0.0 && p.crank_event.crank_revolutions != prev_revs) {
+                    double d = mod_diff(p.crank_event.accum_torque, prev_torque, 2048.0) /
+                               mod_diff(p.crank_event.crank_revolutions, prev_revs, 65536.0);
+                    worst_torque = d > worst_torque ? d : worst_torque;
+                    events++;
+                }
+                prev_revs = p.crank_event.crank_revolutions;
+                prev_torque = p.crank_event.accum_torque;
+            }
+            if (m == PS_CAN_MSG_STATUS && t == 1101) {
+                sat_seen = ((unsigned)p.status.fault_flags &
+                            PS_CAN_STATUS_FAULT_FLAGS_SATURATED_CHOICE) != 0;
+            }
+        }
+    }
+    /* normal events: mean torque 40 N*m per revolution, mean power below
+     * 65 N*m * 9.82 rad/s = 640 W per event; the spike step adds at most
+     * 8192 W / 20 steps and 655.36 N*m * 0.0099 rad / 2 pi (unlimited it
+     * added 100000 W, read modulo 65536, and 3000 N*m, modulo 2048) */
+    PS_CHECK_LE(worst_power, 640.0 + 8192.0 / 20.0);
+    PS_CHECK_LE(worst_torque, 42.0);
+    PS_CHECK(events >= 2);
+    PS_CHECK(sat_seen); /* the limited spike is flagged in the next Status */
+    PS_CHECK(isfinite(tx.energy_J));
+    PS_INFO("largest dAccumPower per event %.0f W, largest mean torque per revolution "
+            "%.2f N*m over %d revolutions", worst_power, worst_torque, events);
+}
+
 /* The CrankMotion frame a fresh transmitter sends for a rider at crank
  * angle a (the frames in fr[]; returns how many, 1 expected). */
 static size_t crank_motion_at(double a, const ps_can_status *st,
@@ -1587,6 +1652,7 @@ int main(int argc, char **argv)
     PS_RUN(final_status_continues_the_sequence);
     PS_RUN(counter_roll_overs);
     PS_RUN(saturation_is_flagged_not_wrapped);
+    PS_RUN(accumulator_increments_never_alias);
     PS_RUN(crank_angle_wraps_never_reads_360);
     PS_RUN(failed_init_leaves_transmitter_unchanged);
     PS_RUN(crank_events_cost_constant_time);

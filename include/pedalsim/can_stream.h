@@ -56,6 +56,12 @@
  *   dead centre), and until it CrankEvent carries zeros; receivers take the
  *   first crank event as their starting point, as Bluetooth and ANT+
  *   receivers do with their first two events.
+ *   Torque and power are integrated as CrankTorque.TorqueTotal and
+ *   CrankMotion.CrankPower can carry them: a value beyond their DBC range
+ *   is limited to it and counts as a saturation (SATURATED bit), so one
+ *   revolution adds at most 655.36 N*m to AccumTorque and one power event
+ *   at most 8192 W to AccumPower, far inside their roll-over, and a
+ *   receiver's difference never aliases.
  *   Any number of revolutions in one step counts at once (by division, not
  *   one by one). An output with a non-finite value among the ones
  *   integrated (time, crank angle, torque, power, distance), a crank angle
