@@ -175,7 +175,8 @@ static void sim_grade_0_to_8(void)
     /* the low-power rider does not pump within the stroke: a controller on
      * the raw cadence swung 0.05..0.42 every stroke; on the half-revolution
      * mean what is left comes from the table's left/right differences
-     * (0.079 with the ergometer table of 92.5 m, 0.087 with that of 93.6 m) */
+     * (0.079 with the ergometer table of 92.5 m, 0.087 with that of 93.6 m;
+     * 0.072 with the flywheel-only axle inertia: 0.080..0.152) */
     PS_CHECK_LE(e_hi - e_lo, 0.10);
     PS_INFO("SIM 0 %%: effort %.3f..%.3f over 16..20 s (every step)", e_lo, e_hi);
     PS_CHECK_NEAR(p8.mean, e8, 0.02 * e8);

@@ -70,9 +70,9 @@
  *   changes, not for the pedal-stroke ripple at twice the cadence: where
  *   the road load is small the emulated ripple torque would go below zero,
  *   be clipped and leave a net extra resistance. Measured with the trainer
- *   model, built-in pattern, gear 2, 90 rpm on the flat (road 87.7 W):
- *   brake power 140.5 W with 0.1 s, 98.4 W with 0.5 s, 85.7 W with 1 s,
- *   87.7 W without emulation. Why not a per-revolution mean: the
+ *   model, built-in pattern, gear 2, 90 rpm on the flat (road 86.0 W):
+ *   brake power 107.6 W with 0.1 s, 85.5 W with 0.5 s, 84.8 W with 1 s,
+ *   86.0 W without emulation. Why not a per-revolution mean: the
  *   emulated inertia (m_eff r^2 - I_fw, about 3 x I_fw) fed back through a
  *   delay of one revolution makes the speed oscillate without decay (a
  *   neutral delay loop with gain > 1; measured: cadence 66..91 rpm, period
