@@ -9,7 +9,7 @@ PKGS="build-essential gcc make python3 cppcheck clang-tidy
 qemu-system-x86 busybox-static can-utils cpio kmod xz-utils zstd iproute2
 gcc-arm-none-eabi qemu-system-arm
 python3-canmatrix python3-can python3-numpy python3-sympy
-rt-tests"
+rt-tests librsvg2-bin libxml2-utils"
 
 # The vcan test VM's kernel and initramfs (hil/vm/fetch-kernel.sh): downloaded
 # once with apt-get, then cached; silent when already provisioned. A failure
