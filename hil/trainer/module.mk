@@ -1,13 +1,16 @@
 # hil/trainer/module.mk - ps-trainer, the reference smart-trainer controller
-# (hil/trainer/main.c; control logic tctl.c, laws in the core's trainer_ctl).
+# (hil/trainer/main.c and the files it wires, README.md lists them; control
+# logic tctl.c, laws in the core's trainer_ctl).
 #
 #   $(BUILD)/ps-trainer         the controller (SocketCAN, or --stdio)
 #   $(BUILD)/asan/ps-trainer    the same with ASan + UBSan (host tests)
 #
-# Its tests: tests/test-trainer-cli.sh (host, --stdio) and
+# Its tests: tests/test_trainer_cli.py (host, --stdio) and
 # tests/test-trainer-vm.sh (closed loop with pedalsim run on vcan).
 
-TRAINER_SRC := hil/trainer/main.c hil/trainer/tctl.c hil/trainer/candump_line.c
+TRAINER_SRC := hil/trainer/main.c hil/trainer/opts.c hil/trainer/out_check.c \
+    hil/trainer/meas.c hil/trainer/run_bus.c hil/trainer/run_stdio.c \
+    hil/trainer/tctl.c hil/trainer/candump_line.c
 PS_TRAINER := $(BUILD)/ps-trainer
 ASAN_PS_TRAINER := $(BUILD)/asan/ps-trainer
 
