@@ -74,7 +74,8 @@
  *   A Status with another state (RUNNING after a START) lets the next
  *   accepted CrankMotion leave FAILSAFE.
  *
- * Memory: ps_tctl is about 1.9 kB (1864 bytes on x86-64), caller-owned; nothing is allocated.
+ * Memory: ps_tctl is about 1.9 kB (1864 bytes on x86-64), caller-owned;
+ * nothing is allocated.
  */
 #ifndef PS_TCTL_H
 #define PS_TCTL_H
