@@ -343,7 +343,8 @@ static int check_outputs(const ps_run *r, char *err, size_t errlen)
         candump = r->opt.can_spec + 4;
     }
     if (candump != NULL && r->opt.csv_path != NULL && strcmp(candump, "-") != 0 &&
-        (strcmp(candump, r->opt.csv_path) == 0 || ps_out_same_output(candump, r->opt.csv_path))) {
+        (strcmp(candump, r->opt.csv_path) == 0 ||
+         ps_out_same_output(candump, r->opt.csv_path))) {
         (void)snprintf(err, errlen, "--csv '%s': the same file as the candump log '%s'",
                        r->opt.csv_path, candump);
         return PS_EXIT_USAGE;
