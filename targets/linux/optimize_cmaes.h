@@ -42,9 +42,12 @@
  *
  * Memory and time
  *   Heap arrays of O(n^2 + lambda n) doubles, allocated by ps_cmaes_init and
- *   released by ps_cmaes_free. ask costs O(lambda n^2), tell O(lambda n +
- *   mu n^2) plus, every few generations, an O(n^3) eigendecomposition
- *   (diagonal: O(n + lambda n) memory, O(lambda n) per generation).
+ *   released by ps_cmaes_free; tell also allocates O(n + lambda) scratch
+ *   per call and, every few generations, 2 n^2 + 2 n doubles for an O(n^3)
+ *   eigendecomposition (freed before it returns). ask costs O(lambda n^2),
+ *   tell O(lambda n^2) (every candidate enters the active covariance
+ *   update) (diagonal: O(n + lambda n) memory, O(lambda n) per
+ *   generation).
  *   Practical for n up to a few hundred. One instance is used from one
  *   thread.
  */
@@ -62,7 +65,9 @@
 #define PS_CMAES_STOP_TOLFUN 2   /* best values flat over the history     */
 #define PS_CMAES_STOP_TOLX 3     /* step size below tolx in every axis    */
 #define PS_CMAES_STOP_COND 4     /* covariance condition number > 1e14    */
-#define PS_CMAES_STOP_NOEFFECT 5 /* adding a sigma step changes no mean coordinate */
+#define PS_CMAES_STOP_NOEFFECT 5 /* adding 0.2 sigma sqrt(C_ii) changes no mean
+                                    coordinate (or tell's scratch could not
+                                    be allocated)                          */
 
 typedef struct {
     size_t lambda;    /* population size; 0 = default 4 + floor(3 ln n)    */
@@ -106,7 +111,8 @@ typedef struct {
 /* Sets up a run from start point x0[n] with initial step size sigma0 (> 0)
  * and optional per-coordinate scales stds[n] (NULL = all 1; the initial
  * covariance is diag(stds^2)). Returns 0, or -1 on bad arguments (n = 0,
- * sigma0 <= 0 or not finite, lambda == 1, max_gen <= 0) or out of memory. */
+ * x0 or opts NULL, sigma0 <= 0 or not finite, lambda == 1, max_gen <= 0)
+ * or out of memory. */
 int ps_cmaes_init(ps_cmaes *es, size_t n, const double *x0, double sigma0, const double *stds,
                   const ps_cmaes_opts *opts);
 
@@ -118,7 +124,10 @@ void ps_cmaes_ask(ps_cmaes *es, double *X);
 
 /* Updates the strategy from the candidates X (as returned by ask) and
  * their values f[lambda] (lower is better; NaN ranks last). Sets es->stop
- * when a stopping criterion is met. */
+ * when a stopping criterion is met, or to PS_CMAES_STOP_NOEFFECT when its
+ * scratch memory could not be allocated (the update is then incomplete).
+ * A failed eigendecomposition (allocation, or no QL convergence) keeps the
+ * previous one. */
 void ps_cmaes_tell(ps_cmaes *es, const double *X, const double *f);
 
 /* The current stop reason (PS_CMAES_RUNNING while none). */

@@ -11,7 +11,10 @@
  *   "Numerical Optimization", 2nd ed., Springer 2006, Algorithm 7.4; pairs
  *   with s.y <= 1e-12 |s||y| are skipped) on the free ones, and a projected
  *   backtracking line search with the Armijo condition (c1 = 1e-4) that
- *   tries a batch of step lengths (1, 1/3, 1/9, ...) at once. It stops when
+ *   tries a batch of step lengths (1, 1/3, 1/9, ...; on the first iteration
+ *   and after a restart from min(1, 0.05 / max |d_i|)) at once, keeping the
+ *   lowest acceptable value of a batch, up to 12 lengths (ls_batch = 2:
+ *   6 rounds). It stops when
  *   two consecutive iterations improve f by less than ftol (absolute), when
  *   no step of the batch decreases f even along the steepest descent, at
  *   max_iter, or on *interrupt.
@@ -22,7 +25,9 @@
  *   the order they were computed in.
  *
  * Memory and time
- *   O(m n + n) heap; each iteration costs n + (a few) evaluations.
+ *   O(n^2 + m n) heap (the batch buffer holds max(n, ls_batch) points of
+ *   n); each iteration costs n (the gradient) + ls_batch per line-search
+ *   round evaluations.
  */
 #ifndef PS_OPTIMIZE_LBFGS_H
 #define PS_OPTIMIZE_LBFGS_H
@@ -55,8 +60,11 @@ typedef struct {
     int stop;
 } ps_lbfgs_result;
 
-/* Minimises f over [0, 1]^n from z (clipped into the box first; the best
- * point found is returned in z). Returns 0, or -1 (bad options, memory). */
+/* Minimises f over [0, 1]^n from z (clipped into the box first; the last
+ * iterate, the lowest of the accepted points, is returned in z: a gradient
+ * point may have scored lower, the caller keeps such a best itself).
+ * Returns 0, or -1 (n = 0, memory outside 1..32, fd_step <= 0, ls_batch
+ * < 1, max_iter < 0, out of memory). */
 int ps_lbfgs_minimize(size_t n, double *z, const ps_lbfgs_opts *o, ps_lbfgs_batch_fn f,
                       void *ctx, const volatile sig_atomic_t *interrupt,
                       ps_lbfgs_progress_fn progress, void *progress_ctx, ps_lbfgs_result *r);

@@ -15,7 +15,7 @@
  *   on one machine and libm, not guaranteed across libms.
  *
  * Memory and time
- *   A ps_rng is 40 bytes, caller-owned; each call is O(1) (the polar method
+ *   A ps_rng is 48 bytes (x86-64), caller-owned; each call is O(1) (the polar method
  *   rejects 21.5 % of the pairs). Not thread-safe per instance: use one
  *   generator per thread, or draw everything in one thread (the optimiser
  *   draws every candidate in the main thread, so thread count never changes
