@@ -31,11 +31,13 @@
  *   ms) when a candidate pitches the track bike onto its front wheel (rear
  *   tyre unloaded, slip at its clamp), which a rider would not survive
  *   either. A run whose speed exceeds PS_OPT_MAX_SPEED_M_S or whose cadence
- *   exceeds PS_OPT_MAX_CADENCE_RPM is likewise a failure (a blow-up can
- *   keep its energy books balanced).
+ *   exceeds PS_OPT_MAX_CADENCE_RPM stops as a failing simulation does and
+ *   is scored like one (fail_code PS_ERR_RANGE; a blow-up can keep its
+ *   energy books balanced).
  *
  * Memory and time
- *   A ps_sim on the caller's stack (about 7 kB); one evaluation is
+ *   A ps_sim, its outputs and a ps_params on the stack (about 7.4 kB);
+ *   one evaluation is
  *   duration_s / dt_s steps (about 0.1 s for 6 s of the track model at 1 ms
  *   on this project's 2-core reference machine). Reentrant: evaluations of
  *   different candidates may run in parallel threads.
@@ -74,8 +76,10 @@ typedef struct {
     double violation1;       /* V1, integral of the excess, rad s               */
     double violation;        /* V2, integral of the squared excess, rad^2 s     */
     double max_excess_rad;   /* largest excess of any joint beyond its bound    */
-    int fail_code;           /* PS_OK, the simulator's error, or PS_ERR_RANGE for
-                                a broken energy balance                      */
+    int fail_code;           /* PS_OK, the simulator's error (ps_sim_init's
+                                for an unusable start), or PS_ERR_RANGE for
+                                a broken energy balance or the speed /
+                                cadence limit                            */
     double energy_residual_J;/* at the end                                   */
     uint64_t fail_step;
 } ps_opt_result;

@@ -22,7 +22,8 @@
  *   others held at the best so far. The excitation between nodes is linear
  *   in time, so a window starting at node j changes nothing before node
  *   j - 1: every candidate resumes from the incumbent's state at that time
- *   (ps_opt_snapshot, one extra evaluation per window) and simulates only
+ *   (ps_opt_snapshot, taken by one extra run of the incumbent up to there
+ *   for every window but the first) and simulates only
  *   the rest, bit for bit what a full run would give. Late windows are
  *   cheap, and each CMA-ES learns the covariance of tens of variables,
  *   not hundreds. A block-coordinate method: it refines, it does not jump
@@ -37,11 +38,17 @@
  * so the result does not depend on the number of threads.
  *
  * Memory and time
- *   O(lambda n) (CMA-ES; windowed: plus one ps_opt_snapshot, ~7 kB) or
- *   O(n^2) (L-BFGS gradient batch) heap; the evaluations dominate: about
- *   lambda per generation, n + 2..4 per L-BFGS iteration, each a simulation
- *   at the stage's dt (windowed: from the window's start to the end, plus
- *   one full run per window for the snapshot).
+ *   Heap: O(n^2 + lambda n) (CMA-ES, optimize_cmaes.h; windowed: n of
+ *   one window, plus one ps_opt_snapshot, ~6 kB) or O(n^2) (L-BFGS
+ *   gradient batch), plus one ps_policy (~9.8 kB) per candidate slot
+ *   (lambda, at least 8; L-BFGS: n). Stack (gcc -fstack-usage, x86-64
+ *   -O2): 50 kB in ps_opt_run_stage's frame (boxes and points of
+ *   PS_OPT_MAX_DIM doubles, policies), under 60 kB with its callees; a
+ *   pool thread's evaluation about 10 kB. The evaluations
+ *   dominate: about lambda per generation, n + 2..4 per L-BFGS iteration,
+ *   each a simulation at the stage's dt (windowed: from the window's start
+ *   to the end, plus, per window but the first, one run of the incumbent
+ *   up to that start for the snapshot).
  */
 #ifndef PS_OPTIMIZE_STAGE_H
 #define PS_OPTIMIZE_STAGE_H
@@ -83,7 +90,7 @@ typedef struct {
                                 every sweep runs                           */
     double box_penalty_m;
     /* L-BFGS */
-    double fd_step;          /* normalised units                            */
+    double fd_step;          /* normalised units; 0 = 1e-5                  */
 } ps_opt_stage;
 
 typedef struct {
@@ -95,7 +102,8 @@ typedef struct {
                                 broken energy balance)                      */
     double elapsed_s;
     int stop;                /* method's stop code, or -1 = interrupted      */
-    const char *stop_name;
+    const char *stop_name;   /* its name; "sweepgain" when a windowed stage
+                                stopped on sweep_gain_min                   */
 } ps_opt_stage_result;
 
 /* Progress callback: after every generation / iteration (may be NULL);
@@ -122,8 +130,11 @@ int ps_opt_run_stage(const ps_opt_problem *pb, const ps_opt_stage *st, const ps_
 int ps_opt_stage_windows(const ps_opt_stage *st);
 
 /* Planned generations (all restarts, windows and sweeps), and planned cost
- * in simulated steps (evaluations x steps each) for a problem of
- * duration_s: for progress and ETA. */
+ * in simulated steps for a problem of duration_s: generations x lambda x
+ * the steps a candidate simulates (windowed: from its window's first
+ * step), over every restart, window and sweep; the start point and the
+ * snapshot runs are left out, and an L-BFGS stage is costed as CMA-ES
+ * would be (default lambda). For progress and ETA. */
 long ps_opt_stage_max_gens(const ps_opt_stage *st);
 double ps_opt_stage_cost(const ps_opt_stage *st, double duration_s);
 
