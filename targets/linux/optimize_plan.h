@@ -41,8 +41,8 @@
  *                  step too slowly in hundreds of variables and finds
  *                  little (+0.000 % on an earlier track answer, where
  *                  0.002 found +0.81 %).
- * The same plan serves both models (the ergometer passes 13 revolutions
- * on its way to 150+ rpm and needed the 17 nodes most: with 9 nodes and
+ * The same plan serves both models (the ergometer passes 11 revolutions
+ * on its way to 176 rpm and needed the 17 nodes most: with 9 nodes and
  * plain CMA-ES its answer gained 0.88 % in that windowed 17-node check).
  * The search stages before the windows run at dt_search = max(dt, 2.5 ms)
  * (again the largest step up to that which divides the horizon), 2.5 x
@@ -99,7 +99,8 @@ void ps_opt_plan_from_start(ps_opt_plan *plan);
 /* The crank-angle-phased layout of stages 1 and 2. */
 void ps_opt_layout_phased(ps_policy_layout *lay);
 
-/* Time-node layout: n_nodes evenly spaced over [0, duration_s], legs free. */
+/* Time-node layout: n_nodes (1..PS_POLICY_MAX_NODES; more are cut to
+ * that) evenly spaced over [0, duration_s], legs free. */
 void ps_opt_layout_time(ps_policy_layout *lay, int n_nodes, double duration_s);
 
 #endif /* PS_OPTIMIZE_PLAN_H */

@@ -33,11 +33,12 @@ void ps_opt_policy_to_table(const ps_policy *pol, ps_table_policy *out);
 
 /* The start of a search from a loaded table tf: its policy, checked for
  * the search's model and horizon. PS_OK, or an error with msg (the caller
- * prefixes the path): a table of another model, a table without policy
- * lines (written before tables carried them: make it again), a policy on
- * the cadence axis, or one of several nodes whose first is not at 0 or
- * whose last is not at duration_s (the policy spans another horizon; a
- * policy of one node, constant in time, fits any). */
+ * prefixes the path): PS_ERR_MISMATCH for a table of another model or a
+ * policy of several nodes whose first is not at 0 or whose last is not at
+ * duration_s (the policy spans another horizon; a policy of one node,
+ * constant in time, fits any); PS_ERR_FORMAT for a table without policy
+ * lines (written before tables carried them: make it again) or a policy
+ * on the cadence axis. */
 int ps_opt_policy_from_table(const ps_table_file *tf, ps_model_kind model, double duration_s,
                              ps_policy *out, char *msg, size_t msg_size);
 
