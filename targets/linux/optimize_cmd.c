@@ -65,23 +65,27 @@ static void usage(FILE *f)
             "  Finds the excitations that carry the rider furthest in --duration from rest\n"
             "  (track: bike distance; ergometer: crank-equivalent distance) and writes them\n"
             "  as an optimal table (README \"Optimal tables\").\n"
-            "  --duration S   time horizon, s (default 6), a whole number of --dt steps\n"
-            "  --dt S         simulation step of the table, s (default 0.001)\n"
-            "  --seed N       seed of the search (default 1); same seed, same result\n"
+            "  --duration S   time horizon, s, 0.1..60 (default 6), a whole number of --dt\n"
+            "                 steps\n"
+            "  --dt S         simulation step of the table, s, 0.0001..0.02 (default 0.001)\n"
+            "  --seed N       seed of the search, 0..%ld\n"
+            "                 (default 1); same seed, same result\n"
             "  --threads N    evaluation threads, 1..64 (default 2); the result does not\n"
             "                 depend on it\n"
             "  --out FILE     table file (default optimal-<model>.csv); checked for\n"
             "                 writability before the search starts\n"
             "  --quiet        no progress on stderr\n"
             "  --config FILE  parameter file (see `pedalsim params`)\n"
-            "  --budget F     scales every stage's generation limit (default 1)\n"
+            "  --budget F     scales every stage's generation limit, 0.001..100 (default\n"
+            "                 1; at least 1 generation a stage)\n"
             "  --check        afterwards, search a finer parametrisation and report its\n"
             "                 gain (the near-optimality check; slow)\n"
             "  --start TABLE  resume from the policy TABLE was made from (a table of this\n"
             "                 model and horizon written by optimize, e.g. for other\n"
             "                 parameters): the refinement stages only\n"
             "  Ctrl-C stops the search and writes the best table found so far (during\n"
-            "  --check: the answer's table, complete; the check then decides nothing).\n");
+            "  --check: the answer's table, complete; the check then decides nothing).\n",
+            LONG_MAX);
 }
 
 typedef struct {
@@ -199,7 +203,7 @@ typedef struct {
     int quiet;
     int stage, n_stages;
     double t_start, last_print;
-    double cost_done;      /* completed stages' planned cost (evaluation-seconds units) */
+    double cost_done;      /* completed stages' planned cost (simulated steps)         */
     double cost_total;     /* all stages' planned cost                                 */
     double cost_stage;     /* this stage's planned cost                                */
     long stage_max_iter;
