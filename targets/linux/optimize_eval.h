@@ -38,8 +38,9 @@
  * Memory and time
  *   A ps_sim, its outputs and a ps_params on the stack (about 7.4 kB);
  *   one evaluation is
- *   duration_s / dt_s steps (about 0.1 s for 6 s of the track model at 1 ms
- *   on this project's 2-core reference machine). Reentrant: evaluations of
+ *   duration_s / dt_s steps (about 0.03 s for 6 s of the track model at 1 ms
+ *   on this project's 2-core reference machine: 0.029 s measured, built-in
+ *   windows, machine idle). Reentrant: evaluations of
  *   different candidates may run in parallel threads.
  */
 #ifndef PS_OPTIMIZE_EVAL_H
