@@ -180,38 +180,27 @@ deep2="$deep2/$(basename "$deep")/$(basename "$deep")/$(basename "$deep")/$(base
 mkdir -p "$deep2"
 cp "$deep/range.cfg" "$deep2/range.cfg"
 head -n 5 results/track.csv >"$deep2/cut.csv"
-long_msg() { # label, expected message, command...
-    local label=$1 frag=$2
-    shift 2
-    "$@" >"$tmp/u.out" 2>"$tmp/u.err"
-    local rc=$?
-    if [ $rc -eq 2 ] && grep -qF -- "$frag" "$tmp/u.err"; then
-        ok "$label"
-    else
-        bad "$label: exit $rc, stderr ends: $(head -1 "$tmp/u.err" | tail -c 120)"
-    fi
-}
-long_msg "optimize --config PATH of ${#deep2} characters: the whole message" \
+expect_usage "optimize --config PATH of ${#deep2} characters: the whole message" \
     "$deep2/range.cfg:1: gear_ratio: 30 out of range [1, 8] 1" \
     "$PS" optimize --model track --duration 0.5 --config "$deep2/range.cfg" --out "$tmp/o.csv"
-long_msg "optimize --start PATH of ${#deep2} characters: the whole message" \
+expect_usage "optimize --start PATH of ${#deep2} characters: the whole message" \
     "$deep2/cut.csv:6: file ends in the header" \
     "$PS" optimize --model track --duration 0.5 --start "$deep2/cut.csv" --out "$tmp/o.csv"
-long_msg "optimize --out PATH of ${#deep2} characters: the whole message" \
+expect_usage "optimize --out PATH of ${#deep2} characters: the whole message" \
     "$deep2/no/o.csv: cannot create a file in its folder" \
     "$PS" optimize --model track --duration 0.5 --out "$deep2/no/o.csv"
-long_msg "plot --table PATH of ${#deep2} characters: the whole message" \
+expect_usage "plot --table PATH of ${#deep2} characters: the whole message" \
     "$deep2/cut.csv:6: file ends in the header" \
     "$PS" plot --table "$deep2/cut.csv" --out "$tmp/lfig"
-long_msg "plot --config PATH of ${#deep2} characters: the whole message" \
+expect_usage "plot --config PATH of ${#deep2} characters: the whole message" \
     "$deep2/range.cfg:1: gear_ratio: 30 out of range [1, 8] 1" \
     "$PS" plot --table builtin --config "$deep2/range.cfg" --out "$tmp/lfig"
-long_msg "table2c TABLE of ${#deep2} characters: the whole message" \
+expect_usage "table2c TABLE of ${#deep2} characters: the whole message" \
     "$deep2/cut.csv:6: file ends in the header" "$PS" table2c --out "$tmp/l.c" "$deep2/cut.csv"
-long_msg "table2c --out PATH of ${#deep2} characters: the whole message" \
+expect_usage "table2c --out PATH of ${#deep2} characters: the whole message" \
     "$deep2/no/l.c: cannot create a file in its folder" \
     "$PS" table2c --out "$deep2/no/l.c" results/track.csv
-long_msg "sim --table PATH of ${#deep2} characters: the whole message" \
+expect_usage "sim --table PATH of ${#deep2} characters: the whole message" \
     "$deep2/cut.csv:" "$PS" sim --model track --table "$deep2/cut.csv"
 "$PS" plot --table builtin --out "$deep2/figs" >"$tmp/u.out" 2>"$tmp/u.err"
 rc=$?
