@@ -128,14 +128,22 @@ static double to_range(double x, double lo, double hi, bool *limited)
     return x;
 }
 
-/* x limited to the range of a 16-bit signed signal with codec enc / dec */
-static double in_signal_range(double x, int (*enc)(double, int16_t *), double (*dec)(int16_t),
-                              bool *limited)
+static double torque_in_range(double x, bool *limited)
 {
     int16_t lo, hi;
-    (void)enc(-DBL_MAX, &lo);
-    (void)enc(DBL_MAX, &hi);
-    return to_range(x, dec(lo), dec(hi), limited);
+    (void)ps_can_crank_torque_torque_total_encode(-DBL_MAX, &lo);
+    (void)ps_can_crank_torque_torque_total_encode(DBL_MAX, &hi);
+    return to_range(x, ps_can_crank_torque_torque_total_decode(lo),
+                    ps_can_crank_torque_torque_total_decode(hi), limited);
+}
+
+static double power_in_range(double x, bool *limited)
+{
+    int16_t lo, hi;
+    (void)ps_can_crank_motion_crank_power_encode(-DBL_MAX, &lo);
+    (void)ps_can_crank_motion_crank_power_encode(DBL_MAX, &hi);
+    return to_range(x, ps_can_crank_motion_crank_power_decode(lo),
+                    ps_can_crank_motion_crank_power_decode(hi), limited);
 }
 
 bool ps_can_accum_update(ps_can_tx *tx, const ps_outputs *out)
@@ -156,10 +164,8 @@ bool ps_can_accum_update(ps_can_tx *tx, const ps_outputs *out)
      * increment then stays far inside the accumulator's roll-over (at most
      * 655.36 of 2048 N*m per revolution, 8192 of 65536 W per power event),
      * so a receiver's difference never aliases */
-    torque = in_signal_range(out->crank_torque_total_Nm, ps_can_crank_torque_torque_total_encode,
-                             ps_can_crank_torque_torque_total_decode, &limited);
-    power = in_signal_range(out->crank_power_W, ps_can_crank_motion_crank_power_encode,
-                            ps_can_crank_motion_crank_power_decode, &limited);
+    torque = torque_in_range(out->crank_torque_total_Nm, &limited);
+    power = power_in_range(out->crank_power_W, &limited);
     if (!tx->have_prev || out->step != tx->prev_step + 1u) {
         rebase(tx, out, torque, power);
         return limited;
