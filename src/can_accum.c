@@ -128,6 +128,9 @@ static double to_range(double x, double lo, double hi, bool *limited)
     return x;
 }
 
+/* Two functions rather than one taking the codec as function pointers:
+ * the Cortex-M7 image's static stack bound (stack-report.py) follows
+ * direct calls only. */
 static double torque_in_range(double x, bool *limited)
 {
     int16_t lo, hi;
