@@ -43,6 +43,11 @@ check "another seed gives another table" "! cmp -s '$tmp/a1.csv' '$tmp/b.csv'"
 check "the summary reports distance, refinement gain, time" \
     "grep -q '^distance_m = ' '$tmp/a1.out' && grep -q '^refinement_gain_pct = ' '$tmp/a1.out' && grep -q '^time_to_solution_s = ' '$tmp/a1.out'"
 check "--quiet: no progress lines" "! grep -q '^optimize: stage' '$tmp/a1.out'"
+# --out -: standard output carries the table alone (the report, which went
+# there too and broke the table, goes to stderr)
+$PS optimize $quick --threads 1 --seed 3 --out - >"$tmp/a3.csv" 2>"$tmp/a3.err"
+check "--out -: the table on stdout, byte-identical, the report on stderr" \
+    "[ $? -eq 0 ] && cmp -s '$tmp/a1.csv' '$tmp/a3.csv' && grep -q '^distance_m = ' '$tmp/a3.err'"
 # the energy residual is printed with its sign: its label is no absolute
 # value (it said |E - E0 - W_in + W_loss| beside -1.879e-01)
 check "the energy residual's label says signed, not |...|" \

@@ -223,6 +223,36 @@ def write_errors(data, tmp):
             "(%d bytes), exit 1" % len(p.stdout), "exit %d/%d, %r" % (good.returncode, p.returncode, err))
 
 
+def log_descriptors(data, tmp):
+    """--log naming one of the process's own descriptors is written through it as the
+    shell opened it: a file opened to append keeps its lines (fopen "w" emptied it);
+    with --stdio, --log on standard output itself is refused (it carries the frames)."""
+    path = os.path.join(tmp, "append.csv")
+    with open(path, "wb") as f:
+        f.write(b"OLD LINE\n")
+    fd = os.open(path, os.O_WRONLY | os.O_APPEND)
+    try:
+        p = subprocess.run([TRAINER, "--stdio", "--quiet", "--log", "/dev/fd/%d" % fd],
+                           input=data, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                           timeout=60, cwd=REPO, pass_fds=(fd,))
+    finally:
+        os.close(fd)
+    with open(path, "rb") as f:
+        lines = f.read().splitlines()
+    S.check(p.returncode == 0 and lines[0] == b"OLD LINE" and lines[1].startswith(b"tick,t_s,")
+            and len(lines) > 10,
+            "--log /dev/fd/N open to append: the old line kept, %d lines appended" % (len(lines) - 1),
+            "exit %d, first lines %r, %r" % (p.returncode, lines[:2], p.stderr[:200]))
+    for name in ("-", "/dev/stdout"):
+        p = subprocess.run([TRAINER, "--stdio", "--quiet", "--log", name], input=data,
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=60, cwd=REPO)
+        err = p.stderr.decode(errors="replace")
+        S.check(p.returncode == 2 and "is standard output, which carries the controller's frames"
+                in err and p.stdout == b"" and not os.path.exists(os.path.join(REPO, "-")),
+                "--stdio --log %s refused (exit 2), nothing written" % name,
+                "exit %d, %r" % (p.returncode, err))
+
+
 def same_files(data, tmp):
     """An output that is an input (or the other output) is refused before anything is
     written: exit 2, the input intact."""
@@ -788,6 +818,7 @@ def main():
         failsafe(db, data)
         write_errors(data, tmp)
         same_files(data, tmp)
+        log_descriptors(data, tmp)
         bus_fails_log_kept(tmp)
         stop_restart(db, tmp)
         replay_start(db)

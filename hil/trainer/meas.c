@@ -3,20 +3,47 @@
  * benchmark and the statistics at exit of ps-trainer (meas.h).
  */
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
+#include "../../targets/linux/out_file.h"
 #include "meas.h"
 #include "pedalsim/can_db.h"
 #include "pedalsim/error.h"
 
 int ps_trn_log_open(ps_trn_meas *m)
 {
+    int own;
     if (m->log_path == NULL) {
         return 0;
     }
-    m->log = fopen(m->log_path, "w");
+    own = ps_out_own_fd(m->log_path);
+    if (own >= 0) {
+        /* /dev/stdout, /dev/fd/N: a copy of the descriptor as the shell
+         * opened it (fopen "w" would empty a file opened with >>) */
+        char msg[256];
+        int fd;
+        if (ps_out_check(m->log_path, msg, sizeof msg) != 0) {
+            fprintf(stderr, "ps-trainer: --log: %s\n", msg);
+            return 1;
+        }
+        fd = fcntl(own, F_DUPFD_CLOEXEC, 0);
+        if (fd < 0) {
+            fprintf(stderr, "ps-trainer: --log %s: %s\n", m->log_path, strerror(errno));
+            return 1;
+        }
+        m->log = fdopen(fd, "w");
+        if (m->log == NULL) {
+            fprintf(stderr, "ps-trainer: --log %s: %s\n", m->log_path, strerror(errno));
+            close(fd);
+            return 1;
+        }
+    } else {
+        m->log = fopen(m->log_path, "w");
+    }
     if (m->log == NULL) {
         fprintf(stderr, "ps-trainer: --log %s: %s\n", m->log_path, strerror(errno));
         return 1;

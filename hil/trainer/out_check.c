@@ -20,7 +20,8 @@ static int same_regular(const struct stat *a, const struct stat *b)
  * (links followed): with --stdio the --log file or standard output being
  * standard input's file (fopen "w" would empty the log being replayed,
  * standard output would append the controller's frames to it), the --log
- * file being standard output's. Refused before anything is written: 2,
+ * file being standard output's, or standard output itself ("-",
+ * /dev/stdout: written through, out_file.h). Refused before anything is written: 2,
  * said on stderr; 0 otherwise. Only regular files count (a terminal or
  * /dev/null may well be shared). */
 int ps_trn_outputs_not_inputs(const ps_trn_opts *o)
@@ -30,6 +31,12 @@ int ps_trn_outputs_not_inputs(const ps_trn_opts *o)
     const int have_out = o->stdio && fstat(STDOUT_FILENO, &out) == 0;
     const int have_log = o->log_path != NULL && stat(o->log_path, &lg) == 0;
     const char *what = NULL;
+    if (o->stdio && o->log_path != NULL && ps_out_own_fd(o->log_path) == STDOUT_FILENO) {
+        fprintf(stderr, "ps-trainer: --log %s is standard output, which carries the "
+                        "controller's frames with --stdio\n",
+                o->log_path);
+        return 2;
+    }
     if (have_in && have_out && same_regular(&in, &out)) {
         fprintf(stderr, "ps-trainer: standard output is standard input's file (the same file): "
                         "refusing to write the controller's frames into the log it replays\n");

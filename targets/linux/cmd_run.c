@@ -280,6 +280,16 @@ static int output_ok(const char *path, const char *what, char *err, size_t errle
     if (strcmp(path, "-") == 0) {
         return 0;
     }
+    if (ps_out_own_fd(path) >= 0) {
+        /* /dev/stdout, /dev/fd/N: written through (out_file.h), if open
+         * for writing */
+        const int n = snprintf(err, errlen, "%s: ", what);
+        if (n > 0 && (size_t)n < errlen && ps_out_check(path, err + n, errlen - (size_t)n) != 0) {
+            return PS_EXIT_USAGE;
+        }
+        err[0] = '\0';
+        return 0;
+    }
     if (stat(path, &st) == 0) {
         if (S_ISDIR(st.st_mode)) {
             e = EISDIR;
@@ -332,20 +342,6 @@ static int not_an_input(const ps_run *r, const char *out, const char *what, char
     return 0;
 }
 
-/* Whether path ("-" or a name) is the file standard output is (links
- * followed; /dev/stdout, or the file the shell redirected it to): a
- * regular file or a pipe, never a character device (a terminal or
- * /dev/null may well take both logs). */
-static int is_stdout(const char *path)
-{
-    struct stat o, p;
-    if (strcmp(path, "-") == 0) {
-        return 1;
-    }
-    return fstat(STDOUT_FILENO, &o) == 0 && !S_ISCHR(o.st_mode) && stat(path, &p) == 0 &&
-           o.st_dev == p.st_dev && o.st_ino == p.st_ino;
-}
-
 /* The files the log writer will open, before any is. */
 static int check_outputs(const ps_run *r, char *err, size_t errlen)
 {
@@ -358,8 +354,8 @@ static int check_outputs(const ps_run *r, char *err, size_t errlen)
     /* "-" and a name of standard output's file are one file too: the two
      * logs' lines would interleave in it */
     if (candump != NULL && csv != NULL &&
-        (strcmp(candump, "-") == 0 || strcmp(csv, "-") == 0) && is_stdout(candump) &&
-        is_stdout(csv)) {
+        (strcmp(candump, "-") == 0 || strcmp(csv, "-") == 0) && ps_out_is_stdout(candump) &&
+        ps_out_is_stdout(csv)) {
         (void)snprintf(err, errlen, "--csv '%s': the same file as the candump log '%s' "
                                     "(standard output)",
                        csv, candump);

@@ -70,7 +70,9 @@ static void usage(FILE *f)
             "  --config FILE   parameter file (`name = value`, see `pedalsim params`)\n"
             "  --log FILE.csv  CSV log, one row per --every N steps (default 1); written to\n"
             "                  a temporary file renamed into place at the end (a device or\n"
-            "                  FIFO is written directly; a symbolic link is followed)\n"
+            "                  FIFO is written directly; a symbolic link is followed);\n"
+            "                  - or /dev/stdout: standard output, as the shell opened it\n"
+            "                  (the summary then goes to stderr)\n"
             "  --brake NM      constant brake torque (ergometer/trainer only), N*m\n"
             "                  (default 0)\n"
             "  --table T       replay an optimal table file, or `builtin` (the model's\n"
@@ -258,6 +260,7 @@ int ps_cmd_sim(int argc, char **argv)
     double peak_p = 0.0, peak_t = 0.0, max_pos = 0.0, max_drift = 0.0, max_res = 0.0;
     int rc, logging = 0;
     ps_replay rp;
+    FILE *sum = stdout; /* the summary: on stderr when the log is on stdout */
 
     rc = parse_opts(argc, argv, &o);
     if (rc != 0) {
@@ -371,6 +374,9 @@ int ps_cmd_sim(int argc, char **argv)
             return PS_EXIT_USAGE;
         }
         logging = 1;
+        if (ps_out_is_stdout(o.log)) {
+            sum = stderr; /* standard output carries the CSV alone */
+        }
     }
     ps_cli_catch_interrupt();
     memset(&in, 0, sizeof in);
@@ -447,26 +453,26 @@ int ps_cmd_sim(int argc, char **argv)
         }
         return PS_EXIT_FAIL;
     }
-    printf("model %s, %s, dt %g s, %llu steps, t = %.6g s\n", model_name(o.model),
+    fprintf(sum, "model %s, %s, dt %g s, %llu steps, t = %.6g s\n", model_name(o.model),
            ps_rk_tableau_get(o.method)->name, o.dt_s, n, out.t_s);
-    printf("distance_m = %.6f%s\n", out.distance_m,
+    fprintf(sum, "distance_m = %.6f%s\n", out.distance_m,
            o.model == PS_MODEL_TRACK ? "" : "  (virtual: crank angle x gear x wheel radius)");
-    printf("speed_end_m_s = %.6f\n", out.speed_m_s);
-    printf("cadence_end_rpm = %.6f\n", out.cadence_rpm);
-    printf("peak_power_W = %.6f\n", peak_p);
-    printf("peak_torque_Nm = %.6f\n", peak_t);
-    printf("max_constraint_error_m = %.3e  (before projection: %.3e)\n", max_pos, max_drift);
-    printf("energy_residual_J = %.3e  (max |E - E0 - W_in + W_loss| %.3e; work in %.6f J, "
+    fprintf(sum, "speed_end_m_s = %.6f\n", out.speed_m_s);
+    fprintf(sum, "cadence_end_rpm = %.6f\n", out.cadence_rpm);
+    fprintf(sum, "peak_power_W = %.6f\n", peak_p);
+    fprintf(sum, "peak_torque_Nm = %.6f\n", peak_t);
+    fprintf(sum, "max_constraint_error_m = %.3e  (before projection: %.3e)\n", max_pos, max_drift);
+    fprintf(sum, "energy_residual_J = %.3e  (max |E - E0 - W_in + W_loss| %.3e; work in %.6f J, "
            "losses %.6f J)\n",
            out.energy_residual_J, max_res, out.work_in_J, out.work_loss_J);
     if (logging) {
-        printf("log: %s (%lu rows)\n", o.log, csv.rows);
+        fprintf(sum, "log: %s (%lu rows)\n", o.log, csv.rows);
     }
     if (o.table != NULL) {
-        printf("table = %s (%u steps, distance %.17g m)\n", rp.name, rp.table.n_steps,
+        fprintf(sum, "table = %s (%u steps, distance %.17g m)\n", rp.name, rp.table.n_steps,
                rp.table.distance_m);
         if (n == rp.table.n_steps) {
-            printf("table_distance_reproduced = %s\n",
+            fprintf(sum, "table_distance_reproduced = %s\n",
                    out.distance_m == rp.table.distance_m ? "exactly" : "NO (differs)");
         }
         ps_replay_close(&rp);

@@ -1,5 +1,6 @@
 /* logwriter.c - the log writer thread of logwriter.h. */
 #include "logwriter.h"
+#include "out_file.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -256,6 +257,7 @@ static void stream_init(ps_logstream *s, const char *path, const char *what)
 static int open_out(ps_logstream *s, char *err, size_t errlen)
 {
     struct stat st;
+    int own;
     s->buf = (char *)malloc(PS_LOGWRITER_BUF_BYTES);
     if (s->buf == NULL) {
         (void)snprintf(err, errlen, "%s '%s': out of memory", s->what, s->path);
@@ -264,6 +266,16 @@ static int open_out(ps_logstream *s, char *err, size_t errlen)
     if (strcmp(s->path, "-") == 0) {
         s->is_stdout = 1;
         s->fd = STDOUT_FILENO;
+    } else if ((own = ps_out_own_fd(s->path)) >= 0) {
+        /* /dev/stdout, /dev/fd/N: the descriptor as given (a file the shell
+         * opened to append is appended to, never locked or emptied) */
+        s->inherited = 1;
+        s->fd = fcntl(own, F_DUPFD_CLOEXEC, 0);
+        if (s->fd < 0) {
+            (void)snprintf(err, errlen, "%s '%s': cannot copy descriptor %d: %s", s->what,
+                           s->path, own, strerror(errno));
+            return PS_ERR_STATE;
+        }
     } else {
         s->fd = open(s->path, O_WRONLY | O_CREAT | O_CLOEXEC | O_NOCTTY, 0666);
         if (s->fd < 0) {
@@ -277,7 +289,7 @@ static int open_out(ps_logstream *s, char *err, size_t errlen)
         return PS_ERR_STATE;
     }
     s->is_regular = S_ISREG(st.st_mode) ? 1 : 0;
-    if (s->is_regular && !s->is_stdout && flock(s->fd, LOCK_EX | LOCK_NB) != 0) {
+    if (s->is_regular && !s->is_stdout && !s->inherited && flock(s->fd, LOCK_EX | LOCK_NB) != 0) {
         if (errno == EWOULDBLOCK) {
             (void)snprintf(err, errlen, "%s '%s' is being written by another process "
                                         "(locked); not touched",
@@ -293,7 +305,7 @@ static int open_out(ps_logstream *s, char *err, size_t errlen)
 
 static int truncate_out(ps_logstream *s, char *err, size_t errlen)
 {
-    if (s->fd < 0 || !s->is_regular || s->is_stdout) {
+    if (s->fd < 0 || !s->is_regular || s->is_stdout || s->inherited) {
         return PS_OK;
     }
     if (ftruncate(s->fd, 0) != 0) {

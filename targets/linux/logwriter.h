@@ -48,7 +48,10 @@
  *   locked: a second writer of the same file is refused at open, naming the
  *   file, and the first one's file is left alone. The lock is advisory
  *   (other programs may ignore it) and held until close. Pipes, FIFOs,
- *   devices and stdout are not locked.
+ *   devices and stdout are not locked, nor is one of the process's own
+ *   descriptors named as a path (/dev/stdout, /dev/fd/N; out_file.h): it is
+ *   written through a copy, neither locked nor truncated, so `--csv
+ *   /dev/stdout >> f` appends to f as `--csv - >> f` does.
  *
  * Memory and time
  *   ps_logwriter is caller-owned; ps_logwriter_open allocates the two rings'
@@ -112,6 +115,9 @@ typedef struct {
 typedef struct {
     int fd;                      /* -1 = none                              */
     int is_stdout;
+    int inherited;               /* a copy of one of the process's own
+                                    descriptors (/dev/stdout, /dev/fd/N):
+                                    neither locked nor truncated          */
     int is_regular;              /* whole-buffer writes, no poll           */
     const char *path;            /* as configured ("-" = stdout)           */
     const char *what;            /* "candump log" / "CSV log"              */

@@ -73,7 +73,8 @@ static void usage(FILE *f)
             "  --threads N    evaluation threads, 1..64 (default 2); the result does not\n"
             "                 depend on it\n"
             "  --out FILE     table file (default optimal-<model>.csv); checked for\n"
-            "                 writability before the search starts\n"
+            "                 writability before the search starts; - or /dev/stdout:\n"
+            "                 standard output (the report then goes to stderr)\n"
             "  --quiet        no progress on stderr\n"
             "  --config FILE  parameter file (see `pedalsim params`)\n"
             "  --budget F     scales every stage's generation limit, 0.001..100 (default\n"
@@ -597,7 +598,8 @@ int ps_cmd_optimize(int argc, char **argv)
         ps_opt_report_free(&rep);
         return PS_EXIT_FAIL;
     }
-    ps_opt_report_print(stdout, &rep, o.out);
+    /* standard output carries the table alone when it is the table's file */
+    ps_opt_report_print(ps_out_is_stdout(o.out) ? stderr : stdout, &rep, o.out);
     ps_opt_report_free(&rep);
     return PS_EXIT_OK;
 }

@@ -26,21 +26,103 @@ static char *dup_str(const char *s)
     return d;
 }
 
+/* Whether dir (a real path) is this process's descriptor folder:
+ * /proc/<pid>/fd or /proc/<pid>/task/<tid>/fd. */
+static int is_own_fd_dir(const char *dir)
+{
+    char own[64];
+    const int n = snprintf(own, sizeof own, "/proc/%ld/", (long)getpid());
+    const char *rest;
+    if (n <= 0 || (size_t)n >= sizeof own || strncmp(dir, own, (size_t)n) != 0) {
+        return 0;
+    }
+    rest = dir + n;
+    if (strncmp(rest, "task/", 5) == 0) {
+        const char *c = rest + 5;
+        if (*c < '0' || *c > '9') {
+            return 0;
+        }
+        while (*c >= '0' && *c <= '9') {
+            c++;
+        }
+        rest = c[0] == '/' ? c + 1 : "";
+    }
+    return strcmp(rest, "fd") == 0;
+}
+
+/* N when the link p is this process's own open descriptor N
+ * (/proc/<pid>/fd/N; /proc/self/fd/N, /dev/fd/N and /dev/stdout lead
+ * there), else -1. */
+static int own_fd_link(const char *p)
+{
+    const char *slash = strrchr(p, '/');
+    const char *name = slash != NULL ? slash + 1 : p;
+    const char *c;
+    char *dir, *real;
+    long n = 0;
+    int own;
+    if (*name == '\0') {
+        return -1;
+    }
+    for (c = name; *c != '\0'; c++) {
+        if (*c < '0' || *c > '9' || n > (INT_MAX - 9) / 10) {
+            return -1;
+        }
+        n = n * 10 + (*c - '0');
+    }
+    if (slash == NULL) {
+        dir = dup_str(".");
+    } else if (slash == p) {
+        dir = dup_str("/");
+    } else {
+        dir = dup_str(p);
+        if (dir != NULL) {
+            dir[slash - p] = '\0';
+        }
+    }
+    if (dir == NULL) {
+        return -1;
+    }
+    real = realpath(dir, NULL);
+    own = real != NULL && is_own_fd_dir(real);
+    free(real);
+    free(dir);
+    return own && fcntl((int)n, F_GETFL) != -1 ? (int)n : -1;
+}
+
 /* The file path names once its symbolic links are followed: *res (heap),
- * *exists and its lstat in *st. 0, or -1 with msg. */
-static int resolve(const char *path, char **res, int *exists, struct stat *st, char *msg,
-                   size_t msg_size)
+ * *exists and its lstat in *st. When a link on the way is one of the
+ * process's own descriptors (/dev/stdout, /dev/fd/N, /proc/self/fd/N),
+ * *res is that link, *fd_of its descriptor and *st the descriptor's fstat;
+ * otherwise *fd_of is -1. 0, or -1 with msg. */
+static int resolve(const char *path, char **res, int *exists, struct stat *st, int *fd_of,
+                   char *msg, size_t msg_size)
 {
     char *p;
     int links;
+    *fd_of = -1;
     if (path[0] == '\0') {
         snprintf(msg, msg_size, "empty output path");
         return -1;
+    }
+    if (strcmp(path, "-") == 0) {
+        *res = dup_str("standard output");
+        if (*res == NULL || fstat(STDOUT_FILENO, st) != 0) {
+            snprintf(msg, msg_size, "standard output: %s",
+                     *res == NULL ? "out of memory" : strerror(errno));
+            free(*res);
+            *res = NULL;
+            return -1;
+        }
+        *exists = 1;
+        *fd_of = STDOUT_FILENO;
+        return 0;
     }
     p = dup_str(path);
     for (links = 0; p != NULL; links++) {
         char *target, *next, *slash;
         ssize_t len;
+        size_t cap;
         if (lstat(p, st) != 0) {
             if (errno == ENOENT) {
                 *exists = 0;
@@ -57,14 +139,17 @@ static int resolve(const char *path, char **res, int *exists, struct stat *st, c
             return 0;
         }
         {
-            /* A link to a pipe, socket or device is opened through the link:
-             * /dev/stdout, /dev/fd/N and /proc/self/fd/N name an open file,
-             * and their text for a pipe ("pipe:[N]") is no path at all. */
+            /* One of our own descriptors is written through a copy of it: it
+             * names an open file (the text of a pipe's, "pipe:[N]", is no
+             * path at all), and a file the shell opened, perhaps to append,
+             * must be written where the descriptor points, not replaced. */
             struct stat to;
-            if (stat(p, &to) == 0 && !S_ISREG(to.st_mode) && !S_ISDIR(to.st_mode)) {
+            const int fd = own_fd_link(p);
+            if (fd >= 0 && fstat(fd, &to) == 0) {
                 *st = to;
                 *exists = 1;
                 *res = p;
+                *fd_of = fd;
                 return 0;
             }
         }
@@ -73,12 +158,14 @@ static int resolve(const char *path, char **res, int *exists, struct stat *st, c
             free(p);
             return -1;
         }
-        target = (char *)malloc((size_t)st->st_size + 2u);
+        /* /proc's links report a size of 64 whatever their text's length */
+        cap = st->st_size > (off_t)PATH_MAX ? (size_t)st->st_size : (size_t)PATH_MAX;
+        target = (char *)malloc(cap + 2u);
         if (target == NULL) {
             break;
         }
-        len = readlink(p, target, (size_t)st->st_size + 1u);
-        if (len < 0 || len > (ssize_t)st->st_size) {
+        len = readlink(p, target, cap + 1u);
+        if (len < 0 || (size_t)len > cap) {
             snprintf(msg, msg_size, "%s: cannot read the symbolic link: %s", p,
                      len < 0 ? strerror(errno) : "it changed while being read");
             free(target);
@@ -97,6 +184,20 @@ static int resolve(const char *path, char **res, int *exists, struct stat *st, c
                 memcpy(next + dir_len, target, (size_t)len + 1u);
             }
             free(target);
+        }
+        {
+            /* A link whose text names nothing (another process's descriptor
+             * on a pipe or socket: "pipe:[N]") to a pipe, socket or device is
+             * opened through the link. */
+            struct stat to, nx;
+            if (next != NULL && lstat(next, &nx) != 0 && stat(p, &to) == 0 &&
+                !S_ISREG(to.st_mode) && !S_ISDIR(to.st_mode)) {
+                free(next);
+                *st = to;
+                *exists = 1;
+                *res = p;
+                return 0;
+            }
         }
         free(p);
         p = next;
@@ -306,13 +407,54 @@ static void untrack(const char *tmp)
     restore_mask(&old);
 }
 
+/* Refusals for one of the process's own descriptors: a folder, or one not
+ * open for writing. */
+static int refuse_fd(const char *path, int fd, const struct stat *st, char *msg,
+                     size_t msg_size)
+{
+    const int fl = fcntl(fd, F_GETFL);
+    if (S_ISDIR(st->st_mode)) {
+        snprintf(msg, msg_size, "%s: is a folder, not a file", path);
+        return -1;
+    }
+    if (fl == -1 || (fl & O_ACCMODE) == O_RDONLY) {
+        snprintf(msg, msg_size, "%s: descriptor %d is not open for writing", path, fd);
+        return -1;
+    }
+    return 0;
+}
+
 int ps_out_open(ps_out *o, const char *path, char *msg, size_t msg_size)
 {
     struct stat st;
-    int exists, fd;
+    int exists, fd, fd_of;
     memset(o, 0, sizeof *o);
-    if (resolve(path, &o->path, &exists, &st, msg, msg_size) != 0) {
+    if (resolve(path, &o->path, &exists, &st, &fd_of, msg, msg_size) != 0) {
         return -1;
+    }
+    if (fd_of >= 0) {
+        /* a copy shares the descriptor's offset and flags (O_APPEND) */
+        if (refuse_fd(o->path, fd_of, &st, msg, msg_size) != 0) {
+            free(o->path);
+            o->path = NULL;
+            return -1;
+        }
+        fd = fcntl(fd_of, F_DUPFD_CLOEXEC, 0);
+        if (fd < 0) {
+            snprintf(msg, msg_size, "%s: cannot copy descriptor %d: %s", o->path, fd_of,
+                     strerror(errno));
+            free(o->path);
+            o->path = NULL;
+            return -1;
+        }
+        o->f = fdopen(fd, "w");
+        if (o->f == NULL) {
+            snprintf(msg, msg_size, "%s: cannot open: %s", o->path, strerror(errno));
+            close(fd);
+            ps_out_abort(o);
+            return -1;
+        }
+        return 0;
     }
     if (exists && (refuse_kind(o->path, &st, msg, msg_size) != 0 ||
                    (S_ISREG(st.st_mode) && refuse_sticky(o->path, &st, msg, msg_size) != 0))) {
@@ -417,9 +559,14 @@ int ps_out_check(const char *path, char *msg, size_t msg_size)
 {
     struct stat st;
     char *p, *tmp;
-    int exists, fd;
-    if (resolve(path, &p, &exists, &st, msg, msg_size) != 0) {
+    int exists, fd, fd_of;
+    if (resolve(path, &p, &exists, &st, &fd_of, msg, msg_size) != 0) {
         return -1;
+    }
+    if (fd_of >= 0) {
+        const int rc = refuse_fd(p, fd_of, &st, msg, msg_size);
+        free(p);
+        return rc;
     }
     if (exists && (refuse_kind(p, &st, msg, msg_size) != 0 ||
                    (S_ISREG(st.st_mode) && refuse_sticky(p, &st, msg, msg_size) != 0))) {
@@ -450,15 +597,37 @@ int ps_out_check(const char *path, char *msg, size_t msg_size)
     return fd < 0 ? -1 : 0;
 }
 
+int ps_out_own_fd(const char *path)
+{
+    struct stat st;
+    char *p, msg[16];
+    int exists, fd_of;
+    if (resolve(path, &p, &exists, &st, &fd_of, msg, sizeof msg) != 0) {
+        return -1;
+    }
+    free(p);
+    return fd_of;
+}
+
+int ps_out_is_stdout(const char *path)
+{
+    struct stat o, p;
+    if (strcmp(path, "-") == 0) {
+        return 1;
+    }
+    return fstat(STDOUT_FILENO, &o) == 0 && !S_ISCHR(o.st_mode) && stat(path, &p) == 0 &&
+           o.st_dev == p.st_dev && o.st_ino == p.st_ino;
+}
+
 int ps_out_same_file(const char *out_path, const char *in_path)
 {
     struct stat in_st, out_st;
     char *p, msg[16];
-    int exists, same;
+    int exists, same, fd_of;
     if (in_path == NULL || stat(in_path, &in_st) != 0) {
         return 0;
     }
-    if (resolve(out_path, &p, &exists, &out_st, msg, sizeof msg) != 0) {
+    if (resolve(out_path, &p, &exists, &out_st, &fd_of, msg, sizeof msg) != 0) {
         return 0;
     }
     same = exists && out_st.st_dev == in_st.st_dev && out_st.st_ino == in_st.st_ino;
@@ -496,11 +665,11 @@ int ps_out_same_output(const char *a_path, const char *b_path)
 {
     struct stat a_st, b_st;
     char *a = NULL, *b = NULL, msg[16];
-    int a_exists = 0, b_exists = 0, same = 0;
-    if (resolve(a_path, &a, &a_exists, &a_st, msg, sizeof msg) != 0) {
+    int a_exists = 0, b_exists = 0, same = 0, fd_of;
+    if (resolve(a_path, &a, &a_exists, &a_st, &fd_of, msg, sizeof msg) != 0) {
         return 0;
     }
-    if (resolve(b_path, &b, &b_exists, &b_st, msg, sizeof msg) != 0) {
+    if (resolve(b_path, &b, &b_exists, &b_st, &fd_of, msg, sizeof msg) != 0) {
         free(a);
         return 0;
     }

@@ -5,11 +5,19 @@
  * (targets/linux).
  *
  * The path rule (ps_out_open, ps_out_check)
+ *   - "-" is standard output; it and one of the process's own open
+ *     descriptors, named /dev/stdout,
+ *     /dev/stderr, /dev/fd/N, /proc/self/fd/N or a link leading to one, is
+ *     written through a copy of the descriptor (F_DUPFD_CLOEXEC), whatever
+ *     it is open on: a file the shell opened (`>> f` keeps appending to f,
+ *     `> f` writes where the redirection points; neither is replaced), a
+ *     pipe, a socket, a terminal. Refused: a descriptor not open for
+ *     writing (/dev/stdin from a file) or open on a folder;
  *   - a symbolic link is followed (relative targets against the link's
  *     folder, at most 40 links) and the rule applies to the file it names;
  *     the link itself is kept; a link to a pipe, socket or device is opened
- *     through the link (/dev/stdout, /dev/fd/N on a pipe: their text,
- *     "pipe:[N]", is no path);
+ *     through the link (another process's /proc/PID/fd/N on a pipe: its
+ *     text, "pipe:[N]", is no path);
  *   - a regular file, or a name that does not exist yet: the output is
  *     written to a new temporary file in the same folder,
  *     <target>.tmp.XXXXXX (unique, mkstemp: it never clobbers a file of the
@@ -74,6 +82,17 @@ void ps_out_abort(ps_out *o);
  * device or FIFO is only checked for write permission (opening a FIFO
  * would wait for a reader). 0, or -1 with msg. */
 int ps_out_check(const char *path, char *msg, size_t msg_size);
+
+/* The descriptor N when path names one of the process's own open
+ * descriptors ("-" for 1, /dev/stdout, /dev/fd/N, /proc/self/fd/N or a
+ * link leading to one: the first rule above), else -1. A few system calls. */
+int ps_out_own_fd(const char *path);
+
+/* Whether path ("-" or a name) is the file standard output is (links
+ * followed: /dev/stdout, or the file or pipe the shell redirected it to),
+ * never when standard output is a character device (a terminal or
+ * /dev/null may well take two outputs). 1 or 0. A few system calls. */
+int ps_out_is_stdout(const char *path);
 
 /* Whether writing out_path (links followed, as ps_out_open would) would
  * write the existing file in_path names (same device and inode; in_path's
