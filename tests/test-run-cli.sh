@@ -124,6 +124,8 @@ timeout 10 "$PS" run --fast --duration 0.01 --quiet --can log:- --csv "$tmp/so.c
 rc=$?
 check '[ $rc -eq 2 ] && grep -q "(standard output)" "$tmp/so.err" && [ "$(cat "$tmp/so.csv")" = OLD ]' \
     "run --can log:- --csv FILE >>FILE -> exit 2, FILE kept" "exit $rc: $(head -n 1 "$tmp/so.err")"
+timeout 10 "$PS" run --fast --duration 0.01 --quiet --can log:/dev/null --csv /dev/null 2>"$tmp/so.err"
+check '[ $? -eq 0 ]' "run --can log:/dev/null --csv /dev/null (one device, both logs) runs" "$(head -1 "$tmp/so.err")"
 timeout 10 "$PS" run --fast --duration 0.01 --quiet --can log:- --csv /dev/null >/dev/null 2>"$tmp/so.err"
 check '[ $? -eq 0 ]' "run --can log:- --csv /dev/null >/dev/null (a device both take) still runs" \
     "$(head -n 1 "$tmp/so.err")"

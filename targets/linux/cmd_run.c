@@ -342,6 +342,14 @@ static int not_an_input(const ps_run *r, const char *out, const char *what, char
     return 0;
 }
 
+/* Whether path (links followed) is a character device: a terminal or
+ * /dev/null may well take both logs. */
+static int is_chardev(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0 && S_ISCHR(st.st_mode);
+}
+
 /* The files the log writer will open, before any is. */
 static int check_outputs(const ps_run *r, char *err, size_t errlen)
 {
@@ -362,7 +370,7 @@ static int check_outputs(const ps_run *r, char *err, size_t errlen)
         return PS_EXIT_USAGE;
     }
     if (candump != NULL && csv != NULL && strcmp(candump, "-") != 0 && strcmp(csv, "-") != 0 &&
-        (strcmp(candump, csv) == 0 || ps_out_same_output(candump, csv))) {
+        (strcmp(candump, csv) == 0 || ps_out_same_output(candump, csv)) && !is_chardev(csv)) {
         (void)snprintf(err, errlen, "--csv '%s': the same file as the candump log '%s'", csv,
                        candump);
         return PS_EXIT_USAGE;
