@@ -519,6 +519,12 @@ int ps_out_commit(ps_out *o, char *msg, size_t msg_size)
     errno = 0;
     bad = fflush(o->f) != 0 || ferror(o->f);
     err = errno;
+    /* the new file's data on the disk before the rename makes it the file:
+     * a crash then leaves the old file or the whole new one */
+    if (!bad && o->tmp != NULL && fsync(fileno(o->f)) != 0) {
+        bad = 1;
+        err = errno;
+    }
     if (fclose(o->f) != 0 && !bad) {
         bad = 1;
         err = errno;

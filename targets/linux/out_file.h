@@ -68,8 +68,9 @@ typedef struct {
  * (nothing created). */
 int ps_out_open(ps_out *o, const char *path, char *msg, size_t msg_size);
 
-/* Flushes and closes the stream, then renames the temporary file onto the
- * target. 0, or -1 with msg = "path: write error: ..." or "path: cannot
+/* Flushes the stream, syncs the temporary file to the disk (fsync) and
+ * closes it, then renames it onto the target (a crash leaves the old file
+ * or the whole new one). 0, or -1 with msg = "path: write error: ..." or "path: cannot
  * rename ...": the target is then untouched and the temporary file gone. */
 int ps_out_commit(ps_out *o, char *msg, size_t msg_size);
 
