@@ -17,6 +17,9 @@ double ps_excitation_window(double crank_rad, double on_rad, double off_rad, dou
     const double len = wrap_2pi(off_rad - on_rad);
     const double ph = wrap_2pi(crank_rad - on_rad);
     double r, f = 1.0;
+    if (off_rad - on_rad >= TWO_PI) {
+        return level; /* the whole revolution: no edges to ramp */
+    }
     if (!(ph < len)) {
         return 0.0;
     }

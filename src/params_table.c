@@ -43,7 +43,7 @@
     ENTRY("exc_" ex "_on_rad", exc_window[i].on_rad, "rad", on, 0.0, 2.0 * PI_, R,                \
           "est.: crank angle (right leg) where the excitation starts to rise"),                   \
     ENTRY("exc_" ex "_off_rad", exc_window[i].off_rad, "rad", off, 0.0, 2.0 * PI_, R,             \
-          "est.: crank angle (right leg) where it is back to zero"),                              \
+          "est.: crank angle (right leg) where it is back to zero (on 0, off 2 pi: always)"),      \
     ENTRY("exc_" ex "_level", exc_window[i].level, "1", lev, 0.0, 1.0, R,                         \
           "est.: excitation inside the window (times exc_level)")
 

@@ -34,6 +34,14 @@ static void window_shape(void)
         PS_INFO("largest change per 0.01 deg across a ramped window: %.2e", jump);
         PS_CHECK_LE(jump, 1e-3);
     }
+    /* on 0, off 2 pi (both in the parameters' range) is the whole
+     * revolution, level everywhere (it was empty: [0, 2 pi) mod 2 pi);
+     * on == off, and on 2 pi with off 0, are empty */
+    for (int k = 0; k < 360; k += 7) {
+        PS_CHECK(ps_excitation_window(k * d, 0.0, 2 * M_PI, r, 0.6) == 0.6);
+        PS_CHECK(ps_excitation_window(k * d, 90 * d, 90 * d, r, 0.6) == 0.0);
+        PS_CHECK(ps_excitation_window(k * d, 2 * M_PI, 0.0, r, 0.6) == 0.0);
+    }
     /* a window shorter than two ramps peaks below its level */
     PS_CHECK(ps_excitation_window(10 * d, 0.0, 20 * d, 30 * d, 1.0) < 1.0);
 }

@@ -46,7 +46,10 @@
 #include "pedalsim/sim.h"
 
 /* Excitation of one window at crank angle crank_rad (any value; taken
- * modulo 2 pi), in [0, level]. */
+ * modulo 2 pi), in [0, level]. The window runs forward from on_rad to
+ * off_rad (modulo 2 pi: [on, off) wraps through 0); on == off (also 2 pi
+ * and 0) is empty, off - on >= 2 pi (on 0, off 2 pi) the whole revolution,
+ * level everywhere without ramps. */
 double ps_excitation_window(double crank_rad, double on_rad, double off_rad, double ramp_rad,
                             double level);
 
