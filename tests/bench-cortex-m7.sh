@@ -54,6 +54,7 @@ if ! arm-none-eabi-nm "$ELF" | grep -q ' T ps_scenario_step$'; then
 fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+trap 'exit 143' TERM # Ctrl-C on make bench (run-bench.sh): exit through the EXIT trap
 addr() { arm-none-eabi-nm "$ELF" | awk -v s="$1" '$3 == s { print "0x" $1 }'; }
 BEGIN=$(addr ps_app_bench_begin)
 END=$(addr ps_app_bench_end)

@@ -13,6 +13,7 @@ CC=${CC:-gcc}
 here=$(cd "$(dirname "$0")/.." && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+trap 'exit 143' TERM # Ctrl-C on make bench (run-bench.sh): exit through the EXIT trap
 cd "$here" || exit 0
 flags="-std=c99 -O2 -g -ffp-contract=off -fno-math-errno -fno-trapping-math -ffreestanding
        -fno-stack-protector -fno-common -Iinclude -fstack-usage -fcallgraph-info=su"

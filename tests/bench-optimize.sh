@@ -18,6 +18,7 @@ BUILD=${BUILD:-build}
 PS=$BUILD/pedalsim
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+trap 'exit 143' TERM # Ctrl-C on make bench (run-bench.sh): exit through the EXIT trap
 budget=1
 [ "${BENCH_OPT_QUICK:-0}" = 1 ] && budget=0.1
 

@@ -19,6 +19,7 @@ dur=${PS_BENCH_RT_S:-10}
 loops=$((dur * 1000))
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+trap 'exit 143' TERM # Ctrl-C on make bench (run-bench.sh): exit through the EXIT trap
 
 if [ ! -x "$PS" ]; then
     echo "bench-rt: $PS not built" >&2
