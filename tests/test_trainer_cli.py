@@ -115,6 +115,11 @@ def usage_errors():
                 "exit %d, stderr %r, files %s" % (p.returncode, err, os.listdir(tmp)))
     rc, out, _ = run([TRAINER, "--help"])
     S.check(rc == 0 and b"usage: ps-trainer" in out, "ps-trainer --help -> exit 0 and the usage")
+    text = " ".join(out.decode(errors="replace").split())
+    S.check(all(w in text for w in ("Exit status: 0 after SIGINT / SIGTERM", "; 1 the bus cannot",
+                                    "; 2 bad usage")),
+            "ps-trainer --help states the exit statuses (0, 1, 2) as pedalsim's commands do",
+            text[-600:])
 
 
 def no_can_here():

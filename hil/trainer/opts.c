@@ -66,6 +66,14 @@ void ps_trn_usage(FILE *f)
             "                         reports the latency from each change to its effect\n"
             "                         in the streamed Flywheel.BrakeTorqueActual\n"
             "  --quiet                no statistics at exit\n");
+    fputs("\n"
+          "Exit status: 0 after SIGINT / SIGTERM, --duration or the end of a replay;\n"
+          "1 the bus cannot be opened (an old --log is then kept) or failed during\n"
+          "the session, or standard input, standard output or the --log file\n"
+          "failed; 2 bad usage (also an output that is an input: --log or standard\n"
+          "output naming the replayed log, --log naming standard output's file or\n"
+          "the --ready file; nothing is written) or a malformed input line.\n",
+          f);
 }
 
 /* A usage error: one line naming the option and its value; returns 2. */
