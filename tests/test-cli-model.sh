@@ -394,6 +394,11 @@ echo "  info $(cat "$tmp/sint.err")"
 "$PS" sim --help >"$tmp/shelp.out" 2>&1
 check 'grep -q "Exit status: 0 done; 1 " "$tmp/shelp.out" && grep -q "130 interrupted" "$tmp/shelp.out" && grep -q "At most 1e9 steps" "$tmp/shelp.out"' \
     "sim --help documents the exit codes and the step limit"
+for c in run sim params optimize table2c plot; do
+    "$PS" "$c" --help >"$tmp/help-$c.out" 2>&1
+    check 'tr -s " \n" "  " <"$tmp/help-$c.out" | grep -Eq "Exit status: 0 .*[;,] 1 .*[;,] 2 bad"' \
+        "$c --help states the exit statuses 0, 1 and 2" "$(tail -n 4 "$tmp/help-$c.out")"
+done
 
 echo "test-cli-model: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

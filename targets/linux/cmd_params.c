@@ -23,7 +23,10 @@ static void usage(FILE *f)
 {
     fprintf(f, "usage: pedalsim params [--model ergometer|track|trainer] [--config FILE]\n"
                "  Prints every model parameter as `name = value unit` (SI units), the\n"
-               "  derived segment geometry and inertias, and with --model the initial state.\n");
+               "  derived segment geometry and inertias, and with --model the initial state.\n"
+               "  Exit status: 0 printed; 1 standard output could not be written; 2 bad\n"
+               "  options or config, or (--model) no initial state from these parameters:\n"
+               "  nothing printed.\n");
 }
 
 static ps_sim sim; /* several kB: not on the stack */

@@ -64,7 +64,9 @@ static void usage(FILE *f)
             "                       at most 1000 rows, so a step must reach the table's\n"
             "                       highest cadence within 998 rows\n"
             "  --force              accept tables whose parameter hash differs from this\n"
-            "                       build's default parameters\n");
+            "                       build's default parameters\n"
+            "  Exit status: 0 written; 1 the source could not be written (or no memory);\n"
+            "  2 bad options, table or --out path: nothing written.\n");
 }
 
 static const char *model_enum(ps_model_kind m)

@@ -85,7 +85,11 @@ static void usage(FILE *f)
             "                 model and horizon written by optimize, e.g. for other\n"
             "                 parameters): the refinement stages only\n"
             "  Ctrl-C stops the search and writes the best table found so far (during\n"
-            "  --check: the answer's table, complete; the check then decides nothing).\n",
+            "  --check: the answer's table, complete; the check then decides nothing).\n"
+            "  Exit status: 0 table written (also after Ctrl-C, and whatever the check\n"
+            "  finds); 1 no table (the final trajectory failed, no thread could start,\n"
+            "  a write error); 2 bad options, config, --start table or --out path:\n"
+            "  nothing written.\n",
             LONG_MAX);
 }
 
