@@ -18,7 +18,8 @@
  *   timestamp), mode (PS_BRAKE_*), failsafe, guard, released (the ERG
  *   law's low-cadence guard and stall release), erg_target_W (the ramped
  *   target), rev_power_W, cadence_rpm, flywheel_rpm, limit_Nm,
- *   brake_actual_Nm, torque_cmd_Nm; numbers to 17 significant digits. A
+ *   brake_actual_Nm, torque_cmd_Nm; t_s to the microsecond (%.6f), the
+ *   other numbers to 17 significant digits. A
  *   write that fails (a full disk) is said on stderr at once, the file is
  *   closed and logging stops (log_failed set: the caller exits 1); the
  *   controller goes on, its output is the bus.
