@@ -70,7 +70,7 @@ static void usage(FILE *f)
             "  --table T      a table file, builtin:MODEL, or builtin (the --model's);\n"
             "                 at most one per model\n"
             "  --model M      model of plain `builtin` tables (default track; refused\n"
-            "                 without one)\n"
+            "                 when no --table is a plain builtin)\n"
             "  --config FILE  parameter file (see `pedalsim params`)\n"
             "  --force        replay tables made for other parameters (warning)\n"
             "  The inputs are checked first, then DIR and every figure path (a figure\n"
