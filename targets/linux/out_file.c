@@ -424,45 +424,35 @@ static int refuse_fd(const char *path, int fd, const struct stat *st, char *msg,
     return 0;
 }
 
-int ps_out_open(ps_out *o, const char *path, char *msg, size_t msg_size)
+/* A copy of the process's own descriptor fd_of (it shares the offset and
+ * the flags, O_APPEND too). The descriptor, or -1 with msg. */
+static int copy_fd(const char *path, int fd_of, const struct stat *st, char *msg,
+                   size_t msg_size)
 {
-    struct stat st;
-    int exists, fd, fd_of;
-    memset(o, 0, sizeof *o);
-    if (resolve(path, &o->path, &exists, &st, &fd_of, msg, msg_size) != 0) {
+    int fd;
+    if (refuse_fd(path, fd_of, st, msg, msg_size) != 0) {
         return -1;
     }
-    if (fd_of >= 0) {
-        /* a copy shares the descriptor's offset and flags (O_APPEND) */
-        if (refuse_fd(o->path, fd_of, &st, msg, msg_size) != 0) {
-            free(o->path);
-            o->path = NULL;
-            return -1;
-        }
-        fd = fcntl(fd_of, F_DUPFD_CLOEXEC, 0);
-        if (fd < 0) {
-            snprintf(msg, msg_size, "%s: cannot copy descriptor %d: %s", o->path, fd_of,
-                     strerror(errno));
-            free(o->path);
-            o->path = NULL;
-            return -1;
-        }
-        o->f = fdopen(fd, "w");
-        if (o->f == NULL) {
-            snprintf(msg, msg_size, "%s: cannot open: %s", o->path, strerror(errno));
-            close(fd);
-            ps_out_abort(o);
-            return -1;
-        }
-        return 0;
+    fd = fcntl(fd_of, F_DUPFD_CLOEXEC, 0);
+    if (fd < 0) {
+        snprintf(msg, msg_size, "%s: cannot copy descriptor %d: %s", path, fd_of,
+                 strerror(errno));
     }
-    if (exists && (refuse_kind(o->path, &st, msg, msg_size) != 0 ||
-                   (S_ISREG(st.st_mode) && refuse_sticky(o->path, &st, msg, msg_size) != 0))) {
-        free(o->path);
-        o->path = NULL;
+    return fd;
+}
+
+/* The descriptor to write o->path through (the rule in out_file.h): a new
+ * temporary file (o->tmp) for a regular or new file, the node itself for a
+ * device or FIFO. The descriptor, or -1 with msg. */
+static int open_target(ps_out *o, int exists, const struct stat *st, char *msg,
+                       size_t msg_size)
+{
+    int fd;
+    if (exists && (refuse_kind(o->path, st, msg, msg_size) != 0 ||
+                   (S_ISREG(st->st_mode) && refuse_sticky(o->path, st, msg, msg_size) != 0))) {
         return -1;
     }
-    if (!exists || S_ISREG(st.st_mode)) {
+    if (!exists || S_ISREG(st->st_mode)) {
         mode_t mode;
         sigset_t old;
         block_fatal(&old); /* no signal between its creation and track */
@@ -472,28 +462,40 @@ int ps_out_open(ps_out *o, const char *path, char *msg, size_t msg_size)
         }
         restore_mask(&old);
         if (fd < 0) {
-            free(o->path);
-            o->path = NULL;
             return -1;
         }
         if (exists) {
-            mode = st.st_mode & 07777;
+            mode = st->st_mode & 07777;
         } else {
             const mode_t um = umask(0);
             umask(um);
             mode = (mode_t)(0666 & ~um);
         }
         (void)fchmod(fd, mode); /* mkstemp makes it 0600 */
-    } else {
-        /* a device, FIFO or terminal: write to it, never replace it */
-        fd = open(o->path, O_WRONLY | O_NOCTTY);
-        if (fd < 0) {
-            snprintf(msg, msg_size, "%s: cannot open for writing: %s", o->path,
-                     strerror(errno));
-            free(o->path);
-            o->path = NULL;
-            return -1;
-        }
+        return fd;
+    }
+    /* a device, FIFO or terminal: write to it, never replace it */
+    fd = open(o->path, O_WRONLY | O_NOCTTY);
+    if (fd < 0) {
+        snprintf(msg, msg_size, "%s: cannot open for writing: %s", o->path, strerror(errno));
+    }
+    return fd;
+}
+
+int ps_out_open(ps_out *o, const char *path, char *msg, size_t msg_size)
+{
+    struct stat st;
+    int exists, fd, fd_of;
+    memset(o, 0, sizeof *o);
+    if (resolve(path, &o->path, &exists, &st, &fd_of, msg, msg_size) != 0) {
+        return -1;
+    }
+    fd = fd_of >= 0 ? copy_fd(o->path, fd_of, &st, msg, msg_size)
+                    : open_target(o, exists, &st, msg, msg_size);
+    if (fd < 0) {
+        free(o->path);
+        o->path = NULL;
+        return -1;
     }
     o->f = fdopen(fd, "w");
     if (o->f == NULL) {
