@@ -10,7 +10,12 @@
  *    time (what the step costs) and as wall clock around each ps_sim_step
  *    (which includes preemption by the other processes of a shared machine);
  *  - sizeof(ps_sim) (the caller-owned static RAM of one instance), of
- *    ps_model and ps_params; the core keeps no other mutable data.
+ *    ps_model and ps_params; the core keeps no other mutable data;
+ *  - the load average before and after, and the cost of the clock reads
+ *    around each step in the worst-step runs (a CPU-time read is a system
+ *    call; it is inside the per-step CPU figures, not the wall ones).
+ * A warm-up run of 5000 steps precedes the timed runs of each model. Exit
+ * status 1 (after the message) when an init or a step fails.
  * The step's stack depth from -fstack-usage is reported by
  * tests/bench-model-stack.sh. */
 #include <math.h>
@@ -18,6 +23,7 @@
 #include <stdlib.h>
 #include <time.h>
 
+#include "bench_util.h"
 #include "pedalsim/error.h"
 #include "pedalsim/excitation.h"
 #include "pedalsim/sim.h"
@@ -62,24 +68,28 @@ static int run(const ps_params *p, long n, double *step_wall, double *step_cpu)
     return 0;
 }
 
-static void speed(ps_model_kind kind, const char *name)
+static int speed(ps_model_kind kind, const char *name)
 {
     enum { RUNS = 7, N = 20000 };
     ps_params p;
     double cpu[RUNS], wall[RUNS];
     int r;
     ps_params_default(&p);
+    if (ps_sim_init(&sim, &p, kind, 1e-3, PS_RK_RK4) != PS_OK || run(&p, 5000, NULL, NULL) != 0) {
+        printf("%s: FAILED: warm-up run\n", name);
+        return 1;
+    }
     for (r = 0; r < RUNS; r++) {
         double c0, w0;
         if (ps_sim_init(&sim, &p, kind, 1e-3, PS_RK_RK4) != PS_OK) {
-            printf("%s: init failed\n", name);
-            return;
+            printf("%s: FAILED: init\n", name);
+            return 1;
         }
         c0 = now(CLOCK_THREAD_CPUTIME_ID);
         w0 = now(CLOCK_MONOTONIC);
         if (run(&p, N, NULL, NULL) != 0) {
-            printf("%s: step failed\n", name);
-            return;
+            printf("%s: FAILED: step\n", name);
+            return 1;
         }
         cpu[r] = (double)N / (now(CLOCK_THREAD_CPUTIME_ID) - c0);
         wall[r] = (double)N / (now(CLOCK_MONOTONIC) - w0);
@@ -90,25 +100,27 @@ static void speed(ps_model_kind kind, const char *name)
            "%.0f steps/s wall; real-time factor at 1 kHz: %.0fx (%.2f us/step)\n",
            name, cpu[RUNS / 2], RUNS, N, cpu[0], cpu[RUNS - 1], wall[RUNS / 2],
            cpu[RUNS / 2] / 1000.0, 1e6 / cpu[RUNS / 2]);
+    return 0;
 }
 
-static void worst_step(ps_model_kind kind, const char *name)
+static int worst_step(ps_model_kind kind, const char *name)
 {
     const long n = 60000;
     double *t = malloc((size_t)n * sizeof *t), *c = malloc((size_t)n * sizeof *c), mean = 0.0;
     ps_params p;
     long i;
     if (t == NULL || c == NULL) {
+        printf("%s: FAILED: out of memory\n", name);
         free(t);
         free(c);
-        return;
+        return 1;
     }
     ps_params_default(&p);
     if (ps_sim_init(&sim, &p, kind, 1e-3, PS_RK_RK4) != PS_OK || run(&p, n, t, c) != 0) {
-        printf("%s: run failed\n", name);
+        printf("%s: FAILED: run\n", name);
         free(t);
         free(c);
-        return;
+        return 1;
     }
     qsort(c, (size_t)n, sizeof c[0], cmp_double);
     printf("%-9s 60 s simulated, CPU time per step: median %.2f us, 99.99%% %.2f us, worst %.2f "
@@ -126,17 +138,43 @@ static void worst_step(ps_model_kind kind, const char *name)
            name, mean * 1e6, t[n / 2] * 1e6, t[n - n / 1000] * 1e6, t[n - n / 10000] * 1e6,
            t[n - 1] * 1e6, sim.out.cadence_rpm);
     free(t);
+    return 0;
+}
+
+/* Median cost of the clock reads that worst_step() puts around a step:
+ * CPU-time read, wall read, wall read, CPU-time read. */
+static void clock_cost(void)
+{
+    enum { N = 20001 };
+    static double cpu[N], wall[N];
+    double lo, hi, mc, mw;
+    long i;
+    for (i = 0; i < N; i++) {
+        const double c0 = now(CLOCK_THREAD_CPUTIME_ID), t0 = now(CLOCK_MONOTONIC);
+        const double t1 = now(CLOCK_MONOTONIC);
+        wall[i] = t1 - t0;
+        cpu[i] = now(CLOCK_THREAD_CPUTIME_ID) - c0;
+    }
+    mc = ps_bench_median(cpu, N, &lo, &hi);
+    mw = ps_bench_median(wall, N, &lo, &hi);
+    printf("clock reads around a step (empty): median %.3f us in the CPU-time figure, %.3f us in "
+           "the wall figure\n",
+           mc * 1e6, mw * 1e6);
 }
 
 int main(void)
 {
+    int rc = 0;
+    ps_bench_load_line("model", "before");
     printf("sizeof(ps_sim) = %zu bytes (one instance: model, state, RK stages, outputs); "
            "sizeof(ps_model) = %zu, sizeof(ps_params) = %zu, sizeof(ps_rk_work) = %zu\n",
            sizeof(ps_sim), sizeof(ps_model), sizeof(ps_params), sizeof(ps_rk_work));
-    speed(PS_MODEL_ERGOMETER, "ergometer");
-    speed(PS_MODEL_TRACK, "track");
-    speed(PS_MODEL_TRAINER, "trainer");
-    worst_step(PS_MODEL_ERGOMETER, "ergometer");
-    worst_step(PS_MODEL_TRACK, "track");
-    return 0;
+    rc |= speed(PS_MODEL_ERGOMETER, "ergometer");
+    rc |= speed(PS_MODEL_TRACK, "track");
+    rc |= speed(PS_MODEL_TRAINER, "trainer");
+    rc |= worst_step(PS_MODEL_ERGOMETER, "ergometer");
+    rc |= worst_step(PS_MODEL_TRACK, "track");
+    clock_cost();
+    ps_bench_load_line("model", "after");
+    return rc;
 }
