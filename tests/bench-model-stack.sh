@@ -7,24 +7,34 @@
 # build/obj/src/*.o carry the same frame sizes but no call graph); the
 # deepest chain is summed by targets/cortex-m7/stack-report.py. The RK
 # stepper's one indirect call (the right-hand side) is resolved to sim.c's
-# rhs(). Prints the chains; never fails the bench.
+# rhs(). Prints the chains. A core file that does not compile, or a report
+# that fails, fails the benchmark (exit 1): a call graph with a file missing
+# would sum a chain that is too short.
 set -u
 CC=${CC:-gcc}
 here=$(cd "$(dirname "$0")/.." && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 trap 'exit 143' TERM # Ctrl-C on make bench (run-bench.sh): exit through the EXIT trap
-cd "$here" || exit 0
+cd "$here" || exit 1
 flags="-std=c99 -O2 -g -ffp-contract=off -fno-math-errno -fno-trapping-math -ffreestanding
        -fno-stack-protector -fno-common -Iinclude -fstack-usage -fcallgraph-info=su"
+bad=0
 for f in src/*.c src/*/*.c; do
     [ -f "$f" ] || continue
     # shellcheck disable=SC2086
-    $CC $flags -c "$f" -o "$tmp/$(echo "$f" | tr / _).o" 2>/dev/null ||
-        echo "bench-model-stack: cannot compile $f (skipped)"
+    if ! $CC $flags -c "$f" -o "$tmp/$(echo "$f" | tr / _).o" 2>"$tmp/cc.err"; then
+        echo "bench-model-stack: FAILED: cannot compile $f:"
+        head -n 5 "$tmp/cc.err"
+        bad=1
+    fi
 done
-/usr/bin/python3 targets/cortex-m7/stack-report.py --call "ps_rk_step=src/sim.c:rhs" \
-    ps_sim_step ps_sim_init -- "$tmp"/*.ci
+[ $bad -eq 0 ] || exit 1
+if ! /usr/bin/python3 targets/cortex-m7/stack-report.py --call "ps_rk_step=src/sim.c:rhs" \
+    ps_sim_step ps_sim_init -- "$tmp"/*.ci; then
+    echo "bench-model-stack: FAILED: stack-report.py"
+    exit 1
+fi
 echo "(host x86-64, $($CC -dumpfullversion 2>/dev/null || $CC -dumpversion), -O2; a"
 echo " 'dynamic,bounded' frame has a known upper bound, which is what is summed)"
 exit 0
