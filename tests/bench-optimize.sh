@@ -12,6 +12,11 @@
 #     --check: its time to solution, the gain over the start.
 # The machine's load average is printed with each run: the reference
 # machine has 2 cores shared with other work, and the times scale with it.
+# Each time is one run (a run takes minutes; the optimiser prints its own
+# wall and CPU time and the load average at the end): judge a difference
+# between two such runs against a repeat. A run that fails is named, its
+# output shown, and the benchmark exits 1; the determinism check runs only
+# when both tables were written.
 # BENCH_OPT_QUICK=1 runs with --budget 0.1 (a smoke run of the script).
 set -u
 BUILD=${BUILD:-build}
@@ -20,9 +25,11 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 trap 'exit 143' TERM # Ctrl-C on make bench (run-bench.sh): exit through the EXIT trap
 budget=1
+failed=""
 [ "${BENCH_OPT_QUICK:-0}" = 1 ] && budget=0.1
 
-figure() { # file key
+figure() { # file key; says so when the optimiser did not print the key
+    grep -q "^$2 = " "$1" || { echo "($2 not in the output)"; return; }
     grep "^$2 = " "$1" | head -n 1 | sed "s/^$2 = //"
 }
 
@@ -36,7 +43,8 @@ run() { # name model threads check-flag [more optimize arguments]
     if [ $rc -ne 0 ]; then
         echo "   FAILED (exit $rc)"
         cat "$tmp/$name.out"
-        return
+        failed="$failed $name"
+        return 1
     fi
     echo "   distance:            $(figure "$tmp/$name.out" distance_m)"
     echo "   peak power:          $(figure "$tmp/$name.out" peak_power_W) W"
@@ -54,13 +62,21 @@ run() { # name model threads check-flag [more optimize arguments]
     grep '^stage_' "$tmp/$name.out" | sed 's/^/   /'
 }
 
-run track-2threads track 2 --check
-run track-1thread track 1 ""
-if cmp -s "$tmp/track-2threads.csv" "$tmp/track-1thread.csv"; then
-    echo "   1-thread table byte-identical to the 2-thread one: yes"
-else
-    echo "   1-thread table byte-identical to the 2-thread one: NO"
+ok2=0
+run track-2threads track 2 --check && ok2=1
+if run track-1thread track 1 "" && [ $ok2 -eq 1 ]; then
+    if cmp -s "$tmp/track-2threads.csv" "$tmp/track-1thread.csv"; then
+        echo "   1-thread table byte-identical to the 2-thread one: yes"
+    else
+        echo "   1-thread table byte-identical to the 2-thread one: NO"
+        failed="$failed determinism"
+    fi
 fi
 run ergometer-2threads ergometer 2 --check
 printf 'rider_mass_kg = 80\n' >"$tmp/m80.cfg"
 run track-start-80kg track 2 --check --config "$tmp/m80.cfg" --start results/track.csv
+if [ -n "$failed" ]; then
+    echo "bench-optimize: FAILED:$failed"
+    exit 1
+fi
+exit 0
