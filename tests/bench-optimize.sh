@@ -29,7 +29,7 @@ failed=""
 [ "${BENCH_OPT_QUICK:-0}" = 1 ] && budget=0.1
 
 figure() { # file key; says so when the optimiser did not print the key
-    grep -q "^$2 = " "$1" || { echo "($2 not in the output)"; return; }
+    grep -q "^$2 = " "$1" || { echo "(missing:$2)"; return; }
     grep "^$2 = " "$1" | head -n 1 | sed "s/^$2 = //"
 }
 
