@@ -19,3 +19,10 @@ fi
 echo "bench-vcan: host load average before: $(cut -d' ' -f1-3 /proc/loadavg), $(nproc) CPUs"
 # shellcheck disable=SC2086
 bash hil/vm/run-in-vm.sh --timeout 300 --timing -- "$prog" ${PS_VCAN_BENCH_ARGS:--d 1}
+rc=$?
+echo "bench-vcan: host load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
+if [ $rc -ne 0 ]; then
+    echo "bench-vcan: FAILED: run-in-vm / vcan_bench exit $rc (124: timeout, 125: the VM harness" \
+        "failed, see its run-in-vm: lines on stderr): no figure above is a result"
+fi
+exit $rc
