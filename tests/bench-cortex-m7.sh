@@ -151,4 +151,8 @@ done
 echo "worst stack chains (static, from the .su/.ci files):"
 "$PYTHON" targets/cortex-m7/stack-report.py --elf "$ELF" --call ps_rk_step=src/sim.c:rhs \
     ps_sim_step ps_scenario_step -- "${cis[@]}" | sed 's/^/  /'
+if [ "${PIPESTATUS[0]}" -ne 0 ]; then
+    echo "bench-cortex-m7: FAILED: stack-report.py (a .ci file missing: make bench builds them)"
+    rc=1
+fi
 exit $rc
