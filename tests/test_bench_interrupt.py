@@ -12,8 +12,9 @@ A terminal's Ctrl-C is SIGINT to the whole foreground process group: the
 script is started in a new session with SIGINT at its default (a background
 job of a shell starts with it ignored, which no shell can trap) and the
 signal goes to that session's group. Also: without a signal both benchmarks
-run and the exit status is 0; SIGTERM to the script alone does the same as
-Ctrl-C. Ends with "bench_interrupt: N passed, M failed".
+run and the exit status is 0; a benchmark that exits non-zero does not stop
+the others, is named in the closing "run-bench: FAILED:" line and makes the
+exit status 1; SIGTERM to the script alone does the same as Ctrl-C. Ends with "bench_interrupt: N passed, M failed".
 """
 
 import os
@@ -54,6 +55,7 @@ echo "a: done"
 """
 BENCH_B = """#!/bin/bash
 echo "b: ran"
+if [ -n "${FAKE_BENCH_FAIL:-}" ]; then exit 3; fi
 """
 
 
@@ -147,6 +149,13 @@ def main():
         rc, out = finish(p, 30)
         check(rc == 0 and "a: done" in out and "b: ran" in out and "interrupted" not in out,
               "no signal: every benchmark runs, exit 0", "exit %s, output %r" % (rc, out))
+
+        p = start(tree, {"FAKE_BENCH_SHORT": "1", "FAKE_BENCH_FAIL": "1"})
+        rc, out = finish(p, 30)
+        check(rc == 1 and "a: done" in out and "-- bench-b.sh: exit 3" in out
+              and "run-bench: FAILED: bench-b.sh" in out,
+              "a failing benchmark: the others run, it is named, exit 1",
+              "exit %s, output %r" % (rc, out))
 
         interrupted(tree, "Ctrl-C")
         interrupted(tree, "SIGTERM")
