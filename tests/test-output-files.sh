@@ -325,8 +325,10 @@ if [ "$(id -u)" -eq 0 ] && command -v setpriv >/dev/null 2>&1 &&
     nobody "$PS" sim --model track --duration 60 --log "$tmp/sticky/other.csv" >"$tmp/o" 2>&1
     rc=$?
     t1=$(date +%s%N)
-    check '[ $rc -eq 2 ] && grep -q "other.csv: cannot be replaced: it belongs to another user (uid 0) in the sticky folder" "$tmp/o" && [ $(((t1 - t0) / 1000000)) -lt 2000 ]' \
-        "sim --log: another user's file in a sticky folder refused up front ($(((t1 - t0) / 1000000)) ms)" "exit $rc: $(head -1 "$tmp/o")"
+    # up front = exit 2 (usage, before the run); the same refusal at the end of
+    # the run would be exit 1 (cmd_sim.c): the status tells, not the time
+    check '[ $rc -eq 2 ] && grep -q "other.csv: cannot be replaced: it belongs to another user (uid 0) in the sticky folder" "$tmp/o"' \
+        "sim --log: another user's file in a sticky folder refused up front, exit 2 ($(((t1 - t0) / 1000000)) ms)" "exit $rc: $(head -1 "$tmp/o")"
     # shellcheck disable=SC2086
     nobody "$PS" $quick_opt --out "$tmp/sticky/other.csv" >"$tmp/o" 2>&1
     rc=$?
