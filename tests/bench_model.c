@@ -1,8 +1,9 @@
 /* bench_model.c - `make bench`: speed and footprint of the simulator step.
  *
  * Prints (figures, not pass/fail):
- *  - RK4 steps per second on one core for the ergometer and the track model
- *    (built-in excitation, 1 ms), median of 7 runs of 20 000 steps each,
+ *  - RK4 steps per second on one core for the ergometer, track and trainer
+ *    models (1 ms; each step's built-in excitation, ps_excitation_builtin,
+ *    is inside the timed loop), median of 7 runs of 20 000 steps each,
  *    from the thread's CPU time (the machine is shared: wall time would
  *    measure the neighbours) and, for reference, from wall time;
  *  - the real-time factor at 1 kHz (= steps/s / 1000);
@@ -96,7 +97,7 @@ static int speed(ps_model_kind kind, const char *name)
     }
     qsort(cpu, RUNS, sizeof cpu[0], cmp_double);
     qsort(wall, RUNS, sizeof wall[0], cmp_double);
-    printf("%-9s RK4 1 ms: %8.0f steps/s (CPU time, median of %d x %d steps; min %.0f, max %.0f), "
+    printf("%-9s RK4 1 ms: %8.0f steps/s (step + built-in excitation; CPU time, median of %d x %d steps; min %.0f, max %.0f), "
            "%.0f steps/s wall; real-time factor at 1 kHz: %.0fx (%.2f us/step)\n",
            name, cpu[RUNS / 2], RUNS, N, cpu[0], cpu[RUNS - 1], wall[RUNS / 2],
            cpu[RUNS / 2] / 1000.0, 1e6 / cpu[RUNS / 2]);
