@@ -160,6 +160,15 @@ static void frame_crc_covers_id_and_bytes_0_to_6(void)
     PS_CHECK(!ps_can_frame_is_sff_data(&f));
     f.id = 0x100;
     PS_CHECK(ps_can_frame_is_sff_data(&f));
+    /* ... and take every one that is: the highest identifier 0x7FF, length 8,
+     * length 0 */
+    PS_CHECK_EQ_INT(ps_can_frame_init(&f, PS_CAN_SFF_MASK, 8), PS_OK);
+    PS_CHECK_EQ_INT(f.id, PS_CAN_SFF_MASK);
+    PS_CHECK(ps_can_frame_is_sff_data(&f));
+    PS_CHECK_EQ_INT(ps_can_frame_init(&f, 0, 0), PS_OK);
+    PS_CHECK(ps_can_frame_is_sff_data(&f));
+    f.id = 0x800;
+    PS_CHECK(!ps_can_frame_is_sff_data(&f));
 }
 
 static void alive_counter_nibble(void)

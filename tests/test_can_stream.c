@@ -103,6 +103,9 @@ static double crossing(double target, double t0, double t1)
     return 0.5 * (t0 + t1);
 }
 
+/* Every frame the stream sends must decode: each signal within its DBC
+ * [min|max] (a value the encoder let through beyond it, such as a crank
+ * angle of 360.00 deg, is a failed check here). */
 static void decode(const ps_can_frame *f, size_t *msg, ps_can_db_phys *p)
 {
     size_t i;
@@ -110,7 +113,7 @@ static void decode(const ps_can_frame *f, size_t *msg, ps_can_db_phys *p)
     for (i = 0; i < PS_CAN_N_MSG; i++) {
         if (f->id == PS_CAN_DEFAULT_BASE_ID + ps_can_msg_table[i].offset) {
             *msg = i;
-            (void)ps_can_db_decode(i, f->data, f->len, p);
+            PS_CHECK_EQ_INT(ps_can_db_decode(i, f->data, f->len, p), PS_OK);
             return;
         }
     }
@@ -245,6 +248,111 @@ static void config_is_checked(void)
         cnt += (long)n;
     }
     PS_CHECK_EQ_INT(cnt, 100);
+}
+
+/* The edges of every configuration range are inside it, one past is not:
+ * the highest base (0x7FF - PS_CAN_MAX_OFFSET, which puts AppUser at 0x7FF),
+ * a 1-s step with nothing to send, the largest phase, the receiver's
+ * largest counter gap and accept mask. A phase beyond the cycle is taken
+ * modulo it ("Schedule": k mod P == Q mod P). */
+static void config_edges_are_inside(void)
+{
+    const uint32_t top = PS_CAN_SFF_MASK - PS_CAN_MAX_OFFSET;
+    ps_can_tx_config cfg;
+    ps_can_tx tx;
+    ps_can_rx_config rc;
+    ps_can_rx rx, rx_sim;
+    ps_can_frame fr[PS_CAN_TX_MAX_FRAMES], f;
+    ps_can_db_phys p, q;
+    ps_outputs o;
+    ps_can_status st;
+    size_t n, k, m;
+    long first_status = -1, statuses = 0;
+    int t, accepted = 0, sent = 0;
+    /* transmitter and receiver at the highest base */
+    ps_can_tx_config_default(&cfg);
+    cfg.base_id = top;
+    PS_CHECK_EQ_INT(ps_can_tx_init(&tx, &cfg), PS_OK);
+    ps_can_rx_config_default(&rc);
+    rc.base_id = top;
+    rc.accept_mask = PS_CAN_RX_MASK_TRAINER;
+    PS_CHECK_EQ_INT(ps_can_rx_init(&rx, &rc), PS_OK);
+    rc.accept_mask = PS_CAN_RX_MASK_PEDALSIM;
+    PS_CHECK_EQ_INT(ps_can_rx_init(&rx_sim, &rc), PS_OK);
+    for (t = 0; t < 200; t++) {
+        rider((uint64_t)t, &o);
+        status_of((uint64_t)t, &st);
+        (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+        for (k = 0; k < n; k++) {
+            PS_CHECK(fr[k].id >= top && fr[k].id <= PS_CAN_SFF_MASK);
+            if (fr[k].id != top + PS_CAN_JOINTS_OFFSET) { /* Joints: not the trainer's */
+                sent++;
+                accepted += ps_can_rx_accept(&rx, &fr[k], (uint64_t)t, &m, &q, NULL) == PS_OK;
+            }
+        }
+    }
+    PS_CHECK(sent > 0);
+    PS_CHECK_EQ_INT(accepted, sent);
+    memset(&p, 0, sizeof p);
+    p.app_user.rider_mass = 70.0;
+    p.app_user.bike_mass = 8.0;
+    PS_CHECK(ps_can_encode_frame(PS_CAN_MSG_APP_USER, top, &p, 5, &f) >= 0);
+    PS_CHECK_EQ_INT(f.id, PS_CAN_SFF_MASK);
+    PS_CHECK(ps_can_frame_crc_ok(&f));
+    PS_CHECK_EQ_INT(ps_can_frame_alive(&f), 5);
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx_sim, &f, 0, &m, &q, NULL), PS_OK);
+    PS_CHECK_EQ_INT(m, PS_CAN_MSG_APP_USER);
+    PS_CHECK_NEAR(q.app_user.rider_mass, 70.0, 1e-9);
+    PS_CHECK_EQ_INT(ps_can_encode_frame(PS_CAN_MSG_APP_USER, top + 1u, &p, 5, &f), PS_ERR_ARG);
+    cfg.base_id = top + 1u;
+    PS_CHECK_EQ_INT(ps_can_tx_init(&tx, &cfg), PS_ERR_RANGE);
+    rc.base_id = top + 1u;
+    PS_CHECK_EQ_INT(ps_can_rx_init(&rx, &rc), PS_ERR_RANGE);
+    /* encode_frame's alive counter is the one given, modulo 16 */
+    PS_CHECK(ps_can_encode_frame(PS_CAN_MSG_APP_ERG, PS_CAN_DEFAULT_BASE_ID, &p, 0, &f) >= 0);
+    PS_CHECK_EQ_INT(ps_can_frame_alive(&f), 0);
+    PS_CHECK(ps_can_encode_frame(PS_CAN_MSG_APP_ERG, PS_CAN_DEFAULT_BASE_ID, &p, 21, &f) >= 0);
+    PS_CHECK_EQ_INT(ps_can_frame_alive(&f), 5);
+    /* the longest step, 1 s: only for a stream that sends nothing (every
+     * message's cycle is shorter) */
+    ps_can_tx_config_default(&cfg);
+    cfg.msg_mask = 0;
+    cfg.step_period_us = 1000000;
+    PS_CHECK_EQ_INT(ps_can_tx_init(&tx, &cfg), PS_OK);
+    cfg.step_period_us = 1000001;
+    PS_CHECK_EQ_INT(ps_can_tx_init(&tx, &cfg), PS_ERR_RANGE);
+    /* phases: 65535 ms is the largest; 150 ms on the 100-ms Status is 50 */
+    ps_can_tx_config_default(&cfg);
+    cfg.phase_ms[PS_CAN_MSG_STATUS] = 65535;
+    PS_CHECK_EQ_INT(ps_can_tx_init(&tx, &cfg), PS_OK);
+    PS_CHECK_EQ_INT(tx.phase[PS_CAN_MSG_STATUS], 65535 % 100);
+    cfg.phase_ms[PS_CAN_MSG_STATUS] = 65536;
+    PS_CHECK_EQ_INT(ps_can_tx_init(&tx, &cfg), PS_ERR_RANGE);
+    cfg.msg_mask = 1u << PS_CAN_MSG_STATUS;
+    cfg.phase_ms[PS_CAN_MSG_STATUS] = 150;
+    PS_CHECK_EQ_INT(ps_can_tx_init(&tx, &cfg), PS_OK);
+    for (t = 0; t < 1000; t++) {
+        rider((uint64_t)t, &o);
+        status_of((uint64_t)t, &st);
+        (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+        if (n > 0) {
+            PS_CHECK_EQ_INT(t % 100, 50);
+            first_status = first_status < 0 ? t : first_status;
+            statuses += (long)n;
+        }
+    }
+    PS_CHECK_EQ_INT(first_status, 50);
+    PS_CHECK_EQ_INT(statuses, 10);
+    /* receiver: counter gap 14 is the largest; the accept mask has
+     * PS_CAN_N_MSG bits */
+    ps_can_rx_config_default(&rc);
+    rc.max_counter_gap = 14;
+    PS_CHECK_EQ_INT(ps_can_rx_init(&rx, &rc), PS_OK);
+    rc.max_counter_gap = 0;
+    rc.accept_mask = (1u << PS_CAN_N_MSG) - 1u;
+    PS_CHECK_EQ_INT(ps_can_rx_init(&rx, &rc), PS_OK);
+    rc.accept_mask = 1u << PS_CAN_N_MSG;
+    PS_CHECK_EQ_INT(ps_can_rx_init(&rx, &rc), PS_ERR_RANGE);
 }
 
 static void base_identifier_moves_the_set_and_the_crc(void)
@@ -627,12 +735,17 @@ static void counter_roll_overs(void)
         (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
         for (k = 0; k < n; k++) {
             decode(&fr[k], &m, &p);
-            if (m == PS_CAN_MSG_CRANK_EVENT && p.crank_event.crank_revolutions < 10) {
-                wrapped_revs = 1;
+            /* every frame, before and after the roll-over: the count modulo
+             * the signal's range (2^16 revolutions, 2^8 events, 2^24 J) */
+            if (m == PS_CAN_MSG_CRANK_EVENT) {
+                wrapped_revs |= p.crank_event.crank_revolutions < 10;
                 PS_CHECK_EQ_INT(p.crank_event.crank_revolutions, (tx.crank_revs) % 65536u);
             }
-            if (m == PS_CAN_MSG_POWER_ACCUM && p.power_accum.accum_energy < 1000) {
-                wrapped_energy = 1;
+            if (m == PS_CAN_MSG_POWER_ACCUM) {
+                wrapped_energy |= p.power_accum.accum_energy < 1000;
+                PS_CHECK_EQ_INT(p.power_accum.accum_energy,
+                                fmod(floor(tx.counted_energy_J), 16777216.0));
+                PS_CHECK_EQ_INT(p.power_accum.power_event_count, tx.power_events % 256u);
             }
             if (m == PS_CAN_MSG_COUNTERS) {
                 PS_CHECK_EQ_INT(p.counters.rx_reject_count, (70000 + t) % 65536);
@@ -644,6 +757,23 @@ static void counter_roll_overs(void)
         }
     }
     PS_CHECK(wrapped_revs && wrapped_energy && wrapped_counters);
+    /* RunInfo.StepCounter is the step number modulo 2^32 (first RunInfo at
+     * tick 4, its phase) */
+    {
+        const uint64_t steps[2] = {0x80000007ull, 0x100000009ull};
+        for (k = 0; k < 2; k++) {
+            cfg.msg_mask = 1u << PS_CAN_MSG_RUN_INFO;
+            (void)ps_can_tx_init(&tx, &cfg);
+            rider(0, &o);
+            o.step = steps[k];
+            for (t = 0; t < 5; t++) {
+                (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+            }
+            PS_CHECK_EQ_INT(n, 1);
+            decode(&fr[0], &m, &p);
+            PS_CHECK_EQ_INT(p.run_info.step_counter, (double)(steps[k] & 0xFFFFFFFFull));
+        }
+    }
 }
 
 static void saturation_is_flagged_not_wrapped(void)
@@ -695,7 +825,11 @@ static void saturation_is_flagged_not_wrapped(void)
         }
     }
     PS_CHECK(torque_checked && sat_seen && clean_after);
-    PS_CHECK(tx.saturations >= 2);
+    /* one per frame with a limited or replaced value and one per step the
+     * accumulators limited or skipped: t = 10 the torque (accumulators and
+     * the CrankTorque frame, whose NaN left torque is in the same frame),
+     * t = 20 the angle (accumulators and the CrankMotion frame) */
+    PS_CHECK_EQ_INT(tx.saturations, 4);
     PS_CHECK(isfinite(tx.energy_J));
     PS_INFO("saturated or non-finite frames counted: %llu", (unsigned long long)tx.saturations);
 }
@@ -1369,6 +1503,97 @@ static void rx_staleness_rule(void)
             (unsigned long long)stale_at, (unsigned long long)(stale_at - last - 10));
 }
 
+/* Staleness at step periods that do not divide the timeout (floor of
+ * T * 1000 / step_period_us), or exceed it (at least one step: never the
+ * "no timeout" of T = 0), and for a message without a timeout (Joints at
+ * the application: never stale once received, never in the stale mask). */
+static void rx_staleness_at_other_rates(void)
+{
+    ps_can_rx_config cfg;
+    ps_can_rx rx;
+    ps_can_db_phys p, q;
+    ps_can_frame f;
+    size_t m;
+    const uint32_t bc = 1u << PS_CAN_MSG_BRAKE_COMMAND, jt = 1u << PS_CAN_MSG_JOINTS;
+    memset(&p, 0, sizeof p);
+    p.brake_command.brake_mode = PS_CAN_BRAKE_COMMAND_BRAKE_MODE_TORQUE_CHOICE;
+    /* 3-ms ticks: 50 ms is 16 whole ticks */
+    ps_can_rx_config_default(&cfg);
+    cfg.step_period_us = 3000;
+    PS_CHECK_EQ_INT(ps_can_rx_init(&rx, &cfg), PS_OK);
+    PS_CHECK_EQ_INT(rx.timeout[PS_CAN_MSG_BRAKE_COMMAND], 16);
+    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 0);
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, 100, &m, &q, NULL), PS_OK);
+    PS_CHECK(ps_can_rx_is_fresh(&rx, PS_CAN_MSG_BRAKE_COMMAND, 116));
+    PS_CHECK(!ps_can_rx_is_fresh(&rx, PS_CAN_MSG_BRAKE_COMMAND, 117));
+    PS_CHECK_EQ_INT(ps_can_rx_stale_mask(&rx, 116) & bc, 0);
+    PS_CHECK_EQ_INT(ps_can_rx_stale_mask(&rx, 117) & bc, bc);
+    /* 1-s ticks: the 50-ms timeout is one tick, not none */
+    cfg.step_period_us = 1000000;
+    PS_CHECK_EQ_INT(ps_can_rx_init(&rx, &cfg), PS_OK);
+    PS_CHECK_EQ_INT(rx.timeout[PS_CAN_MSG_BRAKE_COMMAND], 1);
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, 7, &m, &q, NULL), PS_OK);
+    PS_CHECK(ps_can_rx_is_fresh(&rx, PS_CAN_MSG_BRAKE_COMMAND, 8));
+    PS_CHECK(!ps_can_rx_is_fresh(&rx, PS_CAN_MSG_BRAKE_COMMAND, 9));
+    PS_CHECK_EQ_INT(ps_can_rx_stale_mask(&rx, 9) & bc, bc);
+    /* Joints has no PsTimeoutTime */
+    ps_can_rx_config_default(&cfg);
+    cfg.accept_mask = PS_CAN_RX_MASK_APP;
+    PS_CHECK_EQ_INT(ps_can_rx_init(&rx, &cfg), PS_OK);
+    PS_CHECK_EQ_INT(rx.timeout[PS_CAN_MSG_JOINTS], 0);
+    PS_CHECK(!ps_can_rx_is_fresh(&rx, PS_CAN_MSG_JOINTS, 0)); /* never received */
+    PS_CHECK_EQ_INT(ps_can_rx_stale_mask(&rx, 0) & jt, 0);    /* ... but not stale */
+    memset(&p, 0, sizeof p);
+    p.joints.joint_index = 2;
+    p.joints.ankle_right_angle = 0.5;
+    f = make(PS_CAN_MSG_JOINTS, &p, 3);
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, 10, &m, &q, NULL), PS_OK);
+    PS_CHECK_NEAR(q.joints.ankle_right_angle, 0.5, 1e-4);
+    PS_CHECK(ps_can_rx_is_fresh(&rx, PS_CAN_MSG_JOINTS, 10));
+    PS_CHECK(ps_can_rx_is_fresh(&rx, PS_CAN_MSG_JOINTS, 1000000000u));
+    PS_CHECK_EQ_INT(ps_can_rx_stale_mask(&rx, 1000000000u) & jt, 0);
+}
+
+/* The counter reference: a first frame that fails step 5 (out of range)
+ * still sets it, so its repetition is REPEATED, not a resynchronisation;
+ * with a gap option of 7 or more a delta of 1 + gap (8 and beyond) passes,
+ * one more is "behind" (REPEATED). */
+static void rx_counter_reference_rules(void)
+{
+    ps_can_rx_config cfg;
+    ps_can_rx rx;
+    ps_can_db_phys p, q;
+    ps_can_frame f;
+    size_t m;
+    ps_can_rx_reason why;
+    ps_can_rx_config_default(&cfg);
+    PS_CHECK_EQ_INT(ps_can_rx_init(&rx, &cfg), PS_OK);
+    memset(&p, 0, sizeof p);
+    p.brake_command.brake_mode = PS_CAN_BRAKE_COMMAND_BRAKE_MODE_TORQUE_CHOICE;
+    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 5);
+    f.data[0] = 0x09; /* BrakeMode 9: undefined */
+    ps_can_frame_seal(&f);
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, 0, &m, &q, &why), PS_ERR_RANGE);
+    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 5); /* valid, same counter */
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, 1, &m, &q, &why), PS_ERR_STALE);
+    PS_CHECK_EQ_INT(why, PS_CAN_RX_REPEATED);
+    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 6);
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, 2, &m, &q, &why), PS_OK);
+    PS_CHECK_EQ_INT(rx.msg[PS_CAN_MSG_BRAKE_COMMAND].resyncs, 0);
+    /* gap option 10: 11 ahead passes, then 12 ahead (4 behind) does not */
+    cfg.max_counter_gap = 10;
+    PS_CHECK_EQ_INT(ps_can_rx_init(&rx, &cfg), PS_OK);
+    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 0);
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, 0, &m, &q, &why), PS_OK);
+    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 11);
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, 1, &m, &q, &why), PS_OK);
+    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, (11 + 12) % 16);
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, 2, &m, &q, &why), PS_ERR_STALE);
+    PS_CHECK_EQ_INT(why, PS_CAN_RX_REPEATED);
+    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, (11 + 1) % 16);
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, 3, &m, &q, &why), PS_OK);
+}
+
 /* Fuzz: random and mutated frames of every DLC 0..8 for the simulator's
  * and the trainer's receivers; every accepted frame must be valid by the
  * test's own checks (length, bitwise CRC, ranges from the table). */
@@ -1786,6 +2011,7 @@ int main(int argc, char **argv)
     }
     PS_RUN(schedule_follows_dbc_cycle_times);
     PS_RUN(config_is_checked);
+    PS_RUN(config_edges_are_inside);
     PS_RUN(base_identifier_moves_the_set_and_the_crc);
     PS_RUN(accumulators_match_closed_form);
     PS_RUN(dropped_frames_lose_nothing);
@@ -1805,6 +2031,8 @@ int main(int argc, char **argv)
     PS_RUN(rx_rejects_by_reason);
     PS_RUN(rx_counter_gap_option);
     PS_RUN(rx_staleness_rule);
+    PS_RUN(rx_staleness_at_other_rates);
+    PS_RUN(rx_counter_reference_rules);
     PS_RUN(rx_fuzz_never_accepts_invalid);
     PS_RUN(rx_flood_does_not_starve_valid_stream);
     return ps_test_summary("can_stream");

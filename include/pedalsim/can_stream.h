@@ -113,7 +113,9 @@
  * Staleness rule
  *   A consumed message with a DBC PsTimeoutTime T > 0 is fresh at tick k
  *   when a frame of it was accepted at tick a with k - a <= T * 1000 /
- *   step_period_us (floor); before its first accepted frame it is stale.
+ *   step_period_us (floor, at least 1: a step longer than T still lets
+ *   the message go stale, one tick after its frame); before its first
+ *   accepted frame it is stale.
  *   E.g. BrakeCommand (10 ms cycle, T = 50 ms) goes stale 51 ticks after the
  *   last good frame at 1 kHz, i.e. within 41 ms of the first missing one, so
  *   the simulator's fallback begins well inside 100 ms. Messages with T = 0
