@@ -23,6 +23,8 @@
 
 #define DT 0.001
 #define TWO_PI 6.283185307179586
+/* the stream's own 2 pi (src/can_stream_internal.h), bit for bit */
+#define PS_CAN_TWO_PI_TEST 6.283185307179586
 
 /* ---- synthetic rider ---------------------------------------------------------- */
 /* theta(t) = TH0 + W0 t + A sin(NU t); torque(theta) = TQ0 + TQ1 sin(2 theta)
@@ -1041,6 +1043,156 @@ static void rebase_after_reinit(void)
 
 /* The CrankMotion frame a fresh transmitter sends for a rider at crank
  * angle a (the frames in fr[]; returns how many, 1 expected). */
+/* Outputs of a still rider at crank angle a (rad), step s, t = s ms. */
+static void still_at(ps_outputs *o, uint64_t s, double a)
+{
+    memset(o, 0, sizeof *o);
+    o->step = s;
+    o->t_s = (double)s * DT;
+    o->crank_angle_rad = a;
+}
+
+/* Crank-event edges: an angle that reaches a top dead centre exactly is an
+ * event in that step (latched in the CrankEvent frame of the step); a crank
+ * that went back across its last top dead centre and stopped there counts
+ * no second event when it passes it forward again; the
+ * first event after a start exactly on a top dead centre (k 2 pi as a
+ * double, whose quotient by 2 pi may round below k) is the next one, strictly
+ * above the start, never the start itself. */
+static void crank_event_edges(void)
+{
+    ps_can_tx_config cfg;
+    ps_can_tx tx;
+    ps_can_frame fr[PS_CAN_TX_MAX_FRAMES];
+    ps_outputs o;
+    ps_can_status st;
+    ps_can_db_phys p;
+    size_t n, m;
+    int k, bad_start = 0;
+    status_of(0, &st);
+    ps_can_tx_config_default(&cfg);
+    cfg.msg_mask = 1u << PS_CAN_MSG_CRANK_EVENT; /* due at tick 2 */
+    PS_CHECK_EQ_INT(ps_can_tx_init(&tx, &cfg), PS_OK);
+    still_at(&o, 0, 0.0);
+    (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+    still_at(&o, 1, 3.0);
+    (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+    still_at(&o, 2, PS_CAN_TWO_PI_TEST); /* exactly the first top dead centre */
+    (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+    PS_CHECK_EQ_INT(n, 1);
+    decode(&fr[0], &m, &p);
+    PS_CHECK_EQ_INT(m, PS_CAN_MSG_CRANK_EVENT);
+    PS_CHECK_EQ_INT(p.crank_event.crank_revolutions, 1);
+    PS_CHECK_NEAR(p.crank_event.last_crank_event_time, floor(0.002 * 1024.0) / 1024.0, 0.0);
+    /* past the first top dead centre, back below it, stopped there (the
+     * same step number: nothing added), forward again: the same top dead
+     * centre is not a second event */
+    (void)ps_can_tx_init(&tx, &cfg);
+    still_at(&o, 0, 0.0);
+    (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+    still_at(&o, 1, PS_CAN_TWO_PI_TEST + 0.1);
+    (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+    PS_CHECK_EQ_INT(tx.crank_revs, 1);
+    still_at(&o, 2, PS_CAN_TWO_PI_TEST - 0.1);
+    for (k = 0; k < 3; k++) {
+        (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+    }
+    still_at(&o, 3, PS_CAN_TWO_PI_TEST + 0.2);
+    (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+    PS_CHECK_EQ_INT(tx.crank_revs, 1);
+    for (k = 1; k <= 200; k++) {
+        const double on = (double)k * PS_CAN_TWO_PI_TEST;
+        (void)ps_can_tx_init(&tx, &cfg);
+        still_at(&o, 0, on);
+        (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+        still_at(&o, 1, on + 0.01);
+        (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+        bad_start += tx.crank_revs != 0 || !(tx.next_event_angle_rad > on);
+    }
+    PS_CHECK_EQ_INT(bad_start, 0);
+}
+
+/* The trapezoidal rule of "Accumulators": a torque linear in the crank
+ * angle, c theta, over a first revolution from theta = 0 at 90 rpm has the
+ * mean c pi, which the rule integrates exactly (the rectangle rule would be
+ * half a step's torque change off, 0.075 N*m here). */
+static void accumulators_use_the_trapezoidal_rule(void)
+{
+    ps_can_tx_config cfg;
+    ps_can_tx tx;
+    ps_can_frame fr[PS_CAN_TX_MAX_FRAMES];
+    ps_outputs o;
+    ps_can_status st;
+    size_t n;
+    const double c = 100.0 / PS_CAN_TWO_PI_TEST, dth = 90.0 / 60.0 * PS_CAN_TWO_PI_TEST * DT;
+    uint64_t s;
+    status_of(0, &st);
+    ps_can_tx_config_default(&cfg);
+    PS_CHECK_EQ_INT(ps_can_tx_init(&tx, &cfg), PS_OK);
+    for (s = 0; tx.crank_revs == 0 && s < 2000; s++) {
+        still_at(&o, s, (double)s * dth);
+        o.crank_torque_total_Nm = c * o.crank_angle_rad;
+        (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+    }
+    PS_CHECK_EQ_INT(tx.crank_revs, 1);
+    PS_CHECK_NEAR(tx.event_torque_Nm, 50.0, 1e-3);
+    PS_INFO("torque 0..100 N*m linear in the angle over the first revolution: AccumTorque "
+            "%.6f N*m (exact 50)", tx.event_torque_Nm);
+}
+
+/* What is and is not a saturation or a skipped step: a power of exactly
+ * -8192 W is CrankPower's minimum, inside its range (nothing counted); a
+ * non-finite distance on the step the accumulators would re-base from
+ * skips that step only (the next one is the base, as for a start there); an
+ * increment of the distance that overflows is skipped, the distance stays
+ * finite. */
+static void accumulator_skips_and_limits(void)
+{
+    ps_can_tx_config cfg;
+    ps_can_tx tx, ref;
+    ps_can_frame fr[PS_CAN_TX_MAX_FRAMES];
+    ps_outputs o;
+    ps_can_status st;
+    size_t n;
+    uint64_t s;
+    status_of(0, &st);
+    ps_can_tx_config_default(&cfg);
+    PS_CHECK_EQ_INT(ps_can_tx_init(&tx, &cfg), PS_OK);
+    for (s = 0; s < 300; s++) {
+        rider(s, &o);
+        o.crank_power_W = -8192.0;
+        (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+    }
+    PS_CHECK_EQ_INT(tx.saturations, 0);
+    /* NaN distance on the first step: the same sums as a start at step 1 */
+    (void)ps_can_tx_init(&tx, &cfg);
+    (void)ps_can_tx_init(&ref, &cfg);
+    for (s = 0; s < 1500; s++) {
+        rider(s, &o);
+        if (s == 0) {
+            o.distance_m = NAN;
+        } else {
+            (void)ps_can_tx_step(&ref, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+        }
+        (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+    }
+    PS_CHECK_EQ_INT(tx.saturations, 1);
+    PS_CHECK(tx.crank_revs > 0);
+    PS_CHECK_EQ_INT(tx.crank_revs, ref.crank_revs);
+    PS_CHECK_NEAR(tx.energy_J, ref.energy_J, 0.0);
+    PS_CHECK_NEAR(tx.event_torque_Nm, ref.event_torque_Nm, 0.0);
+    PS_CHECK_NEAR(tx.distance_m, ref.distance_m, 0.0);
+    /* a distance increment beyond DBL_MAX */
+    (void)ps_can_tx_init(&tx, &cfg);
+    for (s = 0; s < 10; s++) {
+        rider(s, &o);
+        o.distance_m = s == 1 ? -1.5e308 : s >= 2 ? 1.5e308 + (double)s : 0.0;
+        (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+    }
+    PS_CHECK(isfinite(tx.distance_m));
+    PS_CHECK_EQ_INT(tx.saturations, 1);
+}
+
 static size_t crank_motion_at(double a, const ps_can_status *st,
                               ps_can_frame fr[PS_CAN_TX_MAX_FRAMES])
 {
@@ -2021,6 +2173,9 @@ int main(int argc, char **argv)
     PS_RUN(saturation_is_flagged_not_wrapped);
     PS_RUN(accumulator_increments_never_alias);
     PS_RUN(accumulators_never_decrease);
+    PS_RUN(crank_event_edges);
+    PS_RUN(accumulators_use_the_trapezoidal_rule);
+    PS_RUN(accumulator_skips_and_limits);
     PS_RUN(rebase_after_reinit);
     PS_RUN(crank_angle_wraps_never_reads_360);
     PS_RUN(failed_init_leaves_transmitter_unchanged);
