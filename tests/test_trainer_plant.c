@@ -136,6 +136,10 @@ static void lag_limit_and_speed(void)
     PS_CHECK_EQ_INT(ps_trainer_init(&tr, &tp, &p, 0.0), PS_ERR_RANGE);
     PS_CHECK_EQ_INT(ps_trainer_init(&tr, &tp, &p, NAN), PS_ERR_NONFINITE);
     PS_CHECK_EQ_INT(ps_trainer_init(NULL, &tp, &p, dt), PS_ERR_ARG);
+    /* the step's range [1e-6, 0.02] s includes its ends */
+    PS_CHECK_EQ_INT(ps_trainer_init(&tr, &tp, &p, 0.02), PS_OK);
+    PS_CHECK_EQ_INT(ps_trainer_init(&tr, &tp, &p, 1e-6), PS_OK);
+    PS_CHECK_EQ_INT(ps_trainer_init(&tr, &tp, &p, 0.0201), PS_ERR_RANGE);
     tp.trainer_brake_max_Nm = -1.0;
     PS_CHECK_EQ_INT(ps_trainer_init(&tr, &tp, &p, dt), PS_ERR_RANGE);
 }
@@ -192,6 +196,32 @@ static void road_physics(void)
     PS_CHECK(ps_road_force_N(&r, -3.0) == -ps_road_force_N(&r, 3.0));
     r.grade = 2.0;
     PS_CHECK_EQ_INT(ps_road_check(&r), PS_ERR_RANGE);
+    /* the ranges of pedalsim/trainer.h, ends included: grade [-1, 1], wind
+     * [-50, 50] m/s, mass (0, 1000] kg */
+    {
+        const ps_road ok = r;
+        r.grade = -1.0;
+        PS_CHECK_EQ_INT(ps_road_check(&r), PS_OK);
+        r.grade = 1.0;
+        PS_CHECK_EQ_INT(ps_road_check(&r), PS_OK);
+        r.grade = -1.0001;
+        PS_CHECK_EQ_INT(ps_road_check(&r), PS_ERR_RANGE);
+        r = ok;
+        r.grade = 0.0;
+        r.wind_m_s = 50.0;
+        PS_CHECK_EQ_INT(ps_road_check(&r), PS_OK);
+        r.wind_m_s = 50.01;
+        PS_CHECK_EQ_INT(ps_road_check(&r), PS_ERR_RANGE);
+        r.wind_m_s = -50.01;
+        PS_CHECK_EQ_INT(ps_road_check(&r), PS_ERR_RANGE);
+        r.wind_m_s = 0.0;
+        r.mass_kg = 1000.0;
+        PS_CHECK_EQ_INT(ps_road_check(&r), PS_OK);
+        r.mass_kg = 0.0;
+        PS_CHECK_EQ_INT(ps_road_check(&r), PS_ERR_RANGE);
+        r = ok;
+    }
+    r.grade = 2.0;
     r.grade = NAN;
     PS_CHECK_EQ_INT(ps_road_check(&r), PS_ERR_NONFINITE);
     PS_CHECK_EQ_INT(ps_road_check(NULL), PS_ERR_ARG);

@@ -171,8 +171,8 @@ typedef struct {
     double torque_Nm;      /* last output                                      */
 } ps_brake_ctl;
 
-/* Checks tp, ep and the inertia (finite, >= 0). PS_OK, PS_ERR_ARG,
- * PS_ERR_NONFINITE, PS_ERR_RANGE. */
+/* Checks tp, ep and the inertia (finite, 0 .. 1000 kg*m^2). PS_OK,
+ * PS_ERR_ARG, PS_ERR_NONFINITE, PS_ERR_RANGE. */
 int ps_brake_ctl_init(ps_brake_ctl *c, const ps_trainer_params *tp, const ps_erg_params *ep,
                       double axle_inertia_kgm2);
 
