@@ -242,9 +242,10 @@ int ps_rev_meter_add(ps_rev_meter *m, double crank_rad, double power_W, double d
         return 0;
     }
     if (!(rev > m->last_rev)) {
-        if (rev < m->last_rev) {
-            m->last_rev = rev; /* backwards past TDC: the next forward pass counts */
-        }
+        /* not past the next top dead centre; a crank that went back across
+         * the last one completes its revolution only when it is past the
+         * next one again (can_stream.h crank events), never by crossing
+         * the same one forward a second time */
         return 0;
     }
     m->last_rev = rev;

@@ -11,13 +11,17 @@
  *     saturated in the error's direction), kp, the omega_min floor;
  *   - SIM: the flywheel ratio, the inertia emulation and its switch, the
  *     acceleration filter bounded at the measurement ranges' extremes;
- *   - the ERG parameter ranges and the inertia range of ps_brake_ctl_init. */
+ *   - the ERG parameter ranges and the inertia range of ps_brake_ctl_init;
+ *   - the per-revolution meter counts forward revolutions as the CAN
+ *     stream's crank events do (a rocking crank completes none). */
 #include <math.h>
 #include <string.h>
 
 #include "pedalsim/error.h"
 #include "pedalsim/trainer_ctl.h"
 #include "ps_test.h"
+
+#define TWO_PI 6.283185307179586
 
 static ps_trainer_params tp;
 static ps_erg_params ep;
@@ -307,6 +311,44 @@ static void accel_filter_bounded(void)
     }
 }
 
+/* A crank rocking back and forth across a top dead centre completes no
+ * revolution (pedalsim/can_stream.h crank events: the unwrapped angle
+ * reaching the next multiple of 2 pi above the last event); the forward
+ * revolution after it is one revolution, its work and time whole. */
+static void rev_meter_counts_forward_revolutions(void)
+{
+    ps_rev_meter rm;
+    const double dt = 0.01;
+    double a = 0.5, work = 0.0, time = 0.0;
+    int k, revs = 0;
+    ps_rev_meter_reset(&rm);
+    /* first, partial revolution up to 2 pi */
+    while (a < TWO_PI + 0.05) {
+        revs += ps_rev_meter_add(&rm, a, 100.0, dt);
+        a += 0.1;
+    }
+    PS_CHECK_EQ_INT(revs, 0);
+    /* rock: 0.3 rad back (below 2 pi), 0.3 forward, five times */
+    for (k = 0; k < 30; k++) {
+        a += (k % 6) < 3 ? -0.1 : 0.1;
+        revs += ps_rev_meter_add(&rm, a, 10.0, dt);
+        work += 10.0 * dt;
+        time += dt;
+    }
+    PS_CHECK_EQ_INT(revs, 0);
+    /* then forward to the next top dead centre, 4 pi */
+    while (revs == 0 && a < 3.0 * TWO_PI) {
+        a += 0.1;
+        revs += ps_rev_meter_add(&rm, a, 200.0, dt);
+        work += 200.0 * dt;
+        time += dt;
+    }
+    PS_CHECK_EQ_INT(revs, 1);
+    PS_CHECK(a >= 2.0 * TWO_PI && a < 2.0 * TWO_PI + 0.1);
+    PS_CHECK_NEAR(rm.rev_time_s, time, 1e-9);
+    PS_CHECK_NEAR(rm.rev_power_W, work / time, 1e-9);
+}
+
 int main(void)
 {
     PS_RUN(command_ranges_and_limit);
@@ -317,5 +359,6 @@ int main(void)
     PS_RUN(erg_power_matching);
     PS_RUN(sim_law);
     PS_RUN(accel_filter_bounded);
+    PS_RUN(rev_meter_counts_forward_revolutions);
     return ps_test_summary("test_brake_law");
 }

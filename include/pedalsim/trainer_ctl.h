@@ -211,12 +211,16 @@ double ps_brake_ctl_erg_target_W(const ps_brake_ctl *c); /* effective (ramped, g
 /* ---- per-revolution crank power from the simulator's outputs --------------- */
 
 /* Mean crank power of each completed revolution (the right crank passing
- * top dead centre going forward, as can_stream.h's crank events): the crank
- * work (sum of power * dt over the steps) over the revolution's time. The
- * first, partial revolution is not reported. */
+ * top dead centre going forward, as can_stream.h's crank events: the
+ * unwrapped angle reaching the next multiple of 2 pi above the last event,
+ * so a crank rocking back and forth across a top dead centre completes no
+ * revolution there, and one that went back completes the revolution when
+ * it is past the next top dead centre again): the crank work (sum of
+ * power * dt over the steps, backwards ones included) over the
+ * revolution's time. The first, partial revolution is not reported. */
 typedef struct {
     double work_J, time_s;
-    double last_rev;       /* floor(angle / 2 pi) at the last event              */
+    double last_rev;       /* floor(angle / 2 pi) at the last event (or start)   */
     int started;           /* an event seen (the next one is a full revolution)  */
     int have;              /* last_rev valid                                     */
     double rev_power_W, rev_time_s; /* the last completed revolution            */
