@@ -68,6 +68,10 @@ static void start_stop_reset(void)
     PS_CHECK_EQ_INT((long long)rs.inits, 1);
     run(10);
     PS_CHECK_EQ_INT((long long)rs.out.step, 0); /* IDLE does not integrate */
+    c = ctl(PS_CAN_CONTROL_COMMAND_STOP_CHOICE, 0, 0, 100); /* STOP in IDLE: ignored */
+    PS_CHECK_EQ_INT(ps_run_state_control(&rs, &c), PS_OK);
+    PS_CHECK_EQ_INT(rs.state, PS_RUN_IDLE);
+    PS_CHECK_EQ_INT((long long)rs.stops, 0);
     c = ctl(PS_CAN_CONTROL_COMMAND_START_CHOICE, 0, 0, 100);
     PS_CHECK_EQ_INT(ps_run_state_control(&rs, &c), PS_OK);
     PS_CHECK_EQ_INT(rs.state, PS_RUN_RUNNING);
@@ -103,10 +107,12 @@ static void settings_and_model_changes(void)
     ps_can_control_phys c;
     PS_CHECK_EQ_INT(setup(1, PS_RIDER_BUILTIN), PS_OK);
     run(3);
-    /* NONE: effort at once, model/table remembered only */
+    /* NONE: effort and target cadence at once, model/table remembered only */
     c = ctl(PS_CAN_CONTROL_COMMAND_NONE_CHOICE, PS_MODEL_TRACK, PS_RIDER_PASSIVE, 40);
+    c.target_cadence = 85.0;
     PS_CHECK_EQ_INT(ps_run_state_control(&rs, &c), PS_OK);
     PS_CHECK_NEAR(rs.cmd.effort, 0.4, 1e-15);
+    PS_CHECK_NEAR(rs.cmd.target_cadence_rpm, 85.0, 0.0);
     PS_CHECK_EQ_INT(rs.model, PS_MODEL_ERGOMETER);
     PS_CHECK_EQ_INT(rs.table, PS_RIDER_BUILTIN);
     PS_CHECK_EQ_INT(rs.state, PS_RUN_RUNNING);
@@ -118,6 +124,10 @@ static void settings_and_model_changes(void)
     c = ctl(PS_CAN_CONTROL_COMMAND_NONE_CHOICE, 7, PS_RIDER_BUILTIN, 10);
     PS_CHECK_EQ_INT(ps_run_state_control(&rs, &c), PS_ERR_ARG);
     PS_CHECK_EQ_INT((long long)rs.refused, 2);
+    /* a table index one past the sources (the API takes any number) */
+    c = ctl(PS_CAN_CONTROL_COMMAND_NONE_CHOICE, PS_MODEL_TRACK, PS_RIDER_N_SOURCES, 10);
+    PS_CHECK_EQ_INT(ps_run_state_control(&rs, &c), PS_ERR_UNKNOWN);
+    PS_CHECK_EQ_INT((long long)rs.refused, 3);
     /* RESET takes the remembered model and table */
     c = ctl(PS_CAN_CONTROL_COMMAND_RESET_CHOICE, PS_MODEL_TRACK, PS_RIDER_PASSIVE, 40);
     PS_CHECK_EQ_INT(ps_run_state_control(&rs, &c), PS_OK);
@@ -132,6 +142,15 @@ static void settings_and_model_changes(void)
     PS_CHECK_EQ_INT(rs.state, PS_RUN_RUNNING);
     run(10);
     PS_CHECK_EQ_INT((long long)rs.out.step, 10);
+    /* ... and so does one with another table (the model unchanged) */
+    c = ctl(PS_CAN_CONTROL_COMMAND_RESET_CHOICE, PS_MODEL_ERGOMETER, PS_RIDER_BUILTIN, 100);
+    PS_CHECK_EQ_INT(ps_run_state_control(&rs, &c), PS_OK);
+    PS_CHECK_EQ_INT((long long)rs.inits, 4);
+    c = ctl(PS_CAN_CONTROL_COMMAND_START_CHOICE, PS_MODEL_ERGOMETER, PS_RIDER_PASSIVE, 100);
+    PS_CHECK_EQ_INT(ps_run_state_control(&rs, &c), PS_OK);
+    PS_CHECK_EQ_INT(rs.table, PS_RIDER_PASSIVE);
+    PS_CHECK_EQ_INT((long long)rs.inits, 5);
+    PS_CHECK_EQ_INT(rs.state, PS_RUN_RUNNING);
 }
 
 static void effort_scales_the_rider(void)
@@ -179,6 +198,9 @@ static void fault_until_reset(void)
     PS_CHECK_EQ_INT((long long)rs.fault_step, (long long)step + 1);
     PS_CHECK_EQ_INT((long long)rs.out.step, (long long)step); /* last good outputs kept */
     PS_CHECK((ps_run_state_fault_flags(&rs) & PS_CAN_STATUS_FAULT_FLAGS_SIM_FAULT_CHOICE) != 0);
+    /* an invalid input is not a kinematic singularity */
+    PS_CHECK(rs.fault_code != PS_ERR_SINGULAR);
+    PS_CHECK_EQ_INT(ps_run_state_fault_flags(&rs) & PS_CAN_STATUS_FAULT_FLAGS_SINGULAR_CHOICE, 0);
     c = ctl(PS_CAN_CONTROL_COMMAND_START_CHOICE, 0, 0, 100);
     PS_CHECK_EQ_INT(ps_run_state_control(&rs, &c), PS_ERR_STATE);
     PS_CHECK_EQ_INT(rs.state, PS_RUN_FAULT);

@@ -3,8 +3,8 @@
  * core's receiver: command sources and their priority, the fallback rule to
  * the period (BrakeCommand stale 51 periods after the last good frame at
  * 1 kHz; TrainerStatus once seen), recovery, AppUser masses, the plant's own
- * ERG closed over BrakeCommand ERG with the trainer model, and the inactive
- * plant of other models. */
+ * ERG closed over BrakeCommand ERG with the trainer model, the Flywheel
+ * fields of the status, and the inactive plant of other models. */
 #include <string.h>
 
 #include "../targets/linux/run_trainer.h"
@@ -149,6 +149,23 @@ static void app_user_and_modes(void)
     PS_CHECK_EQ_INT(brake(PS_BRAKE_SIM, 8.0, 1), PS_OK);
     PS_CHECK_NEAR(ps_run_trainer_cmd(&t)->road.grade, 0.08, 1e-12);
     PS_CHECK_NEAR(ps_run_trainer_cmd(&t)->road.mass_kg, 93.0, 1e-9);
+    /* new masses apply to the SIM command in use at once */
+    ph.app_user.rider_mass = 70.0;
+    ph.app_user.bike_mass = 5.0;
+    PS_CHECK_EQ_INT(deliver(PS_CAN_MSG_APP_USER, &ph, 1), PS_OK);
+    PS_CHECK_NEAR(ps_run_trainer_cmd(&t)->road.mass_kg, 75.0, 1e-9);
+    PS_CHECK_NEAR(ps_run_trainer_cmd(&t)->road.grade, 0.08, 1e-12);
+    /* so does the gravity of a re-initialisation (a scenario's param) */
+    {
+        ps_params p;
+        ps_params_default(&p);
+        p.gravity_m_s2 = 5.0;
+        ps_run_trainer_reset(&t, PS_MODEL_TRAINER, &p);
+        PS_CHECK_NEAR(ps_run_trainer_cmd(&t)->road.gravity_m_s2, 5.0, 0.0);
+        PS_CHECK_NEAR(t.flat.road.gravity_m_s2, 5.0, 0.0);
+        ps_params_default(&p);
+        ps_run_trainer_reset(&t, PS_MODEL_TRAINER, &p);
+    }
     PS_CHECK_EQ_INT(brake(PS_BRAKE_RESISTANCE, 25.0, 2), PS_OK);
     PS_CHECK(ps_run_trainer_cmd(&t)->resistance_pct == 25.0);
     PS_CHECK_EQ_INT(brake(PS_BRAKE_ERG, 250.25, 3), PS_OK);
@@ -315,7 +332,16 @@ static void refused_at_run_time_falls_back_visibly(void)
     bad.road.grade = 0.05;
     ps_run_trainer_local(&t, &bad);
     (void)torque_after(1);
+    ps_run_trainer_supervise(&t, &rx, 401);
     PS_CHECK(!t.fallback && ps_run_trainer_mode(&t) == PS_BRAKE_SIM);
+    /* refused again, then a controller's command ends it (a new command) */
+    bad.road.grade = 1.5;
+    ps_run_trainer_local(&t, &bad);
+    (void)torque_after(1);
+    PS_CHECK(t.fallback);
+    PS_CHECK_EQ_INT(brake(PS_BRAKE_TORQUE, 3.0, 402), PS_OK);
+    ps_run_trainer_supervise(&t, &rx, 402);
+    PS_CHECK(!t.fallback && ps_run_trainer_mode(&t) == PS_BRAKE_TORQUE);
 }
 
 /* A measurement the law refuses (a step of 2 s, beyond its 1-s range) is
@@ -332,6 +358,9 @@ static void refused_measurement_is_not_a_refused_command(void)
     o.crank_rate_rad_s = 9.0;
     held = ps_run_trainer_brake(&t, &o, 2.0);
     PS_CHECK_EQ_INT((long long)t.meas_errors, 1);
+    /* the plant was commanded the law's last output */
+    PS_CHECK(t.ctl.torque_Nm > 0.0);
+    PS_CHECK_NEAR(t.plant.torque_cmd_Nm, t.ctl.torque_Nm, 0.0);
     PS_CHECK_EQ_INT((long long)t.ctl_errors, 0);
     PS_CHECK(!t.fallback && !t.refused && t.fallbacks == 0);
     PS_CHECK(ps_run_trainer_mode(&t) == PS_BRAKE_SIM);
@@ -385,6 +414,38 @@ static void plant_erg_with_the_model(void)
             sum / n);
 }
 
+/* The Flywheel fields of the status: the torque the plant applies (after
+ * its lag, not the command), the limit at the flywheel speed, a speed >= 0
+ * (ps_can_status) when the crank turns backwards. */
+static void status_fields(void)
+{
+    ps_brake_cmd cmd;
+    ps_can_status st;
+    ps_outputs o;
+    const double w = 3.0 * 4.0; /* crank 3 rad/s, gear 4: 115 rpm of flywheel */
+    setup();
+    cmd = t.flat;
+    cmd.mode = PS_BRAKE_TORQUE;
+    cmd.torque_Nm = 20.0;
+    ps_run_trainer_local(&t, &cmd);
+    memset(&o, 0, sizeof o);
+    o.crank_rate_rad_s = 3.0;
+    (void)ps_run_trainer_brake(&t, &o, 1e-3);
+    (void)ps_run_trainer_brake(&t, &o, 1e-3);
+    memset(&st, 0, sizeof st);
+    ps_run_trainer_status(&t, &o, &st);
+    PS_CHECK(t.plant.torque_Nm > 0.0 && t.plant.torque_Nm < 20.0); /* lagging */
+    PS_CHECK_NEAR(st.brake_torque_Nm, t.plant.torque_Nm, 0.0);
+    PS_CHECK_NEAR(st.brake_limit_Nm, ps_trainer_brake_limit_Nm(&t.tp, w), 0.0);
+    PS_CHECK(st.brake_limit_Nm < t.tp.trainer_brake_max_Nm);
+    PS_CHECK_NEAR(st.flywheel_rpm, w * 60.0 / (2.0 * 3.14159265358979323846), 1e-9);
+    o.crank_rate_rad_s = -3.0;
+    memset(&st, 0, sizeof st);
+    ps_run_trainer_status(&t, &o, &st);
+    PS_CHECK(st.flywheel_rpm == 0.0);
+    PS_CHECK_NEAR(st.brake_limit_Nm, ps_trainer_brake_limit_Nm(&t.tp, w), 0.0);
+}
+
 static void inactive_for_other_models(void)
 {
     ps_params p;
@@ -410,6 +471,7 @@ int main(void)
     PS_RUN(refused_at_run_time_falls_back_visibly);
     PS_RUN(refused_measurement_is_not_a_refused_command);
     PS_RUN(plant_erg_with_the_model);
+    PS_RUN(status_fields);
     PS_RUN(inactive_for_other_models);
     return ps_test_summary("test_run_trainer");
 }
