@@ -2,7 +2,12 @@
  * (targets/linux/run.h, run_loop.c, run_lockstep.c) in process: a ps_run
  * set up as cmd_run.c does, its socketcan backend one end of an AF_UNIX
  * datagram pair (struct can_frame datagrams, as tests/test_can_backend.c
- * uses), the controller's frames written into the other end. */
+ * uses), the controller's frames written into the other end. Lock-step
+ * waits (a refused answer ends one, a silent controller is not waited for),
+ * the period's supervision (fallback 51 periods after the last command),
+ * refused commands as counted rejects, and the Status fault flags
+ * APP_STALE, RX_REJECT, CONTROL_STALE, OVERRUN, BUS_ERROR; the Timing
+ * window; the accumulators re-based by a RESET. */
 #include <linux/can.h>
 #include <linux/can/error.h>
 #include <signal.h>
@@ -251,12 +256,164 @@ static void error_passive_holds_bus_error(void)
     PS_CHECK_EQ_INT((long long)r.can.st.err_frames, 5);
 }
 
+/* The first answer of a controller may be one the plant refuses: it ends
+ * the wait too. A controller gone silent (BrakeCommand stale) is not waited
+ * for at all. */
+static void lockstep_first_answer_and_silence(void)
+{
+    PS_CHECK_EQ_INT(setup(300), 0);
+    peer_brake(PS_BRAKE_SIM, 150.0);
+    ps_run_lockstep_wait(&r, 0, 1);
+    PS_CHECK_EQ_INT((long long)r.hil.ls_waits, 1);
+    PS_CHECK_EQ_INT((long long)r.hil.ls_timeouts, 0);
+    PS_CHECK_LE((double)r.hil.ls_wait_max_ns, 100e6);
+    PS_CHECK_EQ_INT((long long)r.hil.trainer.rx_refused_cmd, 1);
+    PS_CHECK_EQ_INT((long long)r.hil.trainer.brake_frames, 0);
+    peer_brake(PS_BRAKE_TORQUE, 2.0);
+    ps_run_receive(&r, 0); /* accepted at tick 0 */
+    r.tick = 60;           /* stale from tick 51 */
+    ps_run_lockstep_wait(&r, 0, 1);
+    PS_CHECK_EQ_INT((long long)r.hil.ls_waits, 1);
+    PS_CHECK_EQ_INT((long long)r.hil.ls_timeouts, 0);
+}
+
+static uint16_t flags(void)
+{
+    return r.status.fault_flags;
+}
+
+/* The period's supervision: a controller that goes silent is in the
+ * fallback from the period that finds BrakeCommand stale (51 periods after
+ * the last frame at 1 kHz), flagged in Status.FaultFlags and
+ * Flywheel.BrakeMode; a command the plant refuses is a counted reject
+ * (Status.RxRejects, RX_REJECT in the next Status frame only), never an
+ * accepted frame, nor a command that ends the fallback. */
+static void fallback_and_rejects_in_the_period(void)
+{
+    uint64_t k, first = 0;
+    PS_CHECK_EQ_INT(setup(0), 0);
+    for (k = 0; k < 300; k++) {
+        if (k % 10 == 0 && k <= 100) {
+            peer_brake(PS_BRAKE_TORQUE, 2.0);
+        }
+        ps_run_period(&r);
+        if (first == 0 && r.hil.trainer.fallback) {
+            first = k;
+        }
+    }
+    PS_CHECK_EQ_INT((long long)first, 151);
+    PS_CHECK((flags() & PS_CAN_STATUS_FAULT_FLAGS_BRAKE_FALLBACK_CHOICE) != 0);
+    PS_CHECK_EQ_INT(r.status.brake_mode, PS_BRAKE_FALLBACK);
+    PS_CHECK_EQ_INT((long long)r.rx_accepted[PS_CAN_MSG_BRAKE_COMMAND], 11);
+    PS_CHECK_EQ_INT(flags() & PS_CAN_STATUS_FAULT_FLAGS_RX_REJECT_CHOICE, 0);
+    PS_CHECK_EQ_INT((long long)ps_run_rx_rejects(&r), 0);
+    peer_brake(PS_BRAKE_SIM, 150.0); /* within the DBC, beyond the law */
+    ps_run_period(&r);
+    PS_CHECK_EQ_INT((long long)r.hil.trainer.rx_refused_cmd, 1);
+    PS_CHECK_EQ_INT((long long)ps_run_rx_rejects(&r), 1);
+    PS_CHECK_EQ_INT((long long)r.status.rx_rejects, 1);
+    PS_CHECK((flags() & PS_CAN_STATUS_FAULT_FLAGS_RX_REJECT_CHOICE) != 0);
+    PS_CHECK_EQ_INT((long long)r.rx_accepted[PS_CAN_MSG_BRAKE_COMMAND], 11);
+    PS_CHECK(r.hil.trainer.fallback);
+    periods(250); /* Status frames at periods 301 and 401 */
+    PS_CHECK_EQ_INT(flags() & PS_CAN_STATUS_FAULT_FLAGS_RX_REJECT_CHOICE, 0);
+    PS_CHECK(r.hil.trainer.fallback);
+    /* an error frame does not end the period's receiving: the command
+     * behind it is applied in the same period */
+    peer_err(CAN_ERR_ACK, 0);
+    peer_brake(PS_BRAKE_TORQUE, 2.0);
+    ps_run_period(&r);
+    PS_CHECK_EQ_INT((long long)r.hil.trainer.brake_frames, 12);
+    PS_CHECK(!r.hil.trainer.fallback);
+}
+
+/* CONTROL_STALE only once a Control frame was received (1000 ms, from the
+ * 1001st period after it); OVERRUN for an overrun since the previous
+ * Status frame. */
+static void control_stale_and_overrun_flags(void)
+{
+    ps_can_db_phys ph;
+    PS_CHECK_EQ_INT(setup(0), 0);
+    periods(1200);
+    PS_CHECK_EQ_INT(flags() & PS_CAN_STATUS_FAULT_FLAGS_CONTROL_STALE_CHOICE, 0);
+    memset(&ph, 0, sizeof ph);
+    ph.control.command = PS_CAN_CONTROL_COMMAND_NONE_CHOICE;
+    ph.control.model = PS_MODEL_TRAINER;
+    ph.control.table = PS_CAN_CONTROL_TABLE_BUILTIN_CHOICE;
+    ph.control.effort_level = 100.0;
+    peer_send(PS_CAN_MSG_CONTROL, &ph); /* period 1200 */
+    periods(1001);
+    PS_CHECK_EQ_INT(flags() & PS_CAN_STATUS_FAULT_FLAGS_CONTROL_STALE_CHOICE, 0);
+    periods(1);
+    PS_CHECK((flags() & PS_CAN_STATUS_FAULT_FLAGS_CONTROL_STALE_CHOICE) != 0);
+    peer_send(PS_CAN_MSG_CONTROL, &ph);
+    periods(1);
+    PS_CHECK_EQ_INT(flags() & PS_CAN_STATUS_FAULT_FLAGS_CONTROL_STALE_CHOICE, 0);
+    PS_CHECK_EQ_INT(flags() & PS_CAN_STATUS_FAULT_FLAGS_OVERRUN_CHOICE, 0);
+    r.loop.overruns = 1;
+    periods(1);
+    PS_CHECK((flags() & PS_CAN_STATUS_FAULT_FLAGS_OVERRUN_CHOICE) != 0);
+    periods(200);
+    PS_CHECK_EQ_INT(flags() & PS_CAN_STATUS_FAULT_FLAGS_OVERRUN_CHOICE, 0);
+}
+
+/* Timing carries the figures of the periods since the previous Timing
+ * frame (phase 6 ms, every 100): a late wake-up at period 50 is in the
+ * frame of period 106, not in the one of period 206. */
+static void timing_window_restarts(void)
+{
+    uint64_t k;
+    PS_CHECK_EQ_INT(setup(0), 0);
+    r.opt.fast = 0; /* figures measured (set by hand here) */
+    for (k = 0; k <= 206; k++) {
+        r.loop.last_latency_ns = k == 50 ? 900000 : 20000;
+        r.loop.last_compute_ns = 30000;
+        ps_run_period(&r);
+        if (k == 106) {
+            PS_CHECK_EQ_INT(r.status.wake_latency_max_us, 900);
+        }
+    }
+    PS_CHECK_EQ_INT(r.status.wake_latency_max_us, 20);
+    PS_CHECK_EQ_INT(r.status.wake_latency_mean_us, 20);
+    PS_CHECK_EQ_INT(r.status.step_compute_max_us, 30);
+}
+
+/* RESET and START in one period, from step 1 to step 1 again (with another
+ * effort): the accumulators re-base on the new outputs (run_state.h
+ * `inits`), the step numbers alone would read it as a stopped step. */
+static void reset_rebases_the_accumulators(void)
+{
+    ps_can_db_phys ph;
+    PS_CHECK_EQ_INT(setup(0), 0);
+    periods(1);
+    PS_CHECK_EQ_INT((long long)r.rs.out.step, 1);
+    memset(&ph, 0, sizeof ph);
+    ph.control.command = PS_CAN_CONTROL_COMMAND_RESET_CHOICE;
+    ph.control.model = PS_MODEL_TRAINER;
+    ph.control.table = PS_CAN_CONTROL_TABLE_BUILTIN_CHOICE;
+    ph.control.effort_level = 0.0;
+    peer_send(PS_CAN_MSG_CONTROL, &ph);
+    ph.control.command = PS_CAN_CONTROL_COMMAND_START_CHOICE;
+    peer_send(PS_CAN_MSG_CONTROL, &ph);
+    periods(1);
+    PS_CHECK_EQ_INT((long long)r.rs.inits, 2);
+    PS_CHECK_EQ_INT((long long)r.rs.out.step, 1);
+    PS_CHECK_EQ_INT((long long)r.tx.prev_step, 1);
+    PS_CHECK_NEAR(r.tx.prev_torque_Nm, r.rs.out.crank_torque_total_Nm, 0.0);
+    PS_CHECK_NEAR(r.tx.prev_angle_rad, r.rs.out.crank_angle_rad, 0.0);
+}
+
 int main(void)
 {
     PS_RUN(lockstep_ends_on_a_refused_answer);
     PS_RUN(lockstep_ends_on_a_stop_request);
     PS_RUN(app_targets_stale_flag);
     PS_RUN(error_passive_holds_bus_error);
+    PS_RUN(lockstep_first_answer_and_silence);
+    PS_RUN(fallback_and_rejects_in_the_period);
+    PS_RUN(control_stale_and_overrun_flags);
+    PS_RUN(timing_window_restarts);
+    PS_RUN(reset_rebases_the_accumulators);
     if (peer >= 0) {
         (void)close(peer);
         ps_canb_close(&r.can);
