@@ -21,15 +21,21 @@
     not written, and said (line number, statistics);
   - the simulator's Status: STOP (scenario) -> FailSafe = 1, SimStale = 0 and
     BrakeCommand 0 N*m in answer to the first Status STOPPED, only the
-    100-ms keep-alive while stopped although CrankMotion goes on, control
-    again after START; the runner's final Status (STOPPED) gets the same
-    answer;
+    100-ms keep-alive while stopped (the first 100 ms after the answer)
+    although CrankMotion goes on, bus time and the --log rows going on,
+    control again after START; the runner's final Status (STOPPED) gets the
+    same answer, and so does a Status FAULT;
+  - TrainerStatus.AppStale: 0 without an application and while the App
+    target is fresh, 1 after its 5 s of bus time, the target held;
   - crafted CrankEvent frames (valid CRC and counters, in DBC range): a
     revolution faster than 250 rpm or above 4000 W is a counted rejection
     that the statistics name, never the ERG ramp's seed; a plausible one is
-    measured; the zeros of a restarted sender only re-base; so does a
-    revolution 60 s or more after the previous one, in bus time or in log
-    time (LastCrankEventTime wraps every 64 s), the next one measured;
+    measured, 250 rpm itself too, and across the roll-over of all three
+    counters; the zeros of a restarted sender only re-base (the revolution
+    after the next event is measured); so does a revolution 60 s or more
+    after the previous one, in bus time (alone: 60 s of bus time replayed
+    in 6 s) or in log time (LastCrankEventTime wraps every 64 s), the next
+    one measured;
   - a plant whose brake exceeds BrakeTorque's range (--param
     trainer_brake_max_Nm=1000, RESISTANCE 100 %): every command, on the wire
     and in --log, at the DBC's 655.35 N*m;
@@ -339,7 +345,8 @@ def sim_log(tmp, name, events, what):
 def stop_restart(db, tmp):
     log, data = sim_log(tmp, "stop", "2 stop\n3 start\n4 end\n",
                         "pedalsim run --fast with STOP at 2 s, START at 3 s")
-    rc, out, err = run([TRAINER, "--stdio"], stdin=data)
+    csv = os.path.join(tmp, "stop.csv")
+    rc, out, err = run([TRAINER, "--stdio", "--log", csv], stdin=data)
     S.check(rc == 0 and "0 fail-safes, 2 simulator stops (in fail-safe)" in err,
             "ps-trainer: no stale fail-safe, two simulator stops (STOP, the final Status): %s"
             % err.strip())
@@ -364,6 +371,19 @@ def stop_restart(db, tmp):
             and len(fs) == len(brakes) and all(v["FailSafe"] == 1 and v["SimStale"] == 0 for v in fs),
             "while STOPPED: %d CrankMotion frames, only the 100-ms keep-alive answers "
             "(%d BrakeCommand 0 N*m, %d TrainerStatus FailSafe = 1)" % (len(motion), len(brakes), len(fs)))
+    gap = (held[0].t_us - t_stop) / 1e3 if held else -1.0
+    S.check(100.0 <= gap <= 110.0, "the first keep-alive %.1f ms after the answer to STOPPED "
+            "(100 ms, at the next 10-ms poll)" % gap)
+    head, rows = pslog.load_csv(csv)
+    tick, ts, fsafe, tgt = (head.index(c) for c in ("tick", "t_s", "failsafe", "erg_target_W"))
+    before = [r for r in rows if r[ts] < t_stop / 1e6]
+    during = [r for r in rows if t_stop / 1e6 < r[ts] < t_run / 1e6]
+    S.check(len(during) == len(motion) and all(r[fsafe] == 1 for r in during) and
+            all(b[tick] == a[tick] + 1 for a, b in zip(during, during[1:])) and
+            before and before[-1][tgt] > 0.0 and all(r[tgt] == 0.0 for r in during),
+            "while STOPPED bus time goes on: one --log row per CrankMotion (%d), FailSafe = 1, "
+            "the ERG state cleared (target %.1f W before, 0 while stopped)"
+            % (len(during), before[-1][tgt] if before else -1.0))
     t_end = inp[-1].t_us
     again = [f for f in outf if t_run < f.t_us < t_end]
     m_again = [f for f in inp if f.id == 0x111 and t_run < f.t_us < t_end]
@@ -504,6 +524,15 @@ def crank_events(db, tmp):
          None, 2 * 3.141592653589793 * 30 / 0.25),
         ("zeros (a restarted sender), then its first event", [ev(0, 5, 1.0, 10.0), ev(500, 0, 0.0, 0.0),
                                                               ev(1000, 1, 0.01, 1000.0)], None, None),
+        ("zeros, its first event, then one revolution (1 s, +40 N*m) measured",
+         [ev(0, 5, 1.0, 10.0), ev(500, 0, 0.0, 0.0), ev(1000, 1, 0.01, 1000.0),
+          ev(1500, 2, 1.01, 1040.0)], None, 2 * 3.141592653589793 * 40 / 1.0),
+        ("across the roll-over of all three (65535 -> 0 revolutions, 63.5 -> 0.25 s, "
+         "2040 -> 22 N*m: 0.75 s, +30 N*m)",
+         [ev(0, 65535, 63.5, 2040.0), ev(1000, 0, 0.25, 22.0)], None,
+         2 * 3.141592653589793 * 30 / 0.75),
+        ("25 revolutions in 6 s (250 rpm, the limit itself), +300 N*m",
+         [ev(0, 1, 1.0, 10.0), ev(1000, 26, 7.0, 310.0)], None, 2 * 3.141592653589793 * 300 / 6.0),
     ]
     for what, events, want, power in cases:
         csv = os.path.join(tmp, "ev.csv")
@@ -552,6 +581,68 @@ def crank_event_wrap(db, tmp):
                 "CrankEvent after %s (LastCrankEventTime wrapped): a new starting point, the "
                 "next revolution measured (%.1f W)" % (what, p1),
                 "exit %d, rev_power_W %s, %s" % (rc, seen, err.strip()))
+
+
+def crank_event_bus_span(db, tmp):
+    """Bus time alone marks a span: 6000 CrankMotion frames (60 s of bus time) replayed in
+    6 s of log time (a --fast lock-step session runs faster than real time). A revolution
+    exactly 60 s of bus time after the starting point is only a new starting point; the
+    next one (1 s, +20 N*m: 125.7 W) is measured."""
+    def ev(t_us, revs, t_s, tq):
+        return (t_us, "CrankEvent", {"CrankRevolutions": revs, "LastCrankEventTime": t_s,
+                                     "AccumTorque": tq})
+    frames = [ev(0, 1, 1.0, 10.0)]
+    for k in range(6100):
+        t = 1000 + k * 1000
+        frames += [(t, "Flywheel", FLY), (t + 1, "CrankMotion", MOTION)]
+        if k == 5999:      # after the 6000th CrankMotion: bus time 60 s
+            frames.append((t + 2, "CrankEvent", {"CrankRevolutions": 2,
+                                                 "LastCrankEventTime": 2.0, "AccumTorque": 20.0}))
+        if k == 6049:
+            frames.append((t + 2, "CrankEvent", {"CrankRevolutions": 3,
+                                                 "LastCrankEventTime": 3.0, "AccumTorque": 40.0}))
+    csv = os.path.join(tmp, "span.csv")
+    rc, _, err = run([TRAINER, "--stdio", "--log", csv], stdin=crafted(db, frames))
+    head, rows = pslog.load_csv(csv)
+    rev = head.index("rev_power_W")
+    seen = sorted(set(round(r[rev], 3) for r in rows))
+    p = round(2 * 3.141592653589793 * 20 / 1.0, 3)
+    S.check(rc == 0 and "implausible" not in err and seen == [0.0, p],
+            "CrankEvent 60 s of bus time (6 s of log time) after the starting point: a new "
+            "starting point, the next revolution measured (%.1f W)" % p,
+            "exit %d, rev_power_W %s, %s" % (rc, seen, err.strip()))
+
+
+def app_stale(db):
+    """TrainerStatus.AppStale: 0 before any App frame and while the targets are fresh, 1 once
+    every App message received has been silent for its 5 s (bus time), the target held."""
+    frames = riding(1000, 7)
+    out0 = run([TRAINER, "--stdio"], stdin=crafted(db, frames))[1]
+    frames.insert(0, (0, "AppErg", {"TargetPower": 150.0}))
+    rc, out, err = run([TRAINER, "--stdio", "--log", "/dev/null"], stdin=crafted(db, frames))
+    none = [pslog.decode(db, f) for f in decode_out(db, out0) if f.id == 0x120]
+    st = [(f.t_us, pslog.decode(db, f)) for f in decode_out(db, out) if f.id == 0x120]
+    early = [v for t, v in st if t < 4_900_000]
+    late = [v for t, v in st if t > 5_200_000]
+    S.check(rc == 0 and none and all(v["AppStale"] == 0 for v in none) and early and late and
+            all(v["AppStale"] == 0 for v in early) and all(v["AppStale"] == 1 for v in late) and
+            all(v["TrainerMode"] == 2 and v["TargetPower"] == 150.0 for v in late),
+            "TrainerStatus.AppStale: 0 without an application and for the first 5 s after "
+            "AppErg, then 1 with the 150-W target held (%d and %d TrainerStatus)"
+            % (len(early), len(late)), "exit %d, %s" % (rc, err.strip()))
+
+
+def sim_fault(db):
+    """A Status with State FAULT (the simulation failed) is the simulator's word like
+    STOPPED: TrainerStatus FailSafe = 1, SimStale = 0 and BrakeCommand 0 N*m at once."""
+    frames = riding(0, 1) + [(1_000_000, "Status", {"State": 4, "Model": 2})]
+    rc, out, err = run([TRAINER, "--stdio"], stdin=crafted(db, frames))
+    ans = [(f.id, pslog.decode(db, f)) for f in decode_out(db, out) if f.t_us == 1_000_000]
+    ok = (rc == 0 and len(ans) == 2 and ans[0][0] == 0x120 and ans[0][1]["FailSafe"] == 1 and
+          ans[0][1]["SimStale"] == 0 and ans[1][0] == 0x101 and ans[1][1]["BrakeTorque"] == 0.0 and
+          "1 simulator stops (in fail-safe)" in err)
+    S.check(ok, "Status FAULT: answered at once by TrainerStatus FailSafe = 1, SimStale = 0 and "
+            "BrakeCommand 0 N*m", "exit %d, answer %s, %s" % (rc, ans, err.strip()))
 
 
 def refused_frames(db):
@@ -831,6 +922,9 @@ def main():
         long_gaps(db)
         crank_events(db, tmp)
         crank_event_wrap(db, tmp)
+        crank_event_bus_span(db, tmp)
+        app_stale(db)
+        sim_fault(db)
         refused_frames(db)
         app_user(db, tmp)
         param_road(db, tmp)
