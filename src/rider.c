@@ -174,20 +174,39 @@ static int check_target(const ps_rider_target *t)
     return PS_OK;
 }
 
-/* Anti-windup by conditional integration: the step's increment di is kept
- * only when it does not push a saturated output further out; the
+/* Anti-windup by conditional integration: of the step's increment di only
+ * the part that brings the output to the bound it pushes towards is kept
+ * (all of it when the output stays inside), and the output is then that
+ * bound. Dropping the whole increment instead left the effort just below
+ * the ceiling, by less than one increment, for as long as the error stayed
+ * constant: never at the ceiling, so never `limited` (a target 1.3 rpm out
+ * of reach at a steady cadence: effort 0.99998 for a minute). The
  * integrator itself stays in [lo, hi]. Returns the effort, in [lo, hi]. */
 static double pi_out(ps_rider *r, double pe, double di, double lo, double hi)
 {
     const double trial = pe + r->i + di;
     double out;
-    if (!((trial > hi && di > 0.0) || (trial < lo && di < 0.0))) {
+    int bound = 0;
+    if (trial > hi && di > 0.0) {
+        if (hi - pe > r->i) {
+            r->i = hi - pe;
+        }
+        bound = 1;
+    } else if (trial < lo && di < 0.0) {
+        if (lo - pe < r->i) {
+            r->i = lo - pe;
+        }
+        bound = -1;
+    } else {
         r->i += di;
     }
     if (r->i > hi) {
         r->i = hi;
     } else if (r->i < lo) {
         r->i = lo;
+    }
+    if (bound != 0) {
+        return bound > 0 ? hi : lo;
     }
     out = pe + r->i;
     return out > hi ? hi : (out < lo ? lo : out);

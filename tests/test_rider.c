@@ -1,7 +1,8 @@
 /* test_rider.c - the long-session rider (pedalsim/rider.h) on the trainer
  * model: holds a cadence from a standing start against a constant brake,
  * follows a cadence change, holds a power, saturates without windup when
- * the target is out of reach, and rejects bad targets. */
+ * the target is out of reach (also sitting exactly at the ceiling for a
+ * small steady error, with synthetic outputs), and rejects bad targets. */
 #include <math.h>
 
 #include "pedalsim/excitation.h"
@@ -310,6 +311,57 @@ static void limit_zero_flags_only_at_the_ceiling(void)
     PS_CHECK(r.effort == 1.0 && r.limited);
 }
 
+/* Synthetic outputs: the crank turning at rpm from angle *a with crank
+ * power power_W, one rider step of dt. */
+static int feed(ps_rider *r, const ps_rider_target *t, ps_outputs *o, double *a, double rpm,
+                double power_W, double dt, double u[PS_N_GEN])
+{
+    int rc;
+    o->crank_angle_rad = *a;
+    o->cadence_rpm = rpm;
+    o->crank_power_W = power_W;
+    rc = ps_rider_step(r, t, o, dt, u);
+    *a += rpm * (2.0 * M_PI / 60.0) * dt;
+    return rc;
+}
+
+/* A target a little out of reach at a steady cadence (91.3 rpm asked, the
+ * crank at 90): the error stays 1.3 rpm, the integrator brings the effort
+ * to the ceiling and it sits exactly there (rider.h), so `limited` follows
+ * limit_s later: I reaches effort_max - kp e after (0.87 - 0.5) / (ki e dt)
+ * = 5692.3 steps, `limited` 3 s after that. (Dropping a whole increment that
+ * would cross the ceiling left the effort at 0.99998 and never limited.) */
+static void small_error_reaches_the_ceiling(void)
+{
+    ps_rider r;
+    ps_rider_params rp;
+    ps_rider_target t = {1.0, 91.3, 0.0};
+    ps_params p;
+    ps_outputs o;
+    double u[PS_N_GEN], a = 1.3, t_ceil = -1.0, t_lim = -1.0;
+    int k;
+    ps_params_default(&p);
+    ps_rider_params_default(&rp);
+    rp.start_effort = 0.5;
+    memset(&o, 0, sizeof o);
+    PS_CHECK_EQ_INT(ps_rider_init(&r, &rp, ps_rider_pattern_builtin, &p), PS_OK);
+    for (k = 1; k <= 12000; k++) {
+        PS_CHECK_EQ_INT(feed(&r, &t, &o, &a, 90.0, 0.0, 1e-3, u), PS_OK);
+        if (t_ceil < 0.0 && r.effort == 1.0) {
+            t_ceil = 1e-3 * k;
+        }
+        if (t_lim < 0.0 && r.limited) {
+            t_lim = 1e-3 * k;
+        }
+    }
+    PS_INFO("91.3 rpm asked at a steady 90: effort at the ceiling after %.3f s (I %.6f), "
+            "limited after %.3f s", t_ceil, r.i, t_lim);
+    PS_CHECK(r.effort == 1.0 && r.limited);
+    PS_CHECK_NEAR(t_ceil, 5.692, 0.002);
+    PS_CHECK_NEAR(t_lim - t_ceil, rp.limit_s, 0.002);
+    PS_CHECK_NEAR(r.i, 1.0 - rp.kp_cad_1_rpm * 1.3, 1e-9);
+}
+
 static void bad_targets(void)
 {
     ps_rider r;
@@ -364,6 +416,7 @@ int main(void)
     PS_RUN(fixed_effort_is_pattern_times_effort);
     PS_RUN(map_pattern);
     PS_RUN(limit_zero_flags_only_at_the_ceiling);
+    PS_RUN(small_error_reaches_the_ceiling);
     PS_RUN(bad_targets);
     return ps_test_summary("test_rider");
 }

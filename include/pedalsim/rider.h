@@ -44,12 +44,14 @@
  *            power (ps_rev_meter, trainer_ctl.h), updated at each completed
  *            revolution: e = target - P_rev, I += ki_pow * e * T_rev,
  *            effort = kp_pow * e + I, held until the next revolution.
- *   Anti-windup (conditional integration): an update's increment of I is
- *   dropped when it would push kp * e + I further beyond [effort_min,
- *   effort_max] (above the ceiling with a positive increment, below the
- *   floor with a negative one); I itself is kept inside that interval, and
- *   the effort is kp * e + I clamped to it. So a saturated controller stores
- *   no excess and comes off the ceiling as soon as the error changes sign.
+ *   Anti-windup (conditional integration): of an update's increment of I
+ *   only the part that brings kp * e + I up to the ceiling (with a positive
+ *   increment) or down to the floor (with a negative one) is kept, and the
+ *   effort is then that bound; I itself is kept inside [effort_min,
+ *   effort_max], and otherwise the effort is kp * e + I clamped to it. So a
+ *   saturated controller stores no excess, sits exactly at the ceiling
+ *   (also when the error stays small and constant) and comes off it as
+ *   soon as the error changes sign.
  *   Start-up: I starts at start_effort * effort_max (default full effort),
  *   so the rider gets going from rest at its maximum and the controller
  *   backs off as the cadence approaches the target.
