@@ -10,6 +10,11 @@
  *  - track: the bike rolling at 40 rpm back-drives the legs the same way;
  *    the 6-s start (legs driving: crank -> wheel throughout) keeps the loss
  *    monotone and the balance closed.
+ *  - trainer, state by state: the drive passes eta of the power it takes in
+ *    (eta = 0.9 here, set apart from the default): crank -> wheel the
+ *    flywheel receives P_fly = I_fly w a = eta P_in and the loss is
+ *    (1/eta - 1) P_fly; wheel -> crank the flywheel gives up -P_fly and the
+ *    loss is (1 - eta) (-P_fly), whatever the legs do.
  * (Limp legs whipped round faster than ~60 rpm hyperextend their knees
  * deep into the exponential passive moments, where RK4 at 1 ms loses
  * accuracy: not a test of the drive.) */
@@ -110,8 +115,60 @@ static void track_drive(void)
     PS_CHECK_LE(r.res_max, 1e-3);
 }
 
+/* The definition of a drive efficiency, from the flywheel's own energy rate
+ * (trainer: no bearing friction, no brake, so the chain alone drives it). */
+static void efficiency_per_branch(void)
+{
+    const double eta = 0.9;
+    double worst[2] = {0.0, 0.0};
+    long n[4] = {0, 0, 0, 0};
+    int trial;
+    for (trial = 0; trial < 400; trial++) {
+        ps_params p;
+        ps_model m;
+        ps_model_eval ev;
+        ps_inputs in = {{0.0}, {0.0}, 0.0};
+        double x[PS_MODEL_MAX_X], xd[PS_MODEL_MAX_X], p_fly, loss, ref;
+        int j;
+        ps_params_default(&p);
+        p.trainer_coulomb_Nm = 0.0;
+        p.trainer_viscous_Nms = 0.0;
+        p.drive_efficiency = eta;
+        p.init_crank_angle_rad = 0.0157 * trial;
+        p.init_cadence_rpm = 20.0 + 0.25 * trial;
+        PS_CHECK_EQ_INT(ps_model_init(&m, &p, PS_MODEL_TRAINER), PS_OK);
+        PS_CHECK_EQ_INT(ps_model_initial_state(&m, x), PS_OK);
+        for (j = 0; j < PS_N_JOINT; j++) {
+            /* alternately pushing hard and holding back */
+            in.joint_torque_Nm[j] = (trial % 2 == 0 ? 60.0 : -60.0) * sin(1.7 * j + 0.3 * trial);
+        }
+        PS_CHECK_EQ_INT(ps_model_deriv(&m, x, &in, xd, &ev), PS_OK);
+        p_fly = p.trainer_inertia_kgm2 * x[m.x_qd + m.q_rear] * ev.qdd[m.q_rear];
+        loss = ev.power_W[PS_QUAD_L_DRIVE];
+        n[ev.drive_branch]++;
+        if (ev.drive_branch == PS_DRIVE_CRANK_TO_WHEEL) {
+            ref = (1.0 / eta - 1.0) * p_fly;
+            worst[0] = fmax(worst[0], fabs(loss - ref) / (1.0 + fabs(p_fly)));
+            PS_CHECK(p_fly > 0.0);
+        } else if (ev.drive_branch == PS_DRIVE_WHEEL_TO_CRANK) {
+            ref = (1.0 - eta) * -p_fly;
+            worst[1] = fmax(worst[1], fabs(loss - ref) / (1.0 + fabs(p_fly)));
+            PS_CHECK(p_fly < 0.0);
+        }
+        PS_CHECK(loss >= 0.0);
+    }
+    PS_INFO("trainer, eta %.2f, 400 states: %ld crank -> wheel, %ld wheel -> crank, %ld ideal; "
+            "drive loss vs (1/eta - 1) P_fly resp. (1 - eta) (-P_fly): max rel. diff %.1e, %.1e",
+            eta, n[PS_DRIVE_CRANK_TO_WHEEL], n[PS_DRIVE_WHEEL_TO_CRANK], n[PS_DRIVE_IDEAL],
+            worst[0], worst[1]);
+    PS_CHECK(n[PS_DRIVE_CRANK_TO_WHEEL] > 100 && n[PS_DRIVE_WHEEL_TO_CRANK] > 100);
+    PS_CHECK_LE(worst[0], 1e-12);
+    PS_CHECK_LE(worst[1], 1e-12);
+}
+
 int main(void)
 {
+    PS_RUN(efficiency_per_branch);
     PS_RUN(trainer_back_drive);
     PS_RUN(track_drive);
     return ps_test_summary("model_drive");
