@@ -18,8 +18,11 @@ static void window_shape(void)
     PS_CHECK(ps_excitation_window(300 * d, 300 * d, 60 * d, r, 1.0) == 0.0); /* starts at 0 */
     PS_CHECK_NEAR(ps_excitation_window(310 * d, 300 * d, 60 * d, r, 1.0), 0.5, 1e-12);
     PS_CHECK_NEAR(ps_excitation_window(50 * d, 300 * d, 60 * d, r, 0.8), 0.4, 1e-12);
-    /* on/off without ramps */
+    /* on/off without ramps, the window half-open [on, off) (excitation.h) */
     PS_CHECK(ps_excitation_window(301 * d, 300 * d, 60 * d, 0.0, 0.7) == 0.7);
+    PS_CHECK(ps_excitation_window(300 * d, 300 * d, 60 * d, 0.0, 0.7) == 0.7);
+    PS_CHECK(ps_excitation_window(60 * d, 300 * d, 60 * d, 0.0, 0.7) == 0.0);
+    PS_CHECK(ps_excitation_window(59.999 * d, 300 * d, 60 * d, 0.0, 0.7) == 0.7);
     /* continuity across the rising edge and the window boundaries */
     {
         double prev = ps_excitation_window(280 * d, 300 * d, 60 * d, r, 1.0), jump = 0.0, a;

@@ -137,10 +137,47 @@ static void exactly_singular_state_is_refused(void)
     PS_CHECK_EQ_INT(ps_model_deriv(&m, x, NULL, xd, &ev), PS_OK);
 }
 
+/* Nearly singular: the refusal follows kkt_pivot_min (model.h: a pivot
+ * below kkt_pivot_min, relative, is PS_ERR_SINGULAR), whichever part of
+ * the solve has the small pivot. The straight right leg with its spindle
+ * 1e-4 rad off the leg line: the loop block's pivot is tiny but not 0, the
+ * hub's is not. */
+static void pivot_threshold_is_kkt_pivot_min(void)
+{
+    ps_params p;
+    ps_model m;
+    double x[PS_MODEL_MAX_X] = {0.0}, xd[PS_MODEL_MAX_X];
+    ps_model_eval ev;
+    const double a = -1.7;
+    double piv;
+    ps_params_default(&p);
+    p.kkt_pivot_min = 1e-16;
+    PS_CHECK_EQ_INT(ps_model_init(&m, &p, PS_MODEL_ERGOMETER), PS_OK);
+    x[m.x_q + m.q_leg[0]] = a;
+    x[m.x_q + m.q_leg[0] + 1] = a;
+    x[m.x_q + m.q_leg[0] + 2] = a - atan2(p.foot_pedal_z_m, p.foot_pedal_x_m) + 1e-4;
+    x[m.x_q + m.q_leg[1]] = -1.0;
+    x[m.x_q + m.q_leg[1] + 1] = -2.0;
+    x[m.x_q + m.q_leg[1] + 2] = -0.3;
+    PS_CHECK_EQ_INT(ps_model_deriv(&m, x, NULL, xd, &ev), PS_OK);
+    piv = ev.min_pivot;
+    PS_INFO("straight knee, spindle 1e-4 rad off the leg line: smallest relative pivot %.3e",
+            piv);
+    PS_CHECK(piv > 1e-16 && piv < 1e-6);
+    p.kkt_pivot_min = 2.0 * piv;
+    PS_CHECK_EQ_INT(ps_model_init(&m, &p, PS_MODEL_ERGOMETER), PS_OK);
+    PS_CHECK_EQ_INT(ps_model_deriv(&m, x, NULL, xd, &ev), PS_ERR_SINGULAR);
+    PS_CHECK(ev.min_pivot == piv);
+    p.kkt_pivot_min = 0.5 * piv;
+    PS_CHECK_EQ_INT(ps_model_init(&m, &p, PS_MODEL_ERGOMETER), PS_OK);
+    PS_CHECK_EQ_INT(ps_model_deriv(&m, x, NULL, xd, &ev), PS_OK);
+}
+
 int main(void)
 {
     PS_RUN(driven_through_straight_knee);
     PS_RUN(degenerate_geometry_is_reported);
     PS_RUN(exactly_singular_state_is_refused);
+    PS_RUN(pivot_threshold_is_kkt_pivot_min);
     return ps_test_summary("model_knee");
 }

@@ -31,7 +31,8 @@ static void check_kind(ps_model_kind kind, const char *name)
     double x[PS_MODEL_MAX_X], x2[PS_MODEL_MAX_X], xd[PS_MODEL_MAX_X], xd2[PS_MODEL_MAX_X];
     ps_model_eval ev, ev2;
     ps_inputs in;
-    int side, seg, i;
+    double ang[PS_N_JOINT], rate[PS_N_JOINT], ang2[PS_N_JOINT], rate2[PS_N_JOINT];
+    int side, seg, i, turns;
 
     ps_params_default(&p);
     p.passive_enable = 1.0;
@@ -49,6 +50,8 @@ static void check_kind(ps_model_kind kind, const char *name)
     }
     in.brake_torque_Nm = 0.0;
     PS_CHECK_EQ_INT(ps_model_deriv(&m, x, &in, xd, &ev), PS_OK);
+    ps_model_joints(&m, x, ang, rate);
+    PS_CHECK_LE(max_rel_diff(ang, ev.joint_angle_rad, PS_N_JOINT), 1e-15);
 
     for (side = 0; side < PS_N_SIDE; side++) {
         for (seg = 0; seg < 3; seg++) {
@@ -62,6 +65,20 @@ static void check_kind(ps_model_kind kind, const char *name)
             PS_CHECK_LE(worst, 1e-9);
             PS_CHECK_LE(max_rel_diff(ev.joint_angle_rad, ev2.joint_angle_rad, PS_N_JOINT), 1e-12);
             PS_CHECK_LE(max_rel_diff(ev.passive_Nm, ev2.passive_Nm, PS_N_JOINT), 1e-9);
+            for (turns = -2; turns <= 2; turns++) {
+                double worst_j;
+                for (i = 0; i < m.nx; i++) {
+                    x2[i] = x[i];
+                }
+                x2[m.x_q + m.q_leg[side] + seg] += 2.0 * 3.14159265358979323846 * turns;
+                ps_model_joints(&m, x2, ang2, rate2);
+                worst_j = max_rel_diff(ang, ang2, PS_N_JOINT);
+                PS_CHECK_LE(worst_j, 1e-12);
+                PS_CHECK(max_rel_diff(rate, rate2, PS_N_JOINT) == 0.0);
+                for (i = 0; i < PS_N_JOINT; i++) {
+                    PS_CHECK(fabs(ang2[i]) <= 3.14159265358979323846);
+                }
+            }
             if (side == 0 && seg == 2) {
                 PS_INFO("%s: right foot + 2 pi: max rel change of the accelerations %.3g", name,
                         worst);
