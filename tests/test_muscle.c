@@ -61,6 +61,40 @@ static void isometric_peaks_default_rider(void)
     }
 }
 
+/* Both tables against Anderson, Madigan & Nussbaum 2007 Table 3 as given
+ * in docs/model.md section 3 (young male: the RBDL transcription with
+ * knee-extension C3 1.133 and plantarflexion C3 +0.408; young female: the
+ * rows listed there), typed in here from that document. */
+static void tables_match_the_publication(void)
+{
+    static const double male_ref[PS_N_EXERTION][6] = {
+        {0.161, 0.958, 0.932, 1.578, 3.190, 0.242},  {0.113, 0.738, -0.214, 2.095, 4.267, 0.218},
+        {0.163, 1.258, 1.133, 1.517, 3.952, 0.095},  {0.087, 0.869, 0.522, 2.008, 5.233, 0.304},
+        {0.095, 1.391, 0.408, 0.987, 3.558, 0.295},  {0.033, 1.510, -0.187, 0.699, 1.940, 0.828}};
+    static const double female_ref[PS_N_EXERTION][6] = {
+        {0.181, 0.697, 1.242, 1.567, 3.164, 0.164},  {0.127, 0.650, -0.350, 2.136, 4.349, 0.156},
+        {0.159, 1.187, 1.274, 1.393, 3.623, 0.173},  {0.080, 0.873, 0.635, 1.698, 4.412, 0.175},
+        {0.104, 1.399, 0.424, 0.862, 3.109, 0.189},  {0.027, 1.079, -0.302, 0.864, 2.399, 0.771}};
+    int i, k, differ = 0;
+    for (i = 0; i < PS_N_EXERTION; i++) {
+        const ps_anderson_coef *t[2] = {male(i), &ps_anderson_young_female[i]};
+        const double(*ref[2])[6] = {male_ref, female_ref};
+        for (k = 0; k < 2; k++) {
+            const double got[6] = {t[k]->c1, t[k]->c2, t[k]->c3, t[k]->c4, t[k]->c5, t[k]->c6};
+            int j;
+            for (j = 0; j < 6; j++) {
+                if (got[j] != ref[k][i][j]) {
+                    printf("       %s %s C%d: %.3f, published %.3f\n", k ? "female" : "male",
+                           ps_exertion_name(i), j + 1, got[j], ref[k][i][j]);
+                    differ++;
+                }
+            }
+        }
+    }
+    PS_CHECK_EQ_INT(differ, 0);
+    PS_INFO("young male and young female tables: all 72 coefficients as published");
+}
+
 static void tables_valid_and_pole_free(void)
 {
     int i;
@@ -333,6 +367,42 @@ static void finite_for_extreme_inputs(void)
     }
 }
 
+/* muscle.h: omega is clamped to +-PS_ANDERSON_OMEGA_CAP before use, so
+ * beyond the cap the surface is flat (value as at the cap, slope 0). */
+static void omega_cap(void)
+{
+    static const double beyond[] = {1.0000001, 1.5, 7.0, 1e10};
+    int i, differ = 0;
+    size_t k;
+    for (i = 0; i < PS_N_EXERTION; i++) {
+        const ps_anderson_coef *cs[2] = {male(i), &ps_anderson_young_female[i]};
+        int t, sg;
+        for (t = 0; t < 2; t++) {
+            for (sg = -1; sg <= 1; sg += 2) {
+                ps_anderson_out at, o;
+                const double cap = sg * PS_ANDERSON_OMEGA_CAP;
+                ps_anderson_eval(cs[t], mgh, 1.5, 1.0, cs[t]->c3, cap, &at);
+                for (k = 0; k < sizeof beyond / sizeof beyond[0]; k++) {
+                    ps_anderson_eval(cs[t], mgh, 1.5, 1.0, cs[t]->c3, cap * beyond[k], &o);
+                    differ += o.fv != at.fv || o.tmax_Nm != at.tmax_Nm || o.dtmax_domega != 0.0;
+                    differ += ps_anderson_fv(cs[t], 1.0, cap * beyond[k]) != at.fv;
+                }
+            }
+        }
+    }
+    PS_CHECK_EQ_INT(differ, 0);
+    /* the rows whose concentric f_v never reaches 0 still fall there: the
+     * cap is where they stop */
+    {
+        const ps_anderson_coef *pf = male(PS_EX_ANKLE_PF);
+        PS_CHECK(ps_anderson_fv(pf, 1.0, 0.5 * PS_ANDERSON_OMEGA_CAP) !=
+                 ps_anderson_fv(pf, 1.0, PS_ANDERSON_OMEGA_CAP));
+        PS_INFO("beyond |omega| = %.0e rad/s: f_v as at the cap, slope 0 (plantarflexion f_v "
+                "there %.6f)",
+                PS_ANDERSON_OMEGA_CAP, ps_anderson_fv(pf, 1.0, PS_ANDERSON_OMEGA_CAP));
+    }
+}
+
 /* ps_anderson_tmax (the value-only path the simulator's step uses) gives
  * the bits of ps_anderson_eval's tmax_Nm: random and extreme inputs, NaN. */
 static void tmax_is_eval_bit_for_bit(void)
@@ -427,6 +497,7 @@ static void activation_dynamics(void)
 int main(void)
 {
     PS_RUN(isometric_peaks_default_rider);
+    PS_RUN(tables_match_the_publication);
     PS_RUN(tables_valid_and_pole_free);
     PS_RUN(force_length_lobe);
     PS_RUN(force_velocity_published_points);
@@ -436,6 +507,7 @@ int main(void)
     PS_RUN(pole_of_concentric_branch);
     PS_RUN(derivatives_match_finite_differences);
     PS_RUN(finite_for_extreme_inputs);
+    PS_RUN(omega_cap);
     PS_RUN(tmax_is_eval_bit_for_bit);
     PS_RUN(check_rejects_bad_parameters);
     PS_RUN(activation_dynamics);

@@ -177,6 +177,65 @@ static void not_a_potential(void)
             "(gross |work| %.2f J; reversed loop %+.4f J)", w_fwd, aw, w_rev);
 }
 
+/* ps_passive_power is the sum of torque x rate over the three joints
+ * (passive.h), each rate with its own joint's torque. */
+static void power_is_torque_times_rate(void)
+{
+    int n, bad = 0;
+    srand(13);
+    for (n = 0; n < 1000; n++) {
+        const double r[3] = {urand(-10, 10), urand(-10, 10), urand(-10, 10)};
+        ps_passive_torques t;
+        double p;
+        ps_passive_eval(urand(-20, 120) * DEG, urand(0, 140) * DEG, urand(-40, 30) * DEG, &t);
+        p = t.hip_Nm * r[0] + t.knee_Nm * r[1] + t.ankle_Nm * r[2];
+        bad += fabs(ps_passive_power(&t, r[0], r[1], r[2]) - p) > 1e-12 * (1.0 + fabs(p));
+    }
+    PS_CHECK_EQ_INT(bad, 0);
+}
+
+/* passive.h: each angle is clamped to +-PS_PASSIVE_ANGLE_LIMIT_RAD, so
+ * beyond the limit on either side a moment is the one at the limit, and
+ * the Jacobian is the one at the limit with that angle's column 0. */
+static void clamp_on_both_sides(void)
+{
+    static const double beyond[] = {1e-9, 0.1, 1.0, 3.0, 50.0};
+    int n, j, sg, differ = 0;
+    size_t k;
+    srand(9);
+    for (n = 0; n < 200; n++) {
+        const double q0[3] = {urand(-20, 120) * DEG, urand(0, 140) * DEG, urand(-40, 30) * DEG};
+        for (j = 0; j < 3; j++) {
+            for (sg = -1; sg <= 1; sg += 2) {
+                double qa[3] = {q0[0], q0[1], q0[2]}, Ja[3][3];
+                ps_passive_torques ta;
+                qa[j] = sg * PS_PASSIVE_ANGLE_LIMIT_RAD;
+                ps_passive_eval(qa[0], qa[1], qa[2], &ta);
+                ps_passive_jacobian(qa[0], qa[1], qa[2], Ja);
+                for (k = 0; k < sizeof beyond / sizeof beyond[0]; k++) {
+                    double qb[3] = {q0[0], q0[1], q0[2]}, Jb[3][3];
+                    ps_passive_torques tb;
+                    int r, c;
+                    qb[j] = sg * (PS_PASSIVE_ANGLE_LIMIT_RAD + beyond[k]);
+                    ps_passive_eval(qb[0], qb[1], qb[2], &tb);
+                    ps_passive_jacobian(qb[0], qb[1], qb[2], Jb);
+                    differ += tb.hip_Nm != ta.hip_Nm || tb.knee_Nm != ta.knee_Nm ||
+                              tb.ankle_Nm != ta.ankle_Nm;
+                    for (r = 0; r < 3; r++) {
+                        for (c = 0; c < 3; c++) {
+                            differ += Jb[r][c] != (c == j ? 0.0 : Ja[r][c]);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    PS_CHECK_EQ_INT(differ, 0);
+    PS_INFO("each angle beyond +-%.4f rad on either side: moments as at the limit, Jacobian "
+            "column 0 (200 postures x 3 joints x 2 sides x 5 distances)",
+            PS_PASSIVE_ANGLE_LIMIT_RAD);
+}
+
 static void finite_everywhere(void)
 {
     static const double ext[] = {0.0, 1e-300, 0.5, 1.5, 3.0, 3.2, 10.0, 1e3, 1e100, 1e308,
@@ -218,6 +277,8 @@ int main(void)
     PS_RUN(sign_conventions);
     PS_RUN(jacobian_matches_finite_differences);
     PS_RUN(not_a_potential);
+    PS_RUN(power_is_torque_times_rate);
+    PS_RUN(clamp_on_both_sides);
     PS_RUN(finite_everywhere);
     return ps_test_summary("passive");
 }

@@ -154,11 +154,44 @@ static void errors_leave_state_unchanged(void)
     PS_CHECK(x[0] == 1.5);
 }
 
+/* n = PS_RK_MAX_N is the largest system a step takes (rk.h: PS_ERR_ARG
+ * only for n > PS_RK_MAX_N): PS_RK_MAX_N copies of y' = -y, one RK4 step
+ * of h = 0.1 from 1 gives the degree-4 Taylor polynomial of exp(-0.1). */
+static int decay_rhs(void *ctx, const double *x, double *xd)
+{
+    size_t i;
+    (void)ctx;
+    for (i = 0; i < PS_RK_MAX_N; i++) {
+        xd[i] = -x[i];
+    }
+    return PS_OK;
+}
+
+static void largest_system(void)
+{
+    static ps_rk_work w;
+    double x[PS_RK_MAX_N];
+    const double h = 0.1, t4 = 1.0 - h + h * h / 2.0 - h * h * h / 6.0 + h * h * h * h / 24.0;
+    size_t i;
+    int ok = 1;
+    for (i = 0; i < PS_RK_MAX_N; i++) {
+        x[i] = 1.0;
+    }
+    PS_CHECK_EQ_INT(ps_rk_step(ps_rk_tableau_get(PS_RK_RK4), &w, decay_rhs, NULL, h, x,
+                               PS_RK_MAX_N, NULL),
+                    PS_OK);
+    for (i = 0; i < PS_RK_MAX_N; i++) {
+        ok &= fabs(x[i] - t4) <= 4e-16;
+    }
+    PS_CHECK(ok);
+}
+
 int main(void)
 {
     PS_RUN(tableaux_satisfy_order_conditions);
     PS_RUN(measured_order_matches);
     PS_RUN(first_stage_reuse_is_exact);
     PS_RUN(errors_leave_state_unchanged);
+    PS_RUN(largest_system);
     return ps_test_summary("rk");
 }
