@@ -1,8 +1,11 @@
 /* test_rider.c - the long-session rider (pedalsim/rider.h) on the trainer
  * model: holds a cadence from a standing start against a constant brake,
  * follows a cadence change, holds a power, saturates without windup when
- * the target is out of reach (also sitting exactly at the ceiling for a
- * small steady error, with synthetic outputs), and rejects bad targets. */
+ * the target is out of reach, and rejects bad targets; the control law
+ * step by step against its formulas with synthetic outputs (a crank at
+ * constant speed): PI, low-pass, reference slew, bumpless mode switch,
+ * per-revolution power integral, `limited`, the ceiling sitting exactly at
+ * effort_max for a small steady error, a pattern out of its contract. */
 #include <math.h>
 
 #include "pedalsim/excitation.h"
@@ -325,6 +328,169 @@ static int feed(ps_rider *r, const ps_rider_target *t, ps_outputs *o, double *a,
     return rc;
 }
 
+/* The control law of rider.h step by step, against the formulas written
+ * out here, with synthetic outputs (a crank at constant speed, so the
+ * half-revolution window's cadence is that speed):
+ *  - CADENCE: I starts at start_effort * effort_max, then effort = kp e + I
+ *    with I += ki e dt every step (e = reference - c_f); no windup at the
+ *    ceiling; a lowered ceiling takes I with it and the effort comes off
+ *    it as soon as the error turns negative;
+ *  - before the window is full, c_f is the cadence low-passed with
+ *    cadence_tau_s (backward Euler: c_f += (c - c_f) dt / (tau + dt));
+ *  - the reference slews at cadence_rate_rpm_s and is kept between c_f and
+ *    the target;
+ *  - a switch of mode is bumpless; POWER: I += ki e T_rev per revolution;
+ *  - `limited` needs a positive error; a ceiling below the floor wins. */
+static void control_law_step_by_step(void)
+{
+    ps_rider r;
+    ps_rider_params rp;
+    ps_rider_target t = {0.8, 90.0, 0.0};
+    ps_params p;
+    ps_outputs o;
+    double u[PS_N_GEN], a = 1.3, ii, worst = 0.0, e_prev;
+    const double dt = 1e-3;
+    int k, ok;
+    ps_params_default(&p);
+    ps_rider_params_default(&rp);
+    rp.kp_cad_1_rpm = 0.01;
+    rp.ki_cad_1_rpm_s = 0.02;
+    rp.start_effort = 0.5;
+    rp.cadence_rate_rpm_s = 0.0;
+    memset(&o, 0, sizeof o);
+    PS_CHECK_EQ_INT(ps_rider_init(&r, &rp, ps_rider_pattern_builtin, &p), PS_OK);
+    /* CADENCE at a steady 80 rpm against a 90-rpm target: e = 10 rpm */
+    ii = rp.start_effort * t.effort_max;
+    for (k = 0; k < 1000; k++) {
+        PS_CHECK_EQ_INT(feed(&r, &t, &o, &a, 80.0, 0.0, dt, u), PS_OK);
+        ii += rp.ki_cad_1_rpm_s * 10.0 * dt;
+        worst = fmax(worst, fabs(r.effort - (rp.kp_cad_1_rpm * 10.0 + ii)));
+    }
+    PS_INFO("CADENCE, 1 s at 80 rpm for 90: effort vs kp e + I (I from start_effort x "
+            "effort_max, + ki e dt per step) max diff %.1e; effort %.4f", worst, r.effort);
+    PS_CHECK_LE(worst, 1e-9);
+    for (k = 0; k < 2000; k++) { /* into the ceiling */
+        PS_CHECK_EQ_INT(feed(&r, &t, &o, &a, 80.0, 0.0, dt, u), PS_OK);
+    }
+    PS_CHECK(r.effort == 0.8);
+    PS_CHECK_LE(r.i, 0.8 - rp.kp_cad_1_rpm * 10.0 + rp.ki_cad_1_rpm_s * 10.0 * dt + 1e-12);
+    /* the ceiling lowered to 0.3: I with it; then a target below the
+     * cadence: off the ceiling at the very next step */
+    t.effort_max = 0.3;
+    PS_CHECK_EQ_INT(feed(&r, &t, &o, &a, 80.0, 0.0, dt, u), PS_OK);
+    PS_CHECK(r.effort == 0.3);
+    PS_CHECK_LE(r.i, 0.3);
+    t.cadence_rpm = 70.0;
+    PS_CHECK_EQ_INT(feed(&r, &t, &o, &a, 80.0, 0.0, dt, u), PS_OK);
+    PS_CHECK_NEAR(r.effort, 0.3 - rp.kp_cad_1_rpm * 10.0 - rp.ki_cad_1_rpm_s * 10.0 * dt, 1e-9);
+
+    /* the low-pass before the window is full: crank at rest, cadence 0 then 60 */
+    ps_rider_reset(&r);
+    t.effort_max = 1.0;
+    t.cadence_rpm = 90.0;
+    PS_CHECK_EQ_INT(feed(&r, &t, &o, &a, 0.0, 0.0, dt, u), PS_OK);
+    for (k = 1; k <= 100; k++) {
+        PS_CHECK_EQ_INT(feed(&r, &t, &o, &a, 60.0, 0.0, dt, u), PS_OK);
+        a -= 60.0 * (2.0 * M_PI / 60.0) * dt; /* the angle stays: no boundary crossed */
+    }
+    PS_CHECK_NEAR(r.cad_f, 60.0 * (1.0 - pow(rp.cadence_tau_s / (rp.cadence_tau_s + dt), 100.0)),
+                  1e-9);
+    PS_INFO("low-pass: c_f %.4f rpm 0.1 s after the cadence went 0 -> 60 rpm (tau %.2f s)",
+            r.cad_f, rp.cadence_tau_s);
+
+    /* the reference: slews at 10 rpm/s, kept between c_f and the target */
+    rp.cadence_rate_rpm_s = 10.0;
+    PS_CHECK_EQ_INT(ps_rider_init(&r, &rp, ps_rider_pattern_builtin, &p), PS_OK);
+    t.cadence_rpm = 60.0;
+    for (k = 0; k < 1000; k++) {
+        PS_CHECK_EQ_INT(feed(&r, &t, &o, &a, 60.0, 0.0, dt, u), PS_OK);
+    }
+    t.cadence_rpm = 90.0;
+    for (k = 1; k <= 500; k++) {
+        PS_CHECK_EQ_INT(feed(&r, &t, &o, &a, 60.0, 0.0, dt, u), PS_OK);
+    }
+    PS_CHECK_NEAR(r.cad_ref, 60.0 + 10.0 * 0.5, 1e-9);
+    for (k = 1; k <= 500; k++) { /* the rider speeds up to 80 rpm on its own */
+        PS_CHECK_EQ_INT(feed(&r, &t, &o, &a, 80.0, 0.0, dt, u), PS_OK);
+    }
+    PS_CHECK_NEAR(r.cad_f, 80.0, 1e-9);
+    PS_CHECK(r.cad_ref >= r.cad_f && r.cad_ref < 80.0 + 10.0 * 0.5);
+    PS_INFO("reference 60 -> 90 rpm target: %.3f rpm after 0.5 s; c_f up to 80 rpm: reference "
+            "%.3f rpm", 65.0, r.cad_ref);
+
+    /* switch to POWER: bumpless, then I += ki e T_rev per revolution at 90 rpm */
+    rp.kp_pow_1_W = 1e-4;
+    rp.ki_pow_1_W_s = 2e-4;
+    PS_CHECK_EQ_INT(ps_rider_init(&r, &rp, ps_rider_pattern_builtin, &p), PS_OK);
+    t.cadence_rpm = 90.0;
+    for (k = 0; k < 700; k++) {
+        PS_CHECK_EQ_INT(feed(&r, &t, &o, &a, 88.0, 200.0, dt, u), PS_OK);
+    }
+    e_prev = r.effort;
+    PS_CHECK(e_prev > 0.1 && e_prev < 1.0);
+    t.cadence_rpm = 0.0;
+    t.power_W = 250.0;
+    PS_CHECK_EQ_INT(feed(&r, &t, &o, &a, 90.0, 200.0, dt, u), PS_OK);
+    PS_CHECK(r.mode == PS_RIDER_POWER && r.effort == e_prev);
+    ii = e_prev;
+    ok = 1;
+    {
+        int revs = 0;
+        for (k = 0; k < 4000; k++) {
+            const double before = r.meter.last_rev;
+            const int started = r.meter.started;
+            PS_CHECK_EQ_INT(feed(&r, &t, &o, &a, 90.0, 200.0, dt, u), PS_OK);
+            if (started && r.meter.last_rev != before) { /* a full revolution */
+                revs++;
+                /* the meter's revolution: 200 W over whole steps of ~2/3 s */
+                ok &= fabs(r.meter.rev_power_W - 200.0) <= 1e-9 &&
+                      fabs(r.meter.rev_time_s - 60.0 / 90.0) <= 1.01 * dt;
+                ii += rp.ki_pow_1_W_s * 50.0 * r.meter.rev_time_s;
+                ok &= fabs(r.effort - (rp.kp_pow_1_W * 50.0 + ii)) <= 1e-9;
+            }
+        }
+        PS_CHECK(ok && revs >= 4);
+        PS_INFO("POWER at 200 W for 250 W at 90 rpm: effort after %d revolutions %.5f (kp e + "
+                "I, I += ki e T_rev: %.5f)", revs, r.effort, rp.kp_pow_1_W * 50.0 + ii);
+    }
+
+    /* limited only with a positive error: effort held at the ceiling
+     * (kp = ki = 0), the power above the target, then below it */
+    rp.kp_pow_1_W = 0.0;
+    rp.ki_pow_1_W_s = 0.0;
+    rp.start_effort = 1.0;
+    PS_CHECK_EQ_INT(ps_rider_init(&r, &rp, ps_rider_pattern_builtin, &p), PS_OK);
+    ok = 1;
+    for (k = 0; k < 5000; k++) {
+        PS_CHECK_EQ_INT(feed(&r, &t, &o, &a, 90.0, 300.0, dt, u), PS_OK);
+        ok &= !r.limited && r.effort == 1.0;
+    }
+    PS_CHECK(ok);
+    for (k = 0; k < 5000; k++) {
+        PS_CHECK_EQ_INT(feed(&r, &t, &o, &a, 90.0, 200.0, dt, u), PS_OK);
+    }
+    PS_CHECK(r.limited && r.effort == 1.0);
+
+    /* a ceiling below the floor: the effort is the ceiling, whatever the error */
+    ps_rider_params_default(&rp);
+    PS_CHECK_EQ_INT(ps_rider_init(&r, &rp, ps_rider_pattern_builtin, &p), PS_OK);
+    t.effort_max = 0.05;
+    t.power_W = 0.0;
+    ok = 1;
+    for (k = 0; k < 2000; k++) {
+        t.cadence_rpm = k < 1000 ? 90.0 : 40.0; /* error positive, then negative */
+        PS_CHECK_EQ_INT(feed(&r, &t, &o, &a, 60.0, 0.0, dt, u), PS_OK);
+        ok &= r.effort == 0.05;
+    }
+    PS_CHECK(ok);
+
+    /* a crank angle jumping more than half a turn in one step restarts the window */
+    PS_CHECK(r.n_cross > PS_RIDER_WIN_BINS);
+    a += 1.5 * M_PI;
+    PS_CHECK_EQ_INT(feed(&r, &t, &o, &a, 60.0, 0.0, dt, u), PS_OK);
+    PS_CHECK_EQ_INT(r.n_cross, 0);
+}
+
 /* A target a little out of reach at a steady cadence (91.3 rpm asked, the
  * crank at 90): the error stays 1.3 rpm, the integrator brings the effort
  * to the ceiling and it sits exactly there (rider.h), so `limited` follows
@@ -360,6 +526,38 @@ static void small_error_reaches_the_ceiling(void)
     PS_CHECK_NEAR(t_ceil, 5.692, 0.002);
     PS_CHECK_NEAR(t_lim - t_ceil, rp.limit_s, 0.002);
     PS_CHECK_NEAR(r.i, 1.0 - rp.kp_cad_1_rpm * 1.3, 1e-9);
+}
+
+/* A pattern outside its contract ([0, 1]) still gives excitations in
+ * [0, 1] (the simulator refuses others): above 1 capped, negative and NaN
+ * are 0. */
+static void bad_pattern(const void *ctx, double crank_rad, double cadence_rpm, double u[PS_N_GEN])
+{
+    int g;
+    (void)ctx;
+    (void)crank_rad;
+    (void)cadence_rpm;
+    for (g = 0; g < PS_N_GEN; g++) {
+        u[g] = g % 3 == 0 ? 1.5 : (g % 3 == 1 ? -0.2 : (double)NAN);
+    }
+}
+
+static void pattern_out_of_contract(void)
+{
+    ps_rider r;
+    ps_rider_params rp;
+    ps_rider_target t = {0.9, 0.0, 0.0};
+    ps_outputs o;
+    double u[PS_N_GEN];
+    int g, ok = 1;
+    ps_rider_params_default(&rp);
+    memset(&o, 0, sizeof o);
+    PS_CHECK_EQ_INT(ps_rider_init(&r, &rp, bad_pattern, NULL), PS_OK);
+    PS_CHECK_EQ_INT(ps_rider_step(&r, &t, &o, 1e-3, u), PS_OK);
+    for (g = 0; g < PS_N_GEN; g++) {
+        ok &= u[g] == (g % 3 == 0 ? 1.0 : 0.0);
+    }
+    PS_CHECK(ok);
 }
 
 static void bad_targets(void)
@@ -416,7 +614,9 @@ int main(void)
     PS_RUN(fixed_effort_is_pattern_times_effort);
     PS_RUN(map_pattern);
     PS_RUN(limit_zero_flags_only_at_the_ceiling);
+    PS_RUN(control_law_step_by_step);
     PS_RUN(small_error_reaches_the_ceiling);
+    PS_RUN(pattern_out_of_contract);
     PS_RUN(bad_targets);
     return ps_test_summary("test_rider");
 }
