@@ -8,6 +8,7 @@
  * RESISTANCE / TORQUE, and bad commands. */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "ps_test.h"
 #include "trainer_loop.h"
@@ -539,8 +540,156 @@ static void erg_revolution_must_be_in_range(void)
     PS_INFO("after the refused revolution: %.4f N*m at 200 W, integrator %.3f W", t, c.i_W);
 }
 
+/* An ERG controller with tuning ep at cadence rpm and flywheel speed w,
+ * steps of dt, target 200 W. */
+static void erg_setup(ps_brake_ctl *c, ps_brake_cmd *cmd, ps_brake_meas *m,
+                      const ps_erg_params *ep, double rpm, double w, double dt)
+{
+    ps_trainer_params tp;
+    ps_trainer_params_default(&tp);
+    PS_CHECK_EQ_INT(ps_brake_ctl_init(c, &tp, ep, 2.4), PS_OK);
+    memset(cmd, 0, sizeof *cmd);
+    memset(m, 0, sizeof *m);
+    cmd->mode = PS_BRAKE_ERG;
+    cmd->erg_power_W = 200.0;
+    m->dt_s = dt;
+    m->cadence_rpm = rpm;
+    m->flywheel_rad_s = w;
+}
+
+/* One call with (rev_new) a revolution of power rev_W lasting rev_s. */
+static double erg_call(ps_brake_ctl *c, const ps_brake_cmd *cmd, ps_brake_meas *m, int rev_new,
+                       double rev_W, double rev_s)
+{
+    double t = -1.0;
+    m->rev_new = rev_new;
+    m->rev_power_W = rev_W;
+    m->rev_time_s = rev_s;
+    PS_CHECK_EQ_INT(ps_brake_ctl_step(c, cmd, m, &t), PS_OK);
+    return t;
+}
+
+/* The ERG law of trainer_ctl.h rule by rule, open loop, against the
+ * formulas written out here: the filters (backward-Euler low-passes from
+ * the first reading), the torque (P / max(w_f, omega_min)), the
+ * power-matching integrator (ki e T_rev per revolution, the error and I
+ * bounded by i_max_frac * P_use - the guarded power -, frozen while
+ * ramping and while saturated in the error's direction), the proportional
+ * term, and the stall timer / release / resume. */
+static void erg_law_step_by_step(void)
+{
+    ps_brake_ctl c;
+    ps_brake_cmd cmd;
+    ps_brake_meas m;
+    ps_erg_params ep;
+    double t, i_ref;
+    int k, n_rel = -1, n_res = -1;
+    ps_erg_params_default(&ep);
+    ep.ramp_W_s = 0.0;
+    /* filters: the first reading, then y += (x - y) dt / (tau + dt) */
+    erg_setup(&c, &cmd, &m, &ep, 90.0, 30.0, 1e-3);
+    (void)erg_call(&c, &cmd, &m, 0, 0.0, 0.0);
+    PS_CHECK(c.cad_f == 90.0 && c.w_f == 30.0);
+    m.cadence_rpm = 70.0;
+    m.flywheel_rad_s = 20.0;
+    for (k = 0; k < 200; k++) {
+        t = erg_call(&c, &cmd, &m, 0, 0.0, 0.0);
+    }
+    PS_CHECK_NEAR(c.cad_f, 70.0 + 20.0 * pow(ep.cadence_tau_s / (ep.cadence_tau_s + 1e-3), 200.0),
+                  1e-9);
+    PS_CHECK_NEAR(c.w_f, 20.0 + 10.0 * pow(ep.speed_tau_s / (ep.speed_tau_s + 1e-3), 200.0),
+                  1e-9);
+    PS_CHECK_NEAR(t, 200.0 / c.w_f, 1e-12);
+
+    /* the flywheel-speed floor omega_min */
+    ep.omega_min_rad_s = 5.0;
+    erg_setup(&c, &cmd, &m, &ep, 90.0, 2.0, 1e-3);
+    PS_CHECK_NEAR(erg_call(&c, &cmd, &m, 0, 0.0, 0.0), 200.0 / 5.0, 1e-12);
+    ps_erg_params_default(&ep);
+    ep.ramp_W_s = 0.0;
+
+    /* the integrator: ki e T_rev per revolution, e = 10 W, T_rev 0.5 s */
+    erg_setup(&c, &cmd, &m, &ep, 90.0, 30.0, 1e-3);
+    i_ref = 0.0;
+    for (k = 0; k < 3; k++) {
+        t = erg_call(&c, &cmd, &m, 1, 190.0, 0.5);
+        i_ref += ep.ki_1_s * 10.0 * 0.5;
+    }
+    PS_CHECK_NEAR(c.i_W, i_ref, 1e-12);
+    PS_CHECK_NEAR(t, (200.0 + i_ref) / 30.0, 1e-12);
+    /* with the guard on (45 rpm < 60): P_use = 150 W, e = 100 W bounded
+     * by 0.2 * 150 = 30 W, and I by 30 W */
+    erg_setup(&c, &cmd, &m, &ep, 45.0, 30.0, 1e-3);
+    t = erg_call(&c, &cmd, &m, 1, 50.0, 0.5);
+    PS_CHECK_NEAR(c.use_W, 150.0, 1e-12);
+    PS_CHECK_NEAR(c.i_W, ep.ki_1_s * 30.0 * 0.5, 1e-12);
+    for (k = 0; k < 30; k++) {
+        t = erg_call(&c, &cmd, &m, 1, 50.0, 0.5);
+    }
+    PS_CHECK_NEAR(c.i_W, 30.0, 1e-12);
+    PS_CHECK_NEAR(t, 180.0 / 30.0, 1e-12);
+    /* frozen while the target ramps */
+    ep.ramp_W_s = 200.0;
+    erg_setup(&c, &cmd, &m, &ep, 90.0, 30.0, 1e-3);
+    (void)erg_call(&c, &cmd, &m, 0, 0.0, 0.0);
+    PS_CHECK(c.eff_W < 200.0);
+    (void)erg_call(&c, &cmd, &m, 1, 190.0, 0.5);
+    PS_CHECK(c.i_W == 0.0 && c.e_W != 0.0);
+    ep.ramp_W_s = 0.0;
+    /* frozen while the torque is saturated in the error's direction: at a
+     * 5 N*m limit (200 W / 30 rad/s = 6.7 N*m asked) a positive error is
+     * not integrated, a negative one is */
+    erg_setup(&c, &cmd, &m, &ep, 90.0, 30.0, 1e-3);
+    m.limit_Nm = 5.0;
+    PS_CHECK(erg_call(&c, &cmd, &m, 0, 0.0, 0.0) == 5.0 && c.sat_hi);
+    (void)erg_call(&c, &cmd, &m, 1, 190.0, 0.5);
+    PS_CHECK(c.i_W == 0.0);
+    (void)erg_call(&c, &cmd, &m, 1, 210.0, 0.5);
+    PS_CHECK_NEAR(c.i_W, -ep.ki_1_s * 10.0 * 0.5, 1e-12);
+    m.limit_Nm = 0.0;
+    /* the proportional term, and saturation at 0 torque: kp 2, 100 W
+     * asked, 300 W measured: the first revolution integrates -20 W (the
+     * bound) and drives the torque to 0, the next one is frozen */
+    ep.kp = 2.0;
+    erg_setup(&c, &cmd, &m, &ep, 90.0, 30.0, 1e-3);
+    t = erg_call(&c, &cmd, &m, 1, 190.0, 0.5);
+    PS_CHECK_NEAR(t, (200.0 + ep.ki_1_s * 10.0 * 0.5 + 2.0 * 10.0) / 30.0, 1e-12);
+    erg_setup(&c, &cmd, &m, &ep, 90.0, 30.0, 1e-3);
+    cmd.erg_power_W = 100.0;
+    t = erg_call(&c, &cmd, &m, 1, 300.0, 0.5);
+    PS_CHECK(t == 0.0 && c.sat_lo);
+    PS_CHECK_NEAR(c.i_W, -ep.ki_1_s * 20.0 * 0.5, 1e-12);
+    (void)erg_call(&c, &cmd, &m, 1, 300.0, 0.5);
+    PS_CHECK_NEAR(c.i_W, -ep.ki_1_s * 20.0 * 0.5, 1e-12);
+    ps_erg_params_default(&ep);
+
+    /* stall: 10 rpm (< 20) for stall_s = 2 s at 10-ms calls releases the
+     * brake; 35 rpm then resumes when c_f = 35 - 25 (0.3 / 0.31)^n reaches
+     * 30 rpm: n = 50 */
+    erg_setup(&c, &cmd, &m, &ep, 10.0, 3.0, 0.01);
+    for (k = 1; k <= 300 && n_rel < 0; k++) {
+        t = erg_call(&c, &cmd, &m, 0, 0.0, 0.0);
+        if (c.released) {
+            n_rel = k;
+            PS_CHECK(t == 0.0);
+        }
+    }
+    m.cadence_rpm = 35.0;
+    for (k = 1; k <= 100 && n_res < 0; k++) {
+        (void)erg_call(&c, &cmd, &m, 0, 0.0, 0.0);
+        if (!c.released) {
+            n_res = k;
+        }
+    }
+    PS_INFO("stall at 10 rpm: released at call %d (%.2f s); at 35 rpm resumed at call %d "
+            "(c_f %.3f rpm)", n_rel, 0.01 * n_rel, n_res, c.cad_f);
+    PS_CHECK(n_rel >= 199 && n_rel <= 201);
+    PS_CHECK_EQ_INT(n_res, 50);
+}
+
 int main(void)
 {
+    PS_RUN(erg_law_step_by_step);
     PS_RUN(erg_step_200_to_400);
     PS_RUN(erg_cadence_drop_guard);
     PS_RUN(erg_beyond_the_rider);
