@@ -6,6 +6,7 @@
 #include <float.h>
 #include <math.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -421,6 +422,309 @@ static void map_refuses_too_many_steps(void)
                     PS_ERR_RANGE);
 }
 
+/* A coarse hand-made trajectory whose cells can be worked out on paper:
+ * steps of a quarter revolution, crank_k = k pi/2 - pi/8 (or its mirror
+ * image -crank_k: the crank turning the other way), cadence_k = 8 k rpm,
+ * u_q of generator g over step k = 1000 k + k g. The map has 2 columns
+ * (0 and pi) and rows every 10 rpm.
+ *   Every crossing lies a quarter into its step (f = 0.25): its cadence is
+ *   8 k + 2 rpm and its u is u_k + 0.25 (u_k+1 - u_k) = 1000 k + k g +
+ *   250 + g / 4. Column 0 is crossed in steps 0, 4, 8 (at 2, 34, 66 rpm),
+ *   column pi in steps 2, 6, 10 (at 18, 50, 82 rpm).
+ *   Cell (row i, column j): the first two consecutive crossings whose
+ *   cadences bracket 10 i rpm, interpolated linearly in cadence, rounded
+ *   to the nearest integer; below the lowest crossing its value, above
+ *   the highest its value. E.g. column 0, 10 rpm, g = 3: between 250.75
+ *   (2 rpm) and 4262.75 (34 rpm), w = 8 / 32, 250.75 + 0.25 * 4012 =
+ *   1253.75, rounded 1254. Cells whose exact value ends in .5 (-1 below)
+ *   are not checked for g = 3: where such a tie rounds depends on the last
+ *   bit of the computed f. */
+#define HAND_STEPS 12
+static const uint16_t hand_g0[2][10] = {
+    {250, 1250, 2500, 3750, 5000, 6250, 7500, 8250, 8250, 8250},
+    {2250, 2250, 2500, 3750, 5000, 6250, 7500, 8750, 10000, 10250}};
+static const int hand_g3[2][10] = {
+    {251, 1254, -1, 3761, 5015, 6269, -1, 8275, 8275, 8275},
+    {2257, 2257, -1, 3761, 5015, 6269, -1, 8776, 10030, 10281}};
+
+static void hand_trajectory(double sign, double *cr, double *cd, uint16_t *u)
+{
+    int k, g;
+    for (k = 0; k <= HAND_STEPS; k++) {
+        cr[k] = sign * ((double)k * (PI / 2.0) - PI / 8.0);
+        cd[k] = 8.0 * k;
+    }
+    for (k = 0; k < HAND_STEPS; k++) {
+        for (g = 0; g < PS_N_GEN; g++) {
+            u[k * PS_N_GEN + g] = (uint16_t)(1000 * k + k * g);
+        }
+    }
+}
+
+static int hand_cells_match(const uint16_t *out)
+{
+    int i, j, ok = 1;
+    for (i = 0; i < 10; i++) {
+        for (j = 0; j < 2; j++) {
+            const uint16_t *cell = out + ((size_t)i * 2u + (size_t)j) * PS_N_GEN;
+            if (cell[0] != hand_g0[j][i] || (hand_g3[j][i] >= 0 && cell[3] != hand_g3[j][i])) {
+                printf("    row %d column %d: g0 %u (want %u), g3 %u (want %d)\n", i, j, cell[0],
+                       hand_g0[j][i], cell[3], hand_g3[j][i]);
+                ok = 0;
+            }
+        }
+    }
+    return ok;
+}
+
+static void map_cells_by_hand(void)
+{
+    static double cr[HAND_STEPS + 1], cd[HAND_STEPS + 1];
+    static uint16_t u[HAND_STEPS * PS_N_GEN];
+    static uint16_t fwd[10 * 2 * PS_N_GEN], bwd[10 * 2 * PS_N_GEN];
+    ps_table_map m = {2, 10, 10.0, NULL};
+    double v[PS_N_GEN];
+    hand_trajectory(1.0, cr, cd, u);
+    PS_CHECK_EQ_INT(ps_table_map_build(&m, cr, cd, u, HAND_STEPS, fwd), PS_OK);
+    PS_CHECK(hand_cells_match(fwd));
+    /* the crank turning the other way passes the same columns at the same
+     * points of its steps: the same cells */
+    hand_trajectory(-1.0, cr, cd, u);
+    PS_CHECK_EQ_INT(ps_table_map_build(&m, cr, cd, u, HAND_STEPS, bwd), PS_OK);
+    PS_CHECK(hand_cells_match(bwd));
+    /* lookup, bilinear: at pi / 4 (a quarter of the way from column 0 to
+     * column pi) and 15 rpm (half-way from row 1 to row 2), g = 0:
+     * 10 rpm: 1250 + 0.25 (2250 - 1250) = 1500; 20 rpm: 2500; 2000 */
+    m.u_q = fwd;
+    ps_table_map_u(&m, PI / 4.0, 15.0, v);
+    PS_CHECK_NEAR(v[0], 2000.0 / 32768.0, 1e-12);
+    /* between the last column and 2 pi the lookup wraps to column 0:
+     * 3 pi / 2 at 0 rpm is half-way between 2250 and 250 */
+    ps_table_map_u(&m, 1.5 * PI, 0.0, v);
+    PS_CHECK_NEAR(v[0], 1250.0 / 32768.0, 1e-12);
+    ps_table_map_u(&m, 1.5 * PI + 4.0 * PI, 0.0, v);
+    PS_CHECK_NEAR(v[0], 1250.0 / 32768.0, 1e-12);
+    /* above the top row: the top row; 85 rpm is row 8.5 */
+    ps_table_map_u(&m, PI, 500.0, v);
+    PS_CHECK_NEAR(v[0], 10250.0 / 32768.0, 1e-12);
+    ps_table_map_u(&m, PI, 85.0, v);
+    PS_CHECK_NEAR(v[0], 10125.0 / 32768.0, 1e-12);
+    PS_INFO("2 x 10 map of a 12-step trajectory, forward and backward: every cell as worked "
+            "out by hand");
+}
+
+/* A rider slowing down: cadences falling from pass to pass (100 - 8 k rpm).
+ * A cell between two consecutive crossings is interpolated between them as
+ * when they rise; column 0 is crossed at 98, 66 and 34 rpm (u 250.75,
+ * 4262.75, 8274.75 for g = 3 as above), so 50 rpm lies between the second
+ * and third passes: 4262.75 + (16 / 32) 4012 = 6268.75, rounded 6269
+ * (g = 0: 6250). */
+static void map_cells_slowing(void)
+{
+    static double cr[HAND_STEPS + 1], cd[HAND_STEPS + 1];
+    static uint16_t u[HAND_STEPS * PS_N_GEN];
+    static uint16_t out[11 * 2 * PS_N_GEN];
+    ps_table_map m = {2, 11, 10.0, NULL};
+    const uint16_t *c50, *c90, *c100, *c20;
+    int k;
+    hand_trajectory(1.0, cr, cd, u);
+    for (k = 0; k <= HAND_STEPS; k++) {
+        cd[k] = 100.0 - 8.0 * k;
+    }
+    PS_CHECK_EQ_INT(ps_table_map_build(&m, cr, cd, u, HAND_STEPS, out), PS_OK);
+    c50 = out + (5u * 2u + 0u) * PS_N_GEN;
+    c90 = out + (9u * 2u + 0u) * PS_N_GEN;   /* 98 -> 66 rpm: 250 + 8/32 * 4000 = 1250 */
+    c100 = out + (10u * 2u + 0u) * PS_N_GEN; /* above 98 rpm: the first pass */
+    c20 = out + (2u * 2u + 0u) * PS_N_GEN;   /* below 34 rpm: the last pass */
+    PS_CHECK(c50[0] == 6250 && c50[3] == 6269);
+    PS_CHECK(c90[0] == 1250 && c90[3] == 1254);
+    PS_CHECK(c100[0] == 250 && c100[3] == 251);
+    PS_CHECK(c20[0] == 8250 && c20[3] == 8275);
+}
+
+/* The limits ps_table_check and ps_table_map_check document, at their
+ * edges: dt in [1e-6, 0.02], 1 <= n_steps, q <= 32768, finite values,
+ * the three model kinds; 2 <= n_angle, step in (0, 1000] rpm. */
+static void check_limits(void)
+{
+    uint16_t q[2 * PS_N_GEN];
+    static uint16_t mq[2 * 1 * PS_N_GEN];
+    ps_table t;
+    ps_table_map m = {2, 1, 1000.0, mq};
+    double u[PS_N_GEN];
+    int g;
+    for (g = 0; g < 2 * PS_N_GEN; g++) {
+        q[g] = 32768;
+        mq[g] = 32768;
+    }
+    memset(&t, 0, sizeof t);
+    t.model = PS_MODEL_TRAINER;
+    t.dt_s = 0.02;
+    t.rk_method = PS_RK_RK4;
+    t.n_steps = 1;
+    t.u_q = q;
+    PS_CHECK_EQ_INT(ps_table_check(&t), PS_OK);
+    t.dt_s = 1e-6;
+    PS_CHECK_EQ_INT(ps_table_check(&t), PS_OK);
+    t.n_steps = 2;
+    q[2 * PS_N_GEN - 1] = 32769; /* the last value of the last row */
+    PS_CHECK_EQ_INT(ps_table_check(&t), PS_ERR_RANGE);
+    q[2 * PS_N_GEN - 1] = 32768;
+    PS_CHECK_EQ_INT(ps_table_u(&t, 1, u), PS_OK);
+    PS_CHECK(u[11] == 1.0);
+    t.model = (ps_model_kind)3;
+    PS_CHECK_EQ_INT(ps_table_check(&t), PS_ERR_RANGE);
+    t.model = PS_MODEL_ERGOMETER;
+    t.distance_m = NAN;
+    PS_CHECK_EQ_INT(ps_table_check(&t), PS_ERR_NONFINITE);
+    t.distance_m = 0.0;
+    t.foot_r_rad = INFINITY;
+    PS_CHECK_EQ_INT(ps_table_check(&t), PS_ERR_NONFINITE);
+    t.foot_r_rad = 0.0;
+    t.foot_l_rad = NAN;
+    PS_CHECK_EQ_INT(ps_table_check(&t), PS_ERR_NONFINITE);
+    PS_CHECK_EQ_INT(ps_table_map_check(&m), PS_OK);
+    m.cadence_step_rpm = 1000.0001;
+    PS_CHECK_EQ_INT(ps_table_map_check(&m), PS_ERR_RANGE);
+    m.cadence_step_rpm = 1000.0;
+    m.n_angle = 1;
+    PS_CHECK_EQ_INT(ps_table_map_check(&m), PS_ERR_RANGE);
+    m.n_angle = 2;
+    mq[2 * PS_N_GEN - 1] = 32769;
+    PS_CHECK_EQ_INT(ps_table_map_check(&m), PS_ERR_RANGE);
+}
+
+/* ps_table_map_build's refusals at their edges: a step of exactly one
+ * revolution is allowed, one of more refused; the trajectory's end
+ * (index n_steps) is checked like every other entry; a 1000-rpm grid step
+ * is allowed. */
+static void map_build_limits(void)
+{
+    static double cr[5], cd[5];
+    static uint16_t u[4 * PS_N_GEN], out[2 * 2 * PS_N_GEN];
+    ps_table_map m = {2, 2, 1000.0, NULL};
+    int k;
+    for (k = 0; k <= 4; k++) {
+        cr[k] = 1.0 * k;
+        cd[k] = 10.0;
+    }
+    for (k = 0; k < 4 * PS_N_GEN; k++) {
+        u[k] = 7;
+    }
+    cr[4] = cr[3] + 6.28318530717958647692; /* exactly one revolution */
+    PS_CHECK_EQ_INT(ps_table_map_build(&m, cr, cd, u, 4, out), PS_OK);
+    cr[4] = cr[3] + 6.3;
+    PS_CHECK_EQ_INT(ps_table_map_build(&m, cr, cd, u, 4, out), PS_ERR_RANGE);
+    cr[4] = 7.0;
+    cd[4] = NAN;
+    PS_CHECK_EQ_INT(ps_table_map_build(&m, cr, cd, u, 4, out), PS_ERR_NONFINITE);
+    cd[4] = 10.0;
+    cr[4] = INFINITY;
+    PS_CHECK_EQ_INT(ps_table_map_build(&m, cr, cd, u, 4, out), PS_ERR_NONFINITE);
+    cr[4] = 7.0;
+    cd[4] = 2e6;
+    PS_CHECK_EQ_INT(ps_table_map_build(&m, cr, cd, u, 4, out), PS_ERR_RANGE);
+    cd[4] = 10.0;
+    m.cadence_step_rpm = 1000.0001;
+    PS_CHECK_EQ_INT(ps_table_map_build(&m, cr, cd, u, 4, out), PS_ERR_RANGE);
+}
+
+/* The player at the table's last step and after it: the row while
+ * step < n_steps, then the map; without a time table the map from step 0. */
+static void player_edges(void)
+{
+    static uint16_t q[2 * PS_N_GEN], mq[1 * 2 * PS_N_GEN];
+    ps_table t;
+    ps_table_map m = {2, 1, 5.0, mq};
+    ps_table_player pl;
+    ps_outputs now;
+    double u[PS_N_GEN];
+    int g;
+    for (g = 0; g < 2 * PS_N_GEN; g++) {
+        q[g] = (uint16_t)(g < PS_N_GEN ? 100 : 200);
+        mq[g] = 300;
+    }
+    memset(&t, 0, sizeof t);
+    t.model = PS_MODEL_TRACK;
+    t.dt_s = 1e-3;
+    t.rk_method = PS_RK_RK4;
+    t.n_steps = 2;
+    t.u_q = q;
+    pl.time = &t;
+    pl.map = &m;
+    memset(&now, 0, sizeof now);
+    now.step = 1;
+    PS_CHECK_EQ_INT(ps_table_player_u(&pl, &now, u), PS_OK);
+    PS_CHECK(u[0] == 200.0 / 32768.0);
+    now.step = 2;
+    PS_CHECK_EQ_INT(ps_table_player_u(&pl, &now, u), PS_OK);
+    PS_CHECK(u[0] == 300.0 / 32768.0);
+    pl.time = NULL;
+    now.step = 0;
+    PS_CHECK_EQ_INT(ps_table_player_u(&pl, &now, u), PS_OK);
+    PS_CHECK(u[0] == 300.0 / 32768.0);
+}
+
+/* FNV-1a 64 written out from its definition, checked against the
+ * published test vectors of its authors, then fed the bytes
+ * ps_table_params_hash documents: each parameter's name, a zero byte and
+ * its value's 8 bytes, least significant first. */
+static uint64_t fnv1a_ref(uint64_t h, const unsigned char *s, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; i++) {
+        h ^= s[i];
+        h *= UINT64_C(1099511628211); /* 2^40 + 2^8 + 0xb3 */
+    }
+    return h;
+}
+
+static void params_hash_reference(void)
+{
+    const uint64_t basis = UINT64_C(14695981039346656037);
+    ps_params p;
+    uint64_t h = basis;
+    size_t i;
+    const ps_table *bt;
+    PS_CHECK(fnv1a_ref(basis, (const unsigned char *)"", 0) == UINT64_C(0xcbf29ce484222325));
+    PS_CHECK(fnv1a_ref(basis, (const unsigned char *)"a", 1) == UINT64_C(0xaf63dc4c8601ec8c));
+    PS_CHECK(fnv1a_ref(basis, (const unsigned char *)"foobar", 6) ==
+             UINT64_C(0x85944171f73967e8));
+    ps_params_default(&p);
+    p.init_foot_angle_r_rad = -0.4321; /* a value with all 8 bytes in use */
+    for (i = 0; i < ps_params_count(); i++) {
+        const ps_param_desc *d = ps_params_desc_at(i);
+        unsigned char b[8];
+        double v = ps_params_get(&p, d);
+        uint64_t bits;
+        int k;
+        if (v == 0.0) {
+            v = 0.0; /* -0 hashes as +0 */
+        }
+        memcpy(&bits, &v, sizeof bits);
+        for (k = 0; k < 8; k++) {
+            b[k] = (unsigned char)(bits >> (8 * k));
+        }
+        h = fnv1a_ref(h, (const unsigned char *)d->name, strlen(d->name) + 1u);
+        h = fnv1a_ref(h, b, 8);
+    }
+    PS_CHECK(ps_table_params_hash(&p) == h);
+    /* the built-in tables were made for the default parameters (with their
+     * own foot angles): `make run` and the embedded image replay them so */
+    for (i = 0; i < 2; i++) {
+        bt = ps_table_builtin(i == 0 ? PS_MODEL_TRACK : PS_MODEL_ERGOMETER);
+        PS_CHECK(bt != NULL);
+        if (bt != NULL) {
+            ps_params_default(&p);
+            p.init_foot_angle_r_rad = bt->foot_r_rad;
+            p.init_foot_angle_l_rad = bt->foot_l_rad;
+            PS_CHECK(ps_table_params_hash(&p) == bt->param_hash);
+        }
+    }
+    PS_INFO("ps_table_params_hash = FNV-1a 64 over %zu names and values, as written out here",
+            ps_params_count());
+}
+
 int main(void)
 {
     PS_RUN(time_table);
@@ -433,5 +737,11 @@ int main(void)
     PS_RUN(player);
     PS_RUN(params_hash);
     PS_RUN(builtin_tables);
+    PS_RUN(map_cells_by_hand);
+    PS_RUN(map_cells_slowing);
+    PS_RUN(check_limits);
+    PS_RUN(map_build_limits);
+    PS_RUN(player_edges);
+    PS_RUN(params_hash_reference);
     return ps_test_summary("table");
 }
