@@ -39,12 +39,15 @@
  *   (i = 0 .. n_cadence - 1). During a start-up the cadence rises with time,
  *   so the trajectory passes each crank angle once per revolution at an
  *   increasing cadence: a "crossing" of column j is a step k whose crank
- *   interval [theta_k, theta_k+1] contains an angle congruent to column j's
- *   (mod 2 pi); it carries the step's excitations u_k and the cadence
- *   interpolated at the crossing point. Cell (i, j) is then
+ *   interval from theta_k (included) to theta_k+1 (excluded), in either
+ *   direction of rotation, contains an angle congruent to column j's (mod
+ *   2 pi), a fraction f of the way from theta_k to theta_k+1; it carries
+ *   the excitations and the cadence interpolated at that point,
+ *   (1 - f) u_k + f u_k+1 (u_k alone in the last step) and (1 - f) c_k +
+ *   f c_k+1. Cell (i, j) is then (rounded to the nearest q)
  *     - between the cadences of two crossings that are consecutive in time
- *       (the first such pair): u interpolated linearly in cadence between
- *       them;
+ *       (the first such pair, rising or falling): u interpolated linearly
+ *       in cadence between them;
  *     - below every crossing's cadence: the lowest-cadence crossing's u
  *       (the start-up's first pass);
  *     - above every crossing's cadence: the highest-cadence crossing's u
