@@ -596,6 +596,208 @@ static void model_and_hash(void)
     ps_table_file_free(&a);
 }
 
+/* The loader's limits at their edges, each accepted: dt_s = 0.02 (and an
+ * awkward dt written exactly), an excitation of 1, a cadence of 600 rpm
+ * and a crank angle of 1e9 rad, a cadence jump the crank follows by the
+ * trapezoid rule, CRLF line ends, the largest seed; and just past them,
+ * refused: a time off k dt by 1e-8 of it, a crank step off the trapezoid
+ * by 1.5 x 2 pi dt, a hash of 17 digits. The end state fills the last
+ * entry of the crank columns. */
+static int load_ok(ps_table_file *a, ps_table_file *b, const char *what)
+{
+    char path[300], msg[512];
+    int rc;
+    path_of(path, sizeof path, "edge.csv");
+    PS_CHECK_EQ_INT(ps_table_file_write(path, a, msg, sizeof msg), 0);
+    rc = ps_table_file_load(path, b, msg, sizeof msg);
+    if (rc != PS_OK) {
+        printf("    %s: %s\n", what, msg);
+    }
+    return rc;
+}
+
+static void loader_edges(void)
+{
+    ps_table_file a, b;
+    uint32_t k;
+    char *good, path[300], msg[512];
+    /* dt 0.02, an excitation of 1 */
+    make_table(&a, 20);
+    a.dt_s = 0.02;
+    for (k = 0; k < 20; k++) {
+        a.t_s[k] = k * 0.02;
+    }
+    a.u_q[7] = 32768;
+    PS_CHECK_EQ_INT(load_ok(&a, &b, "dt 0.02"), PS_OK);
+    if (b.t_s != NULL) {
+        PS_CHECK(b.dt_s == 0.02 && b.u[7] == 1.0);
+        PS_CHECK(b.crank_rad[20] == b.end_crank_rad && b.cadence_rpm[20] == b.end_cadence_rpm);
+        ps_table_file_free(&b);
+    }
+    /* a dt of 17 significant digits */
+    a.dt_s = 0.0012345678901234567;
+    for (k = 0; k < 20; k++) {
+        a.t_s[k] = k * a.dt_s;
+    }
+    PS_CHECK_EQ_INT(load_ok(&a, &b, "awkward dt"), PS_OK);
+    if (b.t_s != NULL) {
+        PS_CHECK(b.dt_s == a.dt_s);
+        ps_table_file_free(&b);
+    }
+    ps_table_file_free(&a);
+    /* 600 rpm held, reached by a jump from 0 that the crank follows by the
+     * trapezoid rule; the crank near 1e9 rad */
+    make_table(&a, 20);
+    for (k = 1; k <= 20; k++) {
+        a.cadence_rpm[k] = k < 5 ? 0.0 : 600.0;
+        a.crank_rad[k] = a.crank_rad[k - 1] + 0.5 * (a.cadence_rpm[k - 1] + a.cadence_rpm[k]) *
+                                                  (6.283185307179586 / 60.0) * 1e-3;
+    }
+    for (k = 0; k <= 20; k++) {
+        a.crank_rad[k] += 1e9 - a.crank_rad[20];
+    }
+    a.crank_rad[20] = 1e9;
+    a.end_crank_rad = a.crank_rad[20];
+    a.end_cadence_rpm = 600.0;
+    PS_CHECK_EQ_INT(load_ok(&a, &b, "600 rpm, 1e9 rad"), PS_OK);
+    if (b.t_s != NULL) {
+        ps_table_file_free(&b);
+    }
+    a.crank_rad[12] += 1.5 * 6.283185307179586 * 1e-3;
+    expect_crank_error(&a, "not continuous", 15 + 12);
+    ps_table_file_free(&a);
+    /* CRLF line ends */
+    good = good_text("crlf.csv", 0);
+    if (good != NULL) {
+        char *crlf = (char *)malloc(2 * strlen(good) + 1), *o = crlf;
+        const char *s;
+        for (s = good; *s != '\0'; s++) {
+            if (*s == '\n') {
+                *o++ = '\r';
+            }
+            *o++ = *s;
+        }
+        *o = '\0';
+        path_of(path, sizeof path, "crlf.csv");
+        spit(path, crlf);
+        PS_CHECK_EQ_INT(ps_table_file_load(path, &b, msg, sizeof msg), PS_OK);
+        if (b.t_s != NULL) {
+            PS_CHECK(b.n_steps == 20);
+            ps_table_file_free(&b);
+        }
+        free(crlf);
+        {
+            /* the time of row 2 off 2 dt by 1e-8 of it */
+            expect_error(good, "\n0.002,", "\n0.00200000002,", "non-uniform", 17);
+            /* a time equal to the previous row's does not increase */
+            expect_error(good, "\n0.002,", "\n0.001,", "non-monotonic", 17);
+            /* a hash of 17 digits */
+            char hl[64], bad[64];
+            const char *h = strstr(good, "# param_hash: 0x");
+            memcpy(hl, h, 32);
+            hl[32] = '\0';
+            memcpy(bad, hl, 32);
+            bad[32] = '0';
+            bad[33] = '\0';
+            expect_error(good, hl, bad, "param_hash: expected", 3);
+        }
+        free(good);
+    }
+    /* the largest seed loads */
+    good = good_text("seed.csv", 0);
+    if (good != NULL) {
+        char *t = (char *)malloc(strlen(good) + 64), *hit = strstr(good, "# seed: 42\n");
+        if (hit != NULL) {
+            memcpy(t, good, (size_t)(hit - good));
+            strcpy(t + (hit - good), "# seed: 18446744073709551615\n");
+            strcat(t, hit + strlen("# seed: 42\n"));
+            path_of(path, sizeof path, "seed.csv");
+            spit(path, t);
+            PS_CHECK_EQ_INT(ps_table_file_load(path, &b, msg, sizeof msg), PS_OK);
+            if (b.t_s != NULL) {
+                PS_CHECK(b.seed == UINT64_MAX);
+                ps_table_file_free(&b);
+            }
+        }
+        free(t);
+        free(good);
+    }
+}
+
+/* An excitation off the 2^-15 grid is rounded to the nearest multiple:
+ * 1000.75 quanta -> 1001, 1000.25 -> 1000. */
+static void rounding_nearest(void)
+{
+    ps_table_file a, b;
+    char path[300], msg[512], *good, *text, *hit;
+    char row[64];
+    path_of(path, sizeof path, "near.csv");
+    make_table(&a, 5);
+    a.u_q[0] = 0;
+    a.u_q[1] = 0;
+    PS_CHECK_EQ_INT(ps_table_file_write(path, &a, msg, sizeof msg), 0);
+    ps_table_file_free(&a);
+    good = slurp(path);
+    hit = good != NULL ? strstr(good, "\n0,0,0,") : NULL;
+    PS_CHECK(hit != NULL);
+    if (hit == NULL) {
+        free(good);
+        return;
+    }
+    snprintf(row, sizeof row, "\n0,%.17g,%.17g,", 1000.75 / 32768.0, 1000.25 / 32768.0);
+    text = (char *)malloc(strlen(good) + 64);
+    memcpy(text, good, (size_t)(hit - good));
+    strcpy(text + (hit - good), row);
+    strcat(text, hit + 7);
+    spit(path, text);
+    PS_CHECK_EQ_INT(ps_table_file_load(path, &b, msg, sizeof msg), PS_OK);
+    if (b.u_q != NULL) {
+        PS_CHECK_EQ_INT((long long)b.rounded_u, 2);
+        PS_CHECK(b.u_q[0] == 1001 && b.u_q[1] == 1000);
+        ps_table_file_free(&b);
+    }
+    free(text);
+    free(good);
+}
+
+/* The map grid's option limits are inclusive (0.1 deg: 3600 columns; 180
+ * deg: 2; 100 rpm, 0.01 rpm), a step within 1e-9 of dividing 360 gives the
+ * nearest whole number of columns, one that divides it only to 1e-7 is
+ * refused, and the smallest step the refusal suggests is accepted as
+ * printed while one unit less in its 6th digit is not. */
+static void map_grid_edges(void)
+{
+    ps_table_file a;
+    ps_table_map m;
+    char msg[512];
+    const char *at;
+    double s;
+    make_table(&a, 20);
+    PS_CHECK_EQ_INT(ps_table_file_map_grid(&a, 0.1, 100.0, &m, msg, sizeof msg), PS_OK);
+    PS_CHECK(m.n_angle == 3600u && m.n_cadence == 3u);
+    PS_CHECK_EQ_INT(ps_table_file_map_grid(&a, 180.0, 0.01, &m, msg, sizeof msg), PS_OK);
+    PS_CHECK(m.n_angle == 2u);
+    /* 360 / 7 to 12 digits: 6.999999999996 columns, within 1e-9 of 7 */
+    PS_CHECK_EQ_INT(ps_table_file_map_grid(&a, 51.4285714286, 5.0, &m, msg, sizeof msg), PS_OK);
+    PS_CHECK(m.n_angle == 7u);
+    PS_CHECK_EQ_INT(ps_table_file_map_grid(&a, 5.0000001, 5.0, &m, msg, sizeof msg),
+                    PS_ERR_RANGE);
+    PS_CHECK(strstr(msg, "does not divide 360") != NULL);
+    a.cadence_rpm[3] = 600.0;
+    PS_CHECK_EQ_INT(ps_table_file_map_grid(&a, 5.0, 0.5, &m, msg, sizeof msg), PS_ERR_RANGE);
+    at = strstr(msg, "a step of at least ");
+    PS_CHECK(at != NULL);
+    if (at != NULL) {
+        s = strtod(at + strlen("a step of at least "), NULL);
+        PS_INFO("suggested step %.6g rpm", s);
+        PS_CHECK_EQ_INT(ps_table_file_map_grid(&a, 5.0, s, &m, msg, sizeof msg), PS_OK);
+        PS_CHECK(m.n_cadence <= PS_TABLE_MAX_CADENCE);
+        s -= pow(10.0, floor(log10(s)) - 5.0);
+        PS_CHECK_EQ_INT(ps_table_file_map_grid(&a, 5.0, s, &m, msg, sizeof msg), PS_ERR_RANGE);
+    }
+    ps_table_file_free(&a);
+}
+
 int main(void)
 {
     char cmd[300];
@@ -608,6 +810,9 @@ int main(void)
     PS_RUN(policy_lines);
     PS_RUN(rounding_counted);
     PS_RUN(model_and_hash);
+    PS_RUN(loader_edges);
+    PS_RUN(rounding_nearest);
+    PS_RUN(map_grid_edges);
     snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
     if (system(cmd) != 0) {
         printf("could not remove %s\n", dir);
