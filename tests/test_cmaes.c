@@ -5,6 +5,7 @@
  */
 #include <math.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -448,6 +449,481 @@ static void cmaes_bad_args(void)
     PS_CHECK(ps_cmaes_init(&es, 2, x0, 1.0, NULL, &o) == -1);
 }
 
+/* xoshiro256** from the state {1, 2, 3, 4}: the first ten outputs of the
+ * authors' reference implementation (the values its published test
+ * vectors list), and splitmix64's first four outputs from 0 as the seeded
+ * state (Vigna's splitmix64.c). */
+static void rng_xoshiro_reference(void)
+{
+    static const uint64_t want[10] = {
+        UINT64_C(11520),
+        UINT64_C(0),
+        UINT64_C(1509978240),
+        UINT64_C(1215971899390074240),
+        UINT64_C(1216172134540287360),
+        UINT64_C(607988272756665600),
+        UINT64_C(16172922978634559625),
+        UINT64_C(8476171486693032832),
+        UINT64_C(10595114339597558777),
+        UINT64_C(2904607092377533576)};
+    ps_rng r;
+    int i, same = 1;
+    ps_rng_seed(&r, 0);
+    PS_CHECK(r.s[2] == UINT64_C(0x06c45d188009454f));
+    PS_CHECK(r.s[3] == UINT64_C(0xf88bb8a8724c81ec));
+    r.s[0] = 1;
+    r.s[1] = 2;
+    r.s[2] = 3;
+    r.s[3] = 4;
+    for (i = 0; i < 10; i++) {
+        const uint64_t v = ps_rng_next(&r);
+        if (v != want[i]) {
+            printf("    output %d: %llu, want %llu\n", i, (unsigned long long)v,
+                   (unsigned long long)want[i]);
+            same = 0;
+        }
+    }
+    PS_CHECK(same);
+    /* uniform: the top 53 bits of the next output, times 2^-53 */
+    r.s[0] = 1;
+    r.s[1] = 2;
+    r.s[2] = 3;
+    r.s[3] = 4;
+    for (i = 0; i < 3; i++) {
+        (void)ps_rng_next(&r);
+    }
+    PS_CHECK(ps_rng_uniform(&r) == (double)(UINT64_C(1215971899390074240) >> 11) / 9007199254740992.0);
+}
+
+/* The normal deviates are Marsaglia's polar method applied to the
+ * generator's uniforms, both members of each pair used in turn; reseeding
+ * drops a pending second member. */
+static void rng_polar_method(void)
+{
+    ps_rng a, b;
+    int i, same = 1;
+    ps_rng_seed(&a, 2024);
+    ps_rng_seed(&b, 2024);
+    for (i = 0; i < 500; i++) {
+        double v1, v2, s, f, z1, z2;
+        do {
+            v1 = 2.0 * ps_rng_uniform(&b) - 1.0;
+            v2 = 2.0 * ps_rng_uniform(&b) - 1.0;
+            s = v1 * v1 + v2 * v2;
+        } while (s >= 1.0 || s == 0.0);
+        f = sqrt(-2.0 * log(s) / s);
+        z1 = ps_rng_normal(&a);
+        z2 = ps_rng_normal(&a);
+        same = same && z1 == v1 * f && z2 == v2 * f;
+    }
+    PS_CHECK(same);
+    ps_rng_seed(&a, 5);
+    (void)ps_rng_normal(&a); /* leaves the pair's second member pending */
+    ps_rng_seed(&a, 5);
+    ps_rng_seed(&b, 5);
+    PS_CHECK(ps_rng_normal(&a) == ps_rng_normal(&b));
+}
+
+/* The default strategy parameters, written out from Hansen's tutorial
+ * (arXiv:1604.00772, Table 1 and eqs. 49-58) for n = 10 (lambda 10, mu 5)
+ * and n = 3 (lambda 7, mu 3); mu_eff for n = 10 worked out by hand:
+ * 3.1673. */
+static void cmaes_parameters(void)
+{
+    static const size_t dims[2] = {10, 3};
+    size_t c;
+    for (c = 0; c < 2; c++) {
+        const size_t n = dims[c];
+        const double nd = (double)n;
+        const double lam = 4.0 + floor(3.0 * log(nd));
+        const int mu = (int)floor(lam / 2.0);
+        double x0[10] = {0.0}, wp[32], sp = 0.0, sp2 = 0.0, sn = 0.0, sn2 = 0.0, mueff, mueffn;
+        double cs, ds, cc, c1, cmu, chin, amu, aeff, apd, werr = 0.0;
+        ps_cmaes es;
+        ps_cmaes_opts o;
+        int i;
+        memset(&o, 0, sizeof o);
+        o.max_gen = 10;
+        PS_CHECK(ps_cmaes_init(&es, n, x0, 1.0, NULL, &o) == 0);
+        PS_CHECK_EQ_INT((long long)es.lambda, (long long)lam);
+        PS_CHECK_EQ_INT((long long)es.mu, mu);
+        for (i = 0; i < (int)lam; i++) {
+            wp[i] = log((lam + 1.0) / 2.0) - log((double)i + 1.0); /* eq. 49 */
+            if (i < mu) {
+                sp += wp[i];
+                sp2 += wp[i] * wp[i];
+            } else {
+                sn += wp[i];
+                sn2 += wp[i] * wp[i];
+            }
+        }
+        mueff = sp * sp / sp2;
+        mueffn = sn * sn / sn2;
+        cs = (mueff + 2.0) / (nd + mueff + 5.0);
+        ds = 1.0 + 2.0 * fmax(0.0, sqrt((mueff - 1.0) / (nd + 1.0)) - 1.0) + cs;
+        cc = (4.0 + mueff / nd) / (nd + 4.0 + 2.0 * mueff / nd);
+        c1 = 2.0 / ((nd + 1.3) * (nd + 1.3) + mueff);
+        cmu = fmin(1.0 - c1, 2.0 * (mueff - 2.0 + 1.0 / mueff) / ((nd + 2.0) * (nd + 2.0) + mueff));
+        chin = sqrt(nd) * (1.0 - 1.0 / (4.0 * nd) + 1.0 / (21.0 * nd * nd));
+        amu = 1.0 + c1 / cmu;
+        aeff = 1.0 + 2.0 * mueffn / (mueff + 2.0);
+        apd = (1.0 - c1 - cmu) / (nd * cmu);
+        for (i = 0; i < (int)lam; i++) {
+            const double w = i < mu ? wp[i] / sp : wp[i] * fmin(amu, fmin(aeff, apd)) / -sn;
+            werr = fmax(werr, fabs(es.wc[i] - w));
+            if (i < mu) {
+                werr = fmax(werr, fabs(es.w[i] - w));
+            }
+        }
+        PS_CHECK_LE(werr, 1e-15);
+        PS_CHECK_NEAR(es.mueff, mueff, 1e-13);
+        if (n == 10) {
+            PS_CHECK_NEAR(es.mueff, 3.1673, 1e-4);
+        }
+        PS_CHECK_NEAR(es.cs, cs, 1e-15);
+        PS_CHECK_NEAR(es.ds, ds, 1e-15);
+        PS_CHECK_NEAR(es.cc, cc, 1e-15);
+        PS_CHECK_NEAR(es.c1, c1, 1e-15 * c1);
+        PS_CHECK_NEAR(es.cmu, cmu, 1e-15 * cmu);
+        PS_CHECK_NEAR(es.chin, chin, 1e-14);
+        PS_INFO("n = %zu: lambda %zu, mu %zu, mu_eff %.4f, c_s %.4f, d_s %.4f, c_c %.4f, c_1 %.5f, "
+                "c_mu %.5f",
+                n, es.lambda, es.mu, es.mueff, es.cs, es.ds, es.cc, es.c1, es.cmu);
+        ps_cmaes_free(&es);
+        /* sep-CMA-ES: c_1 and c_mu times (n + 2) / 3 */
+        o.diagonal = 1;
+        PS_CHECK(ps_cmaes_init(&es, n, x0, 1.0, NULL, &o) == 0);
+        PS_CHECK_NEAR(es.c1, fmin(1.0, c1 * (nd + 2.0) / 3.0), 1e-15 * c1);
+        PS_CHECK_NEAR(es.cmu, fmin(1.0 - es.c1, cmu * (nd + 2.0) / 3.0), 1e-15 * cmu);
+        ps_cmaes_free(&es);
+    }
+}
+
+/* One generation in one dimension, every quantity worked out from the
+ * tutorial's update equations (42-47, with the active weights of 53 and
+ * their rescaling): recombination, the two paths, the covariance and the
+ * step size. Candidates given by hand: first near the mean (h_sigma = 1),
+ * then far from it (the step-size path long: h_sigma = 0, and the
+ * covariance's rank-one term then keeps c_1 c_c (2 - c_c) of the old C).
+ * Also the ranking: ties by candidate index, NaN last. */
+static void one_generation(const double *X, const double *f, double m0, double sig0,
+                           double *mean, double *ps, double *pc, double *C, double *sigma,
+                           double *best_x, double *best_f)
+{
+    const double x0[1] = {m0};
+    ps_cmaes es;
+    ps_cmaes_opts o;
+    memset(&o, 0, sizeof o);
+    o.max_gen = 10;
+    o.lambda = 4;
+    if (ps_cmaes_init(&es, 1, x0, sig0, NULL, &o) != 0) {
+        PS_CHECK(!"init");
+        return;
+    }
+    ps_cmaes_tell(&es, X, f);
+    *mean = es.mean[0];
+    *ps = es.ps[0];
+    *pc = es.pc[0];
+    *C = es.C[0];
+    *sigma = es.sigma;
+    *best_x = es.best_x[0];
+    *best_f = es.best_f;
+    ps_cmaes_free(&es);
+}
+
+static void cmaes_update_by_hand(void)
+{
+    /* lambda = 4, mu = 2, n = 1 */
+    const double lam = 4.0, nd = 1.0;
+    double wp[4], w[4], sp = 0.0, sp2 = 0.0, sn = 0.0, sn2 = 0.0;
+    double mueff, mueffn, cs, ds, cc, c1, cmu, chin, scale;
+    int i, c;
+    for (i = 0; i < 4; i++) {
+        wp[i] = log((lam + 1.0) / 2.0) - log(i + 1.0);
+        if (i < 2) {
+            sp += wp[i];
+            sp2 += wp[i] * wp[i];
+        } else {
+            sn += wp[i];
+            sn2 += wp[i] * wp[i];
+        }
+    }
+    mueff = sp * sp / sp2;
+    mueffn = sn * sn / sn2;
+    cs = (mueff + 2.0) / (nd + mueff + 5.0);
+    ds = 1.0 + 2.0 * fmax(0.0, sqrt((mueff - 1.0) / (nd + 1.0)) - 1.0) + cs;
+    cc = (4.0 + mueff / nd) / (nd + 4.0 + 2.0 * mueff / nd);
+    c1 = 2.0 / ((nd + 1.3) * (nd + 1.3) + mueff);
+    cmu = fmin(1.0 - c1, 2.0 * (mueff - 2.0 + 1.0 / mueff) / ((nd + 2.0) * (nd + 2.0) + mueff));
+    chin = sqrt(nd) * (1.0 - 1.0 / (4.0 * nd) + 1.0 / (21.0 * nd * nd));
+    scale = fmin(1.0 + c1 / cmu, fmin(1.0 + 2.0 * mueffn / (mueff + 2.0),
+                                      (1.0 - c1 - cmu) / (nd * cmu))) / -sn;
+    for (i = 0; i < 4; i++) {
+        w[i] = i < 2 ? wp[i] / sp : wp[i] * scale;
+    }
+    for (c = 0; c < 2; c++) {
+        /* m = 0.3, sigma = 0.5, C = 1; ranked: x1 (f 1), x3 (f 2), x0, x2 */
+        const double m0 = 0.3, s0 = 0.5;
+        const double near[4] = {0.5, -0.2, 1.1, 0.45}, far[4] = {9.0, 8.0, 10.0, 8.5};
+        const double *X = c == 0 ? near : far;
+        const double f[4] = {3.0, 1.0, 4.0, 2.0};
+        const int rank[4] = {1, 3, 0, 2};
+        double m1 = 0.0, yw, ps, psn, hsig, pc, C, rmu = 0.0, sig, wsum = 0.0;
+        double gm, gps, gpc, gC, gsig, gbx, gbf;
+        for (i = 0; i < 4; i++) {
+            if (i < 2) {
+                m1 += w[i] * X[rank[i]]; /* eq. 42 */
+            }
+            wsum += w[i];
+        }
+        yw = (m1 - m0) / s0;
+        ps = sqrt(cs * (2.0 - cs) * mueff) * yw; /* eq. 43, C^-1/2 = 1 */
+        psn = fabs(ps);
+        hsig = psn / sqrt(1.0 - pow(1.0 - cs, 2.0)) < (1.4 + 2.0 / (nd + 1.0)) * chin ? 1.0 : 0.0;
+        pc = hsig * sqrt(cc * (2.0 - cc) * mueff) * yw; /* eq. 45 */
+        for (i = 0; i < 4; i++) {
+            const double y = (X[rank[i]] - m0) / s0;
+            /* a negative weight is rescaled by n / |C^-1/2 y|^2 (eq. 46) */
+            const double wo = w[i] >= 0.0 ? w[i] : w[i] * nd / (y * y);
+            rmu += wo * y * y;
+        }
+        C = (1.0 + c1 * (1.0 - hsig) * cc * (2.0 - cc) - c1 - cmu * wsum) * 1.0 + c1 * pc * pc +
+            cmu * rmu; /* eq. 47 */
+        sig = s0 * exp(cs / ds * (psn / chin - 1.0)); /* eq. 44 */
+        one_generation(X, f, m0, s0, &gm, &gps, &gpc, &gC, &gsig, &gbx, &gbf);
+        PS_CHECK_NEAR(gm, m1, 1e-15);
+        PS_CHECK_NEAR(gps, ps, 1e-14);
+        PS_CHECK_NEAR(gpc, pc, 1e-14);
+        PS_CHECK_NEAR(gC, C, 1e-14);
+        PS_CHECK_NEAR(gsig, sig, 1e-14);
+        PS_CHECK(gbx == X[1] && gbf == 1.0);
+        PS_CHECK(c == 0 ? hsig == 1.0 : hsig == 0.0);
+        PS_INFO("%s candidates: mean %.6f, p_s %.6f, p_c %.6f, C %.6f, sigma %.6f (h_sigma %g)",
+                c == 0 ? "near" : "far", gm, gps, gpc, gC, gsig, hsig);
+    }
+    {
+        /* equal values rank by index; NaN ranks last */
+        const double X[4] = {1.0, 2.0, 3.0, 4.0};
+        const double feq[4] = {7.0, 7.0, 7.0, 7.0};
+        const double fnan[4] = {NAN, NAN, 5.0, 6.0};
+        double gm, gps, gpc, gC, gsig, gbx, gbf;
+        one_generation(X, feq, 0.0, 1.0, &gm, &gps, &gpc, &gC, &gsig, &gbx, &gbf);
+        PS_CHECK_NEAR(gm, w[0] * 1.0 + w[1] * 2.0, 1e-15);
+        one_generation(X, fnan, 0.0, 1.0, &gm, &gps, &gpc, &gC, &gsig, &gbx, &gbf);
+        PS_CHECK_NEAR(gm, w[0] * 3.0 + w[1] * 4.0, 1e-15);
+        PS_CHECK(gbx == 3.0 && gbf == 5.0);
+    }
+}
+
+/* ask draws N(mean, sigma^2 B diag(D^2) B^T): with a rotation B and scales
+ * D set by hand, the sample covariance of 40000 candidates matches it. */
+static void cmaes_ask_distribution(void)
+{
+    const double x0[2] = {1.0, -2.0};
+    const double a = 0.5, ca = cos(a), sa = sin(a), d0 = 3.0, d1 = 0.2, sig = 0.7;
+    ps_cmaes es;
+    ps_cmaes_opts o;
+    double X[64], s[2] = {0.0, 0.0}, s2[3] = {0.0, 0.0, 0.0}, want[3], err = 0.0;
+    long cnt = 0;
+    int gen, i;
+    size_t k;
+    memset(&o, 0, sizeof o);
+    o.max_gen = 10;
+    o.seed = 3;
+    PS_CHECK(ps_cmaes_init(&es, 2, x0, sig, NULL, &o) == 0);
+    es.B[0] = ca;
+    es.B[1] = -sa;
+    es.B[2] = sa;
+    es.B[3] = ca;
+    es.D[0] = d0;
+    es.D[1] = d1;
+    for (gen = 0; gen < 6667; gen++) {
+        ps_cmaes_ask(&es, X);
+        for (k = 0; k < es.lambda; k++) {
+            const double u = X[2 * k] - x0[0], v = X[2 * k + 1] - x0[1];
+            s[0] += u;
+            s[1] += v;
+            s2[0] += u * u;
+            s2[1] += u * v;
+            s2[2] += v * v;
+            cnt++;
+        }
+    }
+    want[0] = sig * sig * (ca * ca * d0 * d0 + sa * sa * d1 * d1);
+    want[1] = sig * sig * (ca * sa * d0 * d0 - sa * ca * d1 * d1);
+    want[2] = sig * sig * (sa * sa * d0 * d0 + ca * ca * d1 * d1);
+    for (i = 0; i < 3; i++) {
+        err = fmax(err, fabs(s2[i] / (double)cnt - want[i]) / want[0]);
+    }
+    PS_INFO("%ld candidates: covariance (%.4f, %.4f, %.4f), want (%.4f, %.4f, %.4f)", cnt,
+            s2[0] / (double)cnt, s2[1] / (double)cnt, s2[2] / (double)cnt, want[0], want[1],
+            want[2]);
+    PS_CHECK_LE(err, 0.03); /* about 4 standard errors */
+    PS_CHECK_LE(fabs(s[0] / (double)cnt) + fabs(s[1] / (double)cnt), 0.05);
+    ps_cmaes_free(&es);
+}
+
+/* On a convex quadratic x^T H x the covariance learns the inverse Hessian
+ * (up to a factor): on a rotated ellipsoid of condition 100 in 4
+ * variables, once converged, the Hessian seen through C (D B^T H B D)
+ * is close to a multiple of the identity. */
+static void cmaes_learns_inverse_hessian(void)
+{
+    enum { N = 4 };
+    double Q[N * N], H[N * N], x0[N], X[64 * N], F[64], err = 0.0;
+    ps_cmaes es;
+    ps_cmaes_opts o;
+    ps_rng r;
+    size_t i, j, k;
+    ps_rng_seed(&r, 17);
+    for (i = 0; i < N * N; i++) {
+        Q[i] = ps_rng_normal(&r);
+    }
+    for (i = 0; i < N; i++) { /* Gram-Schmidt: Q orthogonal */
+        for (k = 0; k < i; k++) {
+            double s = 0.0;
+            for (j = 0; j < N; j++) {
+                s += Q[i * N + j] * Q[k * N + j];
+            }
+            for (j = 0; j < N; j++) {
+                Q[i * N + j] -= s * Q[k * N + j];
+            }
+        }
+        {
+            double s = 0.0;
+            for (j = 0; j < N; j++) {
+                s += Q[i * N + j] * Q[i * N + j];
+            }
+            for (j = 0; j < N; j++) {
+                Q[i * N + j] /= sqrt(s);
+            }
+        }
+    }
+    for (i = 0; i < N; i++) {
+        for (j = 0; j < N; j++) {
+            double s = 0.0;
+            for (k = 0; k < N; k++) {
+                s += Q[k * N + i] * pow(100.0, (double)k / (N - 1.0)) * Q[k * N + j];
+            }
+            H[i * N + j] = s;
+        }
+        x0[i] = 1.0;
+    }
+    memset(&o, 0, sizeof o);
+    o.max_gen = 2000;
+    o.tolfun = 1e-15;
+    o.seed = 5;
+    PS_CHECK(ps_cmaes_init(&es, N, x0, 0.5, NULL, &o) == 0);
+    while (ps_cmaes_stop(&es) == PS_CMAES_RUNNING) {
+        ps_cmaes_ask(&es, X);
+        for (k = 0; k < es.lambda; k++) {
+            double s = 0.0;
+            for (i = 0; i < N; i++) {
+                for (j = 0; j < N; j++) {
+                    s += X[k * N + i] * H[i * N + j] * X[k * N + j];
+                }
+            }
+            F[k] = s;
+        }
+        ps_cmaes_tell(&es, X, F);
+    }
+    {
+        /* S = D B^T H B D: the Hessian in the strategy's own coordinates;
+         * its condition number is 100 before any learning */
+        double T[N * N], S[N * N], V[N * N], ev[N], work[N], lmin = HUGE_VAL, lmax = 0.0;
+        for (i = 0; i < N; i++) {
+            for (j = 0; j < N; j++) {
+                double s = 0.0;
+                for (k = 0; k < N; k++) {
+                    s += H[i * N + k] * es.B[k * N + j];
+                }
+                T[i * N + j] = s * es.D[j];
+            }
+        }
+        for (i = 0; i < N; i++) {
+            for (j = 0; j < N; j++) {
+                double s = 0.0;
+                for (k = 0; k < N; k++) {
+                    s += es.B[k * N + i] * T[k * N + j];
+                }
+                S[i * N + j] = s * es.D[i];
+            }
+        }
+        PS_CHECK(ps_eig_sym(N, S, V, ev, work) >= 0);
+        for (i = 0; i < N; i++) {
+            lmin = fmin(lmin, ev[i]);
+            lmax = fmax(lmax, ev[i]);
+        }
+        err = lmax / lmin;
+    }
+    PS_INFO("rotated ellipsoid n = 4, condition 100: f %.2g after %ld generations; "
+            "condition of the Hessian in the strategy's coordinates %.3f (100 at the start)",
+            es.best_f, es.gen, err);
+    PS_CHECK_LE(es.best_f, 1e-12);
+    PS_CHECK_LE(err, 5.0);
+    ps_cmaes_free(&es);
+}
+
+/* The eigendecomposition runs every max(1, floor(1 / (10 n (c1 + c_mu))))
+ * generations (2 for n = 300), and tolfun stops once the history of
+ * 10 + ceil(30 n / lambda) generations is full and flat: on a constant
+ * function after exactly that many (n = 7, lambda 9: 34); with tolfun 0
+ * it never does. */
+static void cmaes_schedules(void)
+{
+    enum { N = 300 };
+    static double x0[N], X[32 * N], F[32];
+    ps_cmaes es;
+    ps_cmaes_opts o;
+    long period, g;
+    size_t k;
+    memset(&o, 0, sizeof o);
+    o.max_gen = 10;
+    PS_CHECK(ps_cmaes_init(&es, N, x0, 1.0, NULL, &o) == 0);
+    period = (long)fmax(1.0, floor(1.0 / (10.0 * N * (es.c1 + es.cmu))));
+    PS_CHECK_EQ_INT(period, 2);
+    for (g = 1; g <= period; g++) {
+        ps_cmaes_ask(&es, X);
+        for (k = 0; k < es.lambda; k++) {
+            F[k] = X[k * N] * X[k * N];
+        }
+        ps_cmaes_tell(&es, X, F);
+        PS_CHECK_EQ_INT(es.eigen_gen, g < period ? 0 : period);
+    }
+    ps_cmaes_free(&es);
+    {
+        double y0[7] = {0.0}, Y[9 * 7], Fc[9];
+        int tol;
+        for (tol = 0; tol < 2; tol++) {
+            memset(&o, 0, sizeof o);
+            o.max_gen = 60;
+            o.tolfun = tol ? 1e-12 : 0.0;
+            PS_CHECK(ps_cmaes_init(&es, 7, y0, 1.0, NULL, &o) == 0);
+            PS_CHECK_EQ_INT((long long)es.hist_cap, 34);
+            while (ps_cmaes_stop(&es) == PS_CMAES_RUNNING) {
+                ps_cmaes_ask(&es, Y);
+                for (k = 0; k < es.lambda; k++) {
+                    Fc[k] = 2.5;
+                }
+                ps_cmaes_tell(&es, Y, Fc);
+            }
+            PS_CHECK_EQ_INT(es.stop, tol ? PS_CMAES_STOP_TOLFUN : PS_CMAES_STOP_MAXGEN);
+            PS_CHECK_EQ_INT(es.gen, tol ? 34 : 60);
+            ps_cmaes_free(&es);
+        }
+    }
+}
+
+/* Box repair: the clipped point, and the squared distance clipped off in
+ * units of each box's width: (3 - 2) / 2 and (0 - (-1)) / 4 give 0.3125. */
+static void cmaes_repair_value(void)
+{
+    const double lo[3] = {0.0, 0.0, -1.0}, hi[3] = {2.0, 4.0, 1.0}, x[3] = {3.0, -1.0, 0.5};
+    double xr[3];
+    PS_CHECK(ps_cmaes_repair(3, x, lo, hi, xr) == 0.3125);
+    PS_CHECK(xr[0] == 2.0 && xr[1] == 0.0 && xr[2] == 0.5);
+}
+
 int main(void)
 {
     PS_RUN(rng_reference);
@@ -462,5 +938,13 @@ int main(void)
     PS_RUN(cmaes_deterministic);
     PS_RUN(cmaes_diagonal);
     PS_RUN(cmaes_bad_args);
+    PS_RUN(rng_xoshiro_reference);
+    PS_RUN(rng_polar_method);
+    PS_RUN(cmaes_parameters);
+    PS_RUN(cmaes_update_by_hand);
+    PS_RUN(cmaes_ask_distribution);
+    PS_RUN(cmaes_learns_inverse_hessian);
+    PS_RUN(cmaes_schedules);
+    PS_RUN(cmaes_repair_value);
     return ps_test_summary("cmaes");
 }
