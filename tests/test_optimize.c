@@ -571,6 +571,429 @@ static void replay_bit_exact(void)
     replay_bit_exact_model(PS_MODEL_TRACK, 6.0);
 }
 
+/* The boxes ps_policy_bounds documents, entry by entry, for a 2-node free
+ * layout: feet +-0.5 rad around the base's, leads [-0.05, 0.2] s, ramp
+ * [0.05, 1.5] rad, then per node and generator on within +-pi of the
+ * start value of its exertion (left = right), len [0, 2 pi], amp [0, 1]. */
+static void policy_bounds_documented(void)
+{
+    ps_params p;
+    ps_policy_layout lay;
+    const double start_on[6] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6};
+    double lo[PS_OPT_MAX_DIM], hi[PS_OPT_MAX_DIM];
+    int k, g, ok = 1;
+    ps_params_default(&p);
+    p.init_foot_angle_r_rad = -0.3;
+    p.init_foot_angle_l_rad = -0.9;
+    ps_opt_layout_time(&lay, 2, 6.0);
+    lay.mirrored = 0;
+    PS_CHECK_EQ_INT((long long)ps_policy_dim(&lay), 5 + 2 * 12 * 3);
+    ps_policy_bounds(&lay, &p, start_on, lo, hi);
+    PS_CHECK(lo[0] == -0.8 && hi[0] == -0.3 + 0.5 && lo[1] == -0.9 - 0.5 && hi[1] == -0.4);
+    PS_CHECK(lo[2] == -0.05 && hi[2] == 0.2 && lo[3] == -0.05 && hi[3] == 0.2);
+    PS_CHECK(lo[4] == 0.05 && hi[4] == 1.5);
+    for (k = 0; k < 2; k++) {
+        for (g = 0; g < PS_N_GEN; g++) {
+            const size_t i = 5u + ((size_t)k * PS_N_GEN + (size_t)g) * 3u;
+            ok = ok && lo[i] == start_on[g % 6] - PI && hi[i] == start_on[g % 6] + PI;
+            ok = ok && lo[i + 1] == 0.0 && hi[i + 1] == 2.0 * PI;
+            ok = ok && lo[i + 2] == 0.0 && hi[i + 2] == 1.0;
+        }
+    }
+    PS_CHECK(ok);
+}
+
+/* The window of ps_policy_u worked out by hand: generator 0 on at 1 rad for
+ * 2 rad, level 0.8, ramps 0.5 rad: at 1.25 rad a quarter into it, d =
+ * 0.25, 0.8 * (1 - cos(pi / 2)) / 2 = 0.4; at 2 rad full; at 2.875 rad
+ * 0.125 before its end, 0.8 * (1 - cos(pi / 4)) / 2; 0 outside; periodic.
+ * The left leg's generator 6 follows its crank (+ pi). With the crank at
+ * 10 rad/s and leads 0.01 / 0.03 s the window opens 0.1 rad and closes
+ * 0.3 rad earlier. A level above 1 acts as 1; a window of 2 pi is on all
+ * round. */
+static void policy_window_by_hand(void)
+{
+    ps_params p;
+    ps_policy_layout lay;
+    ps_policy pol;
+    double u[PS_N_GEN];
+    const double edge = 0.8 * 0.5 * (1.0 - cos(PI / 4.0));
+    ps_params_default(&p);
+    ps_opt_layout_phased(&lay);
+    lay.mirrored = 0;
+    ps_policy_from_params(&lay, &p, &pol);
+    pol.ramp_rad = 0.5;
+    pol.on_rad[0][0] = 1.0;
+    pol.len_rad[0][0] = 2.0;
+    pol.amp[0][0] = 0.8;
+    pol.on_rad[0][6] = 1.0;
+    pol.len_rad[0][6] = 2.0;
+    pol.amp[0][6] = 0.8;
+    ps_policy_u(&pol, 0.0, 1.25, 0.0, u);
+    PS_CHECK_NEAR(u[0], 0.4, 1e-15);
+    PS_CHECK_NEAR(u[6], 0.0, 0.0);
+    ps_policy_u(&pol, 0.0, 2.0, 0.0, u);
+    PS_CHECK_NEAR(u[0], 0.8, 0.0);
+    ps_policy_u(&pol, 0.0, 2.875, 0.0, u);
+    PS_CHECK_NEAR(u[0], edge, 1e-15);
+    ps_policy_u(&pol, 0.0, 0.9, 0.0, u);
+    PS_CHECK(u[0] == 0.0);
+    ps_policy_u(&pol, 0.0, 3.01, 0.0, u);
+    PS_CHECK(u[0] == 0.0);
+    ps_policy_u(&pol, 0.0, 1.25 - 4.0 * PI, 0.0, u);
+    PS_CHECK_NEAR(u[0], 0.4, 1e-14);
+    ps_policy_u(&pol, 0.0, 1.25 - PI, 0.0, u); /* left crank at 1.25 rad */
+    PS_CHECK_NEAR(u[6], 0.4, 1e-14);
+    pol.lead_on_s = 0.01;
+    pol.lead_off_s = 0.03;
+    ps_policy_u(&pol, 0.0, 1.15, 10.0, u); /* opens at 0.9 */
+    PS_CHECK_NEAR(u[0], 0.4, 1e-14);
+    ps_policy_u(&pol, 0.0, 2.575, 10.0, u); /* closes at 2.7 */
+    PS_CHECK_NEAR(u[0], edge, 1e-14);
+    pol.lead_on_s = 0.0;
+    pol.lead_off_s = 0.0;
+    pol.amp[0][0] = 1.5;
+    ps_policy_u(&pol, 0.0, 1.25, 0.0, u);
+    PS_CHECK_NEAR(u[0], 0.5, 1e-15);
+    pol.len_rad[0][0] = 2.0 * PI;
+    ps_policy_u(&pol, 0.0, 1.0, 0.0, u);
+    PS_CHECK(u[0] == 1.0);
+}
+
+/* The nodes: on, len and amp linear in the progress variable between
+ * nodes, constant outside. Nodes at 0, 1, 3 s with on = 1, 2, 2.5 rad:
+ * at 0.25 s on = 1.25, at 1.5 s 2.125, before 0 s 1 and after 3 s 2.5;
+ * found where the 0.5-rad ramp is half-way up (0.25 rad into the window). */
+static void policy_nodes_linear(void)
+{
+    ps_params p;
+    ps_policy_layout lay;
+    ps_policy pol, fine, cad;
+    const double t[4] = {0.25, 1.5, -1.0, 5.0}, on[4] = {1.25, 2.125, 1.0, 2.5};
+    double u[PS_N_GEN];
+    int c, g, k, same = 1;
+    ps_params_default(&p);
+    ps_opt_layout_time(&lay, 3, 3.0);
+    lay.node[1] = 1.0;
+    ps_policy_from_params(&lay, &p, &pol);
+    pol.ramp_rad = 0.5;
+    for (k = 0; k < 3; k++) {
+        pol.on_rad[k][0] = k == 0 ? 1.0 : (k == 1 ? 2.0 : 2.5);
+        pol.len_rad[k][0] = 2.0;
+        pol.amp[k][0] = 1.0;
+    }
+    for (c = 0; c < 4; c++) {
+        ps_policy_u(&pol, t[c], on[c] + 0.25, 0.0, u);
+        PS_CHECK_NEAR(u[0], 0.5, 1e-12);
+    }
+    /* resampled on nodes that include the old ones: the same excitations */
+    {
+        ps_policy_layout l5;
+        const double nodes[5] = {0.0, 0.5, 1.0, 2.0, 3.0};
+        l5 = lay;
+        l5.n_nodes = 5;
+        memcpy(l5.node, nodes, sizeof nodes);
+        ps_policy_resample(&pol, &l5, &fine);
+        for (k = 0; k < 60; k++) {
+            double a[PS_N_GEN], b[PS_N_GEN];
+            ps_policy_u(&pol, 0.05 * k, 0.3 * k, 4.0, a);
+            ps_policy_u(&fine, 0.05 * k, 0.3 * k, 4.0, b);
+            for (g = 0; g < PS_N_GEN; g++) {
+                same = same && fabs(a[g] - b[g]) <= 1e-12;
+            }
+        }
+        PS_CHECK(same);
+        PS_CHECK(fine.on_rad[1][0] == 1.5 && fine.on_rad[3][0] == 2.25);
+    }
+    /* onto the other progress variable only the first node carries over */
+    {
+        ps_policy_layout lc = lay;
+        lc.axis = PS_POLICY_AXIS_CADENCE;
+        lc.node[0] = 0.0;
+        lc.node[1] = 50.0;
+        lc.node[2] = 100.0;
+        ps_policy_resample(&pol, &lc, &cad);
+        PS_CHECK(cad.on_rad[0][0] == 1.0 && cad.on_rad[1][0] == 1.0 && cad.on_rad[2][0] == 1.0);
+    }
+}
+
+/* The built-in windows as a policy: len = (off - on) mod 2 pi, amp =
+ * exc_level x level, ramp at least 0.05 rad; a mirrored unpack copies the
+ * right leg to the left. Quantising rounds to the nearest 2^-15. */
+static void policy_from_params_and_quantize(void)
+{
+    ps_params p;
+    ps_policy_layout lay;
+    ps_policy pol, m;
+    double v[PS_OPT_MAX_DIM], u[PS_N_GEN];
+    int g, ok = 1;
+    ps_params_default(&p);
+    p.exc_level = 0.5;
+    p.exc_ramp_rad = 0.01;
+    p.exc_window[2].on_rad = 5.0;
+    p.exc_window[2].off_rad = 1.0;
+    ps_opt_layout_phased(&lay);
+    ps_policy_from_params(&lay, &p, &pol);
+    PS_CHECK(pol.ramp_rad == 0.05);
+    for (g = 0; g < PS_N_GEN; g++) {
+        const ps_params_window *w = &p.exc_window[g % 6];
+        double len = w->off_rad - w->on_rad;
+        while (len < 0.0) {
+            len += 2.0 * PI;
+        }
+        ok = ok && fabs(pol.len_rad[0][g] - len) <= 1e-15 && pol.amp[0][g] == 0.5 * w->level &&
+             pol.on_rad[0][g] == w->on_rad;
+    }
+    PS_CHECK(ok);
+    PS_CHECK_NEAR(pol.len_rad[0][2], 2.0 * PI - 4.0, 1e-15);
+    /* mirrored unpack */
+    lay.mirrored = 1;
+    ps_policy_from_params(&lay, &p, &pol);
+    for (g = 0; g < 6; g++) {
+        pol.amp[0][g] = 0.1 * (g + 1);
+        pol.on_rad[0][g] = 0.2 * g;
+        pol.len_rad[0][g] = 1.0 + 0.1 * g;
+    }
+    ps_policy_pack(&pol, v);
+    ps_policy_unpack(&lay, v, &m);
+    for (g = 0; g < 6; g++) {
+        ok = ok && m.amp[0][g + 6] == m.amp[0][g] && m.on_rad[0][g + 6] == m.on_rad[0][g] &&
+             m.len_rad[0][g + 6] == m.len_rad[0][g] && m.amp[0][g] == 0.1 * (g + 1);
+    }
+    PS_CHECK(ok);
+    for (g = 0; g < PS_N_GEN; g++) {
+        u[g] = (1000.0 + 0.1 * g) / 32768.0; /* 0.0 .. 1.1 quanta past 1000 */
+    }
+    ps_policy_quantize(u);
+    for (g = 0; g < PS_N_GEN; g++) {
+        ok = ok && u[g] == (g < 5 ? 1000.0 : 1001.0) / 32768.0;
+    }
+    PS_CHECK(ok);
+}
+
+/* The physiological bounds README states, and the problem's defaults. */
+static void eval_bounds_and_defaults(void)
+{
+    ps_params p;
+    ps_opt_problem pb;
+    double lo[PS_N_JOINT_PER_SIDE], hi[PS_N_JOINT_PER_SIDE];
+    const double deg = PI / 180.0;
+    ps_opt_joint_bounds(lo, hi);
+    PS_CHECK_NEAR(lo[PS_JOINT_HIP], -15.0 * deg, 1e-15);
+    PS_CHECK_NEAR(hi[PS_JOINT_HIP], 135.0 * deg, 1e-15);
+    PS_CHECK_NEAR(lo[PS_JOINT_KNEE], 10.0 * deg, 1e-15);
+    PS_CHECK_NEAR(hi[PS_JOINT_KNEE], 130.0 * deg, 1e-15);
+    PS_CHECK_NEAR(lo[PS_JOINT_ANKLE], -50.0 * deg, 1e-15);
+    PS_CHECK_NEAR(hi[PS_JOINT_ANKLE], 20.0 * deg, 1e-15);
+    ps_params_default(&p);
+    ps_opt_problem_init(&pb, &p, PS_MODEL_TRACK, 0.003, 0.2); /* 66.7 steps */
+    PS_CHECK_EQ_INT((long long)pb.n_steps, 67);
+    PS_CHECK(pb.penalty1_m == 1000.0 && pb.penalty_m == 2000.0 && pb.fail_penalty_m == 1000.0);
+    PS_CHECK_EQ_INT(pb.rk_method, PS_RK_RK4);
+    PS_CHECK(memcmp(pb.joint_lo_rad, lo, sizeof lo) == 0 && memcmp(pb.joint_hi_rad, hi, sizeof hi) == 0);
+}
+
+/* The joint-bound penalty at known angles: with the bounds moved inside
+ * the start's angles, a 2-step run's V1, V2, largest excess and score
+ * against the excesses of its 3 recorded states worked out from the trace
+ * (each state weighs one dt). */
+static void eval_penalty_by_hand(void)
+{
+    ps_params p;
+    ps_opt_problem pb;
+    ps_policy_layout lay;
+    ps_policy pol;
+    ps_opt_result r;
+    ps_opt_trace tr;
+    double joint[3 * PS_N_JOINT], v1 = 0.0, v2 = 0.0, mx = 0.0;
+    int k, i;
+    ps_params_default(&p);
+    ps_opt_problem_init(&pb, &p, PS_MODEL_ERGOMETER, 1e-3, 0.002);
+    PS_CHECK_EQ_INT((long long)pb.n_steps, 2);
+    ps_opt_layout_phased(&lay);
+    ps_policy_from_params(&lay, &p, &pol);
+    memset(&tr, 0, sizeof tr);
+    tr.joint_rad = joint;
+    PS_CHECK_EQ_INT(ps_opt_evaluate(&pb, &pol, &r, &tr), PS_OK);
+    /* bounds: hip below its angles by 0.1 rad (an excess above), knee above
+     * by 0.2 (an excess below), ankle around them (none) */
+    pb.joint_hi_rad[PS_JOINT_HIP] = fmin(joint[PS_JOINT_HIP], joint[3 + PS_JOINT_HIP]) - 0.1;
+    pb.joint_lo_rad[PS_JOINT_KNEE] = fmax(joint[PS_JOINT_KNEE], joint[3 + PS_JOINT_KNEE]) + 0.2;
+    pb.joint_lo_rad[PS_JOINT_ANKLE] = -10.0;
+    pb.joint_hi_rad[PS_JOINT_ANKLE] = 10.0;
+    PS_CHECK_EQ_INT(ps_opt_evaluate(&pb, &pol, &r, &tr), PS_OK);
+    for (k = 0; k < 3; k++) {
+        for (i = 0; i < PS_N_JOINT; i++) {
+            const int j = i % PS_N_JOINT_PER_SIDE;
+            const double a = joint[k * PS_N_JOINT + i];
+            const double e = a > pb.joint_hi_rad[j] ? a - pb.joint_hi_rad[j]
+                                                     : (a < pb.joint_lo_rad[j] ? pb.joint_lo_rad[j] - a : 0.0);
+            v1 += e * 1e-3;
+            v2 += e * e * 1e-3;
+            mx = fmax(mx, e);
+        }
+    }
+    PS_CHECK_NEAR(r.violation1, v1, 1e-15);
+    PS_CHECK_NEAR(r.violation, v2, 1e-15);
+    PS_CHECK(mx >= 0.2 && r.max_excess_rad == mx);
+    PS_CHECK_NEAR(r.score, r.distance_m - 1000.0 * v1 - 2000.0 * v2, 1e-12);
+    PS_INFO("2 steps past moved bounds: V1 %.6g rad s, V2 %.6g rad^2 s, largest excess %.4f rad, "
+            "score %.6f m",
+            r.violation1, r.violation, r.max_excess_rad, r.score);
+}
+
+/* A failing run is scored by the documented rule: the built-in windows on
+ * the track model at dt 3 ms break the energy balance, found at the first
+ * check (every 64 steps: t = 0.192 s, as README says) and scored
+ * -fail_penalty_m; at dt 20 ms the run fails and counts at most 1000 m of
+ * its distance, less 1000 m and the penalties. */
+static void eval_failures_scored(void)
+{
+    ps_params p;
+    ps_opt_problem pb;
+    ps_policy_layout lay;
+    ps_policy pol;
+    ps_opt_result r;
+    ps_params_default(&p);
+    ps_opt_layout_phased(&lay);
+    ps_policy_from_params(&lay, &p, &pol);
+    ps_opt_problem_init(&pb, &p, PS_MODEL_TRACK, 0.003, 0.6);
+    PS_CHECK_EQ_INT(ps_opt_evaluate(&pb, &pol, &r, NULL), PS_OK);
+    PS_CHECK(r.fail_code == PS_ERR_RANGE && r.fail_step == 64u && r.score == -1000.0);
+    PS_INFO("track, built-in windows, dt 3 ms: energy balance broken, stopped at step %llu "
+            "(t = %.3f s), residual %.3g J",
+            (unsigned long long)r.fail_step, (double)r.fail_step * 0.003, r.energy_residual_J);
+    ps_opt_problem_init(&pb, &p, PS_MODEL_TRACK, 0.02, 0.2);
+    PS_CHECK_EQ_INT(ps_opt_evaluate(&pb, &pol, &r, NULL), PS_OK);
+    PS_CHECK(r.fail_code != PS_OK && r.score <= 0.0);
+    PS_CHECK_NEAR(r.score, fmin(r.distance_m, 1000.0) - 1000.0 - 1000.0 * r.violation1 -
+                               2000.0 * r.violation, 1e-9 * fabs(r.score));
+    PS_INFO("track, dt 20 ms: failed at step %llu (code %d), distance %.3g m, score %.6g m",
+            (unsigned long long)r.fail_step, r.fail_code, r.distance_m, r.score);
+}
+
+/* L-BFGS on a linear objective f = -z over [0, 1] from 0, where every step
+ * is known: the first step (and each one after a restart: the pairs of a
+ * linear function are skipped) is 0.05 of the box along the steepest
+ * descent, the line search tries 0.05 and 0.05 / 3 and keeps the lower;
+ * two steps that gain less than ftol = 0.06 stop it (ftol) after 2
+ * iterations at z = 0.1, after 1 + 1 + 2 + 1 + 2 = 7 evaluations. */
+typedef struct {
+    size_t n, calls;
+    double pts[64];
+    int outside;
+} lin_ctx;
+
+static void lin_batch(void *ctx, const double *Z, size_t count, double *F)
+{
+    lin_ctx *c = (lin_ctx *)ctx;
+    size_t k, i;
+    for (k = 0; k < count; k++) {
+        double s = 0.0;
+        for (i = 0; i < c->n; i++) {
+            const double z = Z[k * c->n + i];
+            c->outside = c->outside || z < 0.0 || z > 1.0;
+            s += c->n == 1 ? -z : (z - 2.0) * (z - 2.0);
+        }
+        if (c->calls < 64) {
+            c->pts[c->calls++] = Z[k * c->n];
+        }
+        F[k] = s;
+    }
+}
+
+static void quad_batch(void *ctx, const double *Z, size_t count, double *F)
+{
+    size_t k;
+    (void)ctx;
+    for (k = 0; k < count; k++) {
+        F[k] = (Z[k] - 0.5) * (Z[k] - 0.5);
+    }
+}
+
+static void lbfgs_known_steps(void)
+{
+    lin_ctx c;
+    ps_lbfgs_opts o;
+    ps_lbfgs_result r;
+    double z[3] = {0.0, 0.0, 0.0};
+    memset(&c, 0, sizeof c);
+    c.n = 1;
+    memset(&o, 0, sizeof o);
+    o.max_iter = 50;
+    o.memory = 4;
+    o.fd_step = 1e-3;
+    o.ftol = 0.06;
+    o.ls_batch = 2;
+    PS_CHECK(ps_lbfgs_minimize(1, z, &o, lin_batch, &c, NULL, NULL, NULL, &r) == 0);
+    PS_CHECK_EQ_INT(r.iters, 2);
+    PS_CHECK_EQ_INT(r.evals, 7);
+    PS_CHECK_EQ_INT(r.stop, PS_LBFGS_STOP_FTOL);
+    PS_CHECK_NEAR(z[0], 0.1, 1e-15);
+    PS_CHECK(c.calls == 7 && c.pts[2] == 0.05 && fabs(c.pts[3] - 0.05 / 3.0) <= 1e-15);
+    /* at a minimum no step of the 12 lengths helps: nostep after 1 + 1 + 12 */
+    z[0] = 0.5;
+    PS_CHECK(ps_lbfgs_minimize(1, z, &o, quad_batch, NULL, NULL, NULL, NULL, &r) == 0);
+    PS_CHECK_EQ_INT(r.stop, PS_LBFGS_STOP_NOSTEP);
+    PS_CHECK_EQ_INT(r.evals, 14);
+    PS_CHECK(z[0] == 0.5 && r.iters == 0);
+    /* the minimum beyond the upper bounds: every point evaluated stays in
+     * the box (the differences step backwards at 1), and it ends there */
+    memset(&c, 0, sizeof c);
+    c.n = 3;
+    z[0] = z[1] = z[2] = 0.5;
+    o.ftol = 0.0;
+    PS_CHECK(ps_lbfgs_minimize(3, z, &o, lin_batch, &c, NULL, NULL, NULL, &r) == 0);
+    PS_CHECK(!c.outside);
+    PS_CHECK(z[0] == 1.0 && z[1] == 1.0 && z[2] == 1.0);
+    PS_INFO("(z - 2)^2 from 0.5 in 3 variables: %ld iterations, %ld evaluations, stop %s",
+            r.iters, r.evals, ps_lbfgs_stop_name(r.stop));
+}
+
+/* A quasi-Newton method on a convex quadratic (6 variables, curvatures 1 to
+ * 100, minimum inside the box): with the two-loop recursion's pairs and
+ * its initial scaling s.y / y.y it converges superlinearly (22 iterations,
+ * 207 evaluations measured here, the unit step mostly accepted in the
+ * line search's first round); the bound allows some slack, not a method
+ * that loses the pairs' curvature. */
+static void quad6_batch(void *ctx, const double *Z, size_t count, double *F)
+{
+    size_t k, i;
+    (void)ctx;
+    for (k = 0; k < count; k++) {
+        double s = 0.0;
+        for (i = 0; i < 6; i++) {
+            const double d = Z[k * 6 + i] - 0.3 - 0.05 * (double)i;
+            s += pow(100.0, (double)i / 5.0) * d * d;
+        }
+        F[k] = s;
+    }
+}
+
+static void lbfgs_quadratic_superlinear(void)
+{
+    double z[6];
+    ps_lbfgs_opts o;
+    ps_lbfgs_result r;
+    int i;
+    for (i = 0; i < 6; i++) {
+        z[i] = 0.9;
+    }
+    memset(&o, 0, sizeof o);
+    o.max_iter = 300;
+    o.memory = 8;
+    o.fd_step = 1e-6;
+    o.ftol = 1e-22;
+    o.ls_batch = 2;
+    PS_CHECK(ps_lbfgs_minimize(6, z, &o, quad6_batch, NULL, NULL, NULL, NULL, &r) == 0);
+    PS_INFO("quadratic, 6 variables, condition 100: f %.3g -> %.3g in %ld iterations, %ld "
+            "evaluations, stop %s",
+            r.f0, r.f, r.iters, r.evals, ps_lbfgs_stop_name(r.stop));
+    PS_CHECK_LE(r.f, 1e-10);
+    PS_CHECK_LE(r.iters, 30);
+    PS_CHECK_LE(r.evals, 220);
+}
+
 int main(void)
 {
     PS_RUN(policy_pack_unpack);
@@ -586,5 +1009,14 @@ int main(void)
     PS_RUN(policy_table_round_trip);
     PS_RUN(lbfgs_rosenbrock);
     PS_RUN(replay_bit_exact);
+    PS_RUN(policy_bounds_documented);
+    PS_RUN(policy_window_by_hand);
+    PS_RUN(policy_nodes_linear);
+    PS_RUN(policy_from_params_and_quantize);
+    PS_RUN(eval_bounds_and_defaults);
+    PS_RUN(eval_penalty_by_hand);
+    PS_RUN(eval_failures_scored);
+    PS_RUN(lbfgs_known_steps);
+    PS_RUN(lbfgs_quadratic_superlinear);
     return ps_test_summary("optimize");
 }

@@ -12,10 +12,11 @@
  *   lead = lead_off_s (a cadence-dependent phase advance that lets the
  *   activation dynamics' delay be anticipated: the window opens
  *   omega * lead_on_s earlier and closes omega * lead_off_s earlier than at
- *   rest). Inside the window the excitation is amp_g, with raised-cosine
- *   edges of width ramp_rad (C1 in the crank angle, so the distance is a
- *   smooth function of every parameter); a window shorter than two ramps
- *   peaks below amp_g.
+ *   rest). Inside the window the excitation is amp_g (a level outside
+ *   [0, 1] acts as the nearer bound), with raised-cosine edges of width
+ *   ramp_rad (C1 in the crank angle, so the distance is a smooth function
+ *   of every parameter); a window shorter than two ramps peaks below
+ *   amp_g.
  *
  *   on_g, len_g, amp_g are piecewise-linear functions of a progress
  *   variable s (the time in s, or the cadence in rpm) through n_nodes
