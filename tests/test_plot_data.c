@@ -67,9 +67,115 @@ static void rising_or_flat_torque_has_no_apex(void)
     PS_CHECK(rv.slope_Nm_rpm == 0.0 && !signbit(rv.slope_Nm_rpm));
 }
 
+/* Stroke averages worked out by hand: 4 bins; stroke 0 (crank in [0, 2 pi))
+ * has two samples per bin (b * 10 + 1 and b * 10 + 3: mean b * 10 + 2),
+ * stroke 1 one (b * 10 + 6), stroke 2 reaches bin 0 only (100). Per bin
+ * the mean and the standard deviation of the per-stroke means: bins 1-3
+ * 10 b + 4 and 2; bin 0 (2 + 6 + 100) / 3 = 36, sd sqrt((34^2 + 30^2 +
+ * 64^2) / 3). Bin centres 45, 135, 225, 315 deg. */
+static void stroke_mean_by_hand(void)
+{
+    enum { NS = 8 + 4 + 1 };
+    static double cr[NS], joint[NS * 6];
+    ps_plot_data d;
+    double ang[4], mean[4], sd[4], m8[16], s8[16], a8[16];
+    const double q = 6.283185307179586 / 8.0;
+    size_t k = 0;
+    int b, ok = 1;
+    memset(&d, 0, sizeof d);
+    memset(joint, 0, sizeof joint);
+    for (b = 0; b < 4; b++) { /* stroke 0: 2 samples per bin */
+        cr[k] = (2 * b + 0.5) * q;
+        joint[k * 6 + 4] = b * 10 + 1;
+        k++;
+        cr[k] = (2 * b + 1.5) * q;
+        joint[k * 6 + 4] = b * 10 + 3;
+        k++;
+    }
+    for (b = 0; b < 4; b++) { /* stroke 1 */
+        cr[k] = 8.0 * q + (2 * b + 1.25) * q;
+        joint[k * 6 + 4] = b * 10 + 6;
+        k++;
+    }
+    cr[k] = 16.0 * q + 0.1; /* stroke 2, bin 0 */
+    joint[k * 6 + 4] = 100.0;
+    d.n = NS;
+    d.crank_rad = cr;
+    d.joint_rad = joint;
+    ps_plot_stroke_mean(&d, 4, 4, ang, mean, sd);
+    for (b = 1; b < 4; b++) {
+        ok = ok && fabs(mean[b] - (10.0 * b + 4.0)) < 1e-12 && fabs(sd[b] - 2.0) < 1e-12;
+    }
+    PS_CHECK(ok);
+    PS_CHECK_NEAR(mean[0], 36.0, 1e-12);
+    PS_CHECK_NEAR(sd[0], sqrt((34.0 * 34.0 + 30.0 * 30.0 + 64.0 * 64.0) / 3.0), 1e-12);
+    PS_CHECK(ang[0] == 45.0 && ang[1] == 135.0 && ang[2] == 225.0 && ang[3] == 315.0);
+    /* 8 bins: stroke 0 has one sample in each, stroke 1 reaches only the
+     * odd ones, stroke 2 bin 0: bin 2 holds 11 alone (sd 0), bin 3 the
+     * means 13 and 16 */
+    ps_plot_stroke_mean(&d, 4, 8, a8, m8, s8);
+    PS_CHECK(m8[2] == 11.0 && s8[2] == 0.0 && m8[3] == (13.0 + 16.0) / 2.0);
+    PS_CHECK(a8[0] == 22.5);
+    /* 16 bins over stroke 0 alone: its samples fall in the odd bins; the
+     * even ones, which no stroke reaches, are NaN */
+    d.n = 8;
+    ps_plot_stroke_mean(&d, 4, 16, a8, m8, s8);
+    PS_CHECK(isnan(m8[0]) && isnan(s8[0]) && m8[1] == 1.0 && s8[1] == 0.0);
+}
+
+/* The per-revolution fit's other outputs: the power apex Pmax = T0 C0 / 4
+ * (200 N m, 200 rpm: 10000 rpm N m = 1047.2 W) at C0 / 2, r^2 of a line
+ * through noise-free means 1, and of a torque with an added
+ * revolution-to-revolution term less; the best revolution's power and
+ * cadence; fewer than 3 complete revolutions give none. */
+static void revolutions_more(void)
+{
+    ps_plot_data d;
+    ps_plot_revs rv;
+    size_t k;
+    double best = 0.0, best_c = 0.0;
+    synth(&d, crank, cad, trq, pw, 60.0, 100.0, 200.0, -1.0);
+    ps_plot_revolutions(&d, &rv);
+    PS_CHECK_NEAR(rv.pmax_W, 200.0 * 200.0 / 4.0 * 6.283185307179586 / 60.0, 1e-6);
+    PS_CHECK_NEAR(rv.r2, 1.0, 1e-12);
+    /* revolution r (r = 1 .. 4 complete) holds the samples with
+     * floor(crank / 2 pi) = r: its mean power and cadence, recomputed */
+    for (k = 1; k <= 4; k++) {
+        double p = 0.0, c = 0.0, m = 0.0;
+        size_t i;
+        for (i = 0; i < (size_t)N; i++) {
+            if ((size_t)floor(crank[i] / 6.283185307179586) == k) {
+                p += pw[i];
+                c += cad[i];
+                m += 1.0;
+            }
+        }
+        if (p / m > best) {
+            best = p / m;
+            best_c = c / m;
+        }
+    }
+    PS_INFO("best revolution: %.3f W at %.3f rpm (recomputed: %.3f W at %.3f rpm)",
+            rv.best_rev_power_W, rv.best_rev_cadence_rpm, best, best_c);
+    PS_CHECK_NEAR(rv.best_rev_power_W, best, 1e-9 * best);
+    PS_CHECK_NEAR(rv.best_rev_cadence_rpm, best_c, 1e-9 * best_c);
+    for (k = 0; k < N; k++) { /* a revolution-to-revolution wobble: r^2 < 1 */
+        const int rev = (int)floor(crank[k] / 6.283185307179586);
+        trq[k] += (rev % 2 ? 20.0 : -20.0);
+        pw[k] = trq[k] * cad[k] * 6.283185307179586 / 60.0;
+    }
+    ps_plot_revolutions(&d, &rv);
+    PS_CHECK(rv.r2 > 0.0 && rv.r2 < 0.99);
+    d.n = 1000; /* 2.5 revolutions: 1 complete from top dead centre */
+    ps_plot_revolutions(&d, &rv);
+    PS_CHECK_EQ_INT(rv.n_rev, 0);
+}
+
 int main(void)
 {
     PS_RUN(falling_torque_has_apex);
     PS_RUN(rising_or_flat_torque_has_no_apex);
+    PS_RUN(stroke_mean_by_hand);
+    PS_RUN(revolutions_more);
     return ps_test_summary("plot_data");
 }
