@@ -526,24 +526,27 @@ static void rng_polar_method(void)
 
 /* The default strategy parameters, written out from Hansen's tutorial
  * (arXiv:1604.00772, Table 1 and eqs. 49-58) for n = 10 (lambda 10, mu 5)
- * and n = 3 (lambda 7, mu 3); mu_eff for n = 10 worked out by hand:
- * 3.1673. */
+ * and n = 3 (lambda 7, mu 3), and for n = 10 with lambda = 100, where the
+ * negative weights are limited by the positive-definiteness bound
+ * (1 - c1 - c_mu) / (n c_mu) of eq. 53; mu_eff for n = 10 worked out by
+ * hand: 3.1673. */
 static void cmaes_parameters(void)
 {
-    static const size_t dims[2] = {10, 3};
+    static const size_t dims[3] = {10, 3, 10};
     size_t c;
-    for (c = 0; c < 2; c++) {
+    for (c = 0; c < 3; c++) {
         const size_t n = dims[c];
         const double nd = (double)n;
-        const double lam = 4.0 + floor(3.0 * log(nd));
+        const double lam = c == 2 ? 100.0 : 4.0 + floor(3.0 * log(nd));
         const int mu = (int)floor(lam / 2.0);
-        double x0[10] = {0.0}, wp[32], sp = 0.0, sp2 = 0.0, sn = 0.0, sn2 = 0.0, mueff, mueffn;
+        double x0[10] = {0.0}, wp[100], sp = 0.0, sp2 = 0.0, sn = 0.0, sn2 = 0.0, mueff, mueffn;
         double cs, ds, cc, c1, cmu, chin, amu, aeff, apd, werr = 0.0;
         ps_cmaes es;
         ps_cmaes_opts o;
         int i;
         memset(&o, 0, sizeof o);
         o.max_gen = 10;
+        o.lambda = c == 2 ? 100u : 0u;
         PS_CHECK(ps_cmaes_init(&es, n, x0, 1.0, NULL, &o) == 0);
         PS_CHECK_EQ_INT((long long)es.lambda, (long long)lam);
         PS_CHECK_EQ_INT((long long)es.mu, mu);
@@ -576,8 +579,9 @@ static void cmaes_parameters(void)
             }
         }
         PS_CHECK_LE(werr, 1e-15);
+        PS_CHECK(c == 2 ? apd < fmin(amu, aeff) : apd > fmin(amu, aeff));
         PS_CHECK_NEAR(es.mueff, mueff, 1e-13);
-        if (n == 10) {
+        if (c == 0) {
             PS_CHECK_NEAR(es.mueff, 3.1673, 1e-4);
         }
         PS_CHECK_NEAR(es.cs, cs, 1e-15);
@@ -604,8 +608,13 @@ static void cmaes_parameters(void)
  * their rescaling): recombination, the two paths, the covariance and the
  * step size. Candidates given by hand: first near the mean (h_sigma = 1),
  * then far from it (the step-size path long: h_sigma = 0, and the
- * covariance's rank-one term then keeps c_1 c_c (2 - c_c) of the old C).
- * Also the ranking: ties by candidate index, NaN last. */
+ * covariance's rank-one term then keeps c_1 c_c (2 - c_c) of the old C),
+ * then a mean step of 1.9 sigma, between the h_sigma limit (1.4 + 2 /
+ * (n + 1)) E|N| and what it would be with 2 / n. sep-CMA-ES is the same
+ * update in one dimension (its rates times (n + 2) / 3 = 1). Also the
+ * ranking: ties by candidate index, NaN last. */
+static int g_one_diagonal; /* 1: one_generation runs sep-CMA-ES */
+
 static void one_generation(const double *X, const double *f, double m0, double sig0,
                            double *mean, double *ps, double *pc, double *C, double *sigma,
                            double *best_x, double *best_f)
@@ -616,6 +625,7 @@ static void one_generation(const double *X, const double *f, double m0, double s
     memset(&o, 0, sizeof o);
     o.max_gen = 10;
     o.lambda = 4;
+    o.diagonal = g_one_diagonal;
     if (ps_cmaes_init(&es, 1, x0, sig0, NULL, &o) != 0) {
         PS_CHECK(!"init");
         return;
@@ -661,11 +671,12 @@ static void cmaes_update_by_hand(void)
     for (i = 0; i < 4; i++) {
         w[i] = i < 2 ? wp[i] / sp : wp[i] * scale;
     }
-    for (c = 0; c < 2; c++) {
+    for (c = 0; c < 6; c++) {
         /* m = 0.3, sigma = 0.5, C = 1; ranked: x1 (f 1), x3 (f 2), x0, x2 */
         const double m0 = 0.3, s0 = 0.5;
         const double near[4] = {0.5, -0.2, 1.1, 0.45}, far[4] = {9.0, 8.0, 10.0, 8.5};
-        const double *X = c == 0 ? near : far;
+        const double mid[4] = {1.25, 1.25, 5.0, 1.25};
+        const double *X = c % 3 == 0 ? near : (c % 3 == 1 ? far : mid);
         const double f[4] = {3.0, 1.0, 4.0, 2.0};
         const int rank[4] = {1, 3, 0, 2};
         double m1 = 0.0, yw, ps, psn, hsig, pc, C, rmu = 0.0, sig, wsum = 0.0;
@@ -690,16 +701,20 @@ static void cmaes_update_by_hand(void)
         C = (1.0 + c1 * (1.0 - hsig) * cc * (2.0 - cc) - c1 - cmu * wsum) * 1.0 + c1 * pc * pc +
             cmu * rmu; /* eq. 47 */
         sig = s0 * exp(cs / ds * (psn / chin - 1.0)); /* eq. 44 */
+        g_one_diagonal = c >= 3;
         one_generation(X, f, m0, s0, &gm, &gps, &gpc, &gC, &gsig, &gbx, &gbf);
+        g_one_diagonal = 0;
         PS_CHECK_NEAR(gm, m1, 1e-15);
         PS_CHECK_NEAR(gps, ps, 1e-14);
         PS_CHECK_NEAR(gpc, pc, 1e-14);
         PS_CHECK_NEAR(gC, C, 1e-14);
         PS_CHECK_NEAR(gsig, sig, 1e-14);
         PS_CHECK(gbx == X[1] && gbf == 1.0);
-        PS_CHECK(c == 0 ? hsig == 1.0 : hsig == 0.0);
-        PS_INFO("%s candidates: mean %.6f, p_s %.6f, p_c %.6f, C %.6f, sigma %.6f (h_sigma %g)",
-                c == 0 ? "near" : "far", gm, gps, gpc, gC, gsig, hsig);
+        PS_CHECK(c % 3 == 0 ? hsig == 1.0 : hsig == 0.0);
+        PS_CHECK(c % 3 != 2 || psn < (1.4 + 2.0 / nd) * chin * sqrt(1.0 - pow(1.0 - cs, 2.0)));
+        PS_INFO("%s%s candidates: mean %.6f, p_s %.6f, p_c %.6f, C %.6f, sigma %.6f (h_sigma %g)",
+                c >= 3 ? "sep-CMA-ES, " : "", c % 3 == 0 ? "near" : (c % 3 == 1 ? "far" : "mid"),
+                gm, gps, gpc, gC, gsig, hsig);
     }
     {
         /* equal values rank by index; NaN ranks last */
@@ -850,6 +865,21 @@ static void cmaes_learns_inverse_hessian(void)
             }
         }
         PS_CHECK(ps_eig_sym(N, S, V, ev, work) >= 0);
+        /* B diag(D^2) B^T is C (refreshed every generation at n = 4) */
+        {
+            double rec = 0.0, cmax = 0.0;
+            for (i = 0; i < N; i++) {
+                for (j = 0; j < N; j++) {
+                    double c = 0.0;
+                    for (k = 0; k < N; k++) {
+                        c += es.B[i * N + k] * es.D[k] * es.D[k] * es.B[j * N + k];
+                    }
+                    rec = fmax(rec, fabs(c - es.C[i * N + j]));
+                    cmax = fmax(cmax, fabs(es.C[i * N + j]));
+                }
+            }
+            PS_CHECK_LE(rec, 1e-12 * cmax);
+        }
         for (i = 0; i < N; i++) {
             lmin = fmin(lmin, ev[i]);
             lmax = fmax(lmax, ev[i]);
@@ -868,7 +898,8 @@ static void cmaes_learns_inverse_hessian(void)
  * generations (2 for n = 300), and tolfun stops once the history of
  * 10 + ceil(30 n / lambda) generations is full and flat: on a constant
  * function after exactly that many (n = 7, lambda 9: 34); with tolfun 0
- * it never does. */
+ * it never does. The condition stop reads D: a squared ratio of 1e13
+ * runs on, 1e15 stops. */
 static void cmaes_schedules(void)
 {
     enum { N = 300 };
@@ -891,6 +922,20 @@ static void cmaes_schedules(void)
         PS_CHECK_EQ_INT(es.eigen_gen, g < period ? 0 : period);
     }
     ps_cmaes_free(&es);
+    /* the condition stop: D's largest over smallest squared above 1e14,
+     * read after a generation that keeps the decomposition (D set here) */
+    for (g = 0; g < 2; g++) {
+        PS_CHECK(ps_cmaes_init(&es, N, x0, 1.0, NULL, &o) == 0);
+        es.D[7] = g == 0 ? sqrt(1e13) : sqrt(1e15);
+        ps_cmaes_ask(&es, X);
+        for (k = 0; k < es.lambda; k++) {
+            F[k] = X[k * N] * X[k * N];
+        }
+        ps_cmaes_tell(&es, X, F);
+        PS_CHECK_EQ_INT(es.eigen_gen, 0);
+        PS_CHECK_EQ_INT(es.stop, g == 0 ? PS_CMAES_RUNNING : PS_CMAES_STOP_COND);
+        ps_cmaes_free(&es);
+    }
     {
         double y0[7] = {0.0}, Y[9 * 7], Fc[9];
         int tol;
