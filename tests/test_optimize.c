@@ -845,8 +845,9 @@ static void eval_penalty_by_hand(void)
 /* A failing run is scored by the documented rule: the built-in windows on
  * the track model at dt 3 ms break the energy balance, found at the first
  * check (every 64 steps: t = 0.192 s, as README says) and scored
- * -fail_penalty_m; at dt 20 ms the run fails and counts at most 1000 m of
- * its distance, less 1000 m and the penalties. */
+ * -fail_penalty_m, at dt 2.8 ms by a residual just past the 2-J floor; at
+ * dt 20 ms the run fails and counts at most fail_penalty_m of its
+ * distance, less fail_penalty_m and the penalties. */
 static void eval_failures_scored(void)
 {
     ps_params p;
@@ -863,6 +864,11 @@ static void eval_failures_scored(void)
     PS_INFO("track, built-in windows, dt 3 ms: energy balance broken, stopped at step %llu "
             "(t = %.3f s), residual %.3g J",
             (unsigned long long)r.fail_step, (double)r.fail_step * 0.003, r.energy_residual_J);
+    /* at 2.8 ms the first check finds 2.36 J: past the 2-J floor */
+    ps_opt_problem_init(&pb, &p, PS_MODEL_TRACK, 0.0028, 0.6);
+    PS_CHECK_EQ_INT(ps_opt_evaluate(&pb, &pol, &r, NULL), PS_OK);
+    PS_CHECK(r.fail_code == PS_ERR_RANGE && r.fail_step == 64u && r.score == -1000.0);
+    PS_CHECK(fabs(r.energy_residual_J) > 2.0 && fabs(r.energy_residual_J) < 3.0);
     ps_opt_problem_init(&pb, &p, PS_MODEL_TRACK, 0.02, 0.2);
     PS_CHECK_EQ_INT(ps_opt_evaluate(&pb, &pol, &r, NULL), PS_OK);
     PS_CHECK(r.fail_code != PS_OK && r.score <= 0.0);
@@ -870,6 +876,12 @@ static void eval_failures_scored(void)
                                2000.0 * r.violation, 1e-9 * fabs(r.score));
     PS_INFO("track, dt 20 ms: failed at step %llu (code %d), distance %.3g m, score %.6g m",
             (unsigned long long)r.fail_step, r.fail_code, r.distance_m, r.score);
+    /* with a failure penalty below the distance reached, only that much of
+     * it counts: the score is still not above 0 */
+    pb.fail_penalty_m = 0.01;
+    PS_CHECK_EQ_INT(ps_opt_evaluate(&pb, &pol, &r, NULL), PS_OK);
+    PS_CHECK(r.distance_m > 0.01);
+    PS_CHECK_NEAR(r.score, -1000.0 * r.violation1 - 2000.0 * r.violation, 1e-12);
 }
 
 /* L-BFGS on a linear objective f = -z over [0, 1] from 0, where every step
@@ -911,6 +923,17 @@ static void quad_batch(void *ctx, const double *Z, size_t count, double *F)
     }
 }
 
+/* -z with a steep stretch: slope -1 up to 0.05, -10 up to 0.1, -1 after */
+static void kink_batch(void *ctx, const double *Z, size_t count, double *F)
+{
+    size_t k;
+    (void)ctx;
+    for (k = 0; k < count; k++) {
+        const double z = Z[k];
+        F[k] = z <= 0.05 ? -z : (z <= 0.1 ? -0.05 - 10.0 * (z - 0.05) : -0.55 - (z - 0.1));
+    }
+}
+
 static void lbfgs_known_steps(void)
 {
     lin_ctx c;
@@ -931,6 +954,14 @@ static void lbfgs_known_steps(void)
     PS_CHECK_EQ_INT(r.stop, PS_LBFGS_STOP_FTOL);
     PS_CHECK_NEAR(z[0], 0.1, 1e-15);
     PS_CHECK(c.calls == 7 && c.pts[2] == 0.05 && fabs(c.pts[3] - 0.05 / 3.0) <= 1e-15);
+    /* ftol counts consecutive small gains only: on kink_batch from 0 the
+     * gains are 0.05 (small), 0.5 (the steep stretch: not), then the
+     * secant steps of 0.05 / 9 (small, small): stop after 4 iterations */
+    z[0] = 0.0;
+    PS_CHECK(ps_lbfgs_minimize(1, z, &o, kink_batch, NULL, NULL, NULL, NULL, &r) == 0);
+    PS_CHECK_EQ_INT(r.iters, 4);
+    PS_CHECK_EQ_INT(r.stop, PS_LBFGS_STOP_FTOL);
+    PS_CHECK_NEAR(z[0], 0.1 + 2.0 * 0.05 / 9.0, 1e-12);
     /* at a minimum no step of the 12 lengths helps: nostep after 1 + 1 + 12 */
     z[0] = 0.5;
     PS_CHECK(ps_lbfgs_minimize(1, z, &o, quad_batch, NULL, NULL, NULL, NULL, &r) == 0);
@@ -946,6 +977,11 @@ static void lbfgs_known_steps(void)
     PS_CHECK(ps_lbfgs_minimize(3, z, &o, lin_batch, &c, NULL, NULL, NULL, &r) == 0);
     PS_CHECK(!c.outside);
     PS_CHECK(z[0] == 1.0 && z[1] == 1.0 && z[2] == 1.0);
+    /* 1 + 3 evaluations at the start; a step of 0.05 (2 trials), 3 for the
+     * gradient; the secant step to 2, clipped to 1 (2 trials), 3 for the
+     * gradient (backwards at 1); then every variable is held at its bound
+     * (its gradient points out of the box): nostep without a line search */
+    PS_CHECK(r.iters == 2 && r.evals == 14 && r.stop == PS_LBFGS_STOP_NOSTEP);
     PS_INFO("(z - 2)^2 from 0.5 in 3 variables: %ld iterations, %ld evaluations, stop %s",
             r.iters, r.evals, ps_lbfgs_stop_name(r.stop));
 }
