@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "../targets/linux/plot_data.h"
+#include "pedalsim/error.h"
 #include "ps_test.h"
 
 #define N 2001
@@ -121,6 +122,27 @@ static void stroke_mean_by_hand(void)
     d.n = 8;
     ps_plot_stroke_mean(&d, 4, 16, a8, m8, s8);
     PS_CHECK(isnan(m8[0]) && isnan(s8[0]) && m8[1] == 1.0 && s8[1] == 0.0);
+    /* 3 bins, the middle one (120-240 deg) across half a revolution: two
+     * revolutions with samples at 150 and 210 deg (1, 3, then 5, 7): the
+     * strokes' means 2 and 6, so 4 and sd 2 */
+    {
+        const double deg = 6.283185307179586 / 360.0;
+        double a3[3], mn3[3], sd3[3];
+        memset(joint, 0, sizeof joint);
+        cr[0] = 150.0 * deg;
+        cr[1] = 210.0 * deg;
+        cr[2] = 510.0 * deg;
+        cr[3] = 570.0 * deg;
+        joint[0 * 6 + 1] = 1.0;
+        joint[1 * 6 + 1] = 3.0;
+        joint[2 * 6 + 1] = 5.0;
+        joint[3 * 6 + 1] = 7.0;
+        d.n = 4;
+        ps_plot_stroke_mean(&d, 1, 3, a3, mn3, sd3);
+        PS_CHECK_NEAR(mn3[1], 4.0, 1e-12);
+        PS_CHECK_NEAR(sd3[1], 2.0, 1e-12);
+        PS_CHECK(isnan(mn3[0]) && isnan(mn3[2]) && a3[1] == 180.0);
+    }
 }
 
 /* The per-revolution fit's other outputs: the power apex Pmax = T0 C0 / 4
@@ -166,9 +188,44 @@ static void revolutions_more(void)
     }
     ps_plot_revolutions(&d, &rv);
     PS_CHECK(rv.r2 > 0.0 && rv.r2 < 0.99);
-    d.n = 1000; /* 2.5 revolutions: 1 complete from top dead centre */
+    d.n = 1300; /* 3.25 revolutions: 2 complete from top dead centre */
     ps_plot_revolutions(&d, &rv);
     PS_CHECK_EQ_INT(rv.n_rev, 0);
+}
+
+/* ps_plot_record replays a table step by step: the built-in ergometer
+ * table on the default parameters gives its distance exactly; on a rider
+ * 1 kg heavier (forced past the hash) it does not, and says so. Peaks are
+ * the largest recorded values. */
+static void record_replay(void)
+{
+    ps_params p;
+    ps_replay r;
+    ps_plot_data d;
+    char msg[1024];
+    int warned = 0, pass;
+    for (pass = 0; pass < 2; pass++) {
+        double pk = 0.0;
+        size_t k;
+        ps_params_default(&p);
+        p.rider_mass_kg += pass;
+        PS_CHECK_EQ_INT(ps_replay_open(&r, "builtin", PS_MODEL_ERGOMETER, &p, 1, &warned, msg,
+                                       sizeof msg),
+                        PS_OK);
+        PS_CHECK_EQ_INT(warned, pass);
+        PS_CHECK(ps_plot_record(&d, &r, &p, PS_MODEL_ERGOMETER, msg, sizeof msg) == 0);
+        PS_CHECK(d.n == (size_t)r.table.n_steps + 1u);
+        PS_CHECK_EQ_INT(d.table_distance_exact, pass == 0);
+        PS_CHECK((d.distance_end_m == r.table.distance_m) == (pass == 0));
+        for (k = 0; k < d.n; k++) {
+            pk = fmax(pk, d.power_W[k]);
+        }
+        PS_CHECK(d.peak_power_W == pk && d.distance_m[d.n - 1] == d.distance_end_m);
+        PS_INFO("built-in ergometer table, rider %+d kg: %.6f m (table %.6f m), peak %.0f W",
+                pass, d.distance_end_m, d.table_distance_m, d.peak_power_W);
+        ps_plot_data_free(&d);
+        ps_replay_close(&r);
+    }
 }
 
 int main(void)
@@ -177,5 +234,6 @@ int main(void)
     PS_RUN(rising_or_flat_torque_has_no_apex);
     PS_RUN(stroke_mean_by_hand);
     PS_RUN(revolutions_more);
+    PS_RUN(record_replay);
     return ps_test_summary("plot_data");
 }
