@@ -374,15 +374,15 @@ static void control_law_step_by_step(void)
     }
     PS_CHECK(r.effort == 0.8);
     PS_CHECK_LE(r.i, 0.8 - rp.kp_cad_1_rpm * 10.0 + rp.ki_cad_1_rpm_s * 10.0 * dt + 1e-12);
-    /* the ceiling lowered to 0.3: I with it; then a target below the
-     * cadence: off the ceiling at the very next step */
-    t.effort_max = 0.3;
+    /* the ceiling lowered to 0.5, below I (0.7): I comes down with it; then
+     * a target below the cadence: off the ceiling at the very next step */
+    t.effort_max = 0.5;
     PS_CHECK_EQ_INT(feed(&r, &t, &o, &a, 80.0, 0.0, dt, u), PS_OK);
-    PS_CHECK(r.effort == 0.3);
-    PS_CHECK_LE(r.i, 0.3);
+    PS_CHECK(r.effort == 0.5);
+    PS_CHECK_LE(r.i, 0.5);
     t.cadence_rpm = 70.0;
     PS_CHECK_EQ_INT(feed(&r, &t, &o, &a, 80.0, 0.0, dt, u), PS_OK);
-    PS_CHECK_NEAR(r.effort, 0.3 - rp.kp_cad_1_rpm * 10.0 - rp.ki_cad_1_rpm_s * 10.0 * dt, 1e-9);
+    PS_CHECK_NEAR(r.effort, 0.5 - rp.kp_cad_1_rpm * 10.0 - rp.ki_cad_1_rpm_s * 10.0 * dt, 1e-9);
 
     /* the low-pass before the window is full: crank at rest, cadence 0 then 60 */
     ps_rider_reset(&r);
