@@ -3,7 +3,6 @@
  * benchmark and the statistics at exit of ps-trainer (meas.h).
  */
 #include <errno.h>
-#include <fcntl.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -16,25 +15,19 @@
 
 int ps_trn_log_open(ps_trn_meas *m)
 {
-    int own;
+    char msg[256];
+    int fd;
     if (m->log_path == NULL) {
         return 0;
     }
-    own = ps_out_own_fd(m->log_path);
-    if (own >= 0) {
+    fd = ps_out_dup_own(m->log_path, msg, sizeof msg);
+    if (fd == -2) {
+        fprintf(stderr, "ps-trainer: --log: %s\n", msg);
+        return 1;
+    }
+    if (fd >= 0) {
         /* /dev/stdout, /dev/fd/N: a copy of the descriptor as the shell
          * opened it (fopen "w" would empty a file opened with >>) */
-        char msg[256];
-        int fd;
-        if (ps_out_check(m->log_path, msg, sizeof msg) != 0) {
-            fprintf(stderr, "ps-trainer: --log: %s\n", msg);
-            return 1;
-        }
-        fd = fcntl(own, F_DUPFD_CLOEXEC, 0);
-        if (fd < 0) {
-            fprintf(stderr, "ps-trainer: --log %s: %s\n", m->log_path, strerror(errno));
-            return 1;
-        }
         m->log = fdopen(fd, "w");
         if (m->log == NULL) {
             fprintf(stderr, "ps-trainer: --log %s: %s\n", m->log_path, strerror(errno));

@@ -257,7 +257,7 @@ static void stream_init(ps_logstream *s, const char *path, const char *what)
 static int open_out(ps_logstream *s, char *err, size_t errlen)
 {
     struct stat st;
-    int own;
+    char msg[256];
     s->buf = (char *)malloc(PS_LOGWRITER_BUF_BYTES);
     if (s->buf == NULL) {
         (void)snprintf(err, errlen, "%s '%s': out of memory", s->what, s->path);
@@ -266,14 +266,13 @@ static int open_out(ps_logstream *s, char *err, size_t errlen)
     if (strcmp(s->path, "-") == 0) {
         s->is_stdout = 1;
         s->fd = STDOUT_FILENO;
-    } else if ((own = ps_out_own_fd(s->path)) >= 0) {
+    } else if ((s->fd = ps_out_dup_own(s->path, msg, sizeof msg)) != -1) {
         /* /dev/stdout, /dev/fd/N: the descriptor as given (a file the shell
          * opened to append is appended to, never locked or emptied) */
         s->inherited = 1;
-        s->fd = fcntl(own, F_DUPFD_CLOEXEC, 0);
         if (s->fd < 0) {
-            (void)snprintf(err, errlen, "%s '%s': cannot copy descriptor %d: %s", s->what,
-                           s->path, own, strerror(errno));
+            s->fd = -1;
+            (void)snprintf(err, errlen, "%s: %s", s->what, msg);
             return PS_ERR_STATE;
         }
     } else {

@@ -617,6 +617,19 @@ int ps_out_own_fd(const char *path)
     return fd_of;
 }
 
+int ps_out_dup_own(const char *path, char *msg, size_t msg_size)
+{
+    struct stat st;
+    char *p;
+    int exists, fd_of, fd;
+    if (resolve(path, &p, &exists, &st, &fd_of, msg, msg_size) != 0) {
+        return -1; /* the open that follows names the fault */
+    }
+    fd = fd_of < 0 ? -1 : copy_fd(p, fd_of, &st, msg, msg_size);
+    free(p);
+    return fd_of < 0 ? -1 : (fd < 0 ? -2 : fd);
+}
+
 int ps_out_is_stdout(const char *path)
 {
     struct stat o, p;

@@ -89,6 +89,13 @@ int ps_out_check(const char *path, char *msg, size_t msg_size);
  * link leading to one: the first rule above), else -1. A few system calls. */
 int ps_out_own_fd(const char *path);
 
+/* For an output opened by other means than ps_out_open (truncated in
+ * place, or by fopen): a copy of the process's own descriptor path names
+ * (F_DUPFD_CLOEXEC; the first rule above, with its refusals). The new
+ * descriptor; -1 when path names none of them; -2 with msg ("path: what")
+ * when it does but cannot be written. A few system calls. */
+int ps_out_dup_own(const char *path, char *msg, size_t msg_size);
+
 /* Whether path ("-" or a name) is the file standard output is (links
  * followed: /dev/stdout, or the file or pipe the shell redirected it to),
  * never when standard output is a character device (a terminal or
