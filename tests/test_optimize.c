@@ -272,6 +272,91 @@ static void stage_windows(void)
     PS_CHECK(r2.iters > 6);
 }
 
+/* The result of a run stopped at a snapshot (ps_opt_result_at) is the
+ * result of a run of that many steps, bit for bit: the look-ahead windows
+ * score a calibration run's state at k_e with it. */
+static void result_at_snapshot(void)
+{
+    ps_params p;
+    ps_opt_problem pb, pbk;
+    ps_policy_layout lay;
+    ps_policy pol;
+    ps_opt_result full, part, at;
+    ps_opt_snapshot *snap = (ps_opt_snapshot *)malloc(sizeof *snap);
+    PS_CHECK(snap != NULL);
+    if (snap == NULL) {
+        return;
+    }
+    ps_params_default(&p);
+    ps_opt_problem_init(&pb, &p, PS_MODEL_TRACK, 2e-3, 1.2);
+    ps_opt_layout_time(&lay, 5, 1.2);
+    ps_policy_from_params(&lay, &p, &pol);
+    /* a foot angle that drives the ankle past its bound early: the
+     * penalty sums and the last state's excess must both be counted */
+    pol.foot_r_rad += 0.45;
+    pbk = pb;
+    pbk.n_steps = 300;
+    PS_CHECK_EQ_INT(ps_opt_evaluate(&pbk, &pol, &part, NULL), PS_OK);
+    snap->k = 300;
+    PS_CHECK_EQ_INT(ps_opt_evaluate_from(&pb, &pol, NULL, snap, &full, NULL), PS_OK);
+    PS_CHECK_EQ_INT(snap->k, 300);
+    ps_opt_result_at(&pb, snap, &at);
+    PS_CHECK(memcmp(&part, &at, sizeof part) == 0);
+    PS_CHECK(part.violation > 0.0);
+    PS_CHECK(part.end_rate_rad_s > 0.0 && part.end_crank_rad != full.end_crank_rad);
+    PS_CHECK(full.distance_m > part.distance_m);
+    PS_INFO("600 ms stopped at the snapshot: %.12f m, score %.12f, crank %.6f rad at %.6f"
+            " rad/s, as a 300-step run; full 1.2 s %.9f m",
+            at.distance_m, at.score, at.end_crank_rad, at.end_rate_rad_s, full.distance_m);
+    free(snap);
+}
+
+/* A windowed stage with a look-ahead: the same on 1 and 2 threads, its best
+ * is what a full evaluation of its policy scores (the surrogate only ranks
+ * candidates), it never loses the start, and its planned cost is below the
+ * stage's without look-ahead. */
+static void stage_windows_lookahead(void)
+{
+    ps_params p;
+    ps_opt_problem pb, pbs;
+    ps_opt_stage st;
+    ps_policy start;
+    ps_opt_stage_result r1, r2, r0, r3;
+    ps_opt_result check;
+    double cost0, cost1;
+    ps_params_default(&p);
+    ps_opt_problem_init(&pb, &p, PS_MODEL_TRACK, 2e-3, 1.8);
+    memset(&st, 0, sizeof st);
+    st.name = "windows";
+    st.method = PS_OPT_CMAES;
+    ps_opt_layout_time(&st.lay, 7, 1.8); /* nodes every 0.3 s */
+    st.dt_s = 2e-3;
+    st.max_iter = 12; /* generations 0 and 10 of a look-ahead window calibrate */
+    st.tol_m = 1e-9;
+    st.sigma0 = 0.01;
+    st.seed = 5;
+    st.box_penalty_m = 10.0;
+    st.window_nodes = 2; /* {0, 1} (+ globals), {2, 3}: look-ahead, {4, 5, 6} */
+    cost0 = ps_opt_stage_cost(&st, 1.8);
+    st.lookahead_s = 0.3; /* window 1 ends at step (1.2 + 0.3) / 2 ms = 750 of 900 */
+    cost1 = ps_opt_stage_cost(&st, 1.8);
+    PS_CHECK(cost1 < cost0);
+    ps_policy_from_params(&st.lay, &p, &start);
+    run_on_1_and_2_threads(&pb, &st, &start, &r1, &r2);
+    ps_opt_problem_at_dt(&pb, st.dt_s, &pbs);
+    PS_CHECK_EQ_INT(ps_opt_evaluate(&pbs, &r1.best, &check, NULL), PS_OK);
+    PS_CHECK(memcmp(&check.score, &r1.best_r.score, sizeof(double)) == 0);
+    PS_CHECK(r1.best_r.score > r1.start_score);
+    /* the look-ahead window runs its incumbent once more (to k_e and the
+     * end) and confirms 2 points at its end: 3 evaluations more */
+    st.lookahead_s = 0.0;
+    run_on_1_and_2_threads(&pb, &st, &start, &r0, &r3);
+    PS_CHECK_EQ_INT(r1.evals, r0.evals + 3);
+    PS_INFO("3 windows x 12 generations: %.9f -> %.9f m with a 0.3-s look-ahead (planned"
+            " cost %.0f steps), %.9f m without (%.0f); full re-evaluation identical",
+            r1.start_score, r1.best_r.score, cost1, r0.best_r.score, cost0);
+}
+
 /* The same stage on 1 and 2 threads: identical results. */
 static void stage_thread_independent(void)
 {
@@ -1040,6 +1125,8 @@ int main(void)
     PS_RUN(evaluate_resume_exact);
     PS_RUN(stage_thread_independent);
     PS_RUN(stage_windows);
+    PS_RUN(result_at_snapshot);
+    PS_RUN(stage_windows_lookahead);
     PS_RUN(stage_lbfgs_thread_independent);
     PS_RUN(plan_steps_divide_horizon);
     PS_RUN(policy_table_round_trip);

@@ -129,6 +129,25 @@ static int energy_fail(const ps_opt_problem *pb, const ps_outputs *o, uint64_t s
     return PS_OK;
 }
 
+void ps_opt_result_at(const ps_opt_problem *pb, const ps_opt_snapshot *s, ps_opt_result *r)
+{
+    double max_ex = s->max_ex, viol1 = s->viol1, viol;
+    memset(r, 0, sizeof *r);
+    r->end_crank_rad = s->o.crank_angle_rad;
+    r->end_rate_rad_s = s->o.crank_rate_rad_s;
+    r->energy_residual_J = s->o.energy_residual_J;
+    if (!energy_ok(&s->o)) {
+        (void)energy_fail(pb, &s->o, s->k, r);
+        return;
+    }
+    viol = s->viol + excess(pb, &s->o, &max_ex, &viol1);
+    r->distance_m = s->o.distance_m;
+    r->violation = viol * pb->dt_s;
+    r->violation1 = viol1 * pb->dt_s;
+    r->max_excess_rad = max_ex;
+    r->score = r->distance_m - pb->penalty1_m * r->violation1 - pb->penalty_m * r->violation;
+}
+
 int ps_opt_evaluate(const ps_opt_problem *pb, const ps_policy *pol, ps_opt_result *r,
                     const ps_opt_trace *trace)
 {
@@ -210,6 +229,8 @@ int ps_opt_evaluate_from(const ps_opt_problem *pb, const ps_policy *pol,
         if (rc != PS_OK) {
             r->fail_code = rc;
             r->fail_step = (uint64_t)k + 1u;
+            r->end_crank_rad = s.o.crank_angle_rad;
+            r->end_rate_rad_s = s.o.crank_rate_rad_s;
             r->distance_m = s.o.distance_m;
             r->violation = s.viol * pb->dt_s;
             r->violation1 = s.viol1 * pb->dt_s;
@@ -227,15 +248,7 @@ int ps_opt_evaluate_from(const ps_opt_problem *pb, const ps_policy *pol,
     if (trace != NULL) {
         record(trace, pb->n_steps, &s.o);
     }
-    r->energy_residual_J = s.o.energy_residual_J;
-    if (!energy_ok(&s.o)) {
-        return energy_fail(pb, &s.o, pb->n_steps, r);
-    }
-    s.viol += excess(pb, &s.o, &s.max_ex, &s.viol1);
-    r->distance_m = s.o.distance_m;
-    r->violation = s.viol * pb->dt_s;
-    r->violation1 = s.viol1 * pb->dt_s;
-    r->max_excess_rad = s.max_ex;
-    r->score = r->distance_m - pb->penalty1_m * r->violation1 - pb->penalty_m * r->violation;
+    s.k = pb->n_steps;
+    ps_opt_result_at(pb, &s, r);
     return PS_OK;
 }

@@ -83,6 +83,8 @@ typedef struct {
                                 cadence limit                            */
     double energy_residual_J;/* at the end                                   */
     uint64_t fail_step;
+    double end_crank_rad;    /* crank angle and rate at the run's last state */
+    double end_rate_rad_s;   /* (a failed run: at the failing step)         */
 } ps_opt_result;
 
 /* Optional per-step record of an evaluation, arrays of n_steps + 1 rows
@@ -131,6 +133,11 @@ typedef struct {
 } ps_opt_snapshot;
 
 #define PS_OPT_NO_SNAPSHOT UINT32_MAX
+
+/* The result of a run stopped at snapshot s (s->k steps): what
+ * ps_opt_evaluate_from gives for pb with n_steps = s->k, without running
+ * it again. */
+void ps_opt_result_at(const ps_opt_problem *pb, const ps_opt_snapshot *s, ps_opt_result *r);
 
 /* ps_opt_evaluate resumed and/or saving its state (ps_opt_evaluate is this
  * with both NULL). from == NULL starts at t = 0, else at from->k with

@@ -114,6 +114,10 @@ void ps_opt_plan_make(ps_opt_plan *plan, double dt_s, double duration_s,
      * absent at 2 ms), which a window repairs locally */
     plan->st[5] = windows("windows-17", &time17, dt_fine, 0.002, gens(60, budget), 2, s0 + 12u);
     plan->st[6] = windows("final", &time17, dt_s, 0.002, gens(20, budget), 1, s0 + 8u);
+    /* look-ahead of one node interval (0.375 s in 6 s): the candidates of a
+     * window run 1.5 s instead of up to the end (optimize_stage.h) */
+    plan->st[5].lookahead_s = duration_s / (double)(time17.n_nodes - 1);
+    plan->st[6].lookahead_s = plan->st[5].lookahead_s;
     plan->n = 7;
     plan->check = windows("check-finer", &time33, dt_s, 0.002, gens(60, budget), 1, s0 + 9u);
 }

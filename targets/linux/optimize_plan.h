@@ -24,13 +24,19 @@
  *                  window starts to act), 2 sweeps of 60 generations per
  *                  window from step 0.002, at dt_fine = max(dt, 2 ms)
  *                  (ps_opt_search_step: the largest step up to that
- *                  which divides the horizon);
- *   7 final        one windowed sweep of 20 generations at the table's dt.
+ *                  which divides the horizon), with a look-ahead of one
+ *                  node interval (optimize_stage.h: a middle window's
+ *                  candidates run 1.5 s of the 6, ranked by a surrogate;
+ *                  the best is always a full run's);
+ *   7 final        one windowed sweep of 20 generations at the table's dt,
+ *                  the same look-ahead.
  *   check (--check) the finer parametrisation, twice the node density
  *                  (33 nodes, 1193 variables), one windowed sweep of 60
  *                  generations per window from step 0.002 at the table's
- *                  dt; its gain over the final answer measures how far
- *                  from optimal the answer is (criterion: < 0.5 %). A
+ *                  dt, every candidate run to the end (no look-ahead:
+ *                  the check ranks by the true score); its gain over the
+ *                  final answer measures how far from optimal the answer
+ *                  is (criterion: < 0.5 %). A
  *                  windowed check climbs faster per evaluation than CMA-ES
  *                  over all the variables, which in hundreds of variables
  *                  needs hundreds of generations to learn a useful

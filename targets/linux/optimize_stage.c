@@ -35,6 +35,28 @@ static void window_span(const ps_opt_stage *st, int w, size_t *off, size_t *end,
     }
 }
 
+/* Calibration: every PS_SUR_RECAL-th generation of a look-ahead window
+ * runs to the end; PS_SUR_MAX samples are kept. */
+#define PS_SUR_RECAL 10
+#define PS_SUR_MAX 128
+
+/* The step where a look-ahead run of window w ends (st->lookahead_s after
+ * the time of the first node past the window), or n_steps when there is
+ * no look-ahead, for the first window (its globals, the foot angles, leads
+ * and ramp, act over the whole run) and for one that reaches the last
+ * node. */
+static uint32_t window_end_step(const ps_opt_stage *st, int w, uint32_t n_steps)
+{
+    const int W = st->window_nodes, n_win = ps_opt_stage_windows(st);
+    const int j1 = w + 1 == n_win ? st->lay.n_nodes : w * W + W;
+    double k;
+    if (!(st->lookahead_s > 0.0) || w == 0 || j1 >= st->lay.n_nodes) {
+        return n_steps;
+    }
+    k = ceil((st->lay.node[j1] + st->lookahead_s) / st->dt_s);
+    return k < (double)n_steps ? (uint32_t)k : n_steps;
+}
+
 double ps_opt_now_s(void)
 {
     struct timespec ts;
@@ -78,10 +100,13 @@ double ps_opt_stage_cost(const ps_opt_stage *st, double duration_s)
         for (w = 0; w < ps_opt_stage_windows(st); w++) {
             size_t off, end;
             uint32_t k0;
-            double lam;
+            double lam, ke;
             window_span(st, w, &off, &end, &k0);
+            ke = (double)window_end_step(st, w, (uint32_t)floor(steps + 0.5));
             lam = st->lambda > 0 ? (double)st->lambda : (double)default_lambda(end - off);
-            cost += (double)st->max_iter * lam * (steps - (double)k0);
+            /* a look-ahead window: every PS_SUR_RECAL-th generation runs on */
+            cost += (double)st->max_iter * lam *
+                    ((ke - (double)k0) + (steps - ke) / (double)PS_SUR_RECAL);
         }
         return sweeps * cost;
     }
@@ -122,6 +147,20 @@ typedef struct {
     ps_opt_progress_fn progress;
     void *progress_ctx;
     double t0;
+    /* a look-ahead window (optimize_stage.h): the surrogate score */
+    int sur_on;              /* candidates run to k_e, surrogate scores     */
+    int sur_full;            /* this batch runs to the end (calibration)    */
+    ps_opt_problem pb_trunc; /* pb ending at k_e                            */
+    uint32_t k_e;
+    double tail_inc;         /* the incumbent's score gained after k_e      */
+    double rate_inc, crank_inc; /* its crank rate and angle at k_e          */
+    double coef[2];          /* tail change per rad/s and per rad           */
+    double sx[PS_SUR_MAX][2], sy[PS_SUR_MAX];
+    size_t ns;
+    ps_opt_snapshot *S;      /* cap states at k_e of a calibration batch    */
+    double sur_best_f;       /* best surrogate value of the window ...      */
+    double *sur_best_z;      /* ... and its point (clipped)                 */
+    int sur_have;
 } space;
 
 static void to_policy(const space *c, const double *z, ps_policy *pol, double *box_d2)
@@ -144,13 +183,85 @@ static void to_policy(const space *c, const double *z, ps_policy *pol, double *b
     *box_d2 = d2;
 }
 
+/* The surrogate score of a look-ahead run r (to k_e). */
+static double surrogate(const space *c, const ps_opt_result *r)
+{
+    if (r->fail_code != PS_OK) {
+        return r->score;
+    }
+    return r->score + c->tail_inc + c->coef[0] * (r->end_rate_rad_s - c->rate_inc) +
+           c->coef[1] * (r->end_crank_rad - c->crank_inc);
+}
+
 static void eval_one(void *ctx, size_t k)
 {
     const space *c = (const space *)ctx;
     double d2;
     to_policy(c, c->X + k * c->n, &c->P[k], &d2);
-    (void)ps_opt_evaluate_from(c->pb, &c->P[k], c->from, NULL, &c->R[k], NULL);
+    if (c->sur_on && !c->sur_full) {
+        (void)ps_opt_evaluate_from(&c->pb_trunc, &c->P[k], c->from, NULL, &c->R[k], NULL);
+        c->F[k] = -surrogate(c, &c->R[k]) + c->box_penalty_m * d2;
+        return;
+    }
+    if (c->sur_on) {
+        c->S[k].k = c->k_e;
+        (void)ps_opt_evaluate_from(c->pb, &c->P[k], c->from, &c->S[k], &c->R[k], NULL);
+    } else {
+        (void)ps_opt_evaluate_from(c->pb, &c->P[k], c->from, NULL, &c->R[k], NULL);
+    }
     c->F[k] = -c->R[k].score + c->box_penalty_m * d2;
+}
+
+/* Least squares of the calibration samples: the tail's change against the
+ * crank rate's and angle's changes at k_e (a little ridge keeps it
+ * defined). */
+static void sur_fit(space *c)
+{
+    double a11 = 0.0, a12 = 0.0, a22 = 0.0, b1 = 0.0, b2 = 0.0, det, r;
+    size_t i;
+    c->coef[0] = c->coef[1] = 0.0;
+    if (c->ns < 3u) {
+        return;
+    }
+    for (i = 0; i < c->ns; i++) {
+        a11 += c->sx[i][0] * c->sx[i][0];
+        a12 += c->sx[i][0] * c->sx[i][1];
+        a22 += c->sx[i][1] * c->sx[i][1];
+        b1 += c->sx[i][0] * c->sy[i];
+        b2 += c->sx[i][1] * c->sy[i];
+    }
+    r = 1e-6 * (a11 + a22) + 1e-300;
+    a11 += r;
+    a22 += r;
+    det = a11 * a22 - a12 * a12;
+    if (!(det > 0.0)) {
+        return;
+    }
+    c->coef[0] = (a22 * b1 - a12 * b2) / det;
+    c->coef[1] = (a11 * b2 - a12 * b1) / det;
+}
+
+/* A calibration batch: its samples, then a new fit. */
+static void sur_learn(space *c, size_t count)
+{
+    size_t k;
+    for (k = 0; k < count; k++) {
+        ps_opt_result rt;
+        if (c->R[k].fail_code != PS_OK || c->S[k].k != c->k_e) {
+            continue;
+        }
+        ps_opt_result_at(c->pb, &c->S[k], &rt);
+        if (rt.fail_code != PS_OK) {
+            continue;
+        }
+        if (c->ns < PS_SUR_MAX) {
+            c->sx[c->ns][0] = rt.end_rate_rad_s - c->rate_inc;
+            c->sx[c->ns][1] = rt.end_crank_rad - c->crank_inc;
+            c->sy[c->ns] = c->R[k].score - rt.score - c->tail_inc;
+            c->ns++;
+        }
+    }
+    sur_fit(c);
 }
 
 /* Evaluates count points on the pool and keeps the best (index order). */
@@ -159,9 +270,25 @@ static void eval_batch(space *c, ps_pool *pool, const double *X, size_t count)
     size_t k, i;
     c->X = X;
     ps_pool_run(pool, eval_one, c, count);
+    if (c->sur_on && c->sur_full) {
+        sur_learn(c, count);
+    }
     for (k = 0; k < count; k++) {
         if (c->R[k].fail_code != PS_OK) {
             c->out->failed++;
+        }
+        if (c->sur_on && !c->sur_full) {
+            /* a surrogate value: the window's best is confirmed by a full
+             * run at its end */
+            if (c->F[k] < c->sur_best_f) {
+                c->sur_best_f = c->F[k];
+                c->sur_have = 1;
+                for (i = 0; i < c->n; i++) {
+                    const double zi = X[k * c->n + i];
+                    c->sur_best_z[i] = zi < 0.0 ? 0.0 : (zi > 1.0 ? 1.0 : zi);
+                }
+            }
+            continue;
         }
         if (-c->R[k].score < c->best_f) {
             c->best_f = -c->R[k].score;
@@ -178,6 +305,8 @@ static void eval_batch(space *c, ps_pool *pool, const double *X, size_t count)
 
 static void space_free(space *c)
 {
+    free(c->S);
+    free(c->sur_best_z);
     free(c->F);
     free(c->R);
     free(c->P);
@@ -215,6 +344,14 @@ static int space_init(space *c, const ps_opt_problem *pb, const ps_opt_stage *st
     c->P = (ps_policy *)malloc(cap * sizeof(ps_policy));
     c->best_z = (double *)malloc(n * sizeof(double));
     c->best_f = HUGE_VAL;
+    if (st->window_nodes > 0 && st->lookahead_s > 0.0) {
+        c->S = (ps_opt_snapshot *)malloc(cap * sizeof(ps_opt_snapshot));
+        c->sur_best_z = (double *)malloc(n * sizeof(double));
+        if (c->S == NULL || c->sur_best_z == NULL) {
+            space_free(c);
+            return -1;
+        }
+    }
     if (c->F == NULL || c->R == NULL || c->P == NULL || c->best_z == NULL) {
         space_free(c);
         return -1;
@@ -244,6 +381,7 @@ static void run_generations(space *c, const ps_opt_stage *st, ps_pool *pool, ps_
             break;
         }
         ps_cmaes_ask(es, Xw);
+        c->sur_full = es->gen % PS_SUR_RECAL == 0;
         if (base != NULL) {
             for (k = 0; k < es->lambda; k++) {
                 memcpy(X + k * c->n, base, c->n * sizeof(double));
@@ -309,6 +447,72 @@ static int run_cmaes(space *c, const ps_opt_stage *st, ps_pool *pool, const doub
     return 0;
 }
 
+/* A look-ahead window (st->lookahead_s > 0, not the last window): the
+ * incumbent (base) runs from the window's state to the end, keeping its
+ * state at k_e; its tail is what the surrogate adds to a candidate's score
+ * at k_e. Off (every candidate runs to the end) when the window reaches
+ * the end or the incumbent's run fails. */
+static void sur_begin(space *c, const ps_opt_stage *st, int w, const double *base)
+{
+    ps_opt_snapshot at;
+    ps_opt_result full, part;
+    ps_policy inc;
+    double d2;
+    c->sur_on = 0;
+    if (c->S == NULL) {
+        return;
+    }
+    c->k_e = window_end_step(st, w, c->pb->n_steps);
+    if (c->k_e >= c->pb->n_steps || (c->from != NULL && c->k_e <= c->from->k)) {
+        return;
+    }
+    to_policy(c, base, &inc, &d2);
+    at.k = c->k_e;
+    (void)ps_opt_evaluate_from(c->pb, &inc, c->from, &at, &full, NULL);
+    c->out->evals++;
+    if (full.fail_code != PS_OK || at.k != c->k_e) {
+        return;
+    }
+    ps_opt_result_at(c->pb, &at, &part);
+    if (part.fail_code != PS_OK) {
+        return;
+    }
+    c->pb_trunc = *c->pb;
+    c->pb_trunc.n_steps = c->k_e;
+    c->tail_inc = full.score - part.score;
+    c->rate_inc = part.end_rate_rad_s;
+    c->crank_inc = part.end_crank_rad;
+    c->coef[0] = c->coef[1] = 0.0;
+    c->ns = 0;
+    c->sur_best_f = HUGE_VAL;
+    c->sur_have = 0;
+    c->sur_on = 1;
+}
+
+/* The end of a look-ahead window: the best candidate by the surrogate and
+ * the strategy's final mean run to the end; the stage's best takes them if
+ * they are better (eval_batch). */
+static void sur_end(space *c, ps_pool *pool, const ps_cmaes *es, const double *base, size_t off,
+                    double *X)
+{
+    size_t i, count = 0;
+    if (!c->sur_on) {
+        return;
+    }
+    c->sur_on = 0;
+    if (c->sur_have) {
+        memcpy(X, c->sur_best_z, c->n * sizeof(double));
+        count++;
+    }
+    memcpy(X + count * c->n, base, c->n * sizeof(double));
+    for (i = 0; i < es->n; i++) {
+        const double zi = es->mean[i];
+        X[count * c->n + off + i] = zi < 0.0 ? 0.0 : (zi > 1.0 ? 1.0 : zi);
+    }
+    count++;
+    eval_batch(c, pool, X, count);
+}
+
 /* The windowed method (optimize_stage.h), from the incumbent (the start). */
 static int run_windows(space *c, const ps_opt_stage *st, ps_pool *pool,
                        const volatile sig_atomic_t *interrupt)
@@ -346,13 +550,16 @@ static int run_windows(space *c, const ps_opt_stage *st, ps_pool *pool,
                     c->from = snap;
                 }
             }
+            sur_begin(c, st, w, base);
             cmaes_opts(st, st->seed + 1000u * (uint64_t)sw + (uint64_t)w, &o);
             if (ps_cmaes_init(&es, m, base + off, st->sigma0, NULL, &o) != 0 ||
                 es.lambda > c->cap) {
+                c->sur_on = 0;
                 rc = -1;
                 break;
             }
             run_generations(c, st, pool, &es, base, off, Xw, X, interrupt);
+            sur_end(c, pool, &es, base, off, X);
             ps_cmaes_free(&es);
         }
         if (st->sweep_gain_min > 0.0 && c->out->stop != -1 && sw + 1 < sweeps &&

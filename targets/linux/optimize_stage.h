@@ -29,6 +29,35 @@
  *   not hundreds. A block-coordinate method: it refines, it does not jump
  *   between optima.
  *
+ * Look-ahead (lookahead_s = L > 0, windowed only)
+ *   A window's nodes stop acting at the time t_e of the first node past
+ *   it; after that a candidate differs from the incumbent only by its
+ *   state. So a window that has a node after it (not the first window,
+ *   whose globals act over the whole run, nor the last) runs its
+ *   candidates only to step k_e = ceil((t_e + L) / dt) and ranks them by
+ *   the surrogate
+ *       J~ = J(k_e) + tail_inc + a (w - w_inc) + b (theta - theta_inc),
+ *   J(k_e) the score of the run stopped there (ps_opt_result_at), tail_inc
+ *   what the incumbent scores after k_e, w and theta the crank rate and
+ *   angle at k_e against the incumbent's (the policy is phased by the
+ *   crank, so its tail follows the crank wherever it is; the activations
+ *   and feet have settled by L). a and b are fitted by least squares to
+ *   calibration generations, every PS_SUR_RECAL-th (the first included),
+ *   whose candidates run to the end (their state at k_e kept): their tail
+ *   against their change of rate and angle. The surrogate only ranks: the
+ *   stage's best is always a full run's score (a calibration candidate's,
+ *   or, at the window's end, the surrogate's best candidate's and the
+ *   strategy's final mean's, each run to the end), so the stage still
+ *   ends with a policy whose full evaluation is its best_r, and never
+ *   below its start. Measured on the track start (17 nodes at 2 and 1 ms,
+ *   L = 0.375 s, optimize_plan.h; 36 look-ahead windows of a run from rest
+ *   and of a --start run for an 80-kg rider): the surrogate's rms error on
+ *   a window's calibration candidates was below half the rms spread of
+ *   their full scores about the incumbent's in 34 windows (median ratio
+ *   0.05; errors 0.0002-0.05 m), 0.56 of it in one and 3.3 times it in one
+ *   (1.66 m against 0.51 m; not looked into). A wrong ranking costs only
+ *   that window's gain.
+ *
  * A stage stops on its method's criteria, at its
  * iteration limit, or when *interrupt becomes non-zero (between
  * generations / iterations), keeping the best so far.
@@ -47,8 +76,11 @@
  *   pool thread's evaluation about 10 kB. The evaluations
  *   dominate: about lambda per generation, n + 2..4 per L-BFGS iteration,
  *   each a simulation at the stage's dt (windowed: from the window's start
- *   to the end, plus, per window but the first, one run of the incumbent
- *   up to that start for the snapshot).
+ *   to the end, or to k_e with a look-ahead, plus, per window but the
+ *   first, one run of the incumbent up to that start for the snapshot,
+ *   and per look-ahead window one run of the incumbent from there to the
+ *   end and 2 confirming runs; a calibration batch keeps lambda
+ *   ps_opt_snapshots, ~6 kB each).
  */
 #ifndef PS_OPTIMIZE_STAGE_H
 #define PS_OPTIMIZE_STAGE_H
@@ -88,6 +120,10 @@ typedef struct {
                                 raised the score by less than this fraction
                                 of its start score (stop "sweepgain"); 0 =
                                 every sweep runs                           */
+    double lookahead_s;      /* windowed: > 0 scores a window's candidates by a
+                                run that ends this long after the window's
+                                last node, plus the surrogate tail (see
+                                above); 0 = every candidate runs to the end */
     double box_penalty_m;
     /* L-BFGS */
     double fd_step;          /* normalised units; 0 = 1e-5                  */
