@@ -272,6 +272,45 @@ static void stage_windows(void)
     PS_CHECK(r2.iters > 6);
 }
 
+/* The look-ahead's least squares (ps_opt_lsq2) against solutions by hand. */
+static void lsq2_by_hand(void)
+{
+    double x[10][2], y[10], c[2];
+    size_t i;
+    for (i = 0; i < 10; i++) {
+        x[i][0] = 0.01 * (double)i - 0.04;
+        x[i][1] = 0.003 * (double)((i * 7) % 10) - 0.01;
+        y[i] = 2.0 * x[i][0] - 3.0 * x[i][1];
+    }
+    ps_opt_lsq2(10, (const double(*)[2])x, y, c);
+    PS_CHECK_NEAR(c[0], 2.0, 1e-4);
+    PS_CHECK_NEAR(c[1], -3.0, 1e-4);
+    /* fewer than 3 samples: no fit */
+    ps_opt_lsq2(2, (const double(*)[2])x, y, c);
+    PS_CHECK(c[0] == 0.0 && c[1] == 0.0);
+    /* collinear regressors (x2 = 2 x1), y = 5 x1: the ridge picks the
+     * least-norm solution of c1 + 2 c2 = 5, (1, 2) */
+    for (i = 0; i < 10; i++) {
+        x[i][1] = 2.0 * x[i][0];
+        y[i] = 5.0 * x[i][0];
+    }
+    ps_opt_lsq2(10, (const double(*)[2])x, y, c);
+    PS_CHECK_NEAR(c[0], 1.0, 1e-4);
+    PS_CHECK_NEAR(c[1], 2.0, 1e-4);
+    /* every x zero, or sums that overflow: no fit */
+    for (i = 0; i < 10; i++) {
+        x[i][0] = x[i][1] = 0.0;
+    }
+    ps_opt_lsq2(10, (const double(*)[2])x, y, c);
+    PS_CHECK(c[0] == 0.0 && c[1] == 0.0);
+    for (i = 0; i < 10; i++) {
+        x[i][0] = 1e200;
+        x[i][1] = -1e200 * (double)i;
+    }
+    ps_opt_lsq2(10, (const double(*)[2])x, y, c);
+    PS_CHECK(c[0] == 0.0 && c[1] == 0.0);
+}
+
 /* The result of a run stopped at a snapshot (ps_opt_result_at) is the
  * result of a run of that many steps, bit for bit: the look-ahead windows
  * score a calibration run's state at k_e with it. */
@@ -1126,6 +1165,7 @@ int main(void)
     PS_RUN(stage_thread_independent);
     PS_RUN(stage_windows);
     PS_RUN(result_at_snapshot);
+    PS_RUN(lsq2_by_hand);
     PS_RUN(stage_windows_lookahead);
     PS_RUN(stage_lbfgs_thread_independent);
     PS_RUN(plan_steps_divide_horizon);

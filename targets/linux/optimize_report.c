@@ -215,8 +215,13 @@ int ps_opt_report_make(ps_opt_report *rep, const ps_opt_problem *pb, const ps_po
         const ps_opt_stage *st = &plan->st[i];
         char how[64];
         if (st->window_nodes > 0) {
-            snprintf(how, sizeof how, "windows of %d nodes %dx", st->window_nodes,
-                     st->sweeps > 1 ? st->sweeps : 1);
+            if (st->lookahead_s > 0.0) {
+                snprintf(how, sizeof how, "windows of %d nodes %dx look-ahead %.3g s",
+                         st->window_nodes, st->sweeps > 1 ? st->sweeps : 1, st->lookahead_s);
+            } else {
+                snprintf(how, sizeof how, "windows of %d nodes %dx", st->window_nodes,
+                         st->sweeps > 1 ? st->sweeps : 1);
+            }
         } else {
             snprintf(how, sizeof how, "%dx", st->restarts > 1 ? st->restarts : 1);
         }

@@ -212,33 +212,33 @@ static void eval_one(void *ctx, size_t k)
     c->F[k] = -c->R[k].score + c->box_penalty_m * d2;
 }
 
-/* Least squares of the calibration samples: the tail's change against the
- * crank rate's and angle's changes at k_e (a little ridge keeps it
- * defined). */
-static void sur_fit(space *c)
+void ps_opt_lsq2(size_t n, const double (*x)[2], const double *y, double coef[2])
 {
     double a11 = 0.0, a12 = 0.0, a22 = 0.0, b1 = 0.0, b2 = 0.0, det, r;
     size_t i;
-    c->coef[0] = c->coef[1] = 0.0;
-    if (c->ns < 3u) {
+    coef[0] = coef[1] = 0.0;
+    if (n < 3u) {
         return;
     }
-    for (i = 0; i < c->ns; i++) {
-        a11 += c->sx[i][0] * c->sx[i][0];
-        a12 += c->sx[i][0] * c->sx[i][1];
-        a22 += c->sx[i][1] * c->sx[i][1];
-        b1 += c->sx[i][0] * c->sy[i];
-        b2 += c->sx[i][1] * c->sy[i];
+    for (i = 0; i < n; i++) {
+        a11 += x[i][0] * x[i][0];
+        a12 += x[i][0] * x[i][1];
+        a22 += x[i][1] * x[i][1];
+        b1 += x[i][0] * y[i];
+        b2 += x[i][1] * y[i];
     }
-    r = 1e-6 * (a11 + a22) + 1e-300;
+    r = 1e-6 * (a11 + a22);
     a11 += r;
     a22 += r;
     det = a11 * a22 - a12 * a12;
-    if (!(det > 0.0)) {
+    if (!(det > 0.0) || !(det < HUGE_VAL)) {
         return;
     }
-    c->coef[0] = (a22 * b1 - a12 * b2) / det;
-    c->coef[1] = (a11 * b2 - a12 * b1) / det;
+    coef[0] = (a22 * b1 - a12 * b2) / det;
+    coef[1] = (a11 * b2 - a12 * b1) / det;
+    if (!(fabs(coef[0]) < HUGE_VAL) || !(fabs(coef[1]) < HUGE_VAL)) {
+        coef[0] = coef[1] = 0.0;
+    }
 }
 
 /* A calibration batch: its samples, then a new fit. */
@@ -261,7 +261,7 @@ static void sur_learn(space *c, size_t count)
             c->ns++;
         }
     }
-    sur_fit(c);
+    ps_opt_lsq2(c->ns, (const double(*)[2])c->sx, c->sy, c->coef);
 }
 
 /* Evaluates count points on the pool and keeps the best (index order). */

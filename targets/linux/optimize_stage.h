@@ -71,8 +71,9 @@
  *   one window, plus one ps_opt_snapshot, ~6 kB) or O(n^2) (L-BFGS
  *   gradient batch), plus one ps_policy (~9.8 kB) per candidate slot
  *   (lambda, at least 8; L-BFGS: n). Stack (gcc -fstack-usage, x86-64
- *   -O2): 50 kB in ps_opt_run_stage's frame (boxes and points of
- *   PS_OPT_MAX_DIM doubles, policies), under 60 kB with its callees; a
+ *   -O2): 54 kB in ps_opt_run_stage's frame (boxes and points of
+ *   PS_OPT_MAX_DIM doubles, policies, the look-ahead's samples and the
+ *   incumbent's snapshot at k_e), under 70 kB with its callees; a
  *   pool thread's evaluation about 10 kB. The evaluations
  *   dominate: about lambda per generation, n + 2..4 per L-BFGS iteration,
  *   each a simulation at the stage's dt (windowed: from the window's start
@@ -86,6 +87,7 @@
 #define PS_OPTIMIZE_STAGE_H
 
 #include <signal.h>
+#include <stddef.h>
 #include <stdint.h>
 
 #include "optimize_eval.h"
@@ -161,6 +163,12 @@ int ps_opt_run_stage(const ps_opt_problem *pb, const ps_opt_stage *st, const ps_
  * batch size decides which point comes next: it is fixed, not the number
  * of threads, or the result would depend on --threads. */
 #define PS_OPT_LS_BATCH 2
+
+/* The look-ahead's fit: coef minimising sum_i (y_i - coef . x_i)^2 +
+ * 1e-6 (sum_i |x_i|^2) |coef|^2 (a slight ridge keeps it defined when
+ * the two regressors are collinear); coef = 0 with fewer than 3 samples,
+ * when all x are 0 or when the sums overflow. */
+void ps_opt_lsq2(size_t n, const double (*x)[2], const double *y, double coef[2]);
 
 /* Windows of a windowed stage (1 otherwise). */
 int ps_opt_stage_windows(const ps_opt_stage *st);
