@@ -85,10 +85,6 @@ int ps_model_solve(const ps_model *m, const double *qd, ps_model_sys *s, ps_mode
  * and the energy of x before it is changed (either pointer may be NULL). */
 int ps_model_project_ex(const ps_model *m, double *x, double *drift_m, double *energy_before_J);
 
-/* Dense LU with partial pivoting of the n x n matrix a (row stride PS_HUB_MAX),
- * in place. Returns the smallest |pivot| / max|a| (0 if a is all zero). */
-double ps_lu_factor(double a[][PS_HUB_MAX], int n, int piv[]);
-void ps_lu_solve(const double a[][PS_HUB_MAX], int n, const int piv[], double b[]);
 
 /* Smooth sign w / sqrt(w^2 + w0^2). */
 double ps_model_smooth_sign(double w, double w0);
