@@ -155,6 +155,36 @@ def bus_fails_log_kept(tmp):
             % err.strip(), "exit %d, log kept %s, %r" % (rc, kept, err))
 
 
+def replay_fails_log_kept(data, tmp):
+    """--stdio --log replaces an old log only when the replay succeeds: a malformed line
+    at the end of a long input (found after thousands of rows were written) leaves the
+    old file as it was and no temporary file behind; a good replay then replaces it,
+    keeping its permission bits."""
+    sub = os.path.join(tmp, "kept-replay")
+    os.mkdir(sub)
+    log = os.path.join(sub, "ctl.csv")
+    with open(log, "w") as fh:
+        fh.write("old\n")
+    os.chmod(log, 0o640)
+    bad = data + b"(999999.000000) can0 12#00\n"
+    rc, _, err = run([TRAINER, "--stdio", "--quiet", "--log", log], stdin=bad)
+    with open(log) as fh:
+        text = fh.read()
+    S.check(rc == 2 and "not a candump -L line" in err and text == "old\n"
+            and os.listdir(sub) == ["ctl.csv"],
+            "--stdio --log, a malformed last line -> exit 2, the old log kept, no temporary "
+            "file left: %s" % (err.strip().splitlines() or [""])[-1],
+            "exit %d, log %r..., folder %r" % (rc, text[:40], os.listdir(sub)))
+    rc, _, err = run([TRAINER, "--stdio", "--quiet", "--log", log], stdin=data)
+    with open(log) as fh:
+        rows = fh.read().splitlines()
+    mode = os.stat(log).st_mode & 0o777
+    S.check(rc == 0 and rows[0].startswith("tick,t_s,") and len(rows) > 100 and mode == 0o640
+            and os.listdir(sub) == ["ctl.csv"],
+            "--stdio --log, a good replay -> exit 0, the log replaced (%d rows), mode 0640 kept"
+            % (len(rows) - 1), "exit %d, mode %o, %r" % (rc, mode, err))
+
+
 def malformed_lines():
     good = b"(1.000000) can0 110#0000000000000000\n"
     cases = [
@@ -916,6 +946,7 @@ def main():
         same_files(data, tmp)
         log_descriptors(data, tmp)
         bus_fails_log_kept(tmp)
+        replay_fails_log_kept(data, tmp)
         stop_restart(db, tmp)
         replay_start(db)
         large_timestamps(db)

@@ -19,7 +19,8 @@
  * why on stderr); 2: bad usage (an output that is an input or the other
  * output: refused before anything is written) or a
  * malformed input line (its line number named: not a candump -L line, a
- * NUL byte, more than 510 characters, a timestamp going back).
+ * NUL byte, more than 510 characters, a timestamp going back). A replay
+ * that fails leaves an old --log file as it was (meas.h).
  * `ps-trainer --help` lists the options.
  *
  * This file is the wiring: the options (opts.h), the controller's
@@ -82,15 +83,16 @@ int main(int argc, char **argv)
     (void)sigaction(SIGINT, &sa, NULL);
     (void)sigaction(SIGTERM, &sa, NULL);
     if (o.stdio) {
-        rc = ps_trn_log_open(&m);
+        rc = ps_trn_log_open(&m, 1);
         if (rc == 0) {
             rc = ps_trn_run_stdio(&t, &m, &o);
         }
     } else {
         rc = ps_trn_run_bus(&t, &m, &o);
     }
-    if (m.log != NULL && fclose(m.log) != 0) {
-        fprintf(stderr, "ps-trainer: --log %s: %s\n", o.log_path, strerror(errno));
+    /* a replay that failed keeps the old log (a bus session's log keeps
+     * what it wrote) */
+    if (ps_trn_log_close(&m, rc == 0) != 0) {
         rc = rc != 0 ? rc : 1;
     }
     if (m.log_failed) {

@@ -13,11 +13,25 @@
 #include "pedalsim/can_db.h"
 #include "pedalsim/error.h"
 
-int ps_trn_log_open(ps_trn_meas *m)
+static const char log_header[] =
+    "tick,t_s,mode,failsafe,guard,released,erg_target_W,rev_power_W,"
+    "cadence_rpm,flywheel_rpm,limit_Nm,brake_actual_Nm,torque_cmd_Nm\n";
+
+int ps_trn_log_open(ps_trn_meas *m, int replace)
 {
     char msg[256];
     int fd;
     if (m->log_path == NULL) {
+        return 0;
+    }
+    if (replace) {
+        if (ps_out_open(&m->log_out, m->log_path, msg, sizeof msg) != 0) {
+            fprintf(stderr, "ps-trainer: --log %s\n", msg);
+            return 1;
+        }
+        m->log_replace = 1;
+        m->log = m->log_out.f;
+        (void)fputs(log_header, m->log);
         return 0;
     }
     fd = ps_out_dup_own(m->log_path, msg, sizeof msg);
@@ -41,20 +55,53 @@ int ps_trn_log_open(ps_trn_meas *m)
         fprintf(stderr, "ps-trainer: --log %s: %s\n", m->log_path, strerror(errno));
         return 1;
     }
-    fprintf(m->log, "tick,t_s,mode,failsafe,guard,released,erg_target_W,rev_power_W,"
-                    "cadence_rpm,flywheel_rpm,limit_Nm,brake_actual_Nm,torque_cmd_Nm\n");
+    (void)fputs(log_header, m->log);
+    return 0;
+}
+
+int ps_trn_log_close(ps_trn_meas *m, int keep)
+{
+    FILE *f = m->log;
+    if (f == NULL) {
+        return 0;
+    }
+    m->log = NULL;
+    if (m->log_replace) {
+        m->log_replace = 0;
+        if (!keep) {
+            ps_out_abort(&m->log_out); /* the old log stays as it was */
+            return 0;
+        } else {
+            char msg[256];
+            if (ps_out_commit(&m->log_out, msg, sizeof msg) != 0) {
+                fprintf(stderr, "ps-trainer: --log %s\n", msg);
+                return 1;
+            }
+            return 0;
+        }
+    }
+    if (fclose(f) != 0) {
+        fprintf(stderr, "ps-trainer: --log %s: %s\n", m->log_path, strerror(errno));
+        return 1;
+    }
     return 0;
 }
 
 /* A --log write that failed (e.g. a full disk): said at once, the log is
- * closed and logging stops; the controller goes on (its output is the
- * bus); exit 1 at the end. */
+ * closed (a replay's temporary file removed, its old log kept) and logging
+ * stops; the controller goes on (its output is the bus); exit 1 at the
+ * end. */
 static void log_failed(ps_trn_meas *m)
 {
     fprintf(stderr, "ps-trainer: --log %s: write error: %s; logging stops, the controller "
                     "goes on\n",
             m->log_path, strerror(errno));
-    (void)fclose(m->log);
+    if (m->log_replace) {
+        m->log_replace = 0;
+        ps_out_abort(&m->log_out); /* a replay's old log stays as it was */
+    } else {
+        (void)fclose(m->log);
+    }
     m->log = NULL;
     m->log_failed = 1;
 }

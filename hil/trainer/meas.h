@@ -21,8 +21,9 @@
  *   brake_actual_Nm, torque_cmd_Nm; t_s to the microsecond (%.6f), the
  *   other numbers to 17 significant digits. A
  *   write that fails (a full disk) is said on stderr at once, the file is
- *   closed and logging stops (log_failed set: the caller exits 1); the
- *   controller goes on, its output is the bus.
+ *   closed and logging stops (log_failed set: the caller exits 1; a --stdio
+ *   replay's old log is then kept); the controller goes on, its output is
+ *   the bus.
  *
  * The benchmark (--bench-torque): each change of the scheduled torque
  * starts a timing from the streamed Flywheel.BrakeTorqueActual at that
@@ -41,9 +42,9 @@
  * AppSim, implausible CrankEvent / AppUser, the log time of replay gaps
  * whose keep-alives were not written, and the benchmark's figures.
  *
- * Memory: ps_trn_meas is about 230 bytes, caller-owned (zeroed, then log
- * and log_path set); the log FILE is the caller's to open and, unless a
- * write failed (log is then NULL), to close. Time: O(1) per frame plus a
+ * Memory: ps_trn_meas is about 260 bytes, caller-owned (zeroed, then
+ * log_path set); the log is opened by ps_trn_log_open and closed by
+ * ps_trn_log_close (after a failed write it is already closed: log NULL). Time: O(1) per frame plus a
  * CSV row per control step.
  */
 #ifndef PS_TRN_MEAS_H
@@ -52,6 +53,7 @@
 #include <stdint.h>
 #include <stdio.h>
 
+#include "../../targets/linux/out_file.h"
 #include "opts.h"
 #include "pedalsim/can.h"
 #include "pedalsim/can_stream.h"
@@ -77,6 +79,9 @@ typedef struct {
     int ran;                      /* the bus opened / the replay began: report */
     const char *log_path;
     int log_failed;               /* a --log write failed: logging stopped     */
+    int log_replace;              /* the log is written through log_out (a
+                                     temporary file renamed at the end)       */
+    ps_out log_out;
     unsigned long lineno;         /* replay: the input line being fed (0: bus) */
     unsigned long first_line[PS_CAN_RX_N_REASON]; /* replay: first line refused
                                                      by the receiver, by reason */
@@ -86,13 +91,25 @@ typedef struct {
  * error that ends the session (said on stderr by the function). */
 typedef int (*ps_trn_emit_fn)(void *ctx, const ps_can_frame *f);
 
-/* Opens the --log file m->log_path (when set) for writing, which empties
- * an existing one, and writes the CSV header line (not checked: a failure
- * shows at a later row or when the caller closes the log). run_bus.c
- * calls it once the bus is open, so a session that cannot start leaves an
- * old log as it was; main.c calls it before the --stdio replay. 0, or 1
- * after saying why on stderr. */
-int ps_trn_log_open(ps_trn_meas *m);
+/* Opens the --log file m->log_path (when set) for writing and writes the
+ * CSV header line (not checked: a failure shows at a later row or when
+ * the log is closed). replace = 0 (a bus session, run_bus.c, which calls
+ * it once the bus is open, so a session that cannot start leaves an old
+ * log as it was): the file is emptied and written as the session goes, so
+ * it can be followed while the controller runs. replace = 1 (the --stdio
+ * replay, main.c): written as the other outputs are (out_file.h: a
+ * regular file through a temporary file in its folder), so an old log is
+ * replaced only by ps_trn_log_close(m, 1), and a replay that fails (a
+ * malformed line found later, an input or output error) leaves it as it
+ * was. 0, or 1 after saying why on stderr. */
+int ps_trn_log_open(ps_trn_meas *m, int replace);
+
+/* Closes the log, if one is open: keep = 1 flushes it and, for a log
+ * opened with replace, renames it onto the --log file; keep = 0 (the
+ * session failed) leaves a replace log's old file in place and removes the
+ * temporary one (a bus session's log keeps what was written). 0, or 1
+ * after saying why on stderr (a write, close or rename error). */
+int ps_trn_log_close(ps_trn_meas *m, int keep);
 
 /* One input frame f at the runner's clock now_ns (CLOCK_MONOTONIC, or the
  * log's time), t_s its time for the CSV (s): benchmark hook, controller,

@@ -98,7 +98,7 @@ int ps_trn_run_bus(ps_tctl *t, ps_trn_meas *m, const ps_trn_opts *o)
         }
         return 1;
     }
-    if (ps_trn_log_open(m) != 0) {
+    if (ps_trn_log_open(m, 0) != 0) {
         ps_canb_close(bp);
         return 1;
     }
