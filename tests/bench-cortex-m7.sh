@@ -1,4 +1,5 @@
 #!/bin/bash
+[ -n "${BASH_VERSION:-}" ] || exec bash "$0" "$@" # run by sh: this is a bash script
 # `make bench`: instructions per simulation step on the Cortex-M7 image,
 # counted by QEMU itself, and what they mean for a 480 MHz Cortex-M7.
 #

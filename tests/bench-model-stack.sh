@@ -1,4 +1,5 @@
 #!/bin/bash
+[ -n "${BASH_VERSION:-}" ] || exec bash "$0" "$@" # run by sh: this is a bash script
 # bench-model-stack.sh - `make bench`: worst-case stack depth of one
 # simulator step (ps_sim_step) and of ps_sim_init on the host, from GCC's
 # -fstack-usage frame sizes along the call graph (-fcallgraph-info=su).

@@ -1,4 +1,5 @@
 #!/bin/bash
+[ -n "${BASH_VERSION:-}" ] || exec bash "$0" "$@" # run by sh: this is a bash script
 # Benchmark of `pedalsim optimize` (make bench; prints figures, asserts
 # nothing about time):
 #  1. the 6-s track-bike problem on 2 threads, then the finer-parametrisation

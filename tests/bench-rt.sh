@@ -1,4 +1,5 @@
 #!/bin/bash
+[ -n "${BASH_VERSION:-}" ] || exec bash "$0" "$@" # run by sh: this is a bash script
 # bench-rt.sh - wake-up latency of the 1 kHz loop of `pedalsim run` on this
 # host (--can log:/dev/null, so no bus is needed) next to cyclictest (Debian
 # rt-tests) with the same 1000 us period, both run here, first under

@@ -1,4 +1,5 @@
 #!/bin/bash
+[ -n "${BASH_VERSION:-}" ] || exec bash "$0" "$@" # run by sh: this is a bash script
 # bench-trainer.sh - figures of the smart-trainer loop (make bench; not a
 # timed test):
 #   1. command-to-effect latency: a paced `pedalsim run` (trainer model,

@@ -1,4 +1,5 @@
 #!/bin/bash
+[ -n "${BASH_VERSION:-}" ] || exec bash "$0" "$@" # run by sh: this is a bash script
 # bench-vcan.sh - `make bench`: sustained SocketCAN frame rate on vcan0 with
 # zero receiver drops (SO_RXQ_OVFL), measured by $BUILD/hil/vm/vcan_bench
 # where vcan works: in the test VM on a kernel without CAN (then the figures

@@ -1,4 +1,5 @@
 #!/bin/bash
+[ -n "${BASH_VERSION:-}" ] || exec bash "$0" "$@" # run by sh: this is a bash script
 # test-can-vm.sh - `pedalsim run` on a real SocketCAN vcan, with real
 # can-utils, in one boot of the VM harness (hil/vm/run-in-vm.sh; natively on
 # a host whose kernel has vcan):

@@ -1,4 +1,5 @@
 #!/bin/bash
+[ -n "${BASH_VERSION:-}" ] || exec bash "$0" "$@" # run by sh: this is a bash script
 # test-cli-model.sh - `pedalsim params` and `pedalsim sim`:
 #   - params lists every table entry as `name = value unit` plus the derived
 #     quantities; its parameter lines read back as a config file unchanged;

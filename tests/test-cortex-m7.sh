@@ -1,4 +1,5 @@
 #!/bin/bash
+[ -n "${BASH_VERSION:-}" ] || exec bash "$0" "$@" # run by sh: this is a bash script
 # The bare-metal Cortex-M7 image (targets/cortex-m7) under QEMU, against
 # its host twin (targets/host-ref): same portable application, same core.
 #

@@ -1,4 +1,5 @@
 #!/bin/bash
+[ -n "${BASH_VERSION:-}" ] || exec bash "$0" "$@" # run by sh: this is a bash script
 # The committed codec (include/pedalsim/can_db.h, src/can_db.c) is what
 # hil/tools/dbcgen.py makes of hil/pedalsim.dbc today: regenerate into a
 # temporary folder and compare byte for byte, so changing the DBC without

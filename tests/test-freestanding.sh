@@ -1,4 +1,5 @@
 #!/bin/bash
+[ -n "${BASH_VERSION:-}" ] || exec bash "$0" "$@" # run by sh: this is a bash script
 # The core (src/) is freestanding and stateless. Checks the host build and
 # the Cortex-M7 build when present:
 #   symbols  its objects reference no external symbol but the "core

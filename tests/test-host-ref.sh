@@ -1,4 +1,5 @@
 #!/bin/bash
+[ -n "${BASH_VERSION:-}" ] || exec bash "$0" "$@" # run by sh: this is a bash script
 # The host twin of the Cortex-M7 image (targets/host-ref): its command line
 # and exit statuses (targets/replay/app.h, targets/host-ref/host_ref.h),
 # without QEMU:

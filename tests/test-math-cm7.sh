@@ -1,4 +1,5 @@
 #!/bin/bash
+[ -n "${BASH_VERSION:-}" ] || exec bash "$0" "$@" # run by sh: this is a bash script
 # The math library gives bit-identical results on the host (x86-64) and on
 # the Cortex-M7 target: the same digest program (tests/cm7_math/) is linked
 # against the host objects $BUILD/obj/src/math/*.o and against the

@@ -1,4 +1,5 @@
 #!/bin/bash
+[ -n "${BASH_VERSION:-}" ] || exec bash "$0" "$@" # run by sh: this is a bash script
 # pedalsim optimize / sim --table / plot / table2c through the command line:
 #  - a short optimisation gives byte-identical tables on 1 and 2 threads
 #    (and again with the same seed), a different table with another seed;

@@ -1,4 +1,5 @@
 #!/bin/bash
+[ -n "${BASH_VERSION:-}" ] || exec bash "$0" "$@" # run by sh: this is a bash script
 # test-output-files.sh - the output files of `pedalsim sim --log`,
 # `optimize --out`, `table2c --out` and the figures of `plot`
 # (targets/linux/out_file.h):

@@ -1,4 +1,5 @@
 #!/bin/bash
+[ -n "${BASH_VERSION:-}" ] || exec bash "$0" "$@" # run by sh: this is a bash script
 # test-run-cli.sh - `pedalsim run` on the host, no CAN needed (log: backend):
 #   - a --fast batch run: candump -L format (strict, and python-can's reader),
 #     timestamps = simulated time per step, frames per message exactly per the

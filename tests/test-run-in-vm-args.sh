@@ -1,4 +1,5 @@
 #!/bin/bash
+[ -n "${BASH_VERSION:-}" ] || exec bash "$0" "$@" # run by sh: this is a bash script
 # test-run-in-vm-args.sh - hil/vm/run-in-vm.sh refuses bad option values
 # before any VM is booted: exit 125 and one message naming the value, no
 # shell diagnostic (a number of 20 digits used to make test(1) print

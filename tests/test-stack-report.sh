@@ -1,4 +1,5 @@
 #!/bin/bash
+[ -n "${BASH_VERSION:-}" ] || exec bash "$0" "$@" # run by sh: this is a bash script
 # targets/cortex-m7/stack-report.py, the worst-stack-chain report of
 # tests/test-cortex-m7.sh and tests/bench-model-stack.sh, on small programs
 # compiled here (host gcc, -O2 -fstack-usage -fcallgraph-info=su):

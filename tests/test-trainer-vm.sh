@@ -1,4 +1,5 @@
 #!/bin/bash
+[ -n "${BASH_VERSION:-}" ] || exec bash "$0" "$@" # run by sh: this is a bash script
 # test-trainer-vm.sh - the smart-trainer closed loop on a real SocketCAN vcan
 # (issue 6): pedalsim run's trainer model + the reference controller
 # ps-trainer (hil/trainer), in one boot of the VM harness (hil/vm/run-in-vm.sh;

@@ -1,4 +1,5 @@
 #!/bin/bash
+[ -n "${BASH_VERSION:-}" ] || exec bash "$0" "$@" # run by sh: this is a bash script
 # test-tsan.sh - the threaded parts of `pedalsim` under ThreadSanitizer
 # ($BUILD/tsan/pedalsim, targets/linux/module.mk): every case must end with
 # its normal exit status and no ThreadSanitizer report.

@@ -1,4 +1,5 @@
 #!/bin/bash
+[ -n "${BASH_VERSION:-}" ] || exec bash "$0" "$@" # run by sh: this is a bash script
 # test-vcan-up.sh - hil/vcan-up.sh's command line and decisions on the host,
 # against a stand-in `ip` and `modprobe` (first on PATH, keeping their state
 # in a temporary folder), so no interface or module of this machine is

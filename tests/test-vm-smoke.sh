@@ -1,4 +1,5 @@
 #!/bin/bash
+[ -n "${BASH_VERSION:-}" ] || exec bash "$0" "$@" # run by sh: this is a bash script
 # test-vm-smoke.sh - the vcan test harness (hil/vm/run-in-vm.sh) end to end.
 #
 # On a kernel without CAN (CI, the developer machines) this boots the test
