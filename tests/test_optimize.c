@@ -391,9 +391,22 @@ static void stage_windows_lookahead(void)
     st.lookahead_s = 0.0;
     run_on_1_and_2_threads(&pb, &st, &start, &r0, &r3);
     PS_CHECK_EQ_INT(r1.evals, r0.evals + 3);
+    /* the surrogate's check: generation 10 of window 2 (16 candidates,
+     * lambda of 72 variables) against the fit to generation 0 */
+    PS_CHECK_EQ_INT(r1.sur_windows, 1);
+    PS_CHECK_EQ_INT(r1.sur_n, 16);
+    PS_CHECK_EQ_INT(r1.sur_worst_sweep, 1);
+    PS_CHECK_EQ_INT(r1.sur_worst_window, 2);
+    PS_CHECK(r1.sur_s2 > 0.0 && r1.sur_e2 > 0.0);
+    PS_CHECK(r1.sur_worst == sqrt(r1.sur_e2 / r1.sur_s2));
+    PS_CHECK(r1.sur_worst < 0.5); /* it ranks: its error well below the spread */
+    PS_CHECK_EQ_INT(r0.sur_windows, 0);
+    PS_CHECK_EQ_INT(r0.sur_n, 0);
     PS_INFO("3 windows x 12 generations: %.9f -> %.9f m with a 0.3-s look-ahead (planned"
-            " cost %.0f steps), %.9f m without (%.0f); full re-evaluation identical",
-            r1.start_score, r1.best_r.score, cost1, r0.best_r.score, cost0);
+            " cost %.0f steps), %.9f m without (%.0f); full re-evaluation identical; "
+            "surrogate rms error %.2e m against a spread of %.2e m",
+            r1.start_score, r1.best_r.score, cost1, r0.best_r.score, cost0,
+            sqrt(r1.sur_e2 / (double)r1.sur_n), sqrt(r1.sur_s2 / (double)r1.sur_n));
 }
 
 /* The same stage on 1 and 2 threads: identical results. */

@@ -301,6 +301,15 @@ void ps_opt_report_print(FILE *f, const ps_opt_report *rep, const char *out_path
                 i + 1, rep->stage_names[i], rep->stage_dims[i], rep->stage_dt[i], r->iters,
                 r->evals, r->failed, r->elapsed_s, r->stop_name != NULL ? r->stop_name : "-",
                 r->best_r.score);
+        if (r->sur_windows > 0 && r->sur_n > 0) {
+            fprintf(f,
+                    "stage_%d_lookahead = %d windows: surrogate rms error %.4f m on %ld "
+                    "candidates run in full, their rms spread %.4f m; worst window %.2f of "
+                    "its spread (sweep %d, window %d)\n",
+                    i + 1, r->sur_windows, sqrt(r->sur_e2 / (double)r->sur_n), r->sur_n,
+                    sqrt(r->sur_s2 / (double)r->sur_n), r->sur_worst, r->sur_worst_sweep,
+                    r->sur_worst_window);
+        }
     }
     if (rep->from_start) {
         /* the gain over where this search started */

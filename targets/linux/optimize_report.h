@@ -17,6 +17,14 @@
  * solution is the answer itself: gain 0. A search started from a table's
  * policy (optimize --start) has no phased stage: the gain is then over
  * the start policy under the parameters in use (start_solution_m).
+ *
+ * After each stage's line (stage_N), a stage with look-ahead windows
+ * (optimize_stage.h) has a stage_N_lookahead line: how far the surrogate
+ * was from the full scores of the calibration candidates it had not been
+ * fitted to (rms, m), against their rms spread about the incumbent's full
+ * score, and the worst window's ratio of the two (where it is, sweep and
+ * window from 1). A ratio well below 1 means the surrogate ranked the
+ * window's candidates nearly as full runs would have.
  */
 #ifndef PS_OPTIMIZE_REPORT_H
 #define PS_OPTIMIZE_REPORT_H

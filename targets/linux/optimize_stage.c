@@ -153,6 +153,10 @@ typedef struct {
     ps_opt_problem pb_trunc; /* pb ending at k_e                            */
     uint32_t k_e;
     double tail_inc;         /* the incumbent's score gained after k_e      */
+    double full_inc;         /* its full score                              */
+    long w_n;                /* the window's surrogate check (stage_result) */
+    double w_e2, w_s2;
+    int sweep, window;       /* where the windowed method is (from 0)       */
     double rate_inc, crank_inc; /* its crank rate and angle at k_e          */
     double coef[2];          /* tail change per rad/s and per rad           */
     double sx[PS_SUR_MAX][2], sy[PS_SUR_MAX];
@@ -244,6 +248,7 @@ void ps_opt_lsq2(size_t n, const double (*x)[2], const double *y, double coef[2]
 /* A calibration batch: its samples, then a new fit. */
 static void sur_learn(space *c, size_t count)
 {
+    const int had_fit = c->ns > 0;
     size_t k;
     for (k = 0; k < count; k++) {
         ps_opt_result rt;
@@ -253,6 +258,13 @@ static void sur_learn(space *c, size_t count)
         ps_opt_result_at(c->pb, &c->S[k], &rt);
         if (rt.fail_code != PS_OK) {
             continue;
+        }
+        if (had_fit) { /* the surrogate as it ranked, before this batch */
+            const double e = surrogate(c, &rt) - c->R[k].score;
+            const double d = c->R[k].score - c->full_inc;
+            c->w_n++;
+            c->w_e2 += e * e;
+            c->w_s2 += d * d;
         }
         if (c->ns < PS_SUR_MAX) {
             c->sx[c->ns][0] = rt.end_rate_rad_s - c->rate_inc;
@@ -480,6 +492,9 @@ static void sur_begin(space *c, const ps_opt_stage *st, int w, const double *bas
     c->pb_trunc = *c->pb;
     c->pb_trunc.n_steps = c->k_e;
     c->tail_inc = full.score - part.score;
+    c->full_inc = full.score;
+    c->w_n = 0;
+    c->w_e2 = c->w_s2 = 0.0;
     c->rate_inc = part.end_rate_rad_s;
     c->crank_inc = part.end_crank_rad;
     c->coef[0] = c->coef[1] = 0.0;
@@ -500,6 +515,19 @@ static void sur_end(space *c, ps_pool *pool, const ps_cmaes *es, const double *b
         return;
     }
     c->sur_on = 0;
+    if (c->w_n > 0) {
+        ps_opt_stage_result *o = c->out;
+        const double ratio = c->w_s2 > 0.0 ? sqrt(c->w_e2 / c->w_s2) : HUGE_VAL;
+        if (o->sur_windows == 0 || ratio > o->sur_worst) {
+            o->sur_worst = ratio;
+            o->sur_worst_sweep = c->sweep + 1;
+            o->sur_worst_window = c->window + 1;
+        }
+        o->sur_windows++;
+        o->sur_n += c->w_n;
+        o->sur_e2 += c->w_e2;
+        o->sur_s2 += c->w_s2;
+    }
     if (c->sur_have) {
         memcpy(X, c->sur_best_z, c->n * sizeof(double));
         count++;
@@ -550,6 +578,8 @@ static int run_windows(space *c, const ps_opt_stage *st, ps_pool *pool,
                     c->from = snap;
                 }
             }
+            c->sweep = sw;
+            c->window = w;
             sur_begin(c, st, w, base);
             cmaes_opts(st, st->seed + 1000u * (uint64_t)sw + (uint64_t)w, &o);
             if (ps_cmaes_init(&es, m, base + off, st->sigma0, NULL, &o) != 0 ||

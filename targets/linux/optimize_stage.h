@@ -49,14 +49,27 @@
  *   or, at the window's end, the surrogate's best candidate's and the
  *   strategy's final mean's, each run to the end), so the stage still
  *   ends with a policy whose full evaluation is its best_r, and never
- *   below its start. Measured on the track start (17 nodes at 2 and 1 ms,
- *   L = 0.375 s, optimize_plan.h; 36 look-ahead windows of a run from rest
- *   and of a --start run for an 80-kg rider): the surrogate's rms error on
- *   a window's calibration candidates was below half the rms spread of
- *   their full scores about the incumbent's in 34 windows (median ratio
- *   0.05; errors 0.0002-0.05 m), 0.56 of it in one and 3.3 times it in one
- *   (1.66 m against 0.51 m; not looked into). A wrong ranking costs only
- *   that window's gain.
+ *   below its start. The stage result reports how well it ranked (below;
+ *   optimize prints it as stage_N_lookahead). Measured on the track start
+ *   (17 nodes at 2 and 1 ms, L = 0.375 s, optimize_plan.h), on the
+ *   candidates of the calibrations after a window's first, against the fit
+ *   made before them: from rest, windows-17 0.0005 m rms error against a
+ *   0.996-m rms spread of the full scores about the incumbent's (960
+ *   candidates, 12 windows, the worst window's ratio 0.03), the final stage
+ *   0.0006 m against 0.648 m; a --start for an 80-kg rider 0.499 m against
+ *   0.941 m, with one window's ratio 11.96 (in its final stage 0.0037 m
+ *   against 0.850 m, the worst window 0.39). That window's cause: one candidate of that window's first calibration
+ *   crossed a joint bound after k_e (0.9 m of penalty the incumbent's tail
+ *   does not pay), and with the other candidates' small, nearly collinear
+ *   changes of rate and angle (~0.001) the fit became -2040 m per rad/s and
+ *   1469 m per rad (shrinking to -13 and 18 over the window's later
+ *   calibrations). Fitting only the distance's tail keeps the coefficients
+ *   sane (0.2, 2.2) but leaves the penalty of tails that cross a bound
+ *   unseen (77 of that window's 96 checked candidates; error 2.5 m), and
+ *   dropping the look-ahead for the rest of a window after a failed check
+ *   (error over half the spread) ran 4 windows in full: 30.377 m in 60.1 s
+ *   and 30.381 m in 88.2 s against 30.384 m in 71.7 s as it is, so neither
+ *   was adopted. A wrong ranking costs only that window's gain.
  *
  * A stage stops on its method's criteria, at its
  * iteration limit, or when *interrupt becomes non-zero (between
@@ -139,6 +152,17 @@ typedef struct {
     long failed;             /* evaluations that failed (simulator error or
                                 broken energy balance)                      */
     double elapsed_s;
+    /* Look-ahead windows: how well the surrogate ranked. At every
+     * calibration generation after a window's first, the candidates run
+     * to the end are compared with what the surrogate (fitted to the
+     * earlier calibrations only) says of them: e = surrogate - full score,
+     * s = full score - the incumbent's full score (the spread the ranking
+     * must resolve). */
+    long sur_n;              /* candidates compared                         */
+    double sur_e2, sur_s2;   /* sums of e^2 and s^2 over them               */
+    double sur_worst;        /* the largest window's rms(e) / rms(s)        */
+    int sur_windows;         /* look-ahead windows with such candidates     */
+    int sur_worst_sweep, sur_worst_window; /* where (from 1)               */
     int stop;                /* method's stop code, or -1 = interrupted      */
     const char *stop_name;   /* its name; "sweepgain" when a windowed stage
                                 stopped on sweep_gain_min                   */
