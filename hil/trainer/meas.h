@@ -44,8 +44,8 @@
  *
  * Memory: ps_trn_meas is about 260 bytes, caller-owned (zeroed, then
  * log_path set); the log is opened by ps_trn_log_open and closed by
- * ps_trn_log_close (after a failed write it is already closed: log NULL). Time: O(1) per frame plus a
- * CSV row per control step.
+ * ps_trn_log_close (after a failed write it is already closed: log NULL).
+ * Time: O(1) per frame plus a CSV row per control step.
  */
 #ifndef PS_TRN_MEAS_H
 #define PS_TRN_MEAS_H

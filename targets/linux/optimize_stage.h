@@ -58,9 +58,9 @@
  *   candidates, 12 windows, the worst window's ratio 0.03), the final stage
  *   0.0006 m against 0.648 m; a --start for an 80-kg rider 0.499 m against
  *   0.941 m, with one window's ratio 11.96 (in its final stage 0.0037 m
- *   against 0.850 m, the worst window 0.39). That window's cause: one candidate of that window's first calibration
- *   crossed a joint bound after k_e (0.9 m of penalty the incumbent's tail
- *   does not pay), and with the other candidates' small, nearly collinear
+ *   against 0.850 m, the worst window 0.39). That window's cause: one
+ *   candidate of its first calibration crossed a joint bound after k_e
+ *   (0.9 m of penalty the incumbent's tail does not pay), and with the other candidates' small, nearly collinear
  *   changes of rate and angle (~0.001) the fit became -2040 m per rad/s and
  *   1469 m per rad (shrinking to -13 and 18 over the window's later
  *   calibrations). Fitting only the distance's tail keeps the coefficients
