@@ -26,8 +26,12 @@ CROSS_AR ?= arm-none-eabi-ar
 PYTHON ?= /usr/bin/python3
 
 # One floating-point policy everywhere: IEEE double, no FMA contraction, so the
-# host and the targets compute the same bits (see README, "Numerics").
-FPFLAGS := -ffp-contract=off -fno-math-errno -fno-trapping-math
+# host and the targets compute the same bits (see README, "Numerics"). GCC's
+# vectorizer fuses multiplies and adds even under -ffp-contract=off once the ISA
+# has FMA (-march=native here: a vfmsubadd132pd in model_project.o, and the track
+# start's velocities differed from the first step), so it is off too
+# (tests/test-no-fma.sh builds the core for an FMA ISA and looks).
+FPFLAGS := -ffp-contract=off -fno-tree-vectorize -fno-math-errno -fno-trapping-math
 WARN := -std=c99 -pedantic -Wall -Wextra -Werror -Wconversion -Wsign-conversion \
         -Wshadow -Wdouble-promotion -Wstrict-prototypes -Wmissing-prototypes \
         -Wcast-qual -Wundef -Wcast-align -Wpointer-arith -Wwrite-strings -Wvla \
