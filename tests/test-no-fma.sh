@@ -23,7 +23,7 @@ case " $flags " in
 *" -ffp-contract=off "*) ;;
 *)
     bad "CORE_CFLAGS from the Makefile: '$flags' (no -ffp-contract=off)"
-    echo "no-fma: $pass passed, $((fail)) failed"
+    echo "no-fma: $pass passed, $fail failed"
     exit 1
     ;;
 esac
