@@ -38,6 +38,15 @@ WARN := -std=c99 -pedantic -Wall -Wextra -Werror -Wconversion -Wsign-conversion 
         -Wformat=2 -Wmissing-declarations -Wredundant-decls -Wnested-externs \
         -Wold-style-definition -Wfloat-conversion
 OPT ?= -O2 -g
+# Link-time optimisation of the host programs that run the model at length
+# (pedalsim, the benchmarks): inlining across files, with the same bits (the
+# floating-point flags above apply at the link too, and the tests compare
+# tables and logs byte for byte with the Cortex-M7 build's, which has no LTO).
+# The objects are fat: they also carry the ordinary code, which every other
+# program links as before. With LTO the host objects get no .su files (the
+# stack figures come from tests/bench-model-stack.sh). `make LTO=` builds
+# without it.
+LTO ?= -flto=auto -ffat-lto-objects
 CPPFLAGS_ALL := -Iinclude
 
 # The core: freestanding, no libc, no stack protector (a libc symbol).
@@ -92,7 +101,7 @@ all: $(LIBCORE) $(PEDALSIM) $(TESTS) $(BENCHES) $(TEST_DEPS) $(BENCH_DEPS) $(if 
 $(BUILD)/obj/src/%.o: src/%.c
 	@mkdir -p $(@D)
 	@$(if $(Q),echo "  CC      $<")
-	$(Q)$(CC) $(CPPFLAGS_ALL) $(CORE_CFLAGS) -fstack-usage -MMD -MP -c $< -o $@
+	$(Q)$(CC) $(CPPFLAGS_ALL) $(CORE_CFLAGS) $(LTO) -fstack-usage -MMD -MP -c $< -o $@
 
 $(BUILD)/asan/obj/src/%.o: src/%.c
 	@mkdir -p $(@D)
@@ -103,7 +112,7 @@ $(BUILD)/asan/obj/src/%.o: src/%.c
 $(BUILD)/obj/%.o: %.c
 	@mkdir -p $(@D)
 	@$(if $(Q),echo "  CC      $<")
-	$(Q)$(CC) $(CPPFLAGS_ALL) $(HOST_CFLAGS) -MMD -MP -c $< -o $@
+	$(Q)$(CC) $(CPPFLAGS_ALL) $(HOST_CFLAGS) $(LTO) -MMD -MP -c $< -o $@
 
 $(BUILD)/asan/obj/%.o: %.c
 	@mkdir -p $(@D)
@@ -134,7 +143,7 @@ $(ASAN_LIBHOST): $(ASAN_HOSTLIB_OBJ)
 # ps_assert_failed in libpshost), hence the link group.
 $(PEDALSIM): $(BUILD)/obj/targets/linux/main.o $(LIBHOST) $(LIBCORE)
 	@$(if $(Q),echo "  LD      $@")
-	$(Q)$(CC) $(HOST_CFLAGS) -o $@ -Wl,--start-group $^ -Wl,--end-group $(HOST_LDLIBS)
+	$(Q)$(CC) $(HOST_CFLAGS) $(LTO) -o $@ -Wl,--start-group $^ -Wl,--end-group $(HOST_LDLIBS)
 
 # --- tests and benchmarks ---------------------------------------------------------
 $(BUILD)/tests/%.o: tests/%.c
@@ -145,6 +154,11 @@ $(BUILD)/tests/%.o: tests/%.c
 $(BUILD)/tests/%: $(BUILD)/tests/%.o $(LIBHOST) $(LIBCORE)
 	@$(if $(Q),echo "  LD      $@")
 	$(Q)$(CC) $(TEST_CFLAGS) -o $@ -Wl,--start-group $^ -Wl,--end-group $(HOST_LDLIBS)
+
+# the benchmarks time what pedalsim runs: linked as it is (LTO above)
+$(BENCHES): $(BUILD)/tests/%: $(BUILD)/tests/%.o $(LIBHOST) $(LIBCORE)
+	@$(if $(Q),echo "  LD      $@")
+	$(Q)$(CC) $(TEST_CFLAGS) $(LTO) -o $@ -Wl,--start-group $^ -Wl,--end-group $(HOST_LDLIBS)
 
 $(BUILD)/asan/tests/%.o: tests/%.c
 	@mkdir -p $(@D)

@@ -4,8 +4,9 @@
 # simulator step (ps_sim_step) and of ps_sim_init on the host, from GCC's
 # -fstack-usage frame sizes along the call graph (-fcallgraph-info=su).
 # The core is compiled once more into a temporary folder with the core's own
-# flags plus -fcallgraph-info=su (the build's .su files next to
-# build/obj/src/*.o carry the same frame sizes but no call graph); the
+# flags plus -fcallgraph-info=su, without LTO, as the core is linked into
+# the tests and the Cortex-M7 image (pedalsim's LTO link inlines across
+# files, so its frames differ); the
 # deepest chain is summed by targets/cortex-m7/stack-report.py. The RK
 # stepper's one indirect call (the right-hand side) is resolved to sim.c's
 # rhs(). Prints the chains. A core file that does not compile, or a report

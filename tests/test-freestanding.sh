@@ -31,16 +31,29 @@ fail=0
 ok()  { echo "  ok   $1"; pass=$((pass + 1)); }
 bad() { echo "  FAIL $1"; fail=$((fail + 1)); }
 
-# undefined_symbols NM OBJ... -> "obj: sym" lines for symbols not allowed:
-# undefined in an object and defined by none of the given objects (calls
-# between core objects, e.g. into the math library, are internal).
+# elf_globals READELF u|d OBJ... -> the names of the global (or weak)
+# symbols the objects' ELF symbol tables leave undefined (u) or define (d).
+# readelf, not nm: nm reads a fat LTO object (the host build's, see the
+# Makefile) through the compiler's plugin, whose symbol table lists the
+# functions a builtin may become (sqrt for __builtin_sqrt) even where the
+# machine code has the instruction; the ELF table is the code's own.
+elf_globals() {
+    local re=$1 mode=$2
+    shift 2
+    "$re" -sW "$@" | awk -v m="$mode" '$1 ~ /^[0-9]+:$/ && NF >= 8 &&
+        ($5 == "GLOBAL" || $5 == "WEAK") && ((m == "u") == ($7 == "UND")) { print $8 }'
+}
+
+# undefined_symbols READELF OBJ... -> "obj: sym" lines for symbols not
+# allowed: undefined in an object and defined by none of the given objects
+# (calls between core objects, e.g. into the math library, are internal).
 undefined_symbols() {
-    local nm=$1
+    local re=$1
     shift
     local o s defined
-    defined=$("$nm" --defined-only "$@" 2>/dev/null | awk 'NF >= 3 {print $NF}' | sort -u)
+    defined=$(elf_globals "$re" d "$@" 2>/dev/null | sort -u)
     for o in "$@"; do
-        for s in $("$nm" -u "$o" | awk '{print $NF}'); do
+        for s in $(elf_globals "$re" u "$o"); do
             if ! echo "$s" | grep -Eq "$ALLOWED" && ! echo "$defined" | grep -qxF "$s"; then
                 echo "$o: $s"
             fi
@@ -111,7 +124,7 @@ check_objs() {
     n=$(echo $objs | wc -w)
     local out
     # shellcheck disable=SC2086
-    out=$(undefined_symbols "${tools}nm" $objs)
+    out=$(undefined_symbols "${tools}readelf" $objs)
     if [ -z "$out" ]; then
         ok "$label: $n core objects reference nothing outside the core but: $imports"
     else
@@ -190,14 +203,31 @@ int ps_bad_eof(void);
 int ps_bad_eof(void) { return EOF; }
 C
 ccf=(-std=c99 -ffreestanding -fno-stack-protector -fno-common -O2)
-${CC:-gcc} "${ccf[@]}" -c "$tmp/bad.c" -o "$tmp/bad.o"
 ${CC:-gcc} "${ccf[@]}" -c "$tmp/state.c" -o "$tmp/state.o"
-caught=$(undefined_symbols nm "$tmp/bad.o")
-if echo "$caught" | grep -q printf && echo "$caught" | grep -q malloc &&
-    echo "$caught" | grep -q ps_port_time_us; then
-    ok "the symbol check rejects printf, malloc and a call into the port"
+for form in plain lto; do
+    lto=()
+    [ $form = lto ] && lto=(-flto -ffat-lto-objects)
+    ${CC:-gcc} "${ccf[@]}" "${lto[@]}" -c "$tmp/bad.c" -o "$tmp/bad-$form.o"
+    caught=$(undefined_symbols readelf "$tmp/bad-$form.o")
+    if echo "$caught" | grep -q printf && echo "$caught" | grep -q malloc &&
+        echo "$caught" | grep -q ps_port_time_us; then
+        ok "the symbol check rejects printf, malloc and a call into the port ($form object)"
+    else
+        bad "the symbol check missed printf/malloc/ps_port_time_us in a test object ($form)"
+    fi
+done
+# ...and passes a fat LTO object whose code has the square-root instruction
+# (nm, through GCC 12's LTO plugin, lists sqrt as undefined there)
+cat > "$tmp/root.c" <<'C'
+double ps_root(double x);
+double ps_root(double x) { return __builtin_sqrt(x); }
+C
+${CC:-gcc} "${ccf[@]}" -fno-math-errno -flto -ffat-lto-objects -c "$tmp/root.c" -o "$tmp/root.o"
+caught=$(undefined_symbols readelf "$tmp/root.o")
+if [ -z "$caught" ]; then
+    ok "the symbol check reads the code's own symbols: a fat LTO object's sqrt instruction passes"
 else
-    bad "the symbol check missed printf/malloc/ps_port_time_us in a test object"
+    bad "the symbol check flags a fat LTO object's sqrt instruction: $caught"
 fi
 caught=$(writable_data objdump "$tmp/state.o")
 if echo "$caught" | grep -q '\.bss' && echo "$caught" | grep -q '\.data'; then
