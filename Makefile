@@ -40,8 +40,8 @@ WARN := -std=c99 -pedantic -Wall -Wextra -Werror -Wconversion -Wsign-conversion 
 OPT ?= -O2 -g
 # Link-time optimisation of the host programs that run the model at length
 # (pedalsim, the benchmarks): inlining across files, with the same bits (the
-# floating-point flags above apply at the link too, and the tests compare
-# tables and logs byte for byte with the Cortex-M7 build's, which has no LTO).
+# floating-point flags above apply at the link too; tests/test-cli-model.sh
+# replays the committed tables, written without LTO, to their distances).
 # The objects are fat: they also carry the ordinary code, which every other
 # program links as before. With LTO the host objects get no .su files (the
 # stack figures come from tests/bench-model-stack.sh). `make LTO=` builds

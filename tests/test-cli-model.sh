@@ -293,6 +293,19 @@ check '[ $rc -eq 1 ] && grep -qE "stopped at step [0-9]+ .*non-finite" "$tmp/u.e
     "explicit Euler at 20 ms blows up -> exit 1, step number, no log" \
     "exit $rc: $(head -1 "$tmp/u.err")"
 
+# --- sim --table: the committed tables replay to their own distance ---------------------
+# They were written by earlier builds (see their headers), and the built-in
+# tables are generated from them: this build (pedalsim is linked with LTO,
+# see the Makefile) must compute the same bits, so each 6-s replay ends at
+# the distance its table records, to the last bit.
+for mt in track:results/track.csv ergometer:results/ergometer.csv track:builtin ergometer:builtin; do
+    "$PS" sim --model "${mt%%:*}" --table "${mt#*:}" >"$tmp/rep.out" 2>"$tmp/rep.err"
+    rc=$?
+    check '[ $rc -eq 0 ] && grep -qx "table_distance_reproduced = exactly" "$tmp/rep.out"' \
+        "sim --model ${mt%%:*} --table ${mt#*:}: the table's distance reproduced exactly" \
+        "exit $rc: $(grep -E '^table|^distance_m' "$tmp/rep.out" | tr '\n' ' ')$(head -c 200 "$tmp/rep.err")"
+done
+
 # --- sim --table: a table too short for a map ---------------------------------------------
 # 100 steps of the committed track table (end state = row 100): less than one
 # revolution, so no map: a warning at open; a run longer than the table is
