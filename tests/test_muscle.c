@@ -253,6 +253,38 @@ static void continuity_at_zero_velocity(void)
     }
 }
 
+/* muscle.h, Continuity: for young-male plantarflexion and knee extension
+ * f_v = 1 at rest is a local maximum (below 1 lengthening up to 1 rad/s,
+ * plantarflexion above 1 only beyond 2.8 rad/s); the other four exertions
+ * rise above 1 at once. Every value against the independent transcription. */
+static void local_maximum_at_rest_for_pf_and_knee_ext(void)
+{
+    int i, k;
+    for (i = 0; i < PS_N_EXERTION; i++) {
+        const ps_anderson_coef *c = male(i);
+        const int peaked = i == PS_EX_ANKLE_PF || i == PS_EX_KNEE_EXT;
+        double ecc_max = 0.0, con_max = 0.0, dev = 0.0;
+        for (k = 1; k <= 100; k++) {
+            double w = -0.01 * k; /* lengthening up to 1 rad/s */
+            double f = ps_anderson_fv(c, 1.0, w), fs = ps_anderson_fv(c, 1.0, -w);
+            if (fabs(f - ref_fv(c, 1.0, w)) > dev) dev = fabs(f - ref_fv(c, 1.0, w));
+            if (fabs(fs - ref_fv(c, 1.0, -w)) > dev) dev = fabs(fs - ref_fv(c, 1.0, -w));
+            if (f > ecc_max) ecc_max = f;
+            if (fs > con_max) con_max = fs;
+        }
+        PS_CHECK_LE(dev, 1e-12);
+        PS_CHECK(con_max < 1.0); /* shortening: below 1 */
+        PS_CHECK(peaked ? ecc_max < 1.0 : ecc_max > 1.0);
+        PS_INFO("%-21s largest f_v lengthening up to 1 rad/s: %.4f", ps_exertion_name(i), ecc_max);
+    }
+    {
+        const ps_anderson_coef *pf = male(PS_EX_ANKLE_PF);
+        PS_CHECK_NEAR(ps_anderson_fv(pf, 1.0, -1.0), 0.97, 0.005);
+        PS_CHECK_NEAR(ps_anderson_fv(pf, 1.0, 0.5), 0.85, 0.005);
+        PS_CHECK(ps_anderson_fv(pf, 1.0, -2.8) < 1.0 && ps_anderson_fv(pf, 1.0, -2.9) > 1.0);
+    }
+}
+
 static void pole_of_concentric_branch(void)
 {
     /* C5 < 2*C4: the denominator a + d*w has a pole at w_p = 6 rad/s, the
@@ -504,6 +536,7 @@ int main(void)
     PS_RUN(force_velocity_limits);
     PS_RUN(eccentric_branch_as_transcribed);
     PS_RUN(continuity_at_zero_velocity);
+    PS_RUN(local_maximum_at_rest_for_pf_and_knee_ext);
     PS_RUN(pole_of_concentric_branch);
     PS_RUN(derivatives_match_finite_differences);
     PS_RUN(finite_for_extreme_inputs);

@@ -41,7 +41,14 @@
  * Continuity
  *   f_v is continuous at omega = 0 (both branches give 1) but not C1: the
  *   slope df_v/domega is (C4 - C5)/(2*C4*C5*s_v) (< 0) on the concentric side
- *   and (C5 - C4)/(2*C4*C5*s_v) - C6 on the eccentric side. f_l is C0 at the
+ *   and (C5 - C4)/(2*C4*C5*s_v) - C6 on the eccentric side. For young-male
+ *   ankle plantarflexion and knee extension f_v = 1 at omega = 0 is a local
+ *   maximum: lengthening slowly it is below 1 (plantarflexion: 0.97 at
+ *   -1 rad/s, above 1 only beyond 2.8 rad/s), shortening it falls steeply
+ *   (0.85 at 0.5 rad/s). So a joint that turns from lengthening to
+ *   shortening under an active generator gives a torque peak a few ms wide
+ *   (the ergometer table's peak crank power, README "Results"). The other
+ *   four exertions rise above 1 at once when lengthened. f_l is C0 at the
  *   lobe edges (value 0, slope jumps from -/+C2 to 0).
  *
  * Division safety ("derivative-safe" evaluation)
