@@ -87,7 +87,7 @@ HAVE_CROSS := $(shell command -v $(CROSS_CC) >/dev/null 2>&1 && echo yes)
 # Platform / tool folders contribute their own rules and may append to
 # TEST_DEPS, BENCH_DEPS, CROSS_DEPS and RUN_DEPS (included here, before the
 # rules that use them as prerequisites).
-include $(sort $(wildcard targets/*/module.mk hil/*/module.mk))
+include $(sort $(wildcard targets/*/module.mk hil/*/module.mk tests/*/module.mk))
 
 .PHONY: all test check lint bench run cross clean deps tests-build
 # A recipe that fails after writing its target (the Cortex-M7 link, then its

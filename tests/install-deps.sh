@@ -7,7 +7,7 @@ set -eu
 
 # procps (ps, pgrep: tests/test-tsan.sh, tests/test-optimize-cli.sh) is only
 # "important", so a minimal Debian 12 image does not have it.
-PKGS="build-essential gcc make python3 cppcheck clang-tidy procps
+PKGS="build-essential gcc make python3 cppcheck clang-tidy clang libclang-rt-14-dev procps
 qemu-system-x86 busybox-static can-utils cpio kmod xz-utils zstd iproute2
 gcc-arm-none-eabi qemu-system-arm
 python3-canmatrix python3-can python3-numpy python3-sympy
