@@ -27,6 +27,7 @@ runs_of() {
     table) echo 15000 ;;
     tctl) echo 40000 ;;
     run) echo 1500 ;;
+    sim) echo 1000 ;;
     *) echo 10000 ;;
     esac
 }

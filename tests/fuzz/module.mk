@@ -1,7 +1,8 @@
 # tests/fuzz/module.mk - coverage-guided fuzzers (libFuzzer) of everything
 # that reads outside input: the config, scenario, table and candump-line
-# parsers, and the CAN receive paths of pedalsim run and of ps-trainer's
-# controller (tests/fuzz/fuzz_*.c, each says what it feeds and checks).
+# parsers, the CAN receive paths of pedalsim run and of ps-trainer's
+# controller, and the simulator under any parameters and inputs
+# (tests/fuzz/fuzz_*.c, each says what it feeds and checks).
 #
 #   $(BUILD)/fuzz/fuzz_NAME   one fuzzer: the core and the hosted code built
 #                             by clang with ASan + UBSan and libFuzzer's
