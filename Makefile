@@ -13,8 +13,8 @@
 # Layout: src/ is the freestanding core (libpedalsim.a), include/pedalsim/ its
 # public headers, targets/<name>/ one folder per platform or executable,
 # hil/ the CAN database and HIL tools, tests/ everything that checks.
-# Platform and tool folders add their own rules in targets/*/module.mk and
-# hil/*/module.mk, included below.
+# Platform and tool folders add their own rules in targets/*/module.mk,
+# hil/*/module.mk and tests/*/module.mk (the fuzzers), included below.
 
 BUILD ?= build
 V ?= 0

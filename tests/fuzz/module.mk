@@ -14,7 +14,9 @@
 # keeps what it finds (a crash: $(BUILD)/fuzz/crash-*, see tests/fuzz/README.md).
 
 FUZZ_CC ?= clang
-HAVE_FUZZ := $(shell command -v $(FUZZ_CC) >/dev/null 2>&1 && echo yes)
+# clang and its libFuzzer runtime (Debian: clang, libclang-rt-14-dev)
+HAVE_FUZZ := $(shell command -v $(FUZZ_CC) >/dev/null 2>&1 && \
+    test -f "$$($(FUZZ_CC) -print-file-name=libclang_rt.fuzzer-$$(uname -m).a)" && echo yes)
 FUZZ_TIME ?= 60
 FUZZ_SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 # The project's warnings, less two that only clang raises here: NAN is a
@@ -54,5 +56,5 @@ fuzz: $(FUZZERS)
 	done
 else
 fuzz:
-	@echo "make fuzz: $(FUZZ_CC) not found (tests/install-deps.sh installs clang)" >&2; exit 1
+	@echo "make fuzz: $(FUZZ_CC) or its libFuzzer runtime not found (tests/install-deps.sh installs both)" >&2; exit 1
 endif
