@@ -28,6 +28,7 @@ runs_of() {
     tctl) echo 40000 ;;
     run) echo 1500 ;;
     sim) echo 1000 ;;
+    opts) echo 200000 ;;
     *) echo 10000 ;;
     esac
 }

@@ -27,7 +27,8 @@ FUZZ_CFLAGS := $(WARN) -Wno-double-promotion -Wno-format-nonliteral $(FPFLAGS) -
 FUZZ_SRC := $(sort $(wildcard tests/fuzz/fuzz_*.c))
 FUZZ_NAMES := $(patsubst tests/fuzz/fuzz_%.c,%,$(FUZZ_SRC))
 FUZZERS := $(patsubst tests/fuzz/%.c,$(BUILD)/fuzz/%,$(FUZZ_SRC))
-FUZZ_LIB_SRC := $(CORE_SRC) $(HOSTLIB_SRC) hil/trainer/candump_line.c hil/trainer/tctl.c
+FUZZ_LIB_SRC := $(CORE_SRC) $(HOSTLIB_SRC) hil/trainer/candump_line.c hil/trainer/tctl.c \
+    hil/trainer/opts.c
 FUZZ_LIB := $(BUILD)/fuzz/libfuzzed.a
 
 $(BUILD)/fuzz/obj/%.o: %.c
