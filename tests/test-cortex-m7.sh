@@ -192,8 +192,9 @@ else
     bad "tick 10 1 -> exit $rct: $(head -c 200 "$tmp/tick1")"
 fi
 if [ $rc -eq 0 ] && grep -qx 'hello from pedalsim' "$tmp/hello" && [ $rc42 -eq 42 ] && [ $rcu -eq 2 ] &&
-    grep -q "^error: unknown command 'no-such-command'" "$tmp/usage"; then
-    ok "semihosting console and exit status (hello: 0, hello 42: 42, bad command: 2)"
+    grep -q "^error: unknown command 'no-such-command'" "$tmp/usage" &&
+    grep -qx "# cm7 target-only command: fault-test div0 | udf | assert" "$tmp/usage"; then
+    ok "semihosting console and exit status (hello: 0, hello 42: 42, bad command: 2, naming fault-test)"
 else
     bad "console/exit status (hello $rc, hello 42 $rc42, bad command $rcu)"
     cat "$tmp/hello" "$tmp/hello.err" | sed 's/^/       /'

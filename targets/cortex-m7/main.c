@@ -8,7 +8,9 @@
  * exit status): KIND = div0 (integer division by zero, trapped: UsageFault),
  * udf (undefined instruction: UsageFault), assert (the core's assertion
  * hook, ps_assert_failed). Anything else after `fault-test` (no KIND, an
- * unknown one, a word after it) is a usage error, exit 2.
+ * unknown one, a word after it) is a usage error, exit 2. After any usage
+ * error of the application a '#' line names it (the host comparison skips
+ * '#' lines).
  */
 #include <stdint.h>
 
@@ -99,6 +101,10 @@ void ps_cm7_main(void)
         status = fault_test(cmd + 10);
     } else {
         status = ps_app_main(cmd);
+        if (status == PS_APP_EXIT_USAGE) {
+            /* the application's usage names the portable commands only */
+            ps_app_puts("# cm7 target-only command: fault-test div0 | udf | assert\n");
+        }
     }
     /* Target-only facts go on '#' lines, which the host comparison skips. */
     ps_fmt_init(&b, line, sizeof line);
