@@ -783,6 +783,25 @@ def torque_range(db, tmp):
                                                 sorted(set(r[tq] for r in rows)), err.strip()))
 
 
+def cadence_clamped(db):
+    """TrainerStatus.MeasuredCadence is 0..250 rpm in the DBC: a 300-rpm CrankMotion is sent
+    as 250 rpm, and the statistics at exit say how many frames carried a clamped value."""
+    fast = dict(MOTION, Cadence=300.0)
+    frames = crafted(db, [(k * 10000, "CrankMotion", fast) for k in range(30)])
+    rc, out, err = run([TRAINER, "--stdio", "--mode", "resistance", "--resistance", "10"],
+                       stdin=frames)
+    st = [pslog.decode(db, f)["MeasuredCadence"] for f in decode_out(db, out) if f.id == 0x120]
+    S.check(rc == 0 and len(st) == 3 and all(abs(v - 250.0) < 1e-9 for v in st) and
+            "3 frames sent with a value beyond its DBC range" in err,
+            "a 300-rpm cadence: TrainerStatus.MeasuredCadence 250 rpm (its DBC maximum), "
+            "the 3 clamped frames counted at exit",
+            "exit %d, MeasuredCadence %s, %s" % (rc, st, err.strip()))
+    rc, out, err = run([TRAINER, "--stdio", "--mode", "resistance", "--resistance", "10"],
+                       stdin=crafted(db, [(k * 10000, "CrankMotion", MOTION) for k in range(30)]))
+    S.check(rc == 0 and "beyond its DBC range" not in err,
+            "at 90 rpm nothing is clamped and the statistics say nothing of it", err.strip())
+
+
 def shifted(db, frames, t0):
     return [(t + t0, name, vals) for t, name, vals in frames]
 
@@ -960,6 +979,7 @@ def main():
         app_user(db, tmp)
         param_road(db, tmp)
         torque_range(db, tmp)
+        cadence_clamped(db)
         asan_same(data, out)
         pedalsim_options(tmp)
     return S.summary()

@@ -192,6 +192,12 @@ void ps_trn_report(const ps_tctl *t, const ps_trn_meas *m, const ps_trn_opts *o)
             (unsigned long long)t->status_sent, (unsigned long long)t->failsafes,
             (unsigned long long)t->sim_stops,
             t->failsafe ? " (in fail-safe)" : "", mode[t->cmd.mode >= 0 && t->cmd.mode < 5 ? t->cmd.mode : 0]);
+    if (t->clamped > 0) {
+        fprintf(stderr,
+                "ps-trainer: %llu frames sent with a value beyond its DBC range, sent as the "
+                "nearest limit (e.g. MeasuredCadence above 250 rpm)\n",
+                (unsigned long long)t->clamped);
+    }
     if (t->rx.rejected_total > 0) {
         /* what the receiver refused (e.g. a wrong Crc, length or base), by reason */
         char buf[512];

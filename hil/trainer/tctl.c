@@ -153,7 +153,11 @@ static void app_frame(ps_tctl *t, size_t msg, const ps_can_db_phys *ph)
 static void encode(ps_tctl *t, size_t msg, const ps_can_db_phys *ph, uint8_t *alive,
                    ps_can_frame *out, size_t *n_out)
 {
-    if (ps_can_encode_frame(msg, t->cfg.base_id, ph, *alive, &out[*n_out]) >= 0) {
+    const int rc = ps_can_encode_frame(msg, t->cfg.base_id, ph, *alive, &out[*n_out]);
+    if (rc >= 0) {
+        if ((rc & (PS_CAN_ENC_SATURATED | PS_CAN_ENC_NONFINITE)) != 0) {
+            t->clamped++; /* said in the statistics at exit (meas.c) */
+        }
         *alive = (uint8_t)((*alive + 1u) % PS_CAN_ALIVE_MODULO);
         (*n_out)++;
     }

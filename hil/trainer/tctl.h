@@ -81,7 +81,7 @@
  *   A Status with another state (RUNNING after a START) lets the next
  *   accepted CrankMotion leave FAILSAFE.
  *
- * Memory: ps_tctl is about 1.9 kB (1880 bytes on x86-64), caller-owned;
+ * Memory: ps_tctl is about 1.9 kB (1888 bytes on x86-64), caller-owned;
  * nothing is allocated.
  */
 #ifndef PS_TCTL_H
@@ -166,6 +166,9 @@ typedef struct {
                                    (a grade beyond +-100 %, in DBC range)       */
     ps_can_rx_reason rx_reason; /* the receiver's reason for the last frame it
                                    rejected (rx.rejected_total counts them)     */
+    uint64_t clamped;           /* frames sent with a value outside its DBC
+                                   signal's range, sent as the nearest limit
+                                   (e.g. MeasuredCadence above 250 rpm)         */
     uint64_t failsafes;         /* FAILSAFE entries on stale CrankMotion        */
     uint64_t sim_stops;         /* ... on a Status STOPPED / FAULT              */
 } ps_tctl;
