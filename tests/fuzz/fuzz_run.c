@@ -17,6 +17,7 @@
 #include "pedalsim/can.h"
 #include "pedalsim/can_db.h"
 #include "pedalsim/can_stream.h"
+#include "fuzz_frame.h"
 #include "pedalsim/error.h"
 #include "pedalsim/math.h"
 #include "pedalsim/trainer.h"
@@ -56,17 +57,6 @@ static void check_period(void)
         !ps_isfinite(st.brake_limit_Nm) || st.brake_torque_Nm < 0.0) {
         abort();
     }
-}
-
-static int signal_index(size_t msg, const char *name)
-{
-    int k;
-    for (k = 0; k < ps_can_msg_table[msg].n_signals; k++) {
-        if (strcmp(ps_can_msg_table[msg].signals[k].name, name) == 0) {
-            return k;
-        }
-    }
-    return -1;
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -111,31 +101,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         ps_can_db_phys phys;
         size_t msg = PS_CAN_N_MSG;
         unsigned k;
-        memset(&f, 0, sizeof f);
-        memcpy(f.data, data + pos + 2, 8);
-        if (sel & 0x80u) {
-            f.id = (rc.base_id + (sel & 0x1Fu)) & 0x7FFu;
-            f.len = (uint8_t)(data[pos + 2] % 9u);
-        } else {
-            const size_t mi = msgs[(sel & 0x3Fu) % n_msgs];
-            const int a = signal_index(mi, "AliveCounter");
-            f.id = rc.base_id + ps_can_msg_table[mi].offset;
-            f.len = ps_can_msg_table[mi].length;
-            if (!(sel & 0x40u)) {
-                if (a >= 0) { /* 4 bits within one byte (52|4 in the DBC) */
-                    const ps_can_signal_info *s = &ps_can_msg_table[mi].signals[a];
-                    const unsigned byte = s->start / 8u, shift = s->start % 8u;
-                    const unsigned v = alive[mi]++ & 0x0Fu;
-                    if (s->length != 4 || shift > 4u) {
-                        abort();
-                    }
-                    f.data[byte] = (uint8_t)((f.data[byte] & ~(0x0Fu << shift)) | (v << shift));
-                }
-                if (ps_can_msg_table[mi].flags & PS_CAN_MSG_F_CRC) {
-                    ps_can_frame_seal(&f);
-                }
-            }
-        }
+        fuzz_frame(&f, rc.base_id, msgs, n_msgs, alive, sel, data + pos + 2);
         if (ps_can_rx_accept(&rx, &f, tick, &msg, &phys, NULL) == PS_OK &&
             ps_run_trainer_frame(&trainer, msg, &phys, tick) == PS_OK &&
             msg == PS_CAN_MSG_CONTROL) {

@@ -14,6 +14,7 @@
 
 #include "pedalsim/can.h"
 #include "pedalsim/can_db.h"
+#include "fuzz_frame.h"
 #include "pedalsim/error.h"
 #include "tctl.h"
 
@@ -49,18 +50,6 @@ static void check_out(const ps_tctl *t, const ps_can_frame *out, size_t n)
     }
 }
 
-/* Index of signal `name` in message msg, or -1. */
-static int signal_index(size_t msg, const char *name)
-{
-    int k;
-    for (k = 0; k < ps_can_msg_table[msg].n_signals; k++) {
-        if (strcmp(ps_can_msg_table[msg].signals[k].name, name) == 0) {
-            return k;
-        }
-    }
-    return -1;
-}
-
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     static ps_tctl t;
@@ -83,31 +72,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         ps_can_frame f, out[PS_TCTL_MAX_OUT];
         size_t n_out = 0;
         now_ns += (int64_t)data[pos + 1] * 1000000;
-        memset(&f, 0, sizeof f);
-        memcpy(f.data, data + pos + 2, 8);
-        if (sel & 0x80u) {
-            f.id = (t.cfg.base_id + (sel & 0x1Fu)) & 0x7FFu;
-            f.len = (uint8_t)(data[pos + 2] % 9u);
-        } else {
-            const size_t msg = rx[(sel & 0x3Fu) % n_rx];
-            const int a = signal_index(msg, "AliveCounter");
-            f.id = t.cfg.base_id + ps_can_msg_table[msg].offset;
-            f.len = ps_can_msg_table[msg].length;
-            if (!(sel & 0x40u)) {
-                if (a >= 0) { /* 4 bits within one byte (52|4 in the DBC) */
-                    const ps_can_signal_info *s = &ps_can_msg_table[msg].signals[a];
-                    const unsigned byte = s->start / 8u, shift = s->start % 8u;
-                    const unsigned v = alive[msg]++ & 0x0Fu;
-                    if (s->length != 4 || shift > 4u) {
-                        abort();
-                    }
-                    f.data[byte] = (uint8_t)((f.data[byte] & ~(0x0Fu << shift)) | (v << shift));
-                }
-                if (ps_can_msg_table[msg].flags & PS_CAN_MSG_F_CRC) {
-                    ps_can_frame_seal(&f);
-                }
-            }
-        }
+        fuzz_frame(&f, t.cfg.base_id, rx, n_rx, alive, sel, data + pos + 2);
         if (ps_tctl_frame(&t, &f, now_ns, out, &n_out) == PS_OK) {
             check_out(&t, out, n_out);
         }
