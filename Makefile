@@ -153,12 +153,10 @@ $(BUILD)/tests/%.o: tests/%.c
 
 $(BUILD)/tests/%: $(BUILD)/tests/%.o $(LIBHOST) $(LIBCORE)
 	@$(if $(Q),echo "  LD      $@")
-	$(Q)$(CC) $(TEST_CFLAGS) -o $@ -Wl,--start-group $^ -Wl,--end-group $(HOST_LDLIBS)
+	$(Q)$(CC) $(TEST_CFLAGS) $(LINK_LTO) -o $@ -Wl,--start-group $^ -Wl,--end-group $(HOST_LDLIBS)
 
 # the benchmarks time what pedalsim runs: linked as it is (LTO above)
-$(BENCHES): $(BUILD)/tests/%: $(BUILD)/tests/%.o $(LIBHOST) $(LIBCORE)
-	@$(if $(Q),echo "  LD      $@")
-	$(Q)$(CC) $(TEST_CFLAGS) $(LTO) -o $@ -Wl,--start-group $^ -Wl,--end-group $(HOST_LDLIBS)
+$(BENCHES): LINK_LTO = $(LTO)
 
 $(BUILD)/asan/tests/%.o: tests/%.c
 	@mkdir -p $(@D)
