@@ -89,7 +89,7 @@ HAVE_CROSS := $(shell command -v $(CROSS_CC) >/dev/null 2>&1 && echo yes)
 # rules that use them as prerequisites).
 include $(sort $(wildcard targets/*/module.mk hil/*/module.mk tests/*/module.mk))
 
-.PHONY: all test check lint bench run cross clean deps tests-build
+.PHONY: all test check lint bench run cross clean deps tests-build print-core-cflags
 # A recipe that fails after writing its target (the Cortex-M7 link, then its
 # size report) must not leave the target behind for the next run to trust.
 .DELETE_ON_ERROR:
@@ -224,6 +224,11 @@ run: $(PEDALSIM) $(RUN_DEPS)
 
 clean:
 	rm -rf $(BUILD)
+
+# The core's compile flags, for scripts that compile a core file as the
+# build does (tests/test-no-fma.sh, tests/bench-model-stack.sh).
+print-core-cflags:
+	@echo $(CORE_CFLAGS)
 
 
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

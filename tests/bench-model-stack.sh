@@ -20,8 +20,7 @@ trap 'rm -rf "$tmp"' EXIT
 trap 'exit 143' TERM # Ctrl-C on make bench (run-bench.sh): exit through the EXIT trap
 cd "$here" || exit 1
 # the core's flags as the Makefile has them (CORE_CFLAGS: no LTO there)
-core=$(make -s --no-print-directory --eval 'ps-print-core-cflags: ; @echo $(CORE_CFLAGS)' \
-    ps-print-core-cflags 2>/dev/null)
+core=$(make -s --no-print-directory print-core-cflags 2>/dev/null)
 case " $core " in
 *" -ffreestanding "*) ;;
 *)

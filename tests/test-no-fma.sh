@@ -17,8 +17,7 @@ bad() { echo "  FAIL $1"; fail=$((fail + 1)); }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-flags=$(make -s --no-print-directory --eval 'ps-print-core-cflags: ; @echo $(CORE_CFLAGS)' \
-    ps-print-core-cflags 2>/dev/null)
+flags=$(make -s --no-print-directory print-core-cflags 2>/dev/null)
 case " $flags " in
 *" -ffp-contract=off "*) ;;
 *)
