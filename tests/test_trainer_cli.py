@@ -55,15 +55,18 @@
     output's file, standard output appended to the replayed log, --ready
     naming the --log file (links followed): exit 2, nothing overwritten;
   - a bus that cannot be opened: exit 1, an old --log file kept;
+  - SIGINT / SIGTERM while --stdio waits on an open pipe: exit 0, --log written;
   - the ASan + UBSan build gives the same output bytes;
   - pedalsim run: bad --scenario / --table / --lockstep usage, scenario end.
 Run with /usr/bin/python3 (Debian's: canmatrix).
 """
 import os
+import signal
 import stat
 import subprocess
 import sys
 import tempfile
+import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(HERE)
@@ -183,6 +186,54 @@ def replay_fails_log_kept(data, tmp):
             and os.listdir(sub) == ["ctl.csv"],
             "--stdio --log, a good replay -> exit 0, the log replaced (%d rows), mode 0640 kept"
             % (len(rows) - 1), "exit %d, mode %o, %r" % (rc, mode, err))
+
+
+def stop_while_waiting(data, tmp):
+    """SIGINT / SIGTERM while --stdio waits for more input (a live candump -L into a pipe
+    that stays open): exit 0 as documented, the frames so far answered and the --log
+    written; the read interrupted by the signal used to be an input error (exit 1, no log)."""
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        log = os.path.join(tmp, "live-%d.csv" % sig)
+        outp = os.path.join(tmp, "live-%d.out" % sig)
+        with open(outp, "wb") as fo:
+            p = subprocess.Popen([TRAINER, "--stdio", "--quiet", "--log", log], cwd=REPO,
+                                 stdin=subprocess.PIPE, stdout=fo, stderr=subprocess.PIPE)
+            p.stdin.write(data)
+            p.stdin.flush()
+            # wait until it has answered everything and blocks in read(2) on the pipe
+            # (the interrupted read is the case; a signal while it still works is not)
+            waiting = False
+            for _ in range(200):
+                time.sleep(0.05)
+                try:
+                    with open("/proc/%d/wchan" % p.pid) as fh:
+                        waiting = "pipe_read" in fh.read()
+                except OSError:
+                    break
+                if waiting:
+                    break
+            time.sleep(0.1)
+            p.send_signal(sig)
+            # the pipe stays open until it has exited: closing it first would race the
+            # signal with end of input
+            try:
+                p.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                p.kill()
+                p.wait()
+            p.stdin.close()
+            err = p.stderr.read()
+            p.stderr.close()
+        with open(outp, "rb") as fh:
+            out = fh.read()
+        rows = 0
+        if os.path.exists(log):
+            with open(log) as fh:
+                rows = len(fh.read().splitlines()) - 1
+        S.check(waiting and p.returncode == 0 and rows > 100 and len(out) > 1000,
+                "--stdio stopped by signal %d while blocked reading the pipe -> exit 0, "
+                "%d --log rows, %d bytes of answers" % (sig, rows, len(out)),
+                "exit %s, %d rows, %r" % (p.returncode, rows, err.decode(errors="replace")))
 
 
 def malformed_lines():
@@ -966,6 +1017,7 @@ def main():
         log_descriptors(data, tmp)
         bus_fails_log_kept(tmp)
         replay_fails_log_kept(data, tmp)
+        stop_while_waiting(data, tmp)
         stop_restart(db, tmp)
         replay_start(db)
         large_timestamps(db)

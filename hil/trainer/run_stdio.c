@@ -127,6 +127,10 @@ int ps_trn_run_stdio(ps_tctl *t, ps_trn_meas *m, const ps_trn_opts *o)
         const char *why = "";
         uint64_t t_us = 0;
         lineno++;
+        if (r == LINE_ERR && errno == EINTR && ps_trn_stop_signal != 0) {
+            break; /* SIGINT / SIGTERM while waiting for input (live candump -L
+                    * into a pipe): a clean stop, what was read is kept */
+        }
         if (r == LINE_ERR) {
             fprintf(stderr, "ps-trainer: reading standard input: %s\n", strerror(errno));
             return 1;
