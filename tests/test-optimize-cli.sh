@@ -5,6 +5,7 @@
 #    (and again with the same seed), a different table with another seed;
 #  - `sim --table` replays it and reproduces the table's distance exactly;
 #  - bad tables and mismatches are refused with file:line messages, exit 2;
+#  - parameters the model cannot start from: exit 2 before the search;
 #  - Ctrl-C (SIGINT) during a search still writes the best table so far,
 #    also early in the opening chains (a clean summary of the stages run);
 #  - the summary reports the threads that actually started;
@@ -288,20 +289,20 @@ start_refused() { # name, pattern, optimize arguments...
     rm -f "$tmp/sr.csv"
     $PS optimize --budget 0.02 --quiet --out "$tmp/sr.csv" "$@" >"$tmp/sr.out" 2>"$tmp/sr.err"
     local rc=$?
-    check "--start: $name refused (exit 2, no table)" \
+    check "$name refused (exit 2, no table)" \
         "[ $rc -eq 2 ] && grep -q -- \"$pat\" '$tmp/sr.err' && [ ! -e '$tmp/sr.csv' ]"
 }
-start_refused "a table of another model" "for the ergometer model, not track" \
+start_refused "--start: a table of another model" "for the ergometer model, not track" \
     --model track --duration 1 --start "$tmp/a1.csv"
-start_refused "a table of another horizon" "spans 0 .. 1 s, the search 0 .. 0.5 s" \
+start_refused "--start: a table of another horizon" "spans 0 .. 1 s, the search 0 .. 0.5 s" \
     --model ergometer --duration 0.5 --start "$tmp/a1.csv"
 grep -v '^# policy' "$tmp/a1.csv" >"$tmp/nopol.csv"
-start_refused "a table without policy lines" "no policy lines" \
+start_refused "--start: a table without policy lines" "no policy lines" \
     --model ergometer --duration 1 --start "$tmp/nopol.csv"
 sed '0,/^# policy_node: /s/^# policy_node: .*/# policy_node: 0 1 2/' "$tmp/a1.csv" >"$tmp/badpol.csv"
-start_refused "a malformed policy line (file:line)" "badpol.csv:15: policy_node: expected the node and 36 values" \
+start_refused "--start: a malformed policy line (file:line)" "badpol.csv:15: policy_node: expected the node and 36 values" \
     --model ergometer --duration 1 --start "$tmp/badpol.csv"
-start_refused "a missing table" "nosuch.csv: No such file" \
+start_refused "--start: a missing table" "nosuch.csv: No such file" \
     --model ergometer --duration 1 --start "$tmp/nosuch.csv"
 # a table of a search interrupted in its opening: a phased (one-node)
 # policy, constant in time, starts a search of any horizon
@@ -311,6 +312,17 @@ $PS optimize --model track --duration 0.6 --budget 0.02 --quiet --start "$tmp/ea
     --out "$tmp/st5.csv" >"$tmp/st5.out" 2>&1
 check "--start from a one-node policy (0.5-s table, 0.6-s search): exit 0, a 17-node table" \
     "[ $? -eq 0 ] && grep -q '^# policy: time free 17 ' '$tmp/st5.csv'"
+# parameters the model cannot start from are bad input before any search,
+# as for sim and params --model (they used to run the whole search among
+# failures and end with exit 1)
+printf 'init_foot_angle_r_rad = 1.4\n' >"$tmp/foot.cfg"
+start_refused "a config with no start posture, the joint named" \
+    "cannot be set up at the search's start (the parameters of .*foot.cfg.*right ankle dorsiflexion at 78.4 deg" \
+    --model ergometer --duration 0.5 --config "$tmp/foot.cfg"
+printf 'hip_z_m = 1.2\n' >"$tmp/hip.cfg"
+start_refused "--start with such a config, both named" \
+    "the parameters of .*hip.cfg, initial foot angles .* from --start .*a1.csv.*out of the leg's reach" \
+    --model ergometer --duration 1 --config "$tmp/hip.cfg" --start "$tmp/a1.csv"
 cp "$tmp/a1.csv" "$tmp/same.csv"
 $PS optimize $quick --start "$tmp/same.csv" --out "$tmp/same.csv" >"$tmp/same.out" 2>&1
 check "--start: an --out that is the start table refused, the table kept" \

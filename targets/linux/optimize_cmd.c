@@ -52,6 +52,7 @@
 #include "optimize_start.h"
 #include "out_file.h"
 #include "pedalsim/error.h"
+#include "sim_why.h"
 #include "table_io.h"
 
 int ps_cmd_optimize(int argc, char **argv);
@@ -443,6 +444,35 @@ static int load_start(const opt_opts *o, const ps_params *p, ps_policy *pol,
     return 0;
 }
 
+/* The search's starting posture: the parameters with the start policy's
+ * initial foot angles must give the model an initial state (the pedals
+ * within reach, the joints within the human range, the track bike's wheels
+ * on the ground), as `pedalsim sim` and `params --model` require of a
+ * config; otherwise every candidate near the start fails at step 0. 0, or
+ * -1 said (bad input: exit 2 before any search). */
+static int start_posture_ok(const opt_opts *o, const ps_params *p, const ps_policy *start)
+{
+    static ps_sim sim; /* several kB: not on the stack; one thread */
+    ps_params ps = *p;
+    int rc;
+    ps.init_foot_angle_r_rad = start->foot_r_rad;
+    ps.init_foot_angle_l_rad = start->foot_l_rad;
+    rc = ps_sim_init(&sim, &ps, (ps_model_kind)o->model, o->dt_s, PS_RK_RK4);
+    if (rc != PS_OK) {
+        const char *why = ps_sim_init_why(&ps, (ps_model_kind)o->model, rc);
+        fprintf(stderr,
+                "pedalsim optimize: the %s model cannot be set up at the search's start (the "
+                "parameters of %s, initial foot angles %.4g and %.4g rad%s%s): %s%s%s\n",
+                ps_table_model_name((ps_model_kind)o->model),
+                o->config != NULL ? o->config : "the defaults", start->foot_r_rad,
+                start->foot_l_rad, o->start != NULL ? " from --start " : "",
+                o->start != NULL ? o->start : "", ps_strerror(rc), why[0] != '\0' ? " " : "",
+                why);
+        return -1;
+    }
+    return 0;
+}
+
 int ps_cmd_optimize(int argc, char **argv)
 {
     opt_opts o;
@@ -507,6 +537,16 @@ int ps_cmd_optimize(int argc, char **argv)
     if (o.start != NULL) {
         ps_opt_plan_from_start(&plan);
     }
+    /* the start: the built-in excitation windows, or the --start policy */
+    if (o.start != NULL) {
+        best = start_pol;
+    } else {
+        ps_opt_layout_phased(&phased);
+        ps_policy_from_params(&phased, &p, &best);
+    }
+    if (start_posture_ok(&o, &p, &best) != 0) {
+        return PS_EXIT_USAGE;
+    }
     if (ps_pool_init(&pool, o.threads) != 0) {
         fprintf(stderr, "pedalsim optimize: cannot start %d threads\n", o.threads);
         return PS_EXIT_FAIL;
@@ -518,14 +558,7 @@ int ps_cmd_optimize(int argc, char **argv)
                 pool.n_threads, o.threads, pool.n_threads);
     }
 
-    /* the start: the built-in excitation windows, or the --start policy */
     memset(res, 0, sizeof res);
-    if (o.start != NULL) {
-        best = start_pol;
-    } else {
-        ps_opt_layout_phased(&phased);
-        ps_policy_from_params(&phased, &p, &best);
-    }
     {
         /* a start that fails at the table's dt (RK4 unstable at a coarse
          * step, an odd parameter file) usually means that every candidate
