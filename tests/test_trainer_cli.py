@@ -970,12 +970,28 @@ def pedalsim_options(tmp):
     g0 = os.path.join(tmp, "g0.scn")
     with open(g0, "w") as fh:
         fh.write("0 param gravity_m_s2 0\n0 model track\n0.1 reset\n0.2 start\n0.5 end\n")
-    rc, _, err = run([PEDALSIM, "run", "--fast", "--scenario", g0, "--can", sink])
-    S.check(rc == 1 and "simulation fault: at a reset the track model cannot be set up: value "
-            "out of range (no static equilibrium on both tyres" in err and
-            "scenario: first refused: %s:3: reset: value out of range" % g0 in err,
-            "pedalsim run --scenario: a reset the model cannot start from is reported with its "
-            "cause and line (exit 1)", err.strip()[-600:])
+    rc, _, err = run([PEDALSIM, "run", "--fast", "--scenario", g0, "--can", sink, "--csv", keep])
+    with open(keep) as fh:
+        kept = fh.read() == "old\n"
+    S.check(rc == 2 and kept and "%s:3: reset: the track model cannot be set up from the "
+            "parameters set so far: value out of range (no static equilibrium on both tyres" % g0
+            in err, "pedalsim run --scenario: a reset the model cannot start from -> exit 2 "
+            "before the run, its cause and line named, the CSV untouched (it used to run in "
+            "FAULT and exit 1)", err.strip()[-600:])
+    hz = os.path.join(tmp, "hz.scn")
+    with open(hz, "w") as fh:
+        fh.write("0 model ergometer\n0 param hip_z_m 1.2\n0.1 reset\n0.5 end\n")
+    rc, _, err = run([PEDALSIM, "run", "--fast", "--scenario", hz, "--can", sink])
+    S.check(rc == 2 and "%s:3: reset: the ergometer model cannot be set up from the parameters "
+            "set so far: value out of range (a pedal out of the leg's reach" % hz in err,
+            "pedalsim run --scenario: a pedal out of reach after its param lines -> exit 2: %s"
+            % err.strip()[-300:])
+    rc, _, err = run([PEDALSIM, "run", "--fast", "--duration", "0.1", "--param", "hip_z_m=1.2",
+                      "--can", sink])
+    S.check(rc == 2 and "the ergometer model cannot be set up from the parameters: value out "
+            "of range (a pedal out of the leg's reach" in err,
+            "pedalsim run --param with a pedal out of reach -> exit 2 (bad input, as for sim): %s"
+            % err.strip())
     rc, _, err = run([PEDALSIM, "run", "--scenario", os.path.join(tmp, "none.scn")])
     S.check(rc == 2 and "none.scn: cannot read: No such file or directory" in err,
             "pedalsim run --scenario missing file -> exit 2 (bad input): %s" % err.strip())

@@ -53,6 +53,7 @@
 #include "pedalsim/error.h"
 #include "pedalsim/trainer.h"
 #include "run.h"
+#include "sim_why.h"
 
 int ps_cmd_run(int argc, char **argv);
 
@@ -460,6 +461,17 @@ static int open_sim(ps_run *r, ps_rider_builtin_ctx *bctx, char *err, size_t err
     e = ps_run_state_init(&r->rs, &p, r->opt.model, table, &cmd, (double)r->period_ns * 1e-9,
                           r->opt.rk_method, src, avail, !r->opt.idle);
     if (e != PS_OK) {
+        /* parameters the model cannot start from (a pedal out of reach, a
+         * joint out of its range) are bad input, as for sim and params */
+        static ps_sim probe; /* several kB: not on the stack; at set-up */
+        const int rc = ps_sim_init(&probe, &p, r->opt.model, r->rs.dt_s, r->opt.rk_method);
+        if (rc != PS_OK) {
+            const char *why = ps_sim_init_why(&p, r->opt.model, rc);
+            (void)snprintf(err, errlen, "the %s model cannot be set up from the parameters: %s%s%s",
+                           ps_run_model_name(r->opt.model), ps_strerror(rc),
+                           why[0] != '\0' ? " " : "", why);
+            return PS_EXIT_USAGE;
+        }
         (void)snprintf(err, errlen,
                        "the %s model with the %s rider source cannot be initialised with a "
                        "step of %g s: %s",

@@ -10,6 +10,7 @@
 #include "config.h"
 #include "pedalsim/error.h"
 #include "run.h"
+#include "sim_why.h"
 
 #define APP_CYCLE_US ((uint64_t)1000000u) /* GenMsgCycleTime of the App messages */
 
@@ -250,9 +251,12 @@ void ps_run_scenario_period(ps_run *r, uint64_t t_us)
  * must keep the relations of ps_params_check, so a scenario whose param
  * lines break one is refused before the run, at the line of that reset and
  * the param line that set the last entry involved. */
-static int check_params(const ps_scn *scn, const ps_params *p0, char *err, size_t errlen)
+static int check_params(const ps_scn *scn, const ps_params *p0, const ps_run_state *rs,
+                        int method, char *err, size_t errlen)
 {
+    static ps_sim probe; /* several kB: not on the stack; one thread, at set-up */
     ps_params p = *p0;
+    ps_model_kind model = rs->model;
     size_t i;
     for (i = 0; i < scn->n; i++) {
         const ps_scn_event *e = &scn->ev[i];
@@ -262,8 +266,27 @@ static int check_params(const ps_scn *scn, const ps_params *p0, char *err, size_
             (void)ps_params_set(&p, ps_params_desc_at((size_t)e->i)->name, e->v[0]);
             continue;
         }
-        if ((e->kind != PS_SCN_RESET && e->kind != PS_SCN_START) ||
-            ps_params_check(&p, &bad) == PS_OK) {
+        if (e->kind == PS_SCN_MODEL) {
+            model = (ps_model_kind)e->i;
+            continue;
+        }
+        if (e->kind != PS_SCN_RESET && e->kind != PS_SCN_START) {
+            continue;
+        }
+        if (ps_params_check(&p, &bad) == PS_OK) {
+            /* the relations hold; the model must also have an initial state
+             * there (the pedals within reach, the joints in their range) */
+            const int rc = ps_sim_init(&probe, &p, model, rs->dt_s, method);
+            if (rc != PS_OK) {
+                const char *why = ps_sim_init_why(&p, model, rc);
+                (void)snprintf(err, errlen,
+                               "%s:%d: %s: the %s model cannot be set up from the parameters "
+                               "set so far: %s%s%s",
+                               scn->name, e->line, ps_scn_kind_name(e->kind),
+                               ps_run_model_name(model), ps_strerror(rc),
+                               why[0] != '\0' ? " " : "", why);
+                return PS_ERR_FORMAT;
+            }
             continue;
         }
         if (ps_config_relation(&p, bad, idx, &n_idx, what, sizeof what) != 0) {
@@ -321,7 +344,7 @@ int ps_run_hil_open(ps_run *r, const ps_params *p, const ps_trainer_params *tp,
              * and the parameter files); only a lack of memory is not */
             return rc == PS_ERR_FORMAT || rc == PS_ERR_STATE ? PS_EXIT_USAGE : PS_EXIT_FAIL;
         }
-        if (check_params(h->scn, p, err, errlen) != PS_OK) {
+        if (check_params(h->scn, p, &r->rs, r->opt.rk_method, err, errlen) != PS_OK) {
             return PS_EXIT_USAGE;
         }
     }

@@ -25,8 +25,11 @@
  *                                       likewise (e.g. param gear_ratio 2);
  *                                       pedalsim run refuses a scenario whose
  *                                       params break a relation between
- *                                       parameters (params.h) at a reset or
- *                                       start, before the run
+ *                                       parameters (params.h), or give the
+ *                                       model no initial state (a pedal out
+ *                                       of reach, a joint out of its range,
+ *                                       a wheel off the ground), at a reset
+ *                                       or start, before the run (exit 2)
  *     end                               the run ends after this period
  *   Rider (rider_source.h; optional `ramp S`: linear change over S s; while
  *   a ramp runs it sets its value every period, over a Control frame's
