@@ -80,6 +80,17 @@ static void shipped_scenarios(void)
     }
 }
 
+/* The grades at the edges: AppSim its DBC range, the own brake its plant's. */
+static void grade_edges(void)
+{
+    char err[256] = "";
+    PS_CHECK_EQ_INT(ps_scn_parse(&s, "g.scn", "0 brake sim 100\n0 brake sim -100\n0 sim 200\n",
+                                 err, sizeof err),
+                    PS_OK);
+    PS_CHECK(s.n == 3 && s.ev[0].v[0] == 100.0 && s.ev[1].v[0] == -100.0 &&
+             s.ev[2].v[0] == 200.0);
+}
+
 /* text -> the expected error message (exactly). */
 static void expect_error(const char *text, const char *want)
 {
@@ -126,6 +137,9 @@ static void bad_input(void)
     expect_error("0 sim 3 drag 1\n",
                  "bad.scn:1: 'sim': unknown option 'drag' (expected crr, cda or wind)");
     expect_error("0 sim 201\n", "bad.scn:1: grade 201: out of range -200..200 %");
+    /* the simulator's own brake goes straight to its plant: the road model's range */
+    expect_error("0 brake sim 150\n", "bad.scn:1: grade 150: out of range -100..100 %");
+    expect_error("0 brake sim -100.01\n", "bad.scn:1: grade -100.01: out of range -100..100 %");
     expect_error("0 user 80\n", "bad.scn:1: 'user' needs 2 values");
     expect_error("0 user 80 51\n", "bad.scn:1: user bike mass 51: out of range 0..50 kg");
     expect_error("0 user 0 7\n", "bad.scn:1: user rider mass 0: out of range 0.01..655.34 kg");
@@ -249,6 +263,7 @@ int main(void)
     PS_RUN(every_command);
     PS_RUN(shipped_scenarios);
     PS_RUN(bad_input);
+    PS_RUN(grade_edges);
     PS_RUN(long_lines_nul_and_files);
     PS_RUN(long_names_and_words_in_messages);
     return ps_test_summary("test_scenario_file");

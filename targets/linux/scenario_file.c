@@ -115,8 +115,10 @@ static int rider_value(const ctx *c, const char *cmd, char **a, int na, double h
     return rc;
 }
 
-/* GRADE [crr C] [cda K] [wind V] into v[0..3] */
-static int sim_args(const ctx *c, const char *cmd, char **a, int na, ps_scn_event *e)
+/* GRADE [crr C] [cda K] [wind V] into v[0..3]; the grade within
+ * +-grade_max % */
+static int sim_args(const ctx *c, const char *cmd, char **a, int na, double grade_max,
+                    ps_scn_event *e)
 {
     int rc = want_args(c, cmd, na, 1, 7), k, j;
     if (rc != PS_OK) {
@@ -129,7 +131,7 @@ static int sim_args(const ctx *c, const char *cmd, char **a, int na, ps_scn_even
             }
         }
     }
-    rc = value(c, "grade", a[0], -200.0, 200.0, "%", &e->v[0]);
+    rc = value(c, "grade", a[0], -grade_max, grade_max, "%", &e->v[0]);
     e->v[1] = 0.004;
     e->v[2] = 0.51;
     e->v[3] = 0.0;
@@ -168,7 +170,9 @@ static int brake_args(const ctx *c, char **a, int na, ps_scn_event *e)
         rc = want_args(c, "brake erg", na - 1, 1, 1);
         return rc == PS_OK ? value(c, "brake erg", a[1], 0.0, 4000.0, "W", &e->v[0]) : rc;
     case PS_BRAKE_SIM:
-        return sim_args(c, "brake sim", a + 1, na - 1, e);
+        /* straight to the simulated plant, whose road model takes
+         * -100..100 % (trainer.h), not through a frame */
+        return sim_args(c, "brake sim", a + 1, na - 1, 100.0, e);
     case PS_BRAKE_RESISTANCE:
         rc = want_args(c, "brake resistance", na - 1, 1, 1);
         return rc == PS_OK ? value(c, "brake resistance", a[1], 0.0, 100.0, "%", &e->v[0]) : rc;
@@ -215,7 +219,7 @@ static int command(const ctx *c, char **a, int na, ps_scn_event *e)
         rc = want_args(c, cmd, na, 1, 1);
         return rc == PS_OK ? value(c, cmd, a[0], 0.0, 4000.0, "W", &e->v[0]) : rc;
     case PS_SCN_APP_SIM:
-        return sim_args(c, cmd, a, na, e);
+        return sim_args(c, cmd, a, na, 200.0, e); /* AppSim: its DBC range */
     case PS_SCN_APP_RESISTANCE:
         rc = want_args(c, cmd, na, 1, 1);
         return rc == PS_OK ? value(c, cmd, a[0], 0.0, 100.0, "%", &e->v[0]) : rc;

@@ -53,6 +53,9 @@
  *   run_trainer.h "Command sources"):
  *     brake off | brake torque NM | brake erg W | brake resistance PCT |
  *     brake sim GRADE [crr C] [cda K] [wind V]
+ *                              as the App commands, but straight to the
+ *                              simulated plant: a grade within -100..100 %,
+ *                              its road model's range (trainer.h)
  *
  *   Only the most recent of erg / sim / resistance is repeated (it selects
  *   the controller's mode); user is repeated alongside.
