@@ -306,6 +306,20 @@ for mt in track:results/track.csv ergometer:results/ergometer.csv track:builtin 
         "exit $rc: $(grep -E '^table|^distance_m' "$tmp/rep.out" | tr '\n' ' ')$(head -c 200 "$tmp/rep.err")"
 done
 
+# --- sim and plot report the same peaks: the maxima over the rows ------------------------
+# (sim used to report the signed value of largest magnitude: a replay spinning
+# backwards from init_cadence_rpm = -100 gave peak_power_W = -44946 where plot
+# said 31363.4 W)
+printf 'init_cadence_rpm = -100\n' >"$tmp/back.cfg"
+"$PS" sim --model ergometer --table builtin --config "$tmp/back.cfg" --force >"$tmp/pk.out" 2>/dev/null
+"$PS" plot --table builtin:ergometer --config "$tmp/back.cfg" --force --out "$tmp/pkfig" \
+    >"$tmp/pk.plot" 2>&1
+pk_sim=$(sed -n 's/^peak_power_W = //p' "$tmp/pk.out")
+pk_plot=$(sed -n 's/.*peak power \([-0-9.]*\) W.*/\1/p' "$tmp/pk.plot")
+check '[ -n "$pk_sim" ] && [ "$(printf "%.1f" "$pk_sim")" = "$pk_plot" ] && awk "BEGIN { exit !($pk_sim > 0) }"' \
+    "sim and plot: the same peak power on a replay spinning backwards ($pk_sim W, $pk_plot W)" \
+    "sim '$pk_sim', plot '$pk_plot'"
+
 # --- sim --table: a table too short for a map ---------------------------------------------
 # 100 steps of the committed track table (end state = row 100): less than one
 # revolution, so no map: a warning at open; a run longer than the table is

@@ -382,6 +382,11 @@ int ps_cmd_sim(int argc, char **argv)
     memset(&in, 0, sizeof in);
     in.brake_torque_Nm = o.brake_Nm;
     out = *ps_sim_outputs(&sim);
+    /* the peaks: the maxima over the rows, the initial state's included (as
+     * plot and optimize report them; a run that only brakes the crank has a
+     * negative peak) */
+    peak_p = out.crank_power_W;
+    peak_t = out.crank_torque_total_Nm;
     n = (unsigned long long)llround(o.duration_s / o.dt_s);
     if (logging) {
         ps_csv_row(&csv, &out, &in);
@@ -427,10 +432,10 @@ int ps_cmd_sim(int argc, char **argv)
             }
             return PS_EXIT_FAIL;
         }
-        if (fabs(out.crank_power_W) > fabs(peak_p)) {
+        if (out.crank_power_W > peak_p) {
             peak_p = out.crank_power_W;
         }
-        if (fabs(out.crank_torque_total_Nm) > fabs(peak_t)) {
+        if (out.crank_torque_total_Nm > peak_t) {
             peak_t = out.crank_torque_total_Nm;
         }
         if (out.constraint_pos_m > max_pos) {

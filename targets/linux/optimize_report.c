@@ -84,8 +84,9 @@ static int render(ps_opt_report *rep, const ps_opt_problem *pb0, const ps_policy
                 (double)tf->u_q[(size_t)k * PS_N_GEN + (size_t)g] / PS_TABLE_U_SCALE;
         }
     }
-    rep->peak_power_W = 0.0;
-    rep->peak_torque_Nm = 0.0;
+    /* the maxima over the rows, the initial state's included */
+    rep->peak_power_W = pw[0];
+    rep->peak_torque_Nm = ctq[0];
     for (j = 0; j < PS_N_JOINT; j++) {
         rep->joint_min_rad[j] = HUGE_VAL;
         rep->joint_max_rad[j] = -HUGE_VAL;

@@ -99,6 +99,9 @@ int ps_plot_record(ps_plot_data *d, ps_replay *r, const ps_params *p, ps_model_k
     d->cadence_end_rpm = o.cadence_rpm;
     d->table_distance_m = r->table.distance_m;
     d->table_distance_exact = o.distance_m == r->table.distance_m;
+    /* the maxima over the rows, the initial state's included */
+    d->peak_power_W = d->power_W[0];
+    d->peak_torque_Nm = d->crank_torque_Nm[0];
     for (k = 0; k < n; k++) {
         d->peak_power_W = fmax(d->peak_power_W, d->power_W[k]);
         d->peak_torque_Nm = fmax(d->peak_torque_Nm, d->crank_torque_Nm[k]);
