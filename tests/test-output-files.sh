@@ -174,7 +174,7 @@ if mknod -m 666 "$tmp/nul" c 1 3 2>/dev/null && mknod -m 666 "$tmp/full" c 1 7 2
     check '[ $rc -eq 1 ] && [ -c "$tmp/full" ] && grep -q "full: write error: No space left" "$tmp/o"' \
         "sim --log to a full device: exit 1, write error named, still a device" \
         "exit $rc: $(head -1 "$tmp/o")"
-    for cmd in "params" "sim $short" "params --model track"; do
+    for cmd in "params" "sim $short" "params --model track" "--help" "-h" "help" "sim --help"; do
         # shellcheck disable=SC2086
         "$PS" $cmd >"$tmp/full" 2>"$tmp/o"
         rc=$?

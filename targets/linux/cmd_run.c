@@ -540,10 +540,10 @@ int ps_cmd_run(int argc, char **argv)
         /* a whole number of loop periods, as `sim` asks a whole number of
          * steps (0.0015 s at 1 kHz used to run 2 periods) */
         if (r->opt.duration_s > 0.0 &&
-            (r->max_periods == 0 || fabs(periods - (double)r->max_periods) > 1e-9 * periods)) {
+            (r->max_periods == 0 || fabs(periods - (double)r->max_periods) > 1e-12 * periods)) {
             (void)snprintf(err, sizeof err,
-                           "--duration %g s is not a whole number of loop periods (--rate %g Hz: "
-                           "%g s; %.6g periods)",
+                           "--duration %.12g s is not a whole number of loop periods (--rate %g "
+                           "Hz: %g s; %.12g periods)",
                            r->opt.duration_s, r->opt.rate_hz, (double)r->period_ns * 1e-9, periods);
             rc = PS_EXIT_USAGE;
         }

@@ -331,9 +331,9 @@ int ps_cmd_sim(int argc, char **argv)
         /* n whole steps: a duration between two steps would be rounded
          * silently (0.0015 s at 1 ms ran 2 steps, 0.0004 s none) */
         const double steps = o.duration_s / o.dt_s;
-        if (fabs(steps - floor(steps + 0.5)) > 1e-9 * steps) {
-            fprintf(stderr, "pedalsim sim: --duration %g s is not a whole number of %s %g s "
-                            "steps (%.6g)\n",
+        if (fabs(steps - floor(steps + 0.5)) > 1e-12 * steps) {
+            fprintf(stderr, "pedalsim sim: --duration %.12g s is not a whole number of %s "
+                            "%.12g s steps (%.12g)\n",
                     o.duration_s, o.table != NULL ? "the table's dt" : "--dt", o.dt_s, steps);
             if (o.table != NULL) {
                 ps_replay_close(&rp);
@@ -342,8 +342,8 @@ int ps_cmd_sim(int argc, char **argv)
         }
     }
     if (o.duration_s / o.dt_s > SIM_MAX_STEPS) {
-        fprintf(stderr, "pedalsim sim: --duration %g s at --dt %g s is %.3g steps, more than "
-                        "the limit of %.0e steps\n",
+        fprintf(stderr, "pedalsim sim: --duration %.12g s at --dt %.12g s is %.12g steps, more "
+                        "than the limit of %.0e steps\n",
                 o.duration_s, o.dt_s, o.duration_s / o.dt_s, SIM_MAX_STEPS);
         if (o.table != NULL) {
             ps_replay_close(&rp);

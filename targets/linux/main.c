@@ -58,7 +58,7 @@ int main(int argc, char **argv)
     }
     if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
         usage(stdout);
-        return PS_EXIT_OK;
+        return ps_out_stdout_status(PS_EXIT_OK, argv[1]); /* 1 if it could not be written */
     }
     for (i = 0; i < n_commands; i++) {
         if (strcmp(argv[1], commands[i].name) == 0) {
