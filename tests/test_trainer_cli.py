@@ -105,6 +105,9 @@ def usage_errors():
         (["--stdio", "--ready", "r"], "--ready 'r': only with --can (a replay opens no bus)"),
         (["--stdio", "--duration", "1"], "--duration '1': only with --can"),
         (["--can", "socketcan:vcan0", "--iface", "can0"], "--iface 'can0': only with --stdio"),
+        (["--can", "socketcan:" + "x" * 16], "--can 'socketcan:%s': an interface name has 1..15 "
+         "characters" % ("x" * 16)),
+        (["--can", "socketcan:"], "--can 'socketcan:': an interface name has 1..15 characters"),
     ]
     for args, want in cases:
         rc, _, err = run([TRAINER] + args)
@@ -999,8 +1002,14 @@ def pedalsim_options(tmp):
     S.check(rc == 2 and "%s: cannot read: Is a directory" % tmp in err,
             "pedalsim run --scenario FOLDER -> exit 2: %s" % err.strip())
     rc, _, err = run([PEDALSIM, "run", "--lockstep", "100"])
-    S.check(rc == 2 and "lock-step needs --can socketcan:IFACE" in err,
+    S.check(rc == 2 and "--lockstep '100': lock-step needs --can socketcan:IFACE (a controller "
+            "on the bus), not --can log:" in err,
             "pedalsim run --lockstep with log: -> exit 2: %s" % err.strip())
+    rc, _, err = run([PEDALSIM, "run", "--can", "socketcan:" + "x" * 16, "--duration", "0.1"])
+    S.check(rc == 2 and "--can 'socketcan:%s': an interface name has 1..15 characters"
+            % ("x" * 16) in err,
+            "pedalsim run --can socketcan: with a 16-character name -> exit 2 (bad usage, as "
+            "--log-iface; it was 1): %s" % err.strip())
     rc, _, err = run([PEDALSIM, "run", "--table", "optimal"])
     S.check(rc == 2 and "expected builtin, file:PATH, file:builtin, cruise or passive" in err,
             "pedalsim run --table optimal -> exit 2: %s" % err.strip())

@@ -273,6 +273,10 @@ int ps_trn_opts_parse(int argc, char **argv, ps_trn_opts *o)
     if (o->can_spec != NULL && strncmp(o->can_spec, "socketcan:", 10) != 0) {
         return bad("--can", o->can_spec, "expected socketcan:IFACE");
     }
+    if (o->can_spec != NULL && (o->can_spec[10] == '\0' || strlen(o->can_spec + 10) > 15)) {
+        /* the kernel's IFNAMSIZ: bad usage (exit 2), not a bus that fails */
+        return bad("--can", o->can_spec, "an interface name has 1..15 characters");
+    }
     if (o->stdio && o->ready_path != NULL) {
         return bad("--ready", o->ready_path, "only with --can (a replay opens no bus)");
     }

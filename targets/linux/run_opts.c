@@ -329,6 +329,12 @@ int ps_run_opts_parse(ps_run_opts *o, int argc, char **argv)
         return bad("--log-iface", o->log_iface,
                    "expected 1..15 characters without blanks, '(', ')' or '#'");
     }
+    if (strncmp(o->can_spec, "socketcan:", 10) == 0 &&
+        (o->can_spec[10] == '\0' || strlen(o->can_spec + 10) > 15)) {
+        /* the kernel's IFNAMSIZ; checked here as bad usage (exit 2), not at
+         * the bus's opening (a runtime failure) */
+        return bad("--can", o->can_spec, "an interface name has 1..15 characters");
+    }
     if (o->candump_path != NULL && strncmp(o->can_spec, "socketcan:", 10) != 0) {
         return bad("--candump", o->candump_path, "only with --can socketcan:IFACE (log: "
                                                  "already writes a candump log)");
@@ -338,8 +344,13 @@ int ps_run_opts_parse(ps_run_opts *o, int argc, char **argv)
         return bad("--csv", "-", "stdout already carries the candump log (--can log:-)");
     }
     if (o->lockstep_ms > 0 && strncmp(o->can_spec, "socketcan:", 10) != 0) {
-        return bad("--lockstep", o->can_spec, "lock-step needs --can socketcan:IFACE (a "
-                                              "controller on the bus)");
+        char v[16], what[PS_CLI_MSG_MAX];
+        (void)snprintf(v, sizeof v, "%d", o->lockstep_ms);
+        (void)snprintf(what, sizeof what,
+                       "lock-step needs --can socketcan:IFACE (a controller on the bus), not "
+                       "--can %s",
+                       o->can_spec);
+        return bad("--lockstep", v, what);
     }
     if (o->rt && o->fast) {
         return bad("--rt", "--fast", "--rt paces a real-time loop; --fast has no pacing");
