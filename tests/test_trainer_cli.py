@@ -251,6 +251,7 @@ def malformed_lines():
         (b"(1.000000) can0 20000080#0000000000000000\n",
          "error frame (CAN_ERR_FLAG 20000000 in the identifier)"),
         (b"(1.000000) can0 111#001\n", "data: an odd number of hex digits"),
+        (b"(1.000000) can0 111#0G\n", "data: a character that is not a hex digit"),
         (b"(1.000000) can0 111#000102030405060708\n", "data: more than 8 bytes"),
         (b"(1.000000) can0 111#00 x\n", "unexpected characters after the data"),
         (b"(1.000000) averyveryverylongname 111#00\n", "interface name longer than 15"),

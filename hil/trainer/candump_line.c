@@ -103,7 +103,10 @@ int ps_candump_parse(const char *line, uint64_t *t_us, char *iface, size_t cap,
     f->id = n == 8 ? (id | PS_CAN_EFF_FLAG) : id;
     for (k = 0; hexval(p[0]) >= 0; k++) {
         if (hexval(p[1]) < 0) {
-            return bad(why, "data: an odd number of hex digits");
+            const char c = p[1];
+            return bad(why, c == '\0' || c == ' ' || c == '\t' || c == '\r' || c == '\n'
+                                ? "data: an odd number of hex digits"
+                                : "data: a character that is not a hex digit");
         }
         if (k == 8) {
             return bad(why, "data: more than 8 bytes");
