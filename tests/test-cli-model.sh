@@ -298,7 +298,8 @@ check '[ $rc -eq 1 ] && grep -qE "stopped at step [0-9]+ .*non-finite" "$tmp/u.e
 # tables are generated from them: this build (pedalsim is linked with LTO,
 # see the Makefile) must compute the same bits, so each 6-s replay ends at
 # the distance its table records, to the last bit.
-for mt in track:results/track.csv ergometer:results/ergometer.csv track:builtin ergometer:builtin; do
+for mt in track:results/track.csv ergometer:results/ergometer.csv track:builtin ergometer:builtin \
+    ergometer:builtin:ergometer; do
     "$PS" sim --model "${mt%%:*}" --table "${mt#*:}" >"$tmp/rep.out" 2>"$tmp/rep.err"
     rc=$?
     check '[ $rc -eq 0 ] && grep -qx "table_distance_reproduced = exactly" "$tmp/rep.out"' \
@@ -319,6 +320,10 @@ pk_plot=$(sed -n 's/.*peak power \([-0-9.]*\) W.*/\1/p' "$tmp/pk.plot")
 check '[ -n "$pk_sim" ] && [ "$(printf "%.1f" "$pk_sim")" = "$pk_plot" ] && awk "BEGIN { exit !($pk_sim > 0) }"' \
     "sim and plot: the same peak power on a replay spinning backwards ($pk_sim W, $pk_plot W)" \
     "sim '$pk_sim', plot '$pk_plot'"
+
+expect_usage "sim --table builtin:MODEL of another model -> 2, names both" \
+    "--table builtin:ergometer: not the --model (sim replays the built-in table of its --model track" \
+    "$PS" sim --model track --table builtin:ergometer
 
 # --- sim --table: a table too short for a map ---------------------------------------------
 # 100 steps of the committed track table (end state = row 100): less than one

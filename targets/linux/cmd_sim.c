@@ -76,7 +76,8 @@ static void usage(FILE *f)
             "  --brake NM      constant brake torque (ergometer/trainer only), N*m\n"
             "                  (default 0)\n"
             "  --table T       replay an optimal table file, or `builtin` (the model's\n"
-            "                  built-in table): its excitations, dt, method and initial foot\n"
+            "                  built-in table; builtin:MODEL, as plot takes it, when MODEL\n"
+            "                  is --model): its excitations, dt, method and initial foot\n"
             "                  angles; after its end the crank-angle x cadence map drives.\n"
             "                  Duration defaults to the table's. A table made for other\n"
             "                  parameters (hash mismatch) is refused unless --force. A table\n"
@@ -269,6 +270,17 @@ int ps_cmd_sim(int argc, char **argv)
             return PS_EXIT_USAGE;
         }
         return PS_EXIT_OK;
+    }
+    if (o.table != NULL && strncmp(o.table, "builtin:", 8) == 0) {
+        /* plot's spelling of a built-in table; sim replays the --model's */
+        const int m = ps_model_kind_from_name(o.table + 8);
+        if (m != o.model) {
+            fprintf(stderr, "pedalsim sim: --table %s: %s (sim replays the built-in table of "
+                            "its --model %s: --table builtin)\n",
+                    o.table, m < 0 ? "unknown model" : "not the --model", model_name(o.model));
+            return PS_EXIT_USAGE;
+        }
+        o.table = "builtin";
     }
     if (o.log != NULL) {
         const char *input = NULL, *what = NULL;
