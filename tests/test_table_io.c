@@ -350,6 +350,7 @@ static void validation_errors(void)
     expect_error(good, "# param_hash: 0x", "# param_hash: 0y", "param_hash", 3);
     expect_error(good, "# dt_s: 0.001", "# dt_s: 0.5", "out of range", 4);
     expect_error(good, "# dt_s: 0.001", "# dt_s: nan", "not finite", 4);
+    expect_error(good, "# dt_s: 0.001", "# dt_s: 1e-320", "below the smallest normal double", 4);
     expect_error(good, "# rk: rk4", "# rk: rk45", "unknown integrator", 5);
     expect_error(good, "# steps: 20", "# steps: 21", "truncated", 34);
     expect_error(good, "# steps: 20", "# steps: 19", "more data rows", 34);
@@ -395,6 +396,7 @@ static void validation_errors(void)
     expect_error(good, ROW2, "\n0.002,0x1p-1,", "not a number", 17); /* decimal only */
     expect_error(good, ROW2, "\n0.002, 0.5,", "not a number", 17);
     expect_error(good, ROW2, "\n0.002,1e999,", "not finite", 17);
+    expect_error(good, ROW2, "\n0.002,1e-320,", "below the smallest normal double", 17);
     expect_error(good, ROW2, "\n0.002,1.5,", "outside [0, 1]", 17);
     expect_error(good, ROW2, "\n0.002,-0.25,", "outside [0, 1]", 17);
     expect_error(good, ROW2, "\n0.002,0,0,", "34 columns", 17);

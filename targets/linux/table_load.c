@@ -69,11 +69,15 @@ static int fail(const loader *ld, const char *fmt, ...)
 }
 
 /* Whole-string decimal number (num_parse.h): 0; -1 not a number; -2 not
- * finite (inf, nan, beyond the double range). */
+ * finite (inf, nan, beyond the double range); -3 non-zero but below the
+ * normal double range. */
 static int parse_num(const char *s, double *v)
 {
     const int rc = ps_num_double(s, v);
-    return rc == PS_NUM_OK ? 0 : (rc == PS_NUM_NONFINITE ? -2 : -1);
+    return rc == PS_NUM_OK          ? 0
+           : rc == PS_NUM_NONFINITE ? -2
+           : rc == PS_NUM_TINY      ? -3
+                                    : -1;
 }
 
 /* A whole-string unsigned decimal (digits only: no blank, sign or
@@ -174,6 +178,10 @@ static int header_value(const loader *ld, ps_table_file *tf, int key, const char
     rc = parse_num(val, &v);
     if (rc == -2) {
         return fail(ld, "%s: not finite: '%s'", key_names[key], val);
+    }
+    if (rc == -3) {
+        return fail(ld, "%s: '%s' is below the smallest normal double (2.2e-308)",
+                    key_names[key], val);
     }
     if (rc != 0) {
         return fail(ld, "%s: not a number: '%s'", key_names[key], val);
@@ -302,6 +310,11 @@ static int split_row(const loader *ld, char *line, double *v)
         if (rc == -2) {
             return fail(ld, "column %d (%s): not finite: '%.40s'", c + 1,
                         ps_table_column_name(c), p);
+        }
+        if (rc == -3) {
+            return fail(ld, "column %d (%s): '%.40s' is below the smallest normal double "
+                            "(2.2e-308)",
+                        c + 1, ps_table_column_name(c), p);
         }
         if (rc != 0) {
             return fail(ld, "column %d (%s): not a number: '%.40s'", c + 1,
