@@ -285,6 +285,19 @@ check '[ $rc -eq 1 ] && grep -qE "stopped at step [0-9]+ .*singular" "$tmp/u.err
     "singular KKT (spindle at the ankle) -> exit 1, step number, no log" \
     "exit $rc: $(head -1 "$tmp/u.err")"
 
+# plot whose replay fails after --out was made: the folder it made goes again
+# (it used to stay behind, empty); an existing folder stays
+rm -rf "$tmp/newfig"
+"$PS" plot --table builtin:ergometer --config "$tmp/sing.cfg" --force --out "$tmp/newfig" \
+    >/dev/null 2>"$tmp/u.err"
+rc=$?
+check '[ $rc -eq 1 ] && grep -q "replay stopped at step" "$tmp/u.err" && [ ! -e "$tmp/newfig" ]' \
+    "plot: a replay that fails -> exit 1, the --out folder it made removed" "exit $rc: $(tail -1 "$tmp/u.err")"
+mkdir "$tmp/oldfig"
+"$PS" plot --table builtin:ergometer --config "$tmp/sing.cfg" --force --out "$tmp/oldfig" \
+    >/dev/null 2>&1
+check '[ $? -eq 1 ] && [ -d "$tmp/oldfig" ]' "plot: the same into an existing folder -> exit 1, the folder kept"
+
 # --- sim: a state going non-finite -> exit 1 with the step, nothing written -----------------
 rm -f "$tmp"/out.csv*
 "$PS" sim --model track --method euler --dt 0.02 --log "$tmp/out.csv" >/dev/null 2>"$tmp/u.err"

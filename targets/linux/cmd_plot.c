@@ -32,7 +32,8 @@
  * figure path are checked by the rule of out_file.h before any replay: a
  * DIR that cannot be made or is not a folder, a figure that cannot be
  * written (a folder of that name, ...) and a figure that is one of the
- * inputs (same file, also through a link) are refused.
+ * inputs (same file, also through a link) are refused. A DIR this run
+ * created is removed again when the command fails before writing into it.
  *
  * Exit status: 0 written; 1 replay or write failure; 2 bad options, table,
  * --config, DIR or figure path (nothing written).
@@ -43,6 +44,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "cli.h"
 #include "config.h"
@@ -304,6 +306,8 @@ typedef struct {
     int n;
     const char *dir, *config;
     int force, builtin_model, model_given;
+    int made_dir;       /* prepare_out created --out (removed again, if
+                         * still empty, when the command fails)          */
 } plot_opts;
 
 /* Options into o. 0, 1 after --help, or -1 (message printed). */
@@ -481,7 +485,7 @@ static int figure_path(const plot_opts *o, int f, char *buf, size_t n)
 /* Creates DIR if missing and checks every figure it will hold, before any
  * replay (a figure path too long is refused before DIR is made). 0 or -1
  * (message printed). */
-static int prepare_out(const plot_opts *o)
+static int prepare_out(plot_opts *o)
 {
     struct stat st;
     char path[PS_CLI_PATH_MAX];
@@ -495,7 +499,9 @@ static int prepare_out(const plot_opts *o)
             return -1;
         }
     }
-    if (mkdir(o->dir, 0777) != 0 && errno != EEXIST) {
+    if (mkdir(o->dir, 0777) == 0) {
+        o->made_dir = 1;
+    } else if (errno != EEXIST) {
         fprintf(stderr, "pedalsim plot: --out: %s: %s\n", o->dir, strerror(errno));
         return -1;
     }
@@ -598,6 +604,9 @@ int ps_cmd_plot(int argc, char **argv)
         if (o.t[i].open) {
             ps_replay_close(&o.t[i].r);
         }
+    }
+    if (rc != PS_EXIT_OK && o.made_dir) {
+        (void)rmdir(o.dir); /* the folder this run made, if nothing was written to it */
     }
     return rc;
 }
