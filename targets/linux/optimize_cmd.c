@@ -390,15 +390,15 @@ static int run_chains(const ps_opt_problem *pb, const ps_opt_plan *plan, ps_pool
         if (best_partial > 0) {
             fprintf(stderr,
                     "optimize: opening chains interrupted: kept chain %d, stopped in stage %d "
-                    "(%.4f m at the table's dt)\n",
+                    "(score %.4f m at the table's dt)\n",
                     best_c + 1, best_partial, ps_opt_table_score(pb, best));
         } else if (best_c < 0) {
             fprintf(stderr,
                     "optimize: opening chains interrupted: kept the starting policy "
-                    "(%.4f m at the table's dt)\n",
+                    "(score %.4f m at the table's dt)\n",
                     ps_opt_table_score(pb, best));
         } else {
-            fprintf(stderr, "optimize: best of %d opening chains%s: chain %d (%.4f m)\n",
+            fprintf(stderr, "optimize: best of %d opening chains%s: chain %d (score %.4f m)\n",
                     n_complete, *interrupted ? " run (interrupted)" : "", best_c + 1,
                     best_score);
         }
