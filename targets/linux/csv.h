@@ -17,6 +17,12 @@
  * and excitations of the 12 generators; tyre forces and slips; frame pitch
  * and heave; loop-closure errors; energy, work, losses and the energy
  * residual; the drive branch.
+ *
+ * A row is the state after a step; its input columns (the excitations
+ * u_*, brake_Nm) are the inputs held over that step. Row 0, the initial
+ * state, is written with the excitations 0 and the run's constant brake.
+ * (A table's row k holds the excitations applied over the step that
+ * starts at row k: table_io.h.)
  */
 #ifndef PS_CSV_H
 #define PS_CSV_H
