@@ -534,11 +534,9 @@ int ps_cmd_optimize(int argc, char **argv)
     }
     ps_opt_problem_init(&pb, &p, (ps_model_kind)o.model, o.dt_s, o.duration_s);
     ps_opt_plan_make(&plan, o.dt_s, o.duration_s, o.budget, o.seed);
-    if (o.start != NULL) {
-        ps_opt_plan_from_start(&plan);
-    }
     /* the start: the built-in excitation windows, or the --start policy */
     if (o.start != NULL) {
+        ps_opt_plan_from_start(&plan);
         best = start_pol;
     } else {
         ps_opt_layout_phased(&phased);
