@@ -156,6 +156,7 @@ int ps_can_rx_accept(ps_can_rx *rx, const ps_can_frame *f, uint64_t tick, size_t
     size_t i;
     uint8_t alive;
     bool resync;
+    ps_can_db_phys ph; /* decoded here: *phys changes only on acceptance */
     if (rx == NULL || f == NULL || msg == NULL || phys == NULL) {
         return PS_ERR_ARG;
     }
@@ -184,7 +185,7 @@ int ps_can_rx_accept(ps_can_rx *rx, const ps_can_frame *f, uint64_t tick, size_t
             /* the sender advanced past lost frames: the reference moves on,
              * unless the contents are invalid too (more likely a chance
              * Crc pass of a corrupt frame than a genuine one) */
-            if (ps_can_db_decode(i, f->data, f->len, phys) == PS_OK) {
+            if (ps_can_db_decode(i, f->data, f->len, &ph) == PS_OK) {
                 rx->last_alive[i] = alive;
             }
             return reject(rx, i, PS_CAN_RX_SKIPPED, reason);
@@ -192,9 +193,10 @@ int ps_can_rx_accept(ps_can_rx *rx, const ps_can_frame *f, uint64_t tick, size_t
     }
     rx->last_alive[i] = alive;
     rx->have_ref[i] = true;
-    if (ps_can_db_decode(i, f->data, f->len, phys) != PS_OK) {
+    if (ps_can_db_decode(i, f->data, f->len, &ph) != PS_OK) {
         return reject(rx, i, PS_CAN_RX_OUT_OF_RANGE, reason);
     }
+    *phys = ph;
     if (resync) {
         rx->msg[i].resyncs++;
     }

@@ -1570,7 +1570,15 @@ static void rx_rejects_by_reason(void)
     f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 2);
     f.data[0] = 0x09;
     ps_can_frame_seal(&f);
-    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick, &m, &q, &why), PS_ERR_RANGE);
+    {
+        /* "nothing else changed": a rejected frame leaves *phys as it was
+         * (it used to hold the rejected frame's decoded values) */
+        ps_can_db_phys keep;
+        memset(&q, 0x55, sizeof q);
+        keep = q;
+        PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick, &m, &q, &why), PS_ERR_RANGE);
+        PS_CHECK(memcmp(&q, &keep, sizeof q) == 0);
+    }
     /* its counter still counts: the next in-sequence frame is accepted */
     f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 3);
     PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick, &m, &q, &why), PS_OK);
@@ -1581,7 +1589,13 @@ static void rx_rejects_by_reason(void)
     f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 6);
     f.data[0] = 0x09;
     ps_can_frame_seal(&f);
-    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick, &m, &q, &why), PS_ERR_STALE);
+    {
+        ps_can_db_phys keep;
+        memset(&q, 0x55, sizeof q);
+        keep = q;
+        PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick, &m, &q, &why), PS_ERR_STALE);
+        PS_CHECK(memcmp(&q, &keep, sizeof q) == 0);
+    }
     PS_CHECK_EQ_INT(why, PS_CAN_RX_SKIPPED);
     f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 4);
     PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, tick, &m, &q, &why), PS_OK);
