@@ -63,6 +63,9 @@ int ps_model_deriv_ext(const ps_model *m, const double *x, const ps_inputs *in,
 int ps_model_deriv(const ps_model *m, const double *x, const ps_inputs *in, double *xdot,
                    ps_model_eval *ev)
 {
+    if (m == NULL || x == NULL || xdot == NULL) {
+        return PS_ERR_ARG;
+    }
     return ps_model_deriv_ext(m, x, in, 0.0, xdot, ev);
 }
 

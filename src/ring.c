@@ -59,7 +59,11 @@ size_t ps_ring_space(const ps_ring *r)
 
 int ps_ring_push(ps_ring *r, const void *elem)
 {
-    const size_t head = r->head;
+    size_t head;
+    if (r == NULL || elem == NULL) {
+        return PS_ERR_ARG;
+    }
+    head = r->head;
     if (head - r->tail > r->mask) {
         return PS_ERR_FULL;
     }
@@ -72,7 +76,11 @@ int ps_ring_push(ps_ring *r, const void *elem)
 
 int ps_ring_peek(const ps_ring *r, void *elem)
 {
-    const size_t tail = r->tail;
+    size_t tail;
+    if (r == NULL || elem == NULL) {
+        return PS_ERR_ARG;
+    }
+    tail = r->tail;
     if (r->head == tail) {
         return PS_ERR_EMPTY;
     }

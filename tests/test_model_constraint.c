@@ -170,6 +170,11 @@ static void reported_loop_errors(void)
                 continue;
             }
             PS_CHECK_EQ_INT(ps_model_deriv(&m, x, NULL, xd, &ev), PS_OK);
+            if (trial == 0) { /* NULL at the boundary: PS_ERR_ARG, not a crash */
+                PS_CHECK_EQ_INT(ps_model_deriv(&m, x, NULL, NULL, &ev), PS_ERR_ARG);
+                PS_CHECK_EQ_INT(ps_model_deriv(&m, NULL, NULL, xd, &ev), PS_ERR_ARG);
+                PS_CHECK_EQ_INT(ps_model_deriv(NULL, x, NULL, xd, &ev), PS_ERR_ARG);
+            }
             pos = fmax(lg_side_error(&p, &m, x, 0, 0), lg_side_error(&p, &m, x, 1, 0));
             vel = fmax(lg_side_error(&p, &m, x, 0, 1), lg_side_error(&p, &m, x, 1, 1));
             ps_model_constraint_error(&m, x, &cp, &cv);

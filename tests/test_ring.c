@@ -37,6 +37,19 @@ static void test_init_errors(void)
     PS_CHECK_EQ_INT(ps_ring_init(&r, store, sizeof store - 1, sizeof store[0], 8), PS_ERR_LENGTH);
     PS_CHECK_EQ_INT(ps_ring_init(&r, store, sizeof store, sizeof store[0], 8), PS_OK);
     PS_CHECK_EQ_INT(ps_ring_capacity(&r), 8);
+    {
+        /* NULL at the API boundary: PS_ERR_ARG, nothing queued or removed */
+        elem e;
+        memset(&e, 0, sizeof e);
+        PS_CHECK_EQ_INT(ps_ring_push(NULL, &e), PS_ERR_ARG);
+        PS_CHECK_EQ_INT(ps_ring_push(&r, NULL), PS_ERR_ARG);
+        PS_CHECK_EQ_INT(ps_ring_count(&r), 0);
+        PS_CHECK_EQ_INT(ps_ring_push(&r, &e), PS_OK);
+        PS_CHECK_EQ_INT(ps_ring_pop(&r, NULL), PS_ERR_ARG);
+        PS_CHECK_EQ_INT(ps_ring_peek(&r, NULL), PS_ERR_ARG);
+        PS_CHECK_EQ_INT(ps_ring_pop(NULL, &e), PS_ERR_ARG);
+        PS_CHECK_EQ_INT(ps_ring_count(&r), 1);
+    }
 }
 
 static void test_fifo_full_empty(void)

@@ -24,6 +24,10 @@
  *                           PS_CAN_ENC_NONFINITE (NaN: raw = GenSigStartValue);
  *   <msg>_<sig>_decode(raw)  raw * factor + offset;
  *   <msg>_<sig>_is_in_range(raw).
+ * Pointers: pack, unpack and the generic ps_can_db_* functions check theirs
+ * (PS_ERR_ARG); the per-message and per-signal init, encode and decode
+ * functions take pointers that must not be NULL (not checked, as in
+ * cantools' generated code: they return flags, not an error code).
  * Macros: PS_CAN_<MSG>_OFFSET (identifier - base), _FRAME_ID (at the default
  * base), _LENGTH, _CYCLE_TIME_MS, _START_DELAY_MS (GenMsgStartDelayTime),
  * _TIMEOUT_MS (PsTimeoutTime), PS_CAN_MSG_<MSG> (index in ps_can_msg_table)

@@ -208,9 +208,10 @@ int ps_model_outside_range(const double angle_rad[PS_N_JOINT]);
  * PS_OK, or PS_ERR_RANGE (a pedal out of the leg's reach). */
 int ps_model_initial_posture(const ps_model *m, double angle_rad[PS_N_JOINT]);
 
-/* x' = f(x) with inputs in (u, command torques, brake) held. ev may be NULL.
- * PS_OK; PS_ERR_SINGULAR (KKT pivot below kkt_pivot_min);
- * PS_ERR_NONFINITE (a non-finite acceleration). Reentrant. */
+/* x' = f(x) with inputs in (u, command torques, brake) held. ev may be NULL;
+ * in may be NULL (all inputs 0). PS_OK; PS_ERR_ARG (m, x or xdot NULL);
+ * PS_ERR_SINGULAR (KKT pivot below kkt_pivot_min); PS_ERR_NONFINITE (a
+ * non-finite acceleration). Reentrant. */
 int ps_model_deriv(const ps_model *m, const double *x, const ps_inputs *in, double *xdot,
                    ps_model_eval *ev);
 

@@ -55,13 +55,15 @@ typedef struct {
 int ps_ring_init(ps_ring *r, void *storage, size_t storage_bytes, size_t elem_size,
                  size_t capacity);
 
-/* Copy elem (elem_size bytes) in. PS_OK or PS_ERR_FULL. */
+/* Copy elem (elem_size bytes) in. PS_OK, PS_ERR_FULL, PS_ERR_ARG (NULL). */
 int ps_ring_push(ps_ring *r, const void *elem);
 
-/* Copy the oldest element out and remove it. PS_OK or PS_ERR_EMPTY. */
+/* Copy the oldest element out and remove it. PS_OK, PS_ERR_EMPTY,
+ * PS_ERR_ARG (NULL). */
 int ps_ring_pop(ps_ring *r, void *elem);
 
-/* Copy the oldest element out, leave it queued. PS_OK or PS_ERR_EMPTY. */
+/* Copy the oldest element out, leave it queued. PS_OK, PS_ERR_EMPTY,
+ * PS_ERR_ARG (NULL). */
 int ps_ring_peek(const ps_ring *r, void *elem);
 
 /* Elements queued / free slots. */
