@@ -96,7 +96,10 @@ int ps_scenario_init(ps_scenario *s, const ps_scenario_config *cfg, const ps_par
     }
     if ((cfg->source != PS_SCENARIO_EXC_BUILTIN && cfg->source != PS_SCENARIO_EXC_TABLE) ||
         (cfg->model != PS_MODEL_ERGOMETER && cfg->model != PS_MODEL_TRACK &&
-         cfg->model != PS_MODEL_TRAINER)) {
+         cfg->model != PS_MODEL_TRAINER) ||
+        ps_rk_tableau_get(cfg->rk_method) == NULL) {
+        /* an unknown method is a bad argument whatever the source (not the
+         * table's method mismatch) */
         return PS_ERR_ARG;
     }
     if (cfg->n_steps == 0u || cfg->step_period_us == 0u ||

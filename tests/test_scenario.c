@@ -84,8 +84,12 @@ static void test_config_and_errors(void)
     bad.model = (ps_model_kind)9;
     PS_CHECK_EQ_INT(ps_scenario_init(&sa, &bad, NULL), PS_ERR_ARG);
     bad = cfg;
-    bad.rk_method = 99;
-    PS_CHECK(ps_scenario_init(&sa, &bad, NULL) != PS_OK);
+    bad.rk_method = 99; /* PS_ERR_ARG with either source (the table's was a mismatch) */
+    PS_CHECK_EQ_INT(ps_scenario_init(&sa, &bad, NULL), PS_ERR_ARG);
+    bad.source = PS_SCENARIO_EXC_TABLE;
+    PS_CHECK_EQ_INT(ps_scenario_init(&sa, &bad, NULL), PS_ERR_ARG);
+    bad.source = PS_SCENARIO_EXC_BUILTIN;
+    PS_CHECK_EQ_INT(ps_scenario_init(&sa, &bad, NULL), PS_ERR_ARG);
     PS_CHECK_EQ_INT(ps_scenario_init(&sa, &cfg, NULL), PS_OK);
     {
         ps_can_frame f[PS_CAN_TX_MAX_FRAMES];

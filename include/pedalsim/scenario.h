@@ -123,7 +123,8 @@ void ps_scenario_config_default(ps_scenario_config *cfg);
 
 /* Checks cfg, copies p (NULL = ps_params_default), initialises the
  * simulator (ps_sim_init) and the CAN transmitter (ps_can_tx_init).
- * Returns PS_OK; PS_ERR_ARG (NULL s or cfg, unknown source or model);
+ * Returns PS_OK; PS_ERR_ARG (NULL s or cfg, unknown source, model or RK
+ * method);
  * PS_ERR_RANGE (n_steps 0, step period, effort outside 0..1 or not finite,
  * what ps_sim_init / ps_can_tx_init / ps_table_check reject); PS_ERR_STATE
  * (TABLE source without any table: none given, none built in);

@@ -65,7 +65,8 @@
  * Parameter hash (ps_table_params_hash)
  *   64-bit FNV-1a (Fowler, Noll, Vo) over every parameter of the table in
  *   params.h order: its name, a zero byte, and the 8 bytes of its IEEE
- *   double value, least significant byte first. The same parameter values
+ *   double value, least significant byte first (-0 hashed as +0: the two
+ *   are the same parameter value). The same parameter values
  *   give the same hash on every target; any changed value, or any added or
  *   renamed parameter, changes it. (It fingerprints the parameters, not the
  *   model's code.) The initial foot angles are part of the parameters: a
