@@ -9,6 +9,7 @@
  *   RK4:     c = (0, 1/2, 1/2, 1), a21 = 1/2, a32 = 1/2, a43 = 1, b = (1/6, 1/3, 1/3, 1/6)
  */
 #include "pedalsim/error.h"
+#include "pedalsim/math.h"
 #include "pedalsim/rk.h"
 
 static const ps_rk_tableau tableaux[PS_RK_N_METHODS] = {
@@ -73,7 +74,7 @@ int ps_rk_step(const ps_rk_tableau *t, ps_rk_work *w, ps_rk_rhs f, void *ctx, do
     int s, j, rc;
     size_t i;
     if (t == NULL || w == NULL || f == NULL || x == NULL || n > PS_RK_MAX_N ||
-        t->stages < 1 || t->stages > PS_RK_MAX_STAGES) {
+        t->stages < 1 || t->stages > PS_RK_MAX_STAGES || !ps_isfinite(h)) {
         return PS_ERR_ARG;
     }
     if (k1 != NULL) {

@@ -152,6 +152,13 @@ static void errors_leave_state_unchanged(void)
                                PS_RK_MAX_N + 1, NULL),
                     PS_ERR_ARG);
     PS_CHECK(x[0] == 1.5);
+    /* a step size that is not finite: refused, x kept (NaN used to fill x) */
+    PS_CHECK_EQ_INT(ps_rk_step(ps_rk_tableau_get(PS_RK_RK4), &w, rhs, &calls, NAN, x, 1, NULL),
+                    PS_ERR_ARG);
+    PS_CHECK_EQ_INT(ps_rk_step(ps_rk_tableau_get(PS_RK_RK4), &w, rhs, &calls, -INFINITY, x, 1,
+                               NULL),
+                    PS_ERR_ARG);
+    PS_CHECK(x[0] == 1.5);
 }
 
 /* n = PS_RK_MAX_N is the largest system a step takes (rk.h: PS_ERR_ARG

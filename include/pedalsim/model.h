@@ -224,7 +224,11 @@ void ps_model_constraint_error(const ps_model *m, const double *x, double *pos_m
 
 /* Projects q onto phi(q) = 0 (Gauss-Newton, minimum-norm steps, at most
  * proj_max_iter iterations or until max |phi| < proj_tol_m) and then q' onto
- * J q' = 0. PS_OK or PS_ERR_SINGULAR. */
+ * J q' = 0. PS_OK or PS_ERR_SINGULAR. PS_OK after proj_max_iter iterations
+ * too, with what error is left (far from the constraint, e.g. a thigh
+ * turned 3 rad by hand, that can be large): a caller that needs the
+ * tolerance reads ps_model_constraint_error. Within a step (ps_sim_step)
+ * the state starts within the tolerance and the projection converges. */
 int ps_model_project(const ps_model *m, double *x);
 
 /* Mechanical energy of x: kinetic + gravity potential (zero at the BB height

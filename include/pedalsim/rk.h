@@ -64,7 +64,9 @@ int ps_rk_method_from_name(const char *name);
 
 /* One step of size h of x[0..n-1] in place. k1, if not NULL, is f(x) already
  * computed by the caller (first-same-as-last reuse); it is copied, so it may
- * alias nothing in w. PS_OK; PS_ERR_ARG (NULL, n > PS_RK_MAX_N); or the
+ * alias nothing in w. h is any finite value (0 leaves x as it is, a
+ * negative h steps backwards). x must not be w's stage state w->xs (not
+ * checked). PS_OK; PS_ERR_ARG (NULL, n > PS_RK_MAX_N, h not finite); or the
  * first error of f, in which case x is unchanged. */
 int ps_rk_step(const ps_rk_tableau *t, ps_rk_work *w, ps_rk_rhs f, void *ctx, double h,
                double *x, size_t n, const double *k1);

@@ -70,7 +70,11 @@ typedef struct {
     ps_model_kind model;     /* default PS_MODEL_TRACK                           */
     int rk_method;           /* ps_rk_method, default PS_RK_RK4                  */
     uint32_t step_period_us; /* step dt in us, 1 .. 20000 (sim.h's dt range);
-                                default 1000 (1 kHz); also the CAN tick          */
+                                default 1000 (1 kHz); also the CAN tick, so it
+                                must divide the cycle time of every message
+                                can.msg_mask sends (all of them by default: a
+                                divisor of 2000 us), else PS_ERR_RANGE; a time
+                                table (TABLE source) needs its own dt         */
     uint64_t n_steps;        /* steps to run, >= 1; default 6000 (6 s at 1 kHz)  */
     ps_scenario_source source; /* default: TABLE with a built-in table, else BUILTIN */
     double effort;           /* excitation scale, 0 .. 1; default 1             */

@@ -142,7 +142,8 @@ typedef struct {
     double dt_s;           /* time since the previous call, [1e-6, 1] s        */
     double cadence_rpm;    /* latest cadence, |.| <= 1e4 (NaN reads as 0)      */
     double flywheel_rad_s; /* latest flywheel speed, |.| <= 1e4 (NaN reads as 0) */
-    double limit_Nm;       /* brake limit at this speed; <= 0 or NaN = unknown */
+    double limit_Nm;       /* brake limit at this speed; <= 0 or NaN = unknown;
+                              above brake_max (+inf too): brake_max applies  */
     int rev_new;           /* 1: a revolution completed since the last call    */
     double rev_power_W;    /* its mean crank power, |.| <= 1e8 (rev_new only)  */
     double rev_time_s;     /* its duration, (0, 1e6] s (rev_new only)          */
