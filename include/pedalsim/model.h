@@ -227,8 +227,8 @@ void ps_model_constraint_error(const ps_model *m, const double *x, double *pos_m
  * J q' = 0. PS_OK or PS_ERR_SINGULAR. PS_OK after proj_max_iter iterations
  * too, with what error is left (far from the constraint, e.g. a thigh
  * turned 3 rad by hand, that can be large): a caller that needs the
- * tolerance reads ps_model_constraint_error. Within a step (ps_sim_step)
- * the state starts within the tolerance and the projection converges. */
+ * tolerance reads ps_model_constraint_error (ps_sim_step reports it after
+ * every step: ps_outputs.constraint_pos_m). */
 int ps_model_project(const ps_model *m, double *x);
 
 /* Mechanical energy of x: kinetic + gravity potential (zero at the BB height
