@@ -107,7 +107,13 @@ int ps_scenario_init(ps_scenario *s, const ps_scenario_config *cfg, const ps_par
         cfg->effort < 0.0 || cfg->effort > 1.0) {
         return PS_ERR_RANGE;
     }
+    /* from here the instance is re-initialised: a failure below leaves it
+     * stopped, its summary zero but for status (the error) */
     s->running = 0;
+    {
+        static const ps_scenario_summary zero;
+        s->sum = zero;
+    }
     s->cfg = *cfg;
     s->cfg.can.step_period_us = cfg->step_period_us;
     if (p != NULL) {
@@ -120,18 +126,15 @@ int ps_scenario_init(ps_scenario *s, const ps_scenario_config *cfg, const ps_par
     dt_s = (double)cfg->step_period_us / 1e6;
     s->player.time = NULL;
     s->player.map = NULL;
-    if (cfg->source == PS_SCENARIO_EXC_TABLE) {
-        rc = table_setup(s, dt_s);
-        if (rc != PS_OK) {
-            return rc;
-        }
+    rc = cfg->source == PS_SCENARIO_EXC_TABLE ? table_setup(s, dt_s) : PS_OK;
+    if (rc == PS_OK) {
+        rc = ps_sim_init(&s->sim, &s->params, cfg->model, dt_s, cfg->rk_method);
     }
-    rc = ps_sim_init(&s->sim, &s->params, cfg->model, dt_s, cfg->rk_method);
-    if (rc != PS_OK) {
-        return rc;
+    if (rc == PS_OK) {
+        rc = ps_can_tx_init(&s->tx, &s->cfg.can);
     }
-    rc = ps_can_tx_init(&s->tx, &s->cfg.can);
     if (rc != PS_OK) {
+        s->sum.status = rc;
         return rc;
     }
 

@@ -98,6 +98,28 @@ static void test_config_and_errors(void)
         PS_CHECK_EQ_INT(ps_scenario_step(&sa, NULL, PS_CAN_TX_MAX_FRAMES, &n), PS_ERR_ARG);
         PS_CHECK_EQ_INT(ps_scenario_step(&sa, f, PS_CAN_TX_MAX_FRAMES, NULL), PS_ERR_ARG);
     }
+    {
+        /* a re-init that fails past its argument checks (here the CAN
+         * schedule: 4 ms divides no 10-ms cycle) leaves the instance stopped
+         * and its summary zero but for the error; the old run's figures are
+         * gone (they used to stay) */
+        ps_can_frame f[PS_CAN_TX_MAX_FRAMES];
+        ps_scenario_summary sum;
+        size_t n = 0, k;
+        bad = cfg;
+        bad.source = PS_SCENARIO_EXC_BUILTIN;
+        for (k = 0; k < 50; k++) {
+            PS_CHECK_EQ_INT(ps_scenario_step(&sa, f, PS_CAN_TX_MAX_FRAMES, &n), PS_OK);
+        }
+        ps_scenario_summary_get(&sa, &sum);
+        PS_CHECK(sum.steps == 50u && sum.frames > 0u);
+        bad.step_period_us = 4000u;
+        PS_CHECK_EQ_INT(ps_scenario_init(&sa, &bad, NULL), PS_ERR_RANGE);
+        ps_scenario_summary_get(&sa, &sum);
+        PS_CHECK(sum.status == PS_ERR_RANGE && sum.steps == 0u && sum.frames == 0u &&
+                 sum.distance_m == 0.0);
+        PS_CHECK_EQ_INT(ps_scenario_step(&sa, f, PS_CAN_TX_MAX_FRAMES, &n), PS_ERR_STATE);
+    }
 }
 
 /* Two instances, same configuration: identical outputs and frames at

@@ -33,8 +33,12 @@
  *   ps_scenario_config_default(), adjust, ps_scenario_init(), then
  *   ps_scenario_step() until it returns PS_ERR_STATE (all steps done) or
  *   another error (the simulator failed: see summary.status/fail_step);
- *   ps_scenario_summary_get() at any time. One thread; instances are
- *   independent.
+ *   ps_scenario_summary_get() at any time. An init refused for its
+ *   arguments (PS_ERR_ARG, the ranges it checks itself) leaves the instance
+ *   as it was; one that fails later (a table, the simulator or the CAN
+ *   transmitter refusing) leaves it stopped (ps_scenario_step returns
+ *   PS_ERR_STATE), its summary zero but for status. One thread; instances
+ *   are independent.
  *
  * Memory and time
  *   ps_scenario is caller-owned and holds the simulator instance, the
@@ -86,7 +90,8 @@ typedef struct {
 
 /* Running figures of a run (all SI unless the name says otherwise). */
 typedef struct {
-    int status;                 /* PS_OK, or the simulator's error code          */
+    int status;                 /* PS_OK, or the simulator's error code (after a
+                                   failed ps_scenario_init: its error, the rest 0) */
     uint64_t fail_step;         /* 1-based step that failed (0 = none)           */
     uint64_t steps;             /* steps done                                    */
     double t_s;                 /* simulation time reached                       */
