@@ -182,7 +182,9 @@ typedef struct {
 /* Excitations for the step after `now` (now = ps_sim_outputs: now->step is
  * the step about to be taken, now->crank_angle_rad and cadence_rpm the
  * current state). PS_OK, PS_ERR_RANGE (past the time table, no map),
- * PS_ERR_ARG. */
+ * PS_ERR_ARG. Called every step, it does not re-check the tables: give it
+ * ones that passed ps_table_check and ps_table_map_check (as
+ * ps_scenario_init and the loaders do). */
 int ps_table_player_u(const ps_table_player *pl, const ps_outputs *now, double u[PS_N_GEN]);
 
 /* The built-in tables (generated src/table_builtin.c): NULL when the build
