@@ -183,6 +183,15 @@ qemu_run "$tmp/hello42" 30 hello 42
 rc42=$?
 qemu_run "$tmp/usage" 30 no-such-command
 rcu=$?
+# hello 2 exits with the usage status's value but is no usage error: no hint
+qemu_run "$tmp/hello2" 30 hello 2
+rc2=$?
+if [ $rc2 -eq 2 ] && grep -qx 'hello from pedalsim' "$tmp/hello2" &&
+    ! grep -q "target-only command" "$tmp/hello2"; then
+    ok "hello 2: exit 2 without the usage hint (it named fault-test as after a bad command)"
+else
+    bad "hello 2 -> exit $rc2: $(head -c 300 "$tmp/hello2")"
+fi
 # a tick shorter than the port can serve (1 us = 25 cycles at 25 MHz) is refused
 qemu_run "$tmp/tick1" 30 tick 10 1
 rct=$?

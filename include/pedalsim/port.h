@@ -1,6 +1,6 @@
 /*
  * pedalsim/port.h - the port contract: what a platform provides so the core
- * and the portable application run on it (style habit 6: one page).
+ * and the portable application run on it: 13 functions.
  *
  * Who is who
  *   core (src/, libpedalsim.a)  the simulator, math, CAN codec, ring,
@@ -20,7 +20,7 @@
  *   caller's, in any storage, and a step is a function of its arguments.
  *   Core calls on different objects may run in different contexts; one
  *   object is never used by two at once. Stack: the deepest core call,
- *   ps_sim_step, needs 4,556 B on the Cortex-M7 (GCC 12 -O2, static call
+ *   ps_sim_step, needs 4,564 B on the Cortex-M7 (GCC 12 -O2, static call
  *   graph, tests/test-cortex-m7.sh); size the stack for that plus the
  *   application's frames plus the interrupt frames.
  * Floating point
@@ -108,6 +108,10 @@ int ps_port_tick_start(uint32_t period_us);
  * is not running (never started, or stopped: returns at once). */
 uint32_t ps_port_tick_wait(void);
 
+/* Stop the step tick: ps_port_tick_wait() then returns 0 at once, until
+ * ps_port_tick_start() starts it again. The time base keeps running (cm7:
+ * SysTick, which is also the time base, goes on interrupting at the last
+ * period; its handler only counts time). */
 void ps_port_tick_stop(void);
 
 /* Queue one frame for transmission. PS_OK, PS_ERR_FULL (TX ring full:

@@ -3,8 +3,9 @@
  * assertion hook (ps_assert_failed, pedalsim/assert.h).
  *
  * Every fault ends the same way: one line on the console, e.g.
- *     FAULT hardfault pc=0x00001234 lr=0x00000567 cfsr=0x00008200
- *           hfsr=0x40000000 bfar=0x30000000 mmfar=0x30000000
+ *     FAULT hardfault pc=0x00001234 lr=0x00000567 xpsr=0x01000003
+ *           exc_return=0xfffffff9 cfsr=0x00008200 hfsr=0x40000000
+ *           bfar=0x30000000 mmfar=0x30000000
  *     FAULT assert src/model.c:123
  * then exit with a distinct status (cm7.h: PS_CM7_EXIT_*), which QEMU
  * reports as its own exit code. A board without a debugger would instead

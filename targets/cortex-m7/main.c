@@ -8,9 +8,9 @@
  * exit status): KIND = div0 (integer division by zero, trapped: UsageFault),
  * udf (undefined instruction: UsageFault), assert (the core's assertion
  * hook, ps_assert_failed). Anything else after `fault-test` (no KIND, an
- * unknown one, a word after it) is a usage error, exit 2. After any usage
- * error of the application a '#' line names it (the host comparison skips
- * '#' lines).
+ * unknown one, a word after it) is a usage error, exit 2. After a usage
+ * error of the application (its usage line printed, not `hello 2`) a '#'
+ * line names it (the host comparison skips '#' lines).
  */
 #include <stdint.h>
 
@@ -101,7 +101,7 @@ void ps_cm7_main(void)
         status = fault_test(cmd + 10);
     } else {
         status = ps_app_main(cmd);
-        if (status == PS_APP_EXIT_USAGE) {
+        if (status == PS_APP_EXIT_USAGE && ps_app_usage_printed()) {
             /* the application's usage names the portable commands only */
             ps_app_puts("# cm7 target-only command: fault-test div0 | udf | assert\n");
         }

@@ -166,9 +166,13 @@ static int parse_ulong(const char *s, unsigned long *out)
     return 0;
 }
 
+/* Set when the last ps_app_main printed the usage line (ps_app_usage_printed). */
+static int usage_printed;
+
 static int usage(const char *what, const char *word)
 {
     char line[224];
+    usage_printed = 1;
     ps_fmt_buf b;
     ps_fmt_init(&b, line, sizeof line);
     ps_fmt_str(&b, "error: ");
@@ -219,12 +223,19 @@ static int numeric_args(const char **p, unsigned long *v, size_t n_required, siz
     return (int)n;
 }
 
+int ps_app_usage_printed(void)
+{
+    return usage_printed;
+}
+
 int ps_app_main(const char *cmdline)
 {
     char cmd[16];
     const char *p = cmdline != NULL ? cmdline : "";
     unsigned long v[2] = {0u, 0u};
-    const int w = next_word(&p, cmd, sizeof cmd);
+    int w;
+    usage_printed = 0;
+    w = next_word(&p, cmd, sizeof cmd);
     if (w < 0) {
         return usage("unknown command", cmd);
     }

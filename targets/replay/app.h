@@ -45,6 +45,10 @@
 /* Run one command line; returns the exit status. */
 int ps_app_main(const char *cmdline);
 
+/* 1 when the last ps_app_main printed the usage line (a bad command line),
+ * 0 otherwise: `hello 2` also exits with PS_APP_EXIT_USAGE's value. */
+int ps_app_usage_printed(void);
+
 /* Console helpers for the app's files. */
 void ps_app_puts(const char *s);
 

@@ -49,7 +49,8 @@ int ps_app_tick(unsigned long steps, unsigned long period_us)
 
     ps_scenario_config_default(&cfg);
     if (steps == 0u || steps > cfg.n_steps || period_us == 0u || period_us > 1000000u) {
-        ps_app_puts("error: tick: STEPS 1..6000, PERIOD_US 1..1000000\n");
+        ps_app_puts("error: tick: STEPS 1..6000, PERIOD_US 1..1000000 and a period the port "
+                    "can make (pedalsim/port.h)\n");
         return PS_APP_EXIT_USAGE;
     }
     rc = ps_scenario_init(&ps_app_scenario, &cfg, NULL);
