@@ -84,6 +84,19 @@ bool ps_can_rx_is_fresh(const ps_can_rx *rx, size_t msg, uint64_t tick)
     return fresh(rx, msg, tick);
 }
 
+void ps_can_rx_forget_counters(ps_can_rx *rx, uint32_t msg_mask)
+{
+    size_t i;
+    if (rx == NULL) {
+        return;
+    }
+    for (i = 0; i < PS_CAN_N_MSG; i++) {
+        if ((msg_mask & (1u << i)) != 0u) {
+            rx->have_ref[i] = false;
+        }
+    }
+}
+
 uint32_t ps_can_rx_stale_mask(const ps_can_rx *rx, uint64_t tick)
 {
     uint32_t mask = 0;

@@ -1630,6 +1630,34 @@ static void rx_counter_gap_option(void)
     PS_CHECK_EQ_INT(ps_can_rx_init(&rx, &cfg), PS_ERR_RANGE);
 }
 
+/* ps_can_rx_forget_counters: a restarted sender (counter back at 0, no
+ * tick in between) is REPEATED until its counters are forgotten, then
+ * accepted at once as a resync; only the messages of the mask. */
+static void rx_forget_counters(void)
+{
+    ps_can_rx_config cfg;
+    ps_can_rx rx;
+    ps_can_db_phys p, q;
+    ps_can_frame f;
+    size_t m;
+    ps_can_rx_config_default(&cfg);
+    PS_CHECK_EQ_INT(ps_can_rx_init(&rx, &cfg), PS_OK);
+    memset(&p, 0, sizeof p);
+    f = make(PS_CAN_MSG_APP_ERG, &p, 5);
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, 10, &m, &q, NULL), PS_OK);
+    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 5);
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, 10, &m, &q, NULL), PS_OK);
+    f = make(PS_CAN_MSG_APP_ERG, &p, 0);
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, 10, &m, &q, NULL), PS_ERR_STALE);
+    ps_can_rx_forget_counters(&rx, 1u << PS_CAN_MSG_APP_ERG);
+    ps_can_rx_forget_counters(NULL, 0xFFFFFFFFu); /* ignored */
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, 10, &m, &q, NULL), PS_OK);
+    PS_CHECK_EQ_INT(rx.msg[PS_CAN_MSG_APP_ERG].resyncs, 2); /* the first frame, this one */
+    PS_CHECK(ps_can_rx_is_fresh(&rx, PS_CAN_MSG_APP_ERG, 10)); /* freshness kept */
+    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 0); /* not in the mask: still behind */
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, 10, &m, &q, NULL), PS_ERR_STALE);
+}
+
 static void rx_staleness_rule(void)
 {
     ps_can_rx_config cfg;
@@ -2199,6 +2227,7 @@ int main(int argc, char **argv)
     PS_RUN(rx_accepts_and_decodes);
     PS_RUN(rx_rejects_by_reason);
     PS_RUN(rx_counter_gap_option);
+    PS_RUN(rx_forget_counters);
     PS_RUN(rx_staleness_rule);
     PS_RUN(rx_staleness_at_other_rates);
     PS_RUN(rx_counter_reference_rules);

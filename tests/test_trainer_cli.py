@@ -878,6 +878,34 @@ def replay_start(db):
             "first fail-safe frames at %s us" % fs[:3])
 
 
+def runner_restart(db, data):
+    """A runner stopped and started again (its log twice, the second 12 s later: the
+    alive counters start at 0 again) is answered at once: every CrankMotion of the second
+    run gets its BrakeCommand and none of its frames is refused as a repeated counter (bus
+    time stood still in the gap, so the old run's counters stayed 'fresh' and dozens of
+    the new run's frames were refused, up to 0.5 s of fail-safe)."""
+    lines = data.decode().splitlines()
+    again = []
+    for ln in lines:
+        stamp, rest = ln.split(" ", 1)
+        sec, frac = stamp[1:-1].split(".")
+        again.append("(%d.%s) %s" % (int(sec) + 12, frac, rest))
+    rc, out, err = run([TRAINER, "--stdio"], stdin=("\n".join(lines + again) + "\n").encode())
+    def t_of(ln):
+        return int(ln.split(" ", 1)[0][1:-1].replace(".", ""))
+    # control resumes with the first CrankMotion after the new run's first Status
+    # (RUNNING): until then the old run's final STOPPED holds the fail-safe (tctl.h)
+    t_status = min(t_of(ln) for ln in again if " 118#" in ln)
+    motion2 = [t_of(ln) for ln in again if " 111#" in ln and t_of(ln) > t_status]
+    brakes2 = set(f.t_us for f in decode_out(db, out) if f.id == 0x101 and f.t_us >= 12_000_000)
+    unanswered = [t for t in motion2 if t not in brakes2]
+    S.check(rc == 0 and "repeated counter" not in err and motion2 and not unanswered,
+            "a restarted runner (its log again 12 s later): each of its %d CrankMotion frames "
+            "after its first Status answered at once, no repeated-counter refusals"
+            % len(motion2),
+            "exit %d, %d unanswered (first at %s us): %s"
+            % (rc, len(unanswered), unanswered[:1], err.strip()))
+
 def large_timestamps(db):
     """Seconds beyond PS_CANDUMP_MAX_S (9e9, where t_us * 1000 would overflow int64) are a
     clear error in the ASan + UBSan build; up to 9e9 s itself a log replays, fail-safe included."""
@@ -1046,6 +1074,7 @@ def main():
         stop_while_waiting(data, tmp)
         stop_restart(db, tmp)
         replay_start(db)
+        runner_restart(db, data)
         large_timestamps(db)
         long_gaps(db)
         crank_events(db, tmp)

@@ -309,6 +309,17 @@ int ps_tctl_poll(ps_tctl *t, int64_t now_ns, ps_can_frame *out, size_t *n_out)
     }
     *n_out = 0;
     if (t->have_motion && now_ns - t->last_motion_ns >= timeout_ns) {
+        if (!t->stale) {
+            /* the simulator fell silent: bus time (t->tick) stands still, so
+             * its frames would stay "fresh" and a restarted runner, counting
+             * from 0 again, would be REPEATED for up to 16 frames of each
+             * message: the next frame of every message is accepted at once
+             * instead. The App messages too: pedalsim run plays the
+             * application in its scenarios and restarts with it (a live
+             * application's next frame is then a resync, harmless: its
+             * targets are set, not added) */
+            ps_can_rx_forget_counters(&t->rx, 0xFFFFFFFFu);
+        }
         t->stale = 1;
     }
     if (!t->stale && !t->sim_stopped) {

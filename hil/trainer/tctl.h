@@ -71,7 +71,12 @@
  *   TrainerStatus FailSafe = 1, SimStale = 1. The next accepted CrankMotion
  *   leaves FAILSAFE; ERG then ramps up again from the measured power,
  *   which was cleared with the rest: from about 0 W, or from the first
- *   revolution measured after the gap.
+ *   revolution measured after the gap. Bus time stands still while the
+ *   simulator is silent, so entering FAILSAFE by this timeout also forgets
+ *   every message's alive-counter reference (ps_can_rx_forget_counters): a
+ *   restarted runner, whose counters start at 0 again, is accepted at once
+ *   (it was refused as "repeated counter" until its counters passed the
+ *   old ones, up to 0.5 s of fail-safe).
  *   The simulator's own word counts too: an accepted Status with State
  *   STOPPED or FAULT (a paused simulation, or the last frame of a stopped
  *   runner, pedalsim/can_stream.h ps_can_tx_final_status) enters FAILSAFE

@@ -343,6 +343,16 @@ int ps_can_rx_accept(ps_can_rx *rx, const ps_can_frame *f, uint64_t tick, size_t
 /* True when message index msg is consumed and fresh at tick (rule above). */
 bool ps_can_rx_is_fresh(const ps_can_rx *rx, size_t msg, uint64_t tick);
 
+/* Forgets the alive-counter reference of every message in msg_mask: its
+ * next frame is accepted whatever its counter (a resync, counted), as after
+ * the message's timeout. For a receiver whose tick stands still while the
+ * sender is silent (a tick counted in the sender's own frames) and whose
+ * own clock says the sender fell silent: a restarted sender, which counts
+ * from 0 again, is then accepted at once instead of being rejected as
+ * REPEATED until its counter passes the old one. Freshness and the
+ * counters are kept. NULL: nothing. */
+void ps_can_rx_forget_counters(ps_can_rx *rx, uint32_t msg_mask);
+
 /* Bit i set = consumed message i has a timeout and is stale at tick. */
 uint32_t ps_can_rx_stale_mask(const ps_can_rx *rx, uint64_t tick);
 
