@@ -246,10 +246,6 @@ def malformed_lines():
         (b"(1.0) can0 111#00\n(1x) can0\n", "timestamp: expected SECONDS.FRACTION"),
         (b"(1.000000) can0 12#00\n", "identifier: expected 3 or 8 hex digits and '#'"),
         (b"(1.000000) can0 800#00\n", "11-bit identifier above 7FF"),
-        (b"(1.000000) can0 111#R\n", "remote frame"),
-        (b"(1.000000) can0 111##100\n", "CAN FD frame"),
-        (b"(1.000000) can0 20000080#0000000000000000\n",
-         "error frame (CAN_ERR_FLAG 20000000 in the identifier)"),
         (b"(1.000000) can0 111#001\n", "data: an odd number of hex digits"),
         (b"(1.000000) can0 111#0G\n", "data: a character that is not a hex digit"),
         (b"(1.000000) can0 111#000102030405060708\n", "data: more than 8 bytes"),
@@ -263,6 +259,15 @@ def malformed_lines():
                 "malformed input -> exit 2: %s" % err.strip(), "exit %d, %r" % (rc, err))
     rc, out, err = run([TRAINER, "--stdio", "--quiet"], stdin=good + b"(2.5) can0 1FFFFFFF#\n\n")
     S.check(rc == 0 and out == b"", "29-bit frames and blank lines are accepted and ignored")
+    # remote, CAN FD and error frames are valid candump -L lines (a recorded session
+    # has them): counted and skipped, the replay goes on (they made it exit 2 with no log)
+    other = (b"(1.000000) can0 111#R\n(1.001000) can0 111##100\n(1.002000) can0 111#R\n"
+             b"(1.003000) can0 20000080#0000000000000000\n")
+    rc, out, err = run([TRAINER, "--stdio"], stdin=good + other + good.replace(b"(1.0", b"(1.1"))
+    S.check(rc == 0 and "frames that are not classic data frames, not consumed: 2 remote, 1 error, 1 CAN FD "
+            "(first on line -:2)" in err and "2 frames in" in err,
+            "remote, CAN FD and error frame lines: counted and skipped, exit 0: %s"
+            % err.strip().splitlines()[-1], "exit %d, %r" % (rc, err))
     nul = [(b"(1.000000) can0 111#00\0garbage", 2, 23, "a NUL on a last line without newline"),
            (b"(1.000000) can0 1\x0011#00" + b" " * 20 + b"\n" + good, 2, 18, "a NUL mid-file")]
     for text, line, col, what in nul:

@@ -26,6 +26,13 @@ static int bad(const char **why, const char *what)
     return PS_ERR_FORMAT;
 }
 
+/* A well-formed line of a frame that is not a classic data frame. */
+static int not_data(const char **why, const char *what)
+{
+    *why = what;
+    return PS_ERR_UNKNOWN;
+}
+
 int ps_candump_parse(const char *line, uint64_t *t_us, char *iface, size_t cap,
                      ps_can_frame *f, const char **why)
 {
@@ -87,17 +94,17 @@ int ps_candump_parse(const char *line, uint64_t *t_us, char *iface, size_t cap,
     }
     if (n == 8 && (id & 0x20000000u) != 0) {
         /* how candump -L writes an error frame (candump -e): CAN_ERR_FLAG in the id */
-        return bad(why, "error frame (CAN_ERR_FLAG 20000000 in the identifier)");
+        return not_data(why, "error frame (CAN_ERR_FLAG 20000000 in the identifier)");
     }
     if (n == 8 && id > 0x1FFFFFFFu) {
         return bad(why, "29-bit identifier above 1FFFFFFF");
     }
     p += n + 1;
     if (*p == 'R' || *p == 'r') {
-        return bad(why, "remote frame");
+        return not_data(why, "remote frame");
     }
     if (*p == '#') {
-        return bad(why, "CAN FD frame");
+        return not_data(why, "CAN FD frame");
     }
     memset(f, 0, sizeof *f);
     f->id = n == 8 ? (id | PS_CAN_EFF_FLAG) : id;

@@ -12,7 +12,8 @@
  * flagged PS_CAN_EFF_FLAG) hexadecimal identifier, '#', 0..8 data bytes as
  * pairs of hex digits; trailing white space. Remote ("#R"), CAN FD
  * ("##") and error frames (candump -e: an 8-digit identifier with
- * CAN_ERR_FLAG 0x20000000) are rejected with their own reason.
+ * CAN_ERR_FLAG 0x20000000) are valid lines but not data frames: they
+ * return their own code and reason (the rest of such a line is not read).
  */
 #ifndef PS_CANDUMP_LINE_H
 #define PS_CANDUMP_LINE_H
@@ -27,8 +28,10 @@
 #define PS_CANDUMP_MAX_S 9000000000ULL
 
 /* Parses line (NUL-terminated, newline allowed at the end). On success
- * returns PS_OK with *t_us, the interface (iface, cap bytes) and *f; else
- * PS_ERR_FORMAT with a short reason in *why (static text). */
+ * returns PS_OK with *t_us, the interface (iface, cap bytes) and *f;
+ * PS_ERR_UNKNOWN for a remote, CAN FD or error frame (*t_us and iface set,
+ * *f not, the kind in *why: "remote frame", "CAN FD frame", "error frame
+ * ..."); else PS_ERR_FORMAT with a short reason in *why (static text). */
 int ps_candump_parse(const char *line, uint64_t *t_us, char *iface, size_t cap,
                      ps_can_frame *f, const char **why);
 

@@ -221,6 +221,17 @@ void ps_trn_report(const ps_tctl *t, const ps_trn_meas *m, const ps_trn_opts *o)
         fprintf(stderr, "ps-trainer: frames the receiver refused or does not consume: %s\n",
                 n < sizeof buf ? buf : "?");
     }
+    if (m->rx_remote + m->rx_error + m->rx_fd > 0) {
+        char where[48] = "";
+        if (m->first_not_data > 0) {
+            (void)snprintf(where, sizeof where, " (first on line -:%lu)", m->first_not_data);
+        }
+        fprintf(stderr,
+                "ps-trainer: frames that are not classic data frames, not consumed: %llu "
+                "remote, %llu error, %llu CAN FD%s\n",
+                (unsigned long long)m->rx_remote, (unsigned long long)m->rx_error,
+                (unsigned long long)m->rx_fd, where);
+    }
     if (t->road_rejected > 0) {
         fprintf(stderr, "ps-trainer: %llu AppSim refused (a grade beyond +-100 %%)\n",
                 (unsigned long long)t->road_rejected);

@@ -85,6 +85,11 @@ typedef struct {
     unsigned long lineno;         /* replay: the input line being fed (0: bus) */
     unsigned long first_line[PS_CAN_RX_N_REASON]; /* replay: first line refused
                                                      by the receiver, by reason */
+    uint64_t rx_remote, rx_error, rx_fd; /* frames that are not classic data
+                                            frames, received and not consumed
+                                            (bus: from the backend; replay:
+                                            candump lines, CAN FD too)       */
+    unsigned long first_not_data;         /* replay: the first such line     */
 } ps_trn_meas;
 
 /* Where a runner sends the controller's frames: 0, or -1 after a write

@@ -154,6 +154,8 @@ int ps_trn_run_bus(ps_tctl *t, ps_trn_meas *m, const ps_trn_opts *o)
                 bp->name, (unsigned long long)bc.failures, bc.failed ? ", failing at the end" : "",
                 (unsigned long long)bp->st.rx_errors, (unsigned long long)bp->st.tx_errors);
     }
+    m->rx_remote = bp->st.rx_rtr; /* for the report: received, not consumed */
+    m->rx_error = bp->st.err_frames;
     ps_canb_close(bp);
     return bc.failures > 0 ? 1 : 0;
 }

@@ -148,7 +148,23 @@ int ps_trn_run_stdio(ps_tctl *t, ps_trn_meas *m, const ps_trn_opts *o)
         if (line[0] == '\0') {
             continue;
         }
-        if (ps_candump_parse(line, &t_us, iface, sizeof iface, &f, &why) != PS_OK) {
+        r = ps_candump_parse(line, &t_us, iface, sizeof iface, &f, &why);
+        if (r == PS_ERR_UNKNOWN) {
+            /* a remote, CAN FD or error frame: on a bus it never reaches the
+             * controller either; counted, the replay goes on */
+            if (strcmp(why, "remote frame") == 0) {
+                m->rx_remote++;
+            } else if (strcmp(why, "CAN FD frame") == 0) {
+                m->rx_fd++;
+            } else {
+                m->rx_error++; /* "error frame (CAN_ERR_FLAG ...)" */
+            }
+            if (m->first_not_data == 0) {
+                m->first_not_data = lineno;
+            }
+            continue;
+        }
+        if (r != PS_OK) {
             fprintf(stderr, "ps-trainer: -:%lu: not a candump -L line: %s\n", lineno, why);
             return 2;
         }
