@@ -77,7 +77,8 @@ int ps_rt_loop_wait(ps_rt_loop *l)
 void ps_rt_loop_step_done(ps_rt_loop *l)
 {
     int64_t end = ps_rt_now_ns();
-    l->last_compute_ns = end - l->wake_ns;
+    l->last_compute_ns = end - l->wake_ns - l->waited_ns;
+    l->waited_ns = 0;
     ps_rt_stats_add(&l->compute, (uint64_t)(l->last_compute_ns > 0 ? l->last_compute_ns : 0));
     if (l->fast) {
         l->next_ns = end;

@@ -63,6 +63,10 @@ typedef struct {
     uint64_t skipped;      /* deadlines dropped after a stall                  */
     int64_t last_latency_ns;
     int64_t last_compute_ns;
+    int64_t waited_ns;     /* time of this period spent waiting on purpose (a
+                              lock-step wait for the controller): added by the
+                              period's work, not counted as compute, cleared
+                              by ps_rt_loop_step_done                         */
     ps_rt_stats latency;   /* wake-up latency (paced mode only)                */
     ps_rt_stats compute;   /* work time per period                             */
 } ps_rt_loop;
@@ -83,8 +87,8 @@ int ps_rt_loop_start(ps_rt_loop *l, int64_t period_ns, int fast);
 int ps_rt_loop_wait(ps_rt_loop *l);
 
 /* Ends the period begun by the last successful ps_rt_loop_wait: records
- * the compute time, counts an overrun if the next deadline has passed, and
- * advances the deadline by one period. */
+ * the compute time (the period's time less waited_ns), counts an overrun if
+ * the next deadline has passed, and advances the deadline by one period. */
 void ps_rt_loop_step_done(ps_rt_loop *l);
 
 /* --rt: SCHED_FIFO at `priority` (1..99) for the calling thread, then

@@ -31,7 +31,9 @@
  *   once it is stale (a controller killed) the run goes on at full speed in
  *   the fallback, and waiting resumes with the controller's next frame.
  *   SIGINT / SIGTERM end a wait at once (ps_run.stop_request), so a stop
- *   never waits out MS ms for a controller that is not there.
+ *   never waits out MS ms for a controller that is not there. The waits
+ *   are reported on their own (lock-step line at exit), not as the step's
+ *   compute time (rt_loop.h waited_ns).
  *   Timeouts, waits and the longest wait are counted and reported.
  *
  * Memory and time: part of ps_run; no allocation in the loop.

@@ -43,6 +43,7 @@ void ps_run_lockstep_wait(ps_run *r, uint64_t t_us, int motion_sent)
         (void)poll(&pfd, 1, (int)((deadline - now + 999999) / 1000000)); /* EINTR: re-check */
     }
     waited = ps_rt_now_ns() - t0;
+    r->loop.waited_ns += waited; /* not the step's compute time (rt_loop.h) */
     h->ls_wait_sum_ns += waited;
     if (waited > h->ls_wait_max_ns) {
         h->ls_wait_max_ns = waited;
