@@ -94,17 +94,17 @@ int ps_candump_parse(const char *line, uint64_t *t_us, char *iface, size_t cap,
     }
     if (n == 8 && (id & 0x20000000u) != 0) {
         /* how candump -L writes an error frame (candump -e): CAN_ERR_FLAG in the id */
-        return not_data(why, "error frame (CAN_ERR_FLAG 20000000 in the identifier)");
+        return not_data(why, PS_CANDUMP_WHY_ERROR);
     }
     if (n == 8 && id > 0x1FFFFFFFu) {
         return bad(why, "29-bit identifier above 1FFFFFFF");
     }
     p += n + 1;
     if (*p == 'R' || *p == 'r') {
-        return not_data(why, "remote frame");
+        return not_data(why, PS_CANDUMP_WHY_REMOTE);
     }
     if (*p == '#') {
-        return not_data(why, "CAN FD frame");
+        return not_data(why, PS_CANDUMP_WHY_FD);
     }
     memset(f, 0, sizeof *f);
     f->id = n == 8 ? (id | PS_CAN_EFF_FLAG) : id;

@@ -27,11 +27,16 @@
  * and the controller's fail-safe deadlines stay within int64_t. */
 #define PS_CANDUMP_MAX_S 9000000000ULL
 
+/* The reasons of the lines that are not data frames (PS_ERR_UNKNOWN). */
+#define PS_CANDUMP_WHY_REMOTE "remote frame"
+#define PS_CANDUMP_WHY_FD "CAN FD frame"
+#define PS_CANDUMP_WHY_ERROR "error frame (CAN_ERR_FLAG 20000000 in the identifier)"
+
 /* Parses line (NUL-terminated, newline allowed at the end). On success
  * returns PS_OK with *t_us, the interface (iface, cap bytes) and *f;
  * PS_ERR_UNKNOWN for a remote, CAN FD or error frame (*t_us and iface set,
- * *f not, the kind in *why: "remote frame", "CAN FD frame", "error frame
- * ..."); else PS_ERR_FORMAT with a short reason in *why (static text). */
+ * *f not, *why one of the PS_CANDUMP_WHY_* strings above); else
+ * PS_ERR_FORMAT with a short reason in *why (static text). */
 int ps_candump_parse(const char *line, uint64_t *t_us, char *iface, size_t cap,
                      ps_can_frame *f, const char **why);
 

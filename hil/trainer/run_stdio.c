@@ -152,12 +152,12 @@ int ps_trn_run_stdio(ps_tctl *t, ps_trn_meas *m, const ps_trn_opts *o)
         if (r == PS_ERR_UNKNOWN) {
             /* a remote, CAN FD or error frame: on a bus it never reaches the
              * controller either; counted, the replay goes on */
-            if (strcmp(why, "remote frame") == 0) {
+            if (strcmp(why, PS_CANDUMP_WHY_REMOTE) == 0) {
                 m->rx_remote++;
-            } else if (strcmp(why, "CAN FD frame") == 0) {
+            } else if (strcmp(why, PS_CANDUMP_WHY_FD) == 0) {
                 m->rx_fd++;
             } else {
-                m->rx_error++; /* "error frame (CAN_ERR_FLAG ...)" */
+                m->rx_error++; /* PS_CANDUMP_WHY_ERROR */
             }
             if (m->first_not_data == 0) {
                 m->first_not_data = lineno;

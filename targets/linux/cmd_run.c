@@ -463,13 +463,10 @@ static int open_sim(ps_run *r, ps_rider_builtin_ctx *bctx, char *err, size_t err
     if (e != PS_OK) {
         /* parameters the model cannot start from (a pedal out of reach, a
          * joint out of its range) are bad input, as for sim and params */
-        static ps_sim probe; /* several kB: not on the stack; at set-up */
-        const int rc = ps_sim_init(&probe, &p, r->opt.model, r->rs.dt_s, r->opt.rk_method);
-        if (rc != PS_OK) {
-            const char *why = ps_sim_init_why(&p, r->opt.model, rc);
-            (void)snprintf(err, errlen, "the %s model cannot be set up from the parameters: %s%s%s",
-                           ps_run_model_name(r->opt.model), ps_strerror(rc),
-                           why[0] != '\0' ? " " : "", why);
+        const char *reason = "";
+        if (ps_sim_setup_probe(&p, r->opt.model, r->rs.dt_s, r->opt.rk_method, &reason) != PS_OK) {
+            (void)snprintf(err, errlen, "the %s model cannot be set up from the parameters: %s",
+                           ps_run_model_name(r->opt.model), reason);
             return PS_EXIT_USAGE;
         }
         (void)snprintf(err, errlen,

@@ -452,22 +452,18 @@ static int load_start(const opt_opts *o, const ps_params *p, ps_policy *pol,
  * -1 said (bad input: exit 2 before any search). */
 static int start_posture_ok(const opt_opts *o, const ps_params *p, const ps_policy *start)
 {
-    static ps_sim sim; /* several kB: not on the stack; one thread */
     ps_params ps = *p;
-    int rc;
+    const char *reason = "";
     ps.init_foot_angle_r_rad = start->foot_r_rad;
     ps.init_foot_angle_l_rad = start->foot_l_rad;
-    rc = ps_sim_init(&sim, &ps, (ps_model_kind)o->model, o->dt_s, PS_RK_RK4);
-    if (rc != PS_OK) {
-        const char *why = ps_sim_init_why(&ps, (ps_model_kind)o->model, rc);
+    if (ps_sim_setup_probe(&ps, (ps_model_kind)o->model, o->dt_s, PS_RK_RK4, &reason) != PS_OK) {
         fprintf(stderr,
                 "pedalsim optimize: the %s model cannot be set up at the search's start (the "
-                "parameters of %s, initial foot angles %.4g and %.4g rad%s%s): %s%s%s\n",
+                "parameters of %s, initial foot angles %.4g and %.4g rad%s%s): %s\n",
                 ps_table_model_name((ps_model_kind)o->model),
                 o->config != NULL ? o->config : "the defaults", start->foot_r_rad,
                 start->foot_l_rad, o->start != NULL ? " from --start " : "",
-                o->start != NULL ? o->start : "", ps_strerror(rc), why[0] != '\0' ? " " : "",
-                why);
+                o->start != NULL ? o->start : "", reason);
         return -1;
     }
     return 0;

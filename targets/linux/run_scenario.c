@@ -254,7 +254,6 @@ void ps_run_scenario_period(ps_run *r, uint64_t t_us)
 static int check_params(const ps_scn *scn, const ps_params *p0, const ps_run_state *rs,
                         int method, char *err, size_t errlen)
 {
-    static ps_sim probe; /* several kB: not on the stack; one thread, at set-up */
     ps_params p = *p0;
     ps_model_kind model = rs->model;
     size_t i;
@@ -276,15 +275,13 @@ static int check_params(const ps_scn *scn, const ps_params *p0, const ps_run_sta
         if (ps_params_check(&p, &bad) == PS_OK) {
             /* the relations hold; the model must also have an initial state
              * there (the pedals within reach, the joints in their range) */
-            const int rc = ps_sim_init(&probe, &p, model, rs->dt_s, method);
-            if (rc != PS_OK) {
-                const char *why = ps_sim_init_why(&p, model, rc);
+            const char *reason = "";
+            if (ps_sim_setup_probe(&p, model, rs->dt_s, method, &reason) != PS_OK) {
                 (void)snprintf(err, errlen,
                                "%s:%d: %s: the %s model cannot be set up from the parameters "
-                               "set so far: %s%s%s",
+                               "set so far: %s",
                                scn->name, e->line, ps_scn_kind_name(e->kind),
-                               ps_run_model_name(model), ps_strerror(rc),
-                               why[0] != '\0' ? " " : "", why);
+                               ps_run_model_name(model), reason);
                 return PS_ERR_FORMAT;
             }
             continue;

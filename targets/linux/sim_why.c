@@ -44,3 +44,18 @@ const char *ps_sim_init_why(const ps_params *p, ps_model_kind kind, int rc)
     }
     return "";
 }
+
+int ps_sim_setup_probe(const ps_params *p, ps_model_kind kind, double dt_s, int rk_method,
+                       const char **reason)
+{
+    static ps_sim probe; /* several kB: not on the stack */
+    static char msg[400];
+    const int rc = ps_sim_init(&probe, p, kind, dt_s, rk_method);
+    if (rc != PS_OK) {
+        const char *why = ps_sim_init_why(p, kind, rc);
+        (void)snprintf(msg, sizeof msg, "%s%s%s", ps_strerror(rc), why[0] != '\0' ? " " : "",
+                       why);
+        *reason = msg;
+    }
+    return rc;
+}

@@ -28,4 +28,12 @@
  * call). */
 const char *ps_sim_init_why(const ps_params *p, ps_model_kind kind, int rc);
 
+/* Whether the model can be set up from p (ps_sim_init on a probe in static
+ * storage): PS_OK, or ps_sim_init's error with *reason set to the whole
+ * phrase, ps_strerror(rc) then ps_sim_init_why's (static storage,
+ * overwritten by the next call). For commands that refuse such parameters
+ * before they start (optimize, run, a scenario's param lines). */
+int ps_sim_setup_probe(const ps_params *p, ps_model_kind kind, double dt_s, int rk_method,
+                       const char **reason);
+
 #endif /* PS_SIM_WHY_H */
