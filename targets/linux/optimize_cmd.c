@@ -406,6 +406,34 @@ static int run_chains(const ps_opt_problem *pb, const ps_opt_plan *plan, ps_pool
     return 0;
 }
 
+/* A stage's best is its best at its own step: at the next stage's finer
+ * step it can score below the policy the stage started from (a --start
+ * run whose 2-ms sweeps gained at 2 ms but lost at 1 ms). Before a stage
+ * at another step, *best becomes the better of the two there (at that
+ * stage's step and penalty); says so unless quiet. */
+static void keep_better_at(const ps_opt_problem *pb, const ps_opt_stage *next, int number,
+                           int quiet, ps_policy *best, const ps_policy *before)
+{
+    ps_opt_problem q;
+    ps_opt_result rb, r0;
+    ps_opt_problem_at_dt(pb, next->dt_s, &q);
+    if (next->penalty_scale > 0.0) {
+        q.penalty_m *= next->penalty_scale;
+        q.penalty1_m *= next->penalty_scale;
+    }
+    (void)ps_opt_evaluate(&q, best, &rb, NULL);
+    (void)ps_opt_evaluate(&q, before, &r0, NULL);
+    if (r0.score > rb.score) {
+        if (!quiet) {
+            fprintf(stderr,
+                    "optimize: stage %d's best scores %.4f m at dt %g s, below the policy it "
+                    "started from (%.4f m): stage %d starts from that\n",
+                    number, rb.score, next->dt_s, r0.score, number + 1);
+        }
+        *best = *before;
+    }
+}
+
 /* Loads the --start table's policy into *pol and *info (info->policy =
  * pol) and says where the search starts (unless --quiet). 0, or -1 after
  * printing why (a table that does not load, of another model or horizon,
@@ -479,7 +507,7 @@ int ps_cmd_optimize(int argc, char **argv)
     ps_policy best;
     ps_pool pool;
     ps_opt_stage_result res[PS_PLAN_MAX_STAGES + 1];
-    ps_policy start_pol;
+    ps_policy start_pol, before;
     ps_opt_start_info start_info;
     progress_state prog;
     ps_opt_report rep;
@@ -597,6 +625,7 @@ int ps_cmd_optimize(int argc, char **argv)
             cpu_solution = ps_opt_cpu_s();
             continue;
         }
+        before = best;
         if (run_stage(&pb, st, &best, &pool, &prog, i + 1, 0, 1, o.quiet, &res[i]) != 0) {
             ps_pool_free(&pool);
             return PS_EXIT_FAIL;
@@ -608,6 +637,9 @@ int ps_cmd_optimize(int argc, char **argv)
         if (i < plan.n) {
             best = res[i].best;
             interrupted = res[i].stop == -1;
+            if (!interrupted && i + 1 < plan.n && plan.st[i + 1].dt_s != st->dt_s) {
+                keep_better_at(&pb, &plan.st[i + 1], i + 1, o.quiet, &best, &before);
+            }
             t_solution = ps_opt_now_s() - prog.t_start;
             cpu_solution = ps_opt_cpu_s();
         }
