@@ -279,12 +279,13 @@ check "--start: the gain is over the start, the solver line names it" \
     "grep -q '^start_solution_m = ' '$tmp/st1.out' && grep -q '^refinement_gain_pct = .*over the start' '$tmp/st1.out' && grep -q '^# solver: .* started from the policy of a table (model ergometer, param_hash 0x' '$tmp/st1.csv'"
 check "--start --quiet: nothing on stderr" "[ ! -s '$tmp/st1.err' ]"
 # a stage's best at 2 ms can score below its start at 1 ms: the committed
-# ergometer table's policy, searched by short 2-ms sweeps, lost 0.05 % at 1 ms
-# and the final stage then started from the poorer policy
+# ergometer table's policy, searched by short 2-ms sweeps, lost 0.17 m at 1 ms,
+# the final stage recovered only part of it, and the table came out 0.05 %
+# below the start
 $PS optimize --model ergometer --budget 0.03 --start results/ergometer.csv \
     --out "$tmp/st5.csv" >"$tmp/st5.out" 2>"$tmp/st5.err"
-check "--start: never below the start at the table's dt (the final stage starts from the better)" \
-    "[ $? -eq 0 ] && grep -q \"stage 1's best scores .* below the policy it started from .*stage 2 starts from that\" '$tmp/st5.err' && grep -qE '^refinement_gain_pct = [0-9]' '$tmp/st5.out'"
+check "--start: never below the start at the table's dt (the start is then the answer)" \
+    "[ $? -eq 0 ] && grep -q 'below the start of a stage before it (93.5689 m): that start is the answer' '$tmp/st5.err' && grep -qE '^refinement_gain_pct = 0\.000 ' '$tmp/st5.out' && grep -q '^distance_m = 93.574723 ' '$tmp/st5.out'"
 printf 'rider_mass_kg = 80\n' >"$tmp/m80.cfg"
 $PS optimize --model ergometer --duration 1 --budget 0.02 --config "$tmp/m80.cfg" \
     --start "$tmp/a1.csv" --out "$tmp/st4.csv" >"$tmp/st4.out" 2>"$tmp/st4.err"

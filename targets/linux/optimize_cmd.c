@@ -406,31 +406,40 @@ static int run_chains(const ps_opt_problem *pb, const ps_opt_plan *plan, ps_pool
     return 0;
 }
 
-/* A stage's best is its best at its own step: at the next stage's finer
- * step it can score below the policy the stage started from (a --start
- * run whose 2-ms sweeps gained at 2 ms but lost at 1 ms). Before a stage
- * at another step, *best becomes the better of the two there (at that
- * stage's step and penalty); says so unless quiet. */
-static void keep_better_at(const ps_opt_problem *pb, const ps_opt_stage *next, int number,
-                           int quiet, ps_policy *best, const ps_policy *before)
+/* A stage's best is its best at its own step: at the table's step it can
+ * score below the policy the stage started from (a --start run whose 2-ms
+ * sweeps gained at 2 ms but lost at 1 ms, and a final stage that could not
+ * repair that). The next stage still starts from the stage's best (the
+ * final stage at dt repairs brief excursions a coarse step hid); the start
+ * of every stage followed by one at another step is kept as a fallback
+ * (*fb, the best of them by ps_opt_table_score), and the answer is the
+ * fallback when it scores higher than the last stage's best. */
+static void fallback_offer(const ps_opt_problem *pb, const ps_policy *pol, ps_policy *fb,
+                           double *fb_score)
 {
-    ps_opt_problem q;
-    ps_opt_result rb, r0;
-    ps_opt_problem_at_dt(pb, next->dt_s, &q);
-    if (next->penalty_scale > 0.0) {
-        q.penalty_m *= next->penalty_scale;
-        q.penalty1_m *= next->penalty_scale;
+    const double s = ps_opt_table_score(pb, pol);
+    if (s > *fb_score) {
+        *fb_score = s;
+        *fb = *pol;
     }
-    (void)ps_opt_evaluate(&q, best, &rb, NULL);
-    (void)ps_opt_evaluate(&q, before, &r0, NULL);
-    if (r0.score > rb.score) {
+}
+
+static void fallback_take(const ps_opt_problem *pb, int quiet, ps_policy *best,
+                          const ps_policy *fb, double fb_score)
+{
+    double s;
+    if (!(fb_score > -HUGE_VAL)) {
+        return;
+    }
+    s = ps_opt_table_score(pb, best);
+    if (fb_score > s) {
         if (!quiet) {
             fprintf(stderr,
-                    "optimize: stage %d's best scores %.4f m at dt %g s, below the policy it "
-                    "started from (%.4f m): stage %d starts from that\n",
-                    number, rb.score, next->dt_s, r0.score, number + 1);
+                    "optimize: the search's last policy scores %.4f m at dt %g s, below the "
+                    "start of a stage before it (%.4f m): that start is the answer\n",
+                    s, pb->dt_s, fb_score);
         }
-        *best = *before;
+        *best = *fb;
     }
 }
 
@@ -507,13 +516,13 @@ int ps_cmd_optimize(int argc, char **argv)
     ps_policy best;
     ps_pool pool;
     ps_opt_stage_result res[PS_PLAN_MAX_STAGES + 1];
-    ps_policy start_pol, before;
+    ps_policy start_pol, before, fallback;
     ps_opt_start_info start_info;
     progress_state prog;
     ps_opt_report rep;
     char msg[PS_CLI_MSG_MAX], out_default[64];
     int rc, i, n_run = 0, interrupted = 0, pool_threads;
-    double cost_all = 0.0, t_solution = 0.0, cpu_solution = 0.0;
+    double cost_all = 0.0, t_solution = 0.0, cpu_solution = 0.0, fallback_score = -HUGE_VAL;
 
     /* from the start: a signal before the search makes it stop at once
      * (the starting policy's table), never kills the command */
@@ -637,8 +646,11 @@ int ps_cmd_optimize(int argc, char **argv)
         if (i < plan.n) {
             best = res[i].best;
             interrupted = res[i].stop == -1;
-            if (!interrupted && i + 1 < plan.n && plan.st[i + 1].dt_s != st->dt_s) {
-                keep_better_at(&pb, &plan.st[i + 1], i + 1, o.quiet, &best, &before);
+            if (i + 1 < plan.n && plan.st[i + 1].dt_s != st->dt_s) {
+                fallback_offer(&pb, &before, &fallback, &fallback_score);
+            }
+            if (i + 1 == plan.n) { /* before the check, which searches from the answer */
+                fallback_take(&pb, o.quiet, &best, &fallback, fallback_score);
             }
             t_solution = ps_opt_now_s() - prog.t_start;
             cpu_solution = ps_opt_cpu_s();
@@ -646,6 +658,7 @@ int ps_cmd_optimize(int argc, char **argv)
     }
     pool_threads = pool.n_threads;
     ps_pool_free(&pool);
+    fallback_take(&pb, o.quiet, &best, &fallback, fallback_score);
 
     /* the table: the best policy at dt, excitations rounded to the table's
      * resolution; then the report */

@@ -2,9 +2,9 @@
  * optimize_plan.h - the stages `pedalsim optimize` runs, and the finer
  * parametrisation that checks the answer is near-optimal (targets/linux).
  *
- * The plan (each stage starts from the best policy of the one before; where
- * the step changes, from the better at the new step of that and the policy
- * the stage before started from, optimize_cmd.c):
+ * The plan (each stage starts from the best policy of the one before; the
+ * answer is never below the start of a stage followed by one at another
+ * step, optimize_cmd.c):
  *   1 phased-soft  CMA-ES over the crank-angle-phased policy (legs mirrored,
  *                  constant windows, cadence-dependent phase advance,
  *                  initial foot angles: 23 variables) with the joint-bound
