@@ -286,6 +286,15 @@ $PS optimize --model ergometer --budget 0.03 --start results/ergometer.csv \
     --out "$tmp/st5.csv" >"$tmp/st5.out" 2>"$tmp/st5.err"
 check "--start: never below the start at the table's dt (the start is then the answer)" \
     "[ $? -eq 0 ] && grep -q 'below the start of a stage before it (93.5689 m): that start is the answer' '$tmp/st5.err' && grep -qE '^refinement_gain_pct = 0\.000 ' '$tmp/st5.out' && grep -q '^distance_m = 93.574723 ' '$tmp/st5.out'"
+# activations decay below the normal double range under a short
+# deactivation time: the table must still load (they are written as 0)
+printf 'tau_deact_s = 0.001\n' >"$tmp/tau.cfg"
+$PS optimize --model track --config "$tmp/tau.cfg" --budget 0.001 --quiet --out "$tmp/tau.csv" \
+    >/dev/null 2>&1
+r=$?
+$PS sim --model track --config "$tmp/tau.cfg" --table "$tmp/tau.csv" >"$tmp/tau.out" 2>&1
+check "a table with activations below the normal range loads and replays exactly" \
+    "[ $r -eq 0 ] && [ $? -eq 0 ] && grep -q '^table_distance_reproduced = exactly' '$tmp/tau.out'"
 printf 'rider_mass_kg = 80\n' >"$tmp/m80.cfg"
 $PS optimize --model ergometer --duration 1 --budget 0.02 --config "$tmp/m80.cfg" \
     --start "$tmp/a1.csv" --out "$tmp/st4.csv" >"$tmp/st4.out" 2>"$tmp/st4.err"

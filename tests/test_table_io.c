@@ -118,6 +118,32 @@ static void round_trip(void)
     ps_table_file_free(&a);
 }
 
+/* Trajectory values below the normal range (an activation that decayed for
+ * tens of seconds, or under a short deactivation time) are written as 0, so
+ * the loader, which refuses subnormal numbers, takes the file back. */
+static void subnormal_values_written_as_zero(void)
+{
+    ps_table_file a, b;
+    char path[300], msg[512];
+    int rc;
+    path_of(path, sizeof path, "sub.csv");
+    make_table(&a, 20);
+    a.act[5 * PS_N_GEN + 3] = 1.8359574059697334e-308;
+    a.torque_Nm[7 * PS_N_JOINT + 1] = -4.9e-324;
+    PS_CHECK_EQ_INT(ps_table_file_write(path, &a, msg, sizeof msg), 0);
+    rc = ps_table_file_load(path, &b, msg, sizeof msg);
+    if (rc != PS_OK) {
+        printf("    %s\n", msg);
+    }
+    PS_CHECK_EQ_INT(rc, PS_OK);
+    if (rc == PS_OK) {
+        PS_CHECK(b.act[5 * PS_N_GEN + 3] == 0.0 && b.torque_Nm[7 * PS_N_JOINT + 1] == 0.0);
+        PS_CHECK(b.act[5 * PS_N_GEN + 2] == a.act[5 * PS_N_GEN + 2]); /* the rest as written */
+        ps_table_file_free(&b);
+    }
+    ps_table_file_free(&a);
+}
+
 /* Reads the whole file into a malloc'd string. */
 static char *slurp(const char *path)
 {
@@ -805,6 +831,7 @@ int main(void)
     char cmd[300];
     make_dir();
     PS_RUN(round_trip);
+    PS_RUN(subnormal_values_written_as_zero);
     PS_RUN(validation_errors);
     PS_RUN(write_targets);
     PS_RUN(crank_checks);

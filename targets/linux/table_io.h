@@ -161,6 +161,9 @@ void ps_table_file_view(const ps_table_file *tf, ps_table *t);
 /* Writes tf to path by the rule of out_file.h (a unique temporary file
  * renamed into place, so a failed write leaves the old file and no partial
  * table; a symbolic link followed; a device or FIFO written directly).
+ * Activations, torques, crank angle and cadence below the normal double
+ * range (2.2e-308: an activation decaying for tens of seconds) are written
+ * as 0, since the loader refuses subnormal numbers (num_parse.h).
  * 0, or -1 with msg set ("path: what"). */
 int ps_table_file_write(const char *path, const ps_table_file *tf, char *msg, size_t msg_size);
 
