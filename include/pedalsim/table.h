@@ -21,7 +21,7 @@
  *                 gear), or beyond the end of the time table.
  *
  *   The host tool stores tables as CSV files (targets/linux/table_io.h,
- *   format in README "Optimal tables"); `pedalsim table2c` turns table files
+ *   format there; README "Tables" describes it); `pedalsim table2c` turns table files
  *   into src/table_builtin.c, the built-in tables compiled into the core
  *   (ps_table_builtin below), so the embedded targets and `make run` need no
  *   file.

@@ -15,7 +15,7 @@
  * --excitation with --table, --force without --table, --every without
  * --log, --brake with the track model (which has no brake input).
  *
- * --duration must be a whole number of --dt steps (within 1e-9 relative),
+ * --duration must be a whole number of --dt steps (within 1e-12 relative: rounding only),
  * at most SIM_MAX_STEPS of them: anything else is refused before the run
  * starts. SIGINT/SIGTERM stop the run at the next step: the log
  * is abandoned (its temporary file removed, an old file at the path kept),

@@ -399,7 +399,7 @@ int ps_cmd_table2c(int argc, char **argv)
     {
         const double cols = 360.0 / angle_step;
         if (fabs(cols - floor(cols + 0.5)) > 1e-9 || cols < 2.0) {
-            fprintf(stderr, "pedalsim table2c: --angle-step %g does not divide 360\n",
+            fprintf(stderr, "pedalsim table2c: --angle-step %.17g does not divide 360\n",
                     angle_step);
             return PS_EXIT_USAGE;
         }

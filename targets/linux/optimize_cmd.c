@@ -65,7 +65,7 @@ static void usage(FILE *f)
             "                         [--budget F] [--check] [--start TABLE]\n"
             "  Finds the excitations that carry the rider furthest in --duration from rest\n"
             "  (track: bike distance; ergometer: crank-equivalent distance) and writes them\n"
-            "  as an optimal table (README \"Optimal tables\").\n"
+            "  as an optimal table (README \"Tables\").\n"
             "  --duration S   time horizon, s, 0.1..60 (default 6), a whole number of --dt\n"
             "                 steps\n"
             "  --dt S         simulation step of the table, s, 0.0001..0.02 (default 0.001)\n"

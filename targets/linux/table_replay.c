@@ -92,16 +92,16 @@ int ps_replay_open(ps_replay *r, const char *spec, ps_model_kind model, ps_param
         ps_table_file_view(&r->tf, &r->table);
         if (r->tf.rounded_u > 0) {
             snprintf(r->note, sizeof r->note,
-                     "%.300s: %zu excitations were not multiples of 2^-15 and were rounded; ",
+                     "%.300s: %zu excitations were not multiples of 2^-15 and were rounded",
                      spec, r->tf.rounded_u);
         }
         r->have_map = build_file_map(r, m2, sizeof m2) == PS_OK;
         if (!r->have_map) {
             const size_t used = strlen(r->note);
             snprintf(r->note + used, sizeof r->note - used,
-                     "%.250s: no crank-angle x cadence map: %.150s; the replay ends with the "
+                     "%s%.250s: no crank-angle x cadence map: %.150s; the replay ends with the "
                      "table (%" PRIu32 " steps)",
-                     spec, m2, r->tf.n_steps);
+                     used > 0 ? "; " : "", spec, m2, r->tf.n_steps);
         }
     }
     r->player.time = &r->table;
