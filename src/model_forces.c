@@ -111,7 +111,7 @@ static void tyres(const ps_model *m, const double *x, ps_model_sys *s, ps_model_
         vs = re * om - v[0];
         u = x[m->x_tyre + w];
         fx = m->p.tyre_friction_enable != 0.0 ? ps_tyre_fx(&m->tyre, fz, u, vs, v[0]) : 0.0;
-        tyre_rate[w] = ps_tyre_deflection_rate(&m->tyre, u, vs, v[0]);
+        tyre_rate[w] = ps_tyre_deflection_rate(&m->tyre, fz, u, vs, v[0]);
         f[0] = fx;
         f[1] = fz;
         s->q[m->q_x] += fx;

@@ -127,7 +127,8 @@ const ps_param_desc ps_param_table[] = {
     P(tyre_vlow_damping_s_m, "s/m", 1.5, 0.0, 100.0, R,
       "est.: low-speed damping k_Vlow0 / F_z; half tyre.h's 3.0 so the front wheel's spin "
       "mode (-1.5 F_z r^2 / I_front 1/s) stays inside RK4's 1-ms stability limit for dynamic "
-      "loads up to 1.33 kN (3.0: 0.67 kN); standstill zeta 0.24 (rear static load 524 N)"),
+      "loads up to 1.33 kN (3.0: 0.67 kN; a bike bucked onto its front wheel at standstill "
+      "exceeds it, test_model_knee); standstill zeta 0.24 (rear static load 524 N)"),
 
     P(ergo_inertia_kgm2, "kg*m^2", 37.16, 0.0, 1000.0, R,
       "[Gardner07] SRM set-up, crank-equivalent (the crankset's crank_inertia_kgm2 comes on top)"),

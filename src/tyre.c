@@ -164,13 +164,26 @@ static double ps_tyre_relax_speed(const ps_tyre_params *p, double u_m, double vx
     return ps_fabs(vx_m_s) * (u_m / p->sigma_m);
 }
 
-double ps_tyre_deflection_rate(const ps_tyre_params *p, double u_m, double slip_speed_m_s,
-                               double vx_m_s)
+double ps_tyre_deflection_rate(const ps_tyre_params *p, double fz_N, double u_m,
+                               double slip_speed_m_s, double vx_m_s)
 {
-    double raw = slip_speed_m_s - ps_tyre_relax_speed(p, u_m, vx_m_s);
-    double w = ps_tyre_low_speed_weight(p, vx_m_s);
+    double raw;
+    double w;
     double k_sl = 3.0 / (p->B * p->C);
     double k_lim;
+    if (fz_N != fz_N) {
+        return fz_N;
+    }
+    if (!(fz_N > 0.0)) {
+        /* in the air: no ground to wind the tread up against; it springs
+         * back (the relaxation term plus PS_TYRE_AIR_RELAX_S) */
+        if (u_m == 0.0) {
+            return 0.0;
+        }
+        return -ps_tyre_relax_speed(p, u_m, vx_m_s) - u_m * (1.0 / PS_TYRE_AIR_RELAX_S);
+    }
+    raw = slip_speed_m_s - ps_tyre_relax_speed(p, u_m, vx_m_s);
+    w = ps_tyre_low_speed_weight(p, vx_m_s);
     if (k_sl > p->kappa_max) {
         k_sl = p->kappa_max;
     }
@@ -249,7 +262,7 @@ void ps_tyre_long_eval(const ps_tyre_params *p, double fz_N, double u_m, double 
                        double vx_m_s, ps_tyre_long_out *out)
 {
     ps_tyre_fx_parts_out o;
-    double dudt = ps_tyre_deflection_rate(p, u_m, slip_speed_m_s, vx_m_s);
+    double dudt = ps_tyre_deflection_rate(p, fz_N, u_m, slip_speed_m_s, vx_m_s);
     ps_tyre_fx_parts(p, fz_N, u_m, slip_speed_m_s, vx_m_s, &o);
     out->fx_N = o.fx_N;
     out->dudt_m_s = dudt;

@@ -362,7 +362,8 @@ check '[ $rc -eq 0 ] && grep -q "warning: .*no crank-angle x cadence map" "$tmp/
 
 # --- table excitation rounding, optimize horizon, plot tables -------------------------------
 # a table excitation that is not a multiple of 2^-15 is rounded, with a warning
-sed 's/^0,0.998809814453125,/0,0.9988098,/' results/track.csv >"$tmp/round.csv"
+awk -F, 'BEGIN { OFS = "," } /^#/ || /^t_s/ || done { print; next } { $2 = "0.50000001"; done = 1; print }' \
+    results/track.csv >"$tmp/round.csv"
 "$PS" sim --model track --table "$tmp/round.csv" --duration 0.01 >"$tmp/u.out" 2>"$tmp/u.err"
 rc=$?
 check '[ $rc -eq 0 ] && grep -q "warning: .*round.csv: 1 excitations were not multiples of 2^-15" "$tmp/u.err"' \

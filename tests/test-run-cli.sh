@@ -466,7 +466,8 @@ cad=$(col "$tmp/tf8.csv" cadence_rpm)
 check '[ $rc -eq 0 ] && awk -v c="$cad" "BEGIN {exit !(c > 60)}"' \
     "run --table file: 8 s, 2 s on the map after the table: still pedalling (cadence $cad rpm)" "exit $rc"
 # a table excitation that is not a multiple of 2^-15: rounded, with a warning (as sim)
-sed 's/^0,0.998809814453125,/0,0.9988098,/' "$T" >"$tmp/round.csv"
+awk -F, 'BEGIN { OFS = "," } /^#/ || /^t_s/ || done { print; next } { $2 = "0.50000001"; done = 1; print }' \
+    "$T" >"$tmp/round.csv"
 out=$(timeout 20 "$PS" run --fast --model track --duration 0.1 --table "file:$tmp/round.csv" \
     --can "log:$tmp/tf.log" --quiet 2>&1)
 rc=$?

@@ -82,11 +82,60 @@ static void driven_through_straight_knee(void)
             /* stiff (708 N*m at -28 deg) but smooth: truncation level */
             PS_CHECK_LE(max_res, 1e-3);
         } else {
-            /* the straightened leg bucks the bike off its wheels: each lift-off
-             * and touch-down is a kink of the tyre force (lower local order) */
+            /* the straightened leg bucks the bike off its wheels and onto its
+             * front tyre: below V_low the front tyre's low-speed damping mode
+             * (tyre.h: eigenvalue ~ load / the wheel's 0.72-kg effective mass)
+             * passes RK4's stability edge at 1 ms for loads above ~1.3 kN,
+             * and this run loads it to 1.8 kN (track_residual_converges:
+             * 0.46 J at 1 ms, at a quarter of the step well below) */
             PS_CHECK_LE(max_res, 1e-2 * (fabs(o.work_in_J) + o.work_loss_J));
         }
     }
+}
+
+/* The same track run at dt: the largest |energy residual|, and the largest
+ * front-tyre load while the bike is below the low-speed threshold. */
+static double track_knee_residual(double dt, double *fz_front_low_max, double *work)
+{
+    ps_params p;
+    ps_inputs in = {{0.0}, {-40.0, -60.0, 0.0, 0.0, 0.0, 0.0}, 0.0};
+    ps_outputs o;
+    double max_res = 0.0;
+    const long n = (long)(3.0 / dt + 0.5);
+    long i;
+    ps_params_default(&p);
+    p.muscles_enable = 0.0;
+    *fz_front_low_max = 0.0;
+    PS_CHECK_EQ_INT(ps_sim_init(&sim, &p, PS_MODEL_TRACK, dt, PS_RK_RK4), PS_OK);
+    for (i = 0; i < n; i++) {
+        PS_CHECK_EQ_INT(ps_sim_step(&sim, &in, &o), PS_OK);
+        if (fabs(o.energy_residual_J) > max_res) {
+            max_res = fabs(o.energy_residual_J);
+        }
+        if (fabs(o.speed_m_s) < p.tyre_v_low_m_s && o.tyre_fz_N[1] > *fz_front_low_max) {
+            *fz_front_low_max = o.tyre_fz_N[1];
+        }
+    }
+    *work = fabs(o.work_in_J) + o.work_loss_J;
+    return max_res;
+}
+
+/* Where the 1-ms residual of the bucking track run comes from: a mode near
+ * RK4's stability edge, not the kinks of lift-off and touch-down (those
+ * would lower the order; here the residual falls 140 times from 1 ms to
+ * 0.5 ms, and 32 times, h^5, from 0.5 to 0.25 ms). */
+static void track_residual_converges(void)
+{
+    double fz1, fz2, fz4, w1, w2, w4;
+    const double r1 = track_knee_residual(1e-3, &fz1, &w1);
+    const double r2 = track_knee_residual(0.5e-3, &fz2, &w2);
+    const double r4 = track_knee_residual(0.25e-3, &fz4, &w4);
+    PS_INFO("track, straight knee: max |energy residual| %.3g / %.3g / %.3g J at 1 / 0.5 / "
+            "0.25 ms (work in + losses %.1f J); front tyre load below V_low up to %.0f / %.0f / "
+            "%.0f N", r1, r2, r4, w4, fz1, fz2, fz4);
+    PS_CHECK(fz4 > 1330.0);       /* past the 1-ms design load of tyre.h */
+    PS_CHECK(r2 < r1 / 20.0);      /* faster than h^4 (16) */
+    PS_CHECK_LE(r4, 1e-5 * w4);    /* converged at a quarter step */
 }
 
 static void degenerate_geometry_is_reported(void)
@@ -176,6 +225,7 @@ static void pivot_threshold_is_kkt_pivot_min(void)
 int main(void)
 {
     PS_RUN(driven_through_straight_knee);
+    PS_RUN(track_residual_converges);
     PS_RUN(degenerate_geometry_is_reported);
     PS_RUN(exactly_singular_state_is_refused);
     PS_RUN(pivot_threshold_is_kkt_pivot_min);

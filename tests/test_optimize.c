@@ -982,9 +982,9 @@ static void eval_penalty_by_hand(void)
 /* A failing run is scored by the documented rule: the built-in windows on
  * the track model at dt 3 ms break the energy balance, found at the first
  * check (every 64 steps: t = 0.192 s, as README says) and scored
- * -fail_penalty_m, at dt 2.8 ms by a residual just past the 2-J floor; at
- * dt 20 ms the run fails and counts at most fail_penalty_m of its
- * distance, less fail_penalty_m and the penalties. */
+ * -fail_penalty_m, at dt 2.8 ms by a residual just past the 2-J floor; a
+ * run whose simulation fails (dt 20 ms, stiff tyre damping) counts at most
+ * fail_penalty_m of its distance, less fail_penalty_m and the penalties. */
 static void eval_failures_scored(void)
 {
     ps_params p;
@@ -1006,9 +1006,14 @@ static void eval_failures_scored(void)
     PS_CHECK_EQ_INT(ps_opt_evaluate(&pb, &pol, &r, NULL), PS_OK);
     PS_CHECK(r.fail_code == PS_ERR_RANGE && r.fail_step == 64u && r.score == -1000.0);
     PS_CHECK(fabs(r.energy_residual_J) > 2.0 && fabs(r.energy_residual_J) < 3.0);
+    /* a simulation failure: dt 20 ms with the tyres' low-speed damping at
+     * 10 s/m, far past RK4's edge (at the default damping the 10 steps now
+     * run through and break the energy balance instead) */
+    p.tyre_vlow_damping_s_m = 10.0;
+    ps_policy_from_params(&lay, &p, &pol);
     ps_opt_problem_init(&pb, &p, PS_MODEL_TRACK, 0.02, 0.2);
     PS_CHECK_EQ_INT(ps_opt_evaluate(&pb, &pol, &r, NULL), PS_OK);
-    PS_CHECK(r.fail_code != PS_OK && r.score <= 0.0);
+    PS_CHECK(r.fail_code != PS_OK && r.score <= 0.0 && r.fail_step < 10u);
     PS_CHECK_NEAR(r.score, fmin(r.distance_m, 1000.0) - 1000.0 - 1000.0 * r.violation1 -
                                2000.0 * r.violation, 1e-9 * fabs(r.score));
     PS_INFO("track, dt 20 ms: failed at step %llu (code %d), distance %.3g m, score %.6g m",

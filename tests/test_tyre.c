@@ -116,12 +116,12 @@ static void transient_slip_basics(void)
     const double fz = FZ_REAR;
     double u_ss, vx = 5.0, vs = 0.25;
     /* standstill: du/dt = slip speed, nothing divides by V_x */
-    PS_CHECK(ps_tyre_deflection_rate(&P, 0.01, 0.3, 0.0) == 0.3);
-    PS_CHECK(ps_tyre_deflection_rate(&P, 0.01, 0.0, 0.0) == 0.0);
-    PS_CHECK(ps_tyre_deflection_rate(&P, 0.0, 0.0, 1e-300) == 0.0);
+    PS_CHECK(ps_tyre_deflection_rate(&P, FZ_REAR, 0.01, 0.3, 0.0) == 0.3);
+    PS_CHECK(ps_tyre_deflection_rate(&P, FZ_REAR, 0.01, 0.0, 0.0) == 0.0);
+    PS_CHECK(ps_tyre_deflection_rate(&P, FZ_REAR, 0.0, 0.0, 1e-300) == 0.0);
     /* steady state at speed: u = sigma*v_s/V, force = MF(true slip) */
     u_ss = P.sigma_m * vs / vx;
-    PS_CHECK_NEAR(ps_tyre_deflection_rate(&P, u_ss, vs, vx), 0.0, 1e-15);
+    PS_CHECK_NEAR(ps_tyre_deflection_rate(&P, FZ_REAR, u_ss, vs, vx), 0.0, 1e-15);
     PS_CHECK_NEAR(ps_tyre_fx(&P, fz, u_ss, vs, vx), ps_tyre_mf(&P, fz, vs / vx), 1e-9);
     PS_CHECK_NEAR(ps_tyre_fx(&P, fz, u_ss, vs, -vx), ps_tyre_mf(&P, fz, vs / vx), 1e-9);
     /* relaxation: from u = 0, after sigma metres the slip reaches 1 - 1/e */
@@ -130,10 +130,10 @@ static void transient_slip_basics(void)
         int i;
         const double dt = 1e-5;
         for (i = 0, t = 0.0; t < P.sigma_m / vx - 1e-12; i++, t = i * dt) {
-            double k1 = ps_tyre_deflection_rate(&P, u, vs, vx);
-            double k2 = ps_tyre_deflection_rate(&P, u + 0.5 * dt * k1, vs, vx);
-            double k3 = ps_tyre_deflection_rate(&P, u + 0.5 * dt * k2, vs, vx);
-            double k4 = ps_tyre_deflection_rate(&P, u + dt * k3, vs, vx);
+            double k1 = ps_tyre_deflection_rate(&P, FZ_REAR, u, vs, vx);
+            double k2 = ps_tyre_deflection_rate(&P, FZ_REAR, u + 0.5 * dt * k1, vs, vx);
+            double k3 = ps_tyre_deflection_rate(&P, FZ_REAR, u + 0.5 * dt * k2, vs, vx);
+            double k4 = ps_tyre_deflection_rate(&P, FZ_REAR, u + dt * k3, vs, vx);
             u += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
         }
         PS_CHECK_NEAR(u / u_ss, 1.0 - exp(-1.0), 1e-6);
@@ -147,23 +147,72 @@ static void wind_up_limit(void)
     const double ksl = 3.0 / (P.B * P.C), sig = P.sigma_m;
     double u = 0.0, fx = 0.0;
     int i;
-    PS_CHECK(ps_tyre_deflection_rate(&P, sig * ksl, 1.0, 0.0) == 0.0);           /* sliding */
-    PS_CHECK(ps_tyre_deflection_rate(&P, sig * ksl * 0.999, 1.0, 0.0) == 1.0);   /* sticking */
-    PS_CHECK(ps_tyre_deflection_rate(&P, sig * ksl, -1.0, 0.0) == -1.0);         /* unwinding */
-    PS_CHECK(ps_tyre_deflection_rate(&P, -sig * ksl, -1.0, 0.0) == 0.0);
+    PS_CHECK(ps_tyre_deflection_rate(&P, FZ_REAR, sig * ksl, 1.0, 0.0) == 0.0);           /* sliding */
+    PS_CHECK(ps_tyre_deflection_rate(&P, FZ_REAR, sig * ksl * 0.999, 1.0, 0.0) == 1.0);   /* sticking */
+    PS_CHECK(ps_tyre_deflection_rate(&P, FZ_REAR, sig * ksl, -1.0, 0.0) == -1.0);         /* unwinding */
+    PS_CHECK(ps_tyre_deflection_rate(&P, FZ_REAR, -sig * ksl, -1.0, 0.0) == 0.0);
     /* at and above V_low the limit is kappa_max (no effect on the steady state) */
-    PS_CHECK(ps_tyre_deflection_rate(&P, sig * 0.5, 10.0, P.v_low_m_s) != 0.0);
-    PS_CHECK(ps_tyre_deflection_rate(&P, sig * 1.0, 10.0, P.v_low_m_s) == 0.0);
+    PS_CHECK(ps_tyre_deflection_rate(&P, FZ_REAR, sig * 0.5, 10.0, P.v_low_m_s) != 0.0);
+    PS_CHECK(ps_tyre_deflection_rate(&P, FZ_REAR, sig * 1.0, 10.0, P.v_low_m_s) == 0.0);
     /* continuous in V_x: halfway the limit is halfway */
-    PS_CHECK(ps_tyre_deflection_rate(&P, sig * (ksl + 0.5 * (1 - ksl)) * 0.999, 1.0, 0.5 * P.v_low_m_s) > 0.0);
-    PS_CHECK(ps_tyre_deflection_rate(&P, sig * (ksl + 0.5 * (1 - ksl)) * 1.001, 1.0, 0.5 * P.v_low_m_s) == 0.0);
+    PS_CHECK(ps_tyre_deflection_rate(&P, FZ_REAR, sig * (ksl + 0.5 * (1 - ksl)) * 0.999, 1.0, 0.5 * P.v_low_m_s) > 0.0);
+    PS_CHECK(ps_tyre_deflection_rate(&P, FZ_REAR, sig * (ksl + 0.5 * (1 - ksl)) * 1.001, 1.0, 0.5 * P.v_low_m_s) == 0.0);
     /* wheel spun at standstill for 1 s at 2 m/s tread speed */
-    for (i = 0; i < 1000; i++) u += DT * ps_tyre_deflection_rate(&P, u, 2.0, 0.0);
+    for (i = 0; i < 1000; i++) u += DT * ps_tyre_deflection_rate(&P, FZ_REAR, u, 2.0, 0.0);
     fx = ps_tyre_fx(&P, FZ_REAR, u, 2.0, 0.0);
     PS_CHECK_LE(u, sig * ksl + 2.0 * DT);
     PS_CHECK_NEAR(fx, P.D * FZ_REAR, 1e-9);
     PS_INFO("wheel spun at standstill (v_s = 2 m/s, 1 s): u = %.4f m (sigma*kappa_sl = %.4f), "
             "fx = %.1f N = D*F_z", u, sig * ksl, fx);
+}
+
+/* In the air (F_z = 0) the slip state springs back instead of winding up:
+ * a wheel lifts off with the slip of a driven wheel, spins 1 m/s over its
+ * hub's speed for 0.5 s in the air, then lands at 640 N and rolls 0.2 s
+ * with its tread 1 m/s slower than the hub. Nothing works on the tyre in
+ * the air, so it must land with no stored energy; on the ground it can
+ * only take energy (dissipation >= 0) beyond what it stored at landing.
+ * Before the airborne relaxation, u wound up to 0.145 m in the air, the
+ * tyre landed storing 76 J and gave the bike 52 J over the cycle. */
+static void airborne_slip_relaxes(void)
+{
+    const double dt = 1e-5, vx = 2.0, tau = PS_TYRE_AIR_RELAX_S;
+    double u, w_in = 0.0, u_air, w_air, w_land, fx_land;
+    ps_tyre_long_out o;
+    long i;
+    /* the rate: relaxation only, whatever the slip speed; 0 at u = 0 */
+    PS_CHECK(ps_tyre_deflection_rate(&P, 0.0, 0.0, 5.0, 3.0) == 0.0);
+    PS_CHECK_NEAR(ps_tyre_deflection_rate(&P, 0.0, 0.02, 5.0, 3.0),
+                  -0.02 * (3.0 / P.sigma_m + 1.0 / tau), 1e-15);
+    PS_CHECK(ps_tyre_deflection_rate(&P, -1.0, 0.02, -5.0, -3.0) ==
+             ps_tyre_deflection_rate(&P, 0.0, 0.02, 5.0, 3.0));
+    PS_CHECK(ps_tyre_deflection_rate(&P, 0.0, -0.02, 0.0, 0.0) == 0.02 * (1.0 / tau));
+    /* the cycle, by explicit Euler at 10 us (tau / 1000) */
+    u = 0.02;
+    for (i = 0; i < 50000; i++) {
+        ps_tyre_long_eval(&P, 0.0, u, 1.0, vx, &o);
+        w_in += o.p_absorbed_W * dt;
+        u += o.dudt_m_s * dt;
+    }
+    u_air = u;
+    w_air = w_in;
+    ps_tyre_long_eval(&P, FZ_REAR, u, -1.0, vx, &o);
+    fx_land = o.fx_N;
+    w_land = o.energy_J;
+    for (i = 0; i < 20000; i++) {
+        ps_tyre_long_eval(&P, FZ_REAR, u, -1.0, vx, &o);
+        w_in += o.p_absorbed_W * dt;
+        u += o.dudt_m_s * dt;
+    }
+    PS_CHECK(w_air == 0.0);            /* no force in the air */
+    PS_CHECK(fabs(u_air) < 1e-12);     /* sprung back: 0.02 m * e^(-0.5 s / 9 ms) */
+    PS_CHECK(fabs(fx_land) < 1e-6);    /* touch-down without a kick */
+    PS_CHECK(w_land < 1e-12);          /* and without energy from nowhere */
+    PS_CHECK(w_in >= -w_land);
+    PS_CHECK(w_in > 1.0);              /* the braking slip took energy */
+    PS_INFO("airborne 0.5 s, spun 1 m/s over the hub: u %.3g m at touch-down, fx %.3g N and "
+            "stored %.3g J there, energy absorbed over the cycle %.2f J", u_air, fx_land,
+            w_land, w_in);
 }
 
 static void low_speed_threshold_continuity(void)
@@ -204,7 +253,7 @@ static double MODE_FZ, MODE_MASS;
 static void rhs_mode_a(const double *y, double *dy)
 {
     double v = y[1];
-    dy[0] = ps_tyre_deflection_rate(&MODE_P, y[0], -v, v);
+    dy[0] = ps_tyre_deflection_rate(&MODE_P, MODE_FZ, y[0], -v, v);
     dy[1] = ps_tyre_fx(&MODE_P, MODE_FZ, y[0], -v, v) / MODE_MASS;
 }
 
@@ -212,7 +261,7 @@ static void rhs_mode_a(const double *y, double *dy)
  * against the tyre spring. y = (u, tread speed). */
 static void rhs_mode_b(const double *y, double *dy)
 {
-    dy[0] = ps_tyre_deflection_rate(&MODE_P, y[0], y[1], 0.0);
+    dy[0] = ps_tyre_deflection_rate(&MODE_P, MODE_FZ, y[0], y[1], 0.0);
     dy[1] = -ps_tyre_fx(&MODE_P, MODE_FZ, y[0], y[1], 0.0) / MODE_MASS;
 }
 
@@ -494,7 +543,7 @@ static void finite_for_extreme_inputs(void)
                 for (d = 0; d < n; d++) {
                     double fz = fabs(ext[a]) > 1e6 ? 1e6 : fabs(ext[a]);
                     double fx = ps_tyre_fx(&P, ext[a], ext[b], ext[c], ext[d]);
-                    double du = ps_tyre_deflection_rate(&P, ext[b], ext[c], ext[d]);
+                    double du = ps_tyre_deflection_rate(&P, ext[a], ext[b], ext[c], ext[d]);
                     count++;
                     if (isnan(fx) || !isfinite(fx) || isnan(du)) bad++;
                     /* du/dt is finite whenever its true value is representable */
@@ -511,6 +560,7 @@ static void finite_for_extreme_inputs(void)
         PS_CHECK(!isnan(o.p_dissipated_W) && !isnan(o.energy_J) && isfinite(o.fx_N));
         PS_CHECK(isnan(ps_tyre_fx(&P, NAN, 0.0, 0.0, 0.0)));
         PS_CHECK(isnan(ps_tyre_normal_force(&P, NAN, 0.0)));
+        PS_CHECK(isnan(ps_tyre_deflection_rate(&P, NAN, 0.01, 1.0, 1.0)));
     }
 }
 
@@ -521,6 +571,7 @@ int main(void)
     PS_RUN(magic_formula_shape);
     PS_RUN(transient_slip_basics);
     PS_RUN(wind_up_limit);
+    PS_RUN(airborne_slip_relaxes);
     PS_RUN(low_speed_threshold_continuity);
     PS_RUN(standstill_mode_a_damping);
     PS_RUN(standstill_mode_b_and_rk4_margin);

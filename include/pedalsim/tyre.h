@@ -50,6 +50,16 @@
  *   same weight w(V_x) as the damping below, so it is continuous in V_x.
  *   Without it a wheel spun at standstill winds u up without bound (and then
  *   springs back with a large stored energy).
+ *   In the air (F_z = 0) there is no ground to wind the tread up against:
+ *     du/dt = -(|V_x|/sigma) * u - u / PS_TYRE_AIR_RELAX_S
+ *   (the unloaded tread springs back; 10 ms, est.: the deflection of a
+ *   carcass whose modes are tens of Hz; slow enough for RK4: |lambda*dt| =
+ *   0.13 at 1 ms and 9 m/s, 0.33 at 2.5 ms). Without it a wheel that
+ *   spins up or down in the air winds u up to sigma*kappa_max, and the
+ *   touch-down releases W(u) as energy the multibody system never gave
+ *   (52 J for a rear tyre spun 1 m/s over its hub's speed for 0.5 s, then
+ *   landed at 640 N; tests/test_tyre.c). F_z and fx are continuous at
+ *   lift-off and touch-down, du/dt is not (as at the wind-up limit).
  *
  * Low-speed damping (ps_tyre_fx)
  *   MF-Tyre (Pacejka 2012, ch. 8; as implemented in public MF 5.2 / 6.x
@@ -163,6 +173,10 @@
 #define PS_TYRE_V_LOW_DEFAULT_M_S 1.0
 #define PS_TYRE_VLOW_DAMPING_DEFAULT_S_M 3.0
 
+/* Time constant of the slip state's relaxation in the air, s (see
+ * "Transient slip"; est.). */
+#define PS_TYRE_AIR_RELAX_S 0.01
+
 /* Input saturation of the vertical law (beyond any real tyre; keeps k*d and
  * c*dd/dt finite for absurd inputs): penetration <= 1 m, |rate| <= 1000 m/s. */
 #define PS_TYRE_PEN_MAX_M 1.0
@@ -209,9 +223,10 @@ double ps_tyre_mf(const ps_tyre_params *p, double fz_N, double kappa);
  * else 0; in [0, 1]. */
 double ps_tyre_low_speed_weight(const ps_tyre_params *p, double vx_m_s);
 
-/* du/dt, m/s, including the wind-up limit. */
-double ps_tyre_deflection_rate(const ps_tyre_params *p, double u_m, double slip_speed_m_s,
-                               double vx_m_s);
+/* du/dt, m/s, including the wind-up limit; with no load (fz_N <= 0) the
+ * airborne relaxation (see "Transient slip"). NaN fz_N gives NaN. */
+double ps_tyre_deflection_rate(const ps_tyre_params *p, double fz_N, double u_m,
+                               double slip_speed_m_s, double vx_m_s);
 
 /* Longitudinal force fx, N (ground on tyre, + forward), including low-speed
  * damping; |fx| <= D*F_z. */
