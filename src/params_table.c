@@ -135,7 +135,7 @@ const ps_param_desc ps_param_table[] = {
     P(ergo_coulomb_Nm, "N*m", 0.5, 0.0, 100.0, R, "est.: ergometer bearing friction"),
     P(ergo_viscous_Nms, "N*m*s/rad", 0.02, 0.0, 100.0, R, "est.: ergometer bearing friction"),
     P(trainer_inertia_kgm2, "kg*m^2", 2.3225, 0.001, 1000.0, R,
-      "est.: 37.16/16, the SRM inertia seen at the crank through 4:1"),
+      "est.: 37.16/16, the rear-axle inertia that puts the SRM set-up's 37.16 at the crank through 4:1"),
     P(trainer_coulomb_Nm, "N*m", 0.2, 0.0, 100.0, R, "est.: trainer flywheel bearing"),
     P(trainer_viscous_Nms, "N*m*s/rad", 0.005, 0.0, 100.0, R, "est.: trainer flywheel bearing"),
     P(friction_smooth_rad_s, "rad/s", 0.5, 1.0e-4, 100.0, R,

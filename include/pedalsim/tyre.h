@@ -112,7 +112,9 @@
  *   Above V_low the damping is 0 and mode B keeps only the relaxation damping
  *   zeta = |V_x|/(2*sigma*omega_n) (0.01 at 1 m/s): a lightly damped ~25 Hz
  *   wheel-spin mode is physical in this tyre model, well resolved at 1 kHz.
- *   tests/test_tyre.c linearises both modes (eigenvalues above), integrates
+ *   tests/test_tyre.c builds both modes as two-state models (this tyre law
+ *   and the effective masses above, not the whole track model), linearises
+ *   them (eigenvalues above), integrates
  *   them with RK4 at 1 ms (mode A: log decrement gives zeta = 0.530; mode B:
  *   no overshoot, the energy never grows) and prints the figures.
  *   The track model itself runs below this design point: its static loads
