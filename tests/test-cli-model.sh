@@ -372,6 +372,11 @@ expect_usage "optimize --duration 0.1005 (100.5 steps) refused" "not a whole num
     "$PS" optimize --model track --duration 0.1005 --quiet --out "$tmp/o.csv"
 expect_usage "optimize --dt 0.003 --duration 0.1 (33.3 steps) refused" "not a whole number of --dt" \
     "$PS" optimize --model track --duration 0.1 --dt 0.003 --quiet --out "$tmp/o.csv"
+# a table read from a pipe: plot reads each file once
+cat results/track.csv | "$PS" plot --table /dev/stdin --out "$tmp/plpipe" >"$tmp/u.out" 2>"$tmp/u.err"
+rc=$?
+check '[ $rc -eq 0 ] && [ -s "$tmp/plpipe/crank_track.svg" ] && [ -s "$tmp/plpipe/joint_torque_track.svg" ]' \
+    "plot --table /dev/stdin (a pipe): the figures" "exit $rc: $(tail -1 "$tmp/u.err")"
 expect_usage "plot: two tables of one model refused (same figure names)" "a second track table" \
     "$PS" plot --table builtin --table builtin --out "$tmp/figs"
 # --model only chooses the model of a plain `builtin`: with table files

@@ -373,13 +373,16 @@ static int parse_args(int argc, char **argv, plot_opts *o)
     return 0;
 }
 
-/* The model and spec of table i (a file is read for its model), refusing
- * a second table of a model. 0 or -1 (message printed). */
-static int table_model(plot_opts *o, int i)
+/* The model and spec of table i, refusing a second table of a model; a
+ * file is read here, once, into *tf (*loaded = 1; a pipe or FIFO cannot be
+ * read twice), for open_table to take over. 0 or -1 (message printed,
+ * nothing left loaded). */
+static int table_model(plot_opts *o, int i, ps_table_file *tf, int *loaded)
 {
     plot_table *t = &o->t[i];
     char msg[PS_CLI_MSG_MAX];
     int j;
+    *loaded = 0;
     t->model = (ps_model_kind)o->builtin_model;
     t->spec = t->arg;
     if (strncmp(t->arg, "builtin:", 8) == 0) {
@@ -391,19 +394,22 @@ static int table_model(plot_opts *o, int i)
         t->model = (ps_model_kind)m;
         t->spec = "builtin";
     } else if (strcmp(t->arg, "builtin") != 0) {
-        ps_table_file tf;
-        if (ps_table_file_load(t->arg, &tf, msg, sizeof msg) != PS_OK) {
+        if (ps_table_file_load(t->arg, tf, msg, sizeof msg) != PS_OK) {
             fprintf(stderr, "pedalsim plot: %s\n", msg);
             return -1;
         }
-        t->model = tf.model;
-        ps_table_file_free(&tf);
+        *loaded = 1;
+        t->model = tf->model;
     }
     for (j = 0; j < i; j++) {
         if (o->t[j].model == t->model) { /* the per-model figures are named after it */
             fprintf(stderr, "pedalsim plot: --table %s: a second %s table (its figures "
                             "would overwrite the first's); one table per model\n",
                     t->arg, ps_table_model_name(t->model));
+            if (*loaded) {
+                ps_table_file_free(tf);
+                *loaded = 0;
+            }
             return -1;
         }
     }
@@ -416,13 +422,17 @@ static int open_table(plot_opts *o, int i, const ps_params *base)
 {
     plot_table *t = &o->t[i];
     char msg[PS_CLI_MSG_MAX];
-    int warned;
-    if (table_model(o, i) != 0) {
+    ps_table_file tf;
+    int warned, loaded, rc;
+    if (table_model(o, i, &tf, &loaded) != 0) {
         return -1;
     }
     t->p = *base;
-    if (ps_replay_open(&t->r, t->spec, t->model, &t->p, o->force, &warned, msg, sizeof msg) !=
-        PS_OK) {
+    rc = loaded ? ps_replay_open_file(&t->r, &tf, t->spec, t->model, &t->p, o->force, &warned,
+                                      msg, sizeof msg)
+                : ps_replay_open(&t->r, t->spec, t->model, &t->p, o->force, &warned, msg,
+                                 sizeof msg);
+    if (rc != PS_OK) {
         fprintf(stderr, "pedalsim plot: %s\n", msg);
         return -1;
     }

@@ -76,12 +76,30 @@ int ps_replay_open(ps_replay *r, const char *spec, ps_model_kind model, ps_param
             r->have_map = 1;
         }
     } else {
-        char m2[1024];
-        int rc = ps_table_file_load(spec, &r->tf, msg, msg_size);
+        ps_table_file tf;
+        const int rc = ps_table_file_load(spec, &tf, msg, msg_size);
         if (rc != PS_OK) {
             return rc;
         }
-        rc = ps_table_file_match(&r->tf, model, p, force, warned, m2, sizeof m2);
+        return ps_replay_open_file(r, &tf, spec, model, p, force, warned, msg, msg_size);
+    }
+    r->player.time = &r->table;
+    r->player.map = r->have_map ? &r->map : NULL;
+    return PS_OK;
+}
+
+int ps_replay_open_file(ps_replay *r, ps_table_file *tf, const char *spec, ps_model_kind model,
+                        ps_params *p, int force, int *warned, char *msg, size_t msg_size)
+{
+    memset(r, 0, sizeof *r);
+    *warned = 0;
+    msg[0] = '\0';
+    r->name = spec;
+    r->tf = *tf; /* taken over: ps_replay_close frees it */
+    memset(tf, 0, sizeof *tf);
+    {
+        char m2[1024];
+        int rc = ps_table_file_match(&r->tf, model, p, force, warned, m2, sizeof m2);
         if (rc != PS_OK || *warned) {
             snprintf(msg, msg_size, "%s: %s", spec, m2);
         }

@@ -52,6 +52,12 @@ typedef struct {
 int ps_replay_open(ps_replay *r, const char *spec, ps_model_kind model, ps_params *p, int force,
                    int *warned, char *msg, size_t msg_size);
 
+/* The same for a table file the caller has loaded (ps_table_file_load), so
+ * that a file is read once: *tf is taken over (zeroed here; freed by
+ * ps_replay_close, also when this fails) and spec names it in messages. */
+int ps_replay_open_file(ps_replay *r, ps_table_file *tf, const char *spec, ps_model_kind model,
+                        ps_params *p, int force, int *warned, char *msg, size_t msg_size);
+
 /* Excitations for the step after now (ps_table_player_u). */
 int ps_replay_u(const ps_replay *r, const ps_outputs *now, double u[PS_N_GEN]);
 
