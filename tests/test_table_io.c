@@ -370,6 +370,12 @@ static void validation_errors(void)
     expect_error(good, "# pedalsim-table v1", "# pedalsim-table v2", "unsupported", 1);
     expect_error(good, "# pedalsim-table v1", "\xEF\xBB\xBF# pedalsim-table v1",
                  "UTF-8 byte-order mark", 1);
+    /* line ends and invisible bytes: CR-only line ends, empty lines, control
+     * characters (named, never echoed); CR LF is read (test below) */
+    expect_error(good, "# pedalsim-table v1\n", "# pedalsim-table v1\r", "carriage return (CR) not followed", 1);
+    expect_error(good, "# model: track\n", "# model: track\n\n", "an empty line", 3);
+    expect_error(good, "# model: track", "# model: tr\x1b[31mack", "column 12: control character 0x1B", 2);
+    expect_error(good, "# pedalsim-table v1", "# pedalsim-table v1\x07", "control character 0x07", 1);
     expect_error(good, "# model: track", "# model: tandem", "unknown model", 2);
     expect_error(good, "# model: track", "model track", "header key 'model' missing", 2);
     expect_error(good, "# model: track", "# model track", "malformed header line", 2);
@@ -447,6 +453,22 @@ static void validation_errors(void)
         PS_CHECK(strstr(m2, "cut.csv:34: truncated: the file ends inside this line") != NULL);
         PS_INFO("cut inside the last number: %s", m2);
         free(cut);
+    }
+    /* an empty line after the last row: named as such (it used to be "more
+     * data rows than the header's steps") */
+    {
+        char p2[300], m2[512];
+        char *more = (char *)malloc(strlen(good) + 2);
+        ps_table_file tf;
+        if (more != NULL) {
+            strcpy(more, good);
+            strcat(more, "\n");
+            path_of(p2, sizeof p2, "blank.csv");
+            spit(p2, more);
+            free(more);
+            PS_CHECK_EQ_INT(ps_table_file_load(p2, &tf, m2, sizeof m2), PS_ERR_FORMAT);
+            PS_CHECK(strstr(m2, "blank.csv:35: an empty line after the last data row") != NULL);
+        }
     }
     /* a NUL byte inside a data row (it used to end the row silently) */
     {
@@ -563,6 +585,8 @@ static void policy_lines(void)
                  "not above the previous node", 16);
     expect_error(good, "# policy_node: 0.10000000000000001 ", "# policy_node: 0x1p-3 ",
                  "not a number", 16);
+    expect_error(good, "# policy_node: 0.10000000000000001 ", "# policy_node: 1e-320 ",
+                 "value 1: below the smallest normal double", 16);
     expect_error(good, "# policy_node: 0.10000000000000001 ", "# policy_node: ",
                  "the node and 36 values", 16);
     expect_error(good, "# policy: time free 3",

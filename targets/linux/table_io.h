@@ -3,7 +3,8 @@
  * optimize` and read by `pedalsim sim --table`, `plot` and `table2c`
  * (targets/linux).
  *
- * Format (text, one record per line, '\n' line ends; format version 1)
+ * Format (text, one record per line, '\n' line ends, '\r\n' read too;
+ * format version 1)
  *   # pedalsim-table v1                      first line, exactly
  *   # model: track                           ergometer | track | trainer
  *   # param_hash: 0x0123456789abcdef         ps_table_params_hash (table.h)
@@ -45,7 +46,9 @@
  *   missing or wrong first line (a UTF-8 byte-order mark named as such), an
  *   unsupported format version, a line
  *   that does not end with '\n' (a truncated file: every line, the last
- *   included, must), a NUL byte in a line, a header line that is not
+ *   included, must), a NUL byte or another control character in a line
+ *   (text_line.h; a CR not followed by LF: CR-only line ends), an empty
+ *   line (in the header, among the rows or after them), a header line that is not
  *   "# key: value", an unknown or repeated key, a missing required key, an
  *   unknown model or integrator name, a malformed hash (exactly 0x and 16
  *   hex digits) or number (steps and seed: decimal digits only, no blank,

@@ -420,19 +420,25 @@ static int data_row(const loader *ld, ps_table_file *tf, uint32_t k, char *line)
 #define LINE_LONG (-1)
 #define LINE_NUL (-2)
 #define LINE_UNENDED (-3)
+#define LINE_CR (-4)
 
-/* Reads one line without its '\n' (and a '\r' before it): 1 = got one,
- * 0 = end of file (or a read error: ferror), LINE_LONG, LINE_NUL (a NUL
- * byte in it), LINE_UNENDED (the file ends without a '\n': truncated). */
+/* Reads one line without its '\n' (and a '\r' before it: CR LF line ends
+ * are taken): 1 = got one, 0 = end of file (or a read error: ferror),
+ * LINE_LONG, LINE_NUL (a NUL byte in it), LINE_CR (a '\r' not followed by
+ * '\n': CR-only line ends), LINE_UNENDED (the file ends without a '\n':
+ * truncated). */
 static int read_line(FILE *f, char *buf, size_t size)
 {
     size_t n = 0;
     int c;
     while ((c = getc(f)) != EOF) {
-        if (c == '\n') {
-            if (n > 0 && buf[n - 1] == '\r') {
-                n--;
+        if (c == '\r') {
+            c = getc(f);
+            if (c != '\n') {
+                return LINE_CR;
             }
+        }
+        if (c == '\n') {
             buf[n] = '\0';
             return 1;
         }
@@ -463,7 +469,27 @@ static int line_error(const loader *ld, int got)
     if (got == LINE_UNENDED) {
         return fail(ld, "truncated: the file ends inside this line (no final newline)");
     }
+    if (got == LINE_CR) {
+        return fail(ld, "a carriage return (CR) not followed by a newline (CR-only line ends? "
+                        "a table's lines end in LF or CR LF)");
+    }
     return fail(ld, "line too long");
+}
+
+/* A line read_line gave: refused when empty (in the header or among the
+ * rows) or holding a control character (text_line.h), so that no message
+ * carries one. 0, or the refusal. */
+static int line_text(const loader *ld, const char *line, int after_rows)
+{
+    size_t col;
+    char what[64];
+    if (line[0] == '\0') {
+        return fail(ld, "an empty line%s", after_rows ? " after the last data row" : "");
+    }
+    if (ps_text_bad_byte(line, strlen(line), &col, what, sizeof what)) {
+        return fail(ld, "column %zu: %s (not a text table)", col, what);
+    }
+    return 0;
 }
 
 static int load(FILE *f, loader *ld, ps_table_file *tf)
@@ -492,6 +518,8 @@ static int load(FILE *f, loader *ld, ps_table_file *tf)
         rc = fail(ld, "the file starts with a UTF-8 byte-order mark (save it without one)");
     } else if (strncmp(line, "# pedalsim-table v", 18) != 0) {
         rc = fail(ld, "not a pedalsim table: the first line must be '# pedalsim-table v1'");
+    } else if ((rc = line_text(ld, line, 0)) != PS_OK) {
+        /* refused: a control character in the first line */
     } else if (strcmp(line + 18, "1") != 0) {
         rc = fail(ld, "unsupported table format version 'v%.20s' (this build reads v1)",
                   line + 18);
@@ -509,7 +537,8 @@ static int load(FILE *f, loader *ld, ps_table_file *tf)
                            : fail(ld, "file ends in the header (no column names, no data)");
             break;
         }
-        if (line[0] != '#') {
+        rc = line_text(ld, line, 0);
+        if (rc != PS_OK || line[0] != '#') {
             break;
         }
         rc = header_line(ld, &hdr, line, seen);
@@ -563,6 +592,10 @@ static int load(FILE *f, loader *ld, ps_table_file *tf)
                               "after %" PRIu32 " data rows",
                           tf->n_steps, k);
             }
+            break;
+        }
+        rc = line_text(ld, line, k >= tf->n_steps);
+        if (rc != PS_OK) {
             break;
         }
         if (k >= tf->n_steps) {

@@ -36,7 +36,10 @@ static int number(const char *tok, int index, double *v, char *why, size_t why_s
     const int rc = ps_num_double(tok, v);
     if (rc != PS_NUM_OK) {
         snprintf(why, why_size, "value %d: %s: '%.40s'", index,
-                 rc == PS_NUM_NONFINITE ? "not finite" : "not a number", tok);
+                 rc == PS_NUM_NONFINITE ? "not finite"
+                 : rc == PS_NUM_TINY    ? "below the smallest normal double (2.2e-308)"
+                                        : "not a number",
+                 tok);
         return -1;
     }
     return 0;
