@@ -137,7 +137,7 @@ done
 expect_nolog "sim --dt 0" "--dt: 0 out of range" --model track --dt 0
 expect_nolog "sim --dt nan" "--dt: not a finite number: 'nan'" --model track --dt nan
 expect_nolog "sim --duration -1" "--duration: -1 out of range" --model track --duration -1
-expect_nolog "sim --dt hex float" "--dt: not a finite number: '0x1p-10'" --model track --dt 0x1p-10
+expect_nolog "sim --dt hex float" "--dt: not a number: '0x1p-10'" --model track --dt 0x1p-10
 expect_nolog "sim --duration 1e-400 (underflow)" "--duration: '1e-400' is below the smallest normal" \
     --model track --duration 1e-400
 expect_nolog "sim --duration 0.0015 at 1 ms (1.5 steps)" \

@@ -29,7 +29,8 @@ typedef int (*ps_cmd_fn)(int argc, char **argv);
 
 /* The number of option `opt` from its text s: the whole text a finite
  * decimal number (num_parse.h) within [lo, hi]. Otherwise prints
- *   "<cmd>: <opt>: not a finite number: '<s>'"   or
+ *   "<cmd>: <opt>: not a number: '<s>'"   (not in that syntax) or
+ *   "<cmd>: <opt>: not a finite number: '<s>'"   (inf, nan, beyond the double range) or
  *   "<cmd>: <opt>: '<s>' is below the smallest normal double (2.2e-308)"   or
  *   "<cmd>: <opt>: <s> out of range [<lo>, <hi>]"
  * on stderr (cmd e.g. "pedalsim sim") and returns -1; 0 on success

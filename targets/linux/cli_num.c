@@ -16,7 +16,8 @@ int ps_cli_number(const char *cmd, const char *opt, const char *s, double lo, do
         return -1;
     }
     if (rc != PS_NUM_OK) {
-        fprintf(stderr, "%s: %s: not a finite number: '%s'\n", cmd, opt, s);
+        fprintf(stderr, "%s: %s: %s: '%s'\n", cmd, opt,
+                rc == PS_NUM_NONFINITE ? "not a finite number" : "not a number", s);
         return -1;
     }
     if (!(*v >= lo && *v <= hi)) {
