@@ -118,6 +118,16 @@ static void lag_limit_and_speed(void)
     }
     PS_CHECK_NEAR(b, ps_trainer_brake_limit_Nm(&tp, 360.0 * RPM), 1e-9);
     PS_CHECK(tr.torque_cmd_Nm == tp.trainer_brake_max_Nm);
+    /* a crank rate that is not finite reads as 0 (trainer.h) */
+    {
+        ps_outputs odd = fast;
+        odd.crank_rate_rad_s = INFINITY;
+        PS_CHECK(ps_trainer_step(&tr, 10.0, &odd) == 0.0);
+        PS_CHECK(tr.flywheel_rad_s == 0.0 && tr.speed_m_s == 0.0 && tr.limit_Nm == 0.0);
+        odd.crank_rate_rad_s = NAN;
+        PS_CHECK(ps_trainer_step(&tr, 10.0, &odd) == 0.0 && tr.limit_Nm == 0.0);
+        PS_CHECK(ps_trainer_brake_limit_Nm(&tp, INFINITY) == tp.trainer_brake_max_Nm);
+    }
     ps_trainer_reset(&tr);
     PS_CHECK(ps_trainer_step(&tr, NAN, &fast) == 0.0);
     PS_CHECK(ps_trainer_step(&tr, -5.0, &fast) == 0.0);

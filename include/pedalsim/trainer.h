@@ -203,7 +203,10 @@ double ps_trainer_speed_m_s(const ps_trainer *tr, double flywheel_rad_s);
 /* One step: the brake torque to apply over the next simulator step, given
  * the commanded flywheel torque (N*m, clamped to [0, brake_max]; NaN reads
  * as 0) and the outputs the step starts from. Returns the model input
- * (rear-axle torque, >= 0) and updates tr's fields. now not NULL. */
+ * (rear-axle torque, >= 0) and updates tr's fields. now not NULL. A
+ * flywheel speed that is not finite (a crank rate of NaN or +-inf, which
+ * no ps_sim_step gives) reads as 0: speed 0, brake limit 0, no brake
+ * torque, where ps_trainer_brake_limit_Nm(inf) itself is brake_max. */
 double ps_trainer_step(ps_trainer *tr, double torque_cmd_Nm, const ps_outputs *now);
 
 #endif /* PEDALSIM_TRAINER_H */
