@@ -336,6 +336,36 @@ static void expect_error(const char *good, const char *from, const char *to, con
     }
 }
 
+/* As expect_error, but the edited file loads, with a solver text of
+ * solver_len characters. */
+static void expect_loads(const char *good, const char *from, const char *to, size_t solver_len)
+{
+    char path[300], msg[512];
+    const char *hit = strstr(good, from);
+    char *text;
+    ps_table_file tf;
+    size_t pre;
+    PS_CHECK(hit != NULL);
+    if (hit == NULL) {
+        return;
+    }
+    pre = (size_t)(hit - good);
+    text = (char *)malloc(strlen(good) + strlen(to) + 1);
+    PS_CHECK(text != NULL);
+    if (text == NULL) {
+        return;
+    }
+    memcpy(text, good, pre);
+    strcpy(text + pre, to);
+    strcat(text, hit + strlen(from));
+    path_of(path, sizeof path, "edited.csv");
+    spit(path, text);
+    free(text);
+    PS_CHECK_EQ_INT(ps_table_file_load(path, &tf, msg, sizeof msg), PS_OK);
+    PS_CHECK_EQ_INT((long long)strlen(tf.solver), (long long)solver_len);
+    ps_table_file_free(&tf);
+}
+
 #define ROW2 "\n0.002,0.05963134765625,"
 
 static void make_policy(ps_table_policy *pol, int mirrored, int n_nodes);
@@ -409,6 +439,22 @@ static void validation_errors(void)
         expect_error(good, hl, bad, "param_hash: expected", 3);
         snprintf(bad, sizeof bad, "# param_hash: 0X%.16s", hl + 16);
         expect_error(good, hl, bad, "param_hash: expected", 3);
+    }
+    {
+        /* a solver text past what a table holds is refused, not cut short;
+         * the longest it holds loads */
+        char *longer = (char *)malloc(PS_TABLE_SOLVER_MAX + 16);
+        if (longer != NULL) {
+            memcpy(longer, "# solver: ", 10);
+            memset(longer + 10, 'x', PS_TABLE_SOLVER_MAX);
+            longer[10 + PS_TABLE_SOLVER_MAX] = '\0';
+            expect_error(good, "# solver: test table, not an optimum", longer,
+                         "solver: 2048 characters, more than the 2047 a table holds", 13);
+            longer[10 + PS_TABLE_SOLVER_MAX - 1] = '\0';
+            expect_loads(good, "# solver: test table, not an optimum", longer,
+                         PS_TABLE_SOLVER_MAX - 1);
+            free(longer);
+        }
     }
     expect_error(good, "# seed: 42", "# seed: 42\n# seed: 43", "twice", 13);
     expect_error(good, "# seed: 42", "# colour: red", "unknown header key", 12);
@@ -645,6 +691,17 @@ static void model_and_hash(void)
     PS_CHECK_EQ_INT(ps_table_file_match(&a, PS_MODEL_TRACK, &p, 1, &warned, msg, sizeof msg),
                     PS_OK);
     PS_CHECK(warned && strstr(msg, "--force") != NULL);
+    /* a foot angle outside its parameter's range is refused, --force or
+     * not, naming the angle and the range; *p keeps its angles */
+    {
+        const double keep = p.init_foot_angle_l_rad;
+        a.foot_l_rad = 9.5;
+        PS_CHECK_EQ_INT(ps_table_file_match(&a, PS_MODEL_TRACK, &p, 1, &warned, msg, sizeof msg),
+                        PS_ERR_RANGE);
+        PS_CHECK(strstr(msg, "initial left foot angle (init_foot_angle_l_rad) 9.5 rad is "
+                             "outside the parameter's range [") != NULL);
+        PS_CHECK(p.init_foot_angle_l_rad == keep);
+    }
     ps_table_file_free(&a);
 }
 

@@ -226,6 +226,22 @@ int ps_table_file_map_grid(const ps_table_file *tf, double angle_step_deg,
     return PS_OK;
 }
 
+/* 1 (msg set) when a table's initial foot angle is outside its
+ * parameter's range, which no --force can replay. */
+static int foot_out_of_range(const char *name, const char *side, double v, char *msg,
+                             size_t msg_size)
+{
+    const ps_param_desc *d = ps_params_find(name);
+    if (d == NULL || ps_params_check_value(d, v) == PS_OK) {
+        return 0;
+    }
+    snprintf(msg, msg_size,
+             "the table's initial %s foot angle (%s) %.17g rad is outside the parameter's "
+             "range [%g, %g] rad",
+             side, name, v, d->min, d->max);
+    return 1;
+}
+
 int ps_table_file_match(const ps_table_file *tf, ps_model_kind model, ps_params *p, int force,
                         int *warned, char *msg, size_t msg_size)
 {
@@ -238,6 +254,10 @@ int ps_table_file_match(const ps_table_file *tf, ps_model_kind model, ps_params 
         snprintf(msg, msg_size, "the table is for the %s model, not %s",
                  ps_table_model_name(tf->model), ps_table_model_name(model));
         return PS_ERR_MISMATCH;
+    }
+    if (foot_out_of_range("init_foot_angle_r_rad", "right", tf->foot_r_rad, msg, msg_size) ||
+        foot_out_of_range("init_foot_angle_l_rad", "left", tf->foot_l_rad, msg, msg_size)) {
+        return PS_ERR_RANGE;
     }
     p->init_foot_angle_r_rad = tf->foot_r_rad;
     p->init_foot_angle_l_rad = tf->foot_l_rad;

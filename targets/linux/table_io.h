@@ -50,7 +50,8 @@
  *   (text_line.h; a CR not followed by LF: CR-only line ends), an empty
  *   line (in the header, among the rows or after them), a header line that is not
  *   "# key: value", an unknown or repeated key, a missing required key, an
- *   unknown model or integrator name, a malformed hash (exactly 0x and 16
+ *   unknown model or integrator name, a solver text longer than
+ *   PS_TABLE_SOLVER_MAX - 1 characters, a malformed hash (exactly 0x and 16
  *   hex digits) or number (steps and seed: decimal digits only, no blank,
  *   sign or prefix; seed within 2^64 - 1), dt or steps out of range, wrong
  *   column names or count (an empty name, ",,", a leading or trailing
@@ -85,7 +86,9 @@
  *   values are not range-checked here: a search clips them to its boxes.
  *
  * Model and parameters (ps_table_file_match)
- *   A table made for another model kind is refused. A table whose parameter
+ *   A table made for another model kind is refused, as is one whose initial
+ *   foot angles are outside the ranges of init_foot_angle_r_rad and
+ *   init_foot_angle_l_rad (PS_ERR_RANGE, --force or not). A table whose parameter
  *   hash differs from the parameters in use (after setting the table's
  *   initial foot angles) was optimised for another rider or bicycle: it is
  *   refused by default; with force = 1 it is accepted with a warning (the
@@ -178,8 +181,9 @@ int ps_table_file_load(const char *path, ps_table_file *tf, char *msg, size_t ms
 
 /* Checks tf against the model kind and parameters in use: *p gets the
  * table's initial foot angles, then its hash is compared. PS_OK (msg empty,
- * or a warning when forced past a hash mismatch: *warned = 1), or
- * PS_ERR_MISMATCH with msg. */
+ * or a warning when forced past a hash mismatch: *warned = 1),
+ * PS_ERR_MISMATCH with msg, or PS_ERR_RANGE with msg (a foot angle outside
+ * its parameter's range; *p unchanged). */
 int ps_table_file_match(const ps_table_file *tf, ps_model_kind model, ps_params *p, int force,
                         int *warned, char *msg, size_t msg_size);
 

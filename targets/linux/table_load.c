@@ -170,7 +170,11 @@ static int header_value(const loader *ld, ps_table_file *tf, int key, const char
         tf->have_seed = 1;
         return PS_OK;
     case K_SOLVER:
-        snprintf(tf->solver, sizeof tf->solver, "%s", val);
+        if (strlen(val) >= sizeof tf->solver) {
+            return fail(ld, "solver: %lu characters, more than the %d a table holds",
+                        (unsigned long)strlen(val), PS_TABLE_SOLVER_MAX - 1);
+        }
+        memcpy(tf->solver, val, strlen(val) + 1u);
         return PS_OK;
     default:
         break;
