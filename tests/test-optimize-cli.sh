@@ -286,6 +286,14 @@ $PS optimize --model ergometer --budget 0.03 --start results/ergometer.csv \
     --out "$tmp/st5.csv" >"$tmp/st5.out" 2>"$tmp/st5.err"
 check "--start: never below the start at the table's dt (the start is then the answer)" \
     "[ $? -eq 0 ] && grep -q 'below the start of a stage before it (93.5689 m): that start is the answer' '$tmp/st5.err' && grep -qE '^refinement_gain_pct = 0\.000 ' '$tmp/st5.out' && grep -q '^distance_m = 93.574723 ' '$tmp/st5.out'"
+# a valid run far past its bounds must outrank every failed run: at dt 4 ms
+# and a tiny budget the ergometer's valid candidates carry penalties of
+# 1000-2000 m, which once ranked them below the failures (-1000 m), and the
+# search ended on a failed run (exit 1, no table)
+$PS optimize --model ergometer --dt 0.004 --budget 0.001 --quiet --out "$tmp/pen.csv" \
+    >"$tmp/pen.out" 2>"$tmp/pen.err"
+check "heavily penalised valid runs outrank failed ones (a table, not a failed run)" \
+    "[ $? -eq 0 ] && [ -s '$tmp/pen.csv' ] && grep -q '^joint_bound_max_excess_deg = ' '$tmp/pen.out'"
 # activations decay below the normal double range under a short
 # deactivation time: the table must still load (they are written as 0)
 printf 'tau_deact_s = 0.001\n' >"$tmp/tau.cfg"

@@ -925,7 +925,7 @@ static void eval_bounds_and_defaults(void)
     ps_params_default(&p);
     ps_opt_problem_init(&pb, &p, PS_MODEL_TRACK, 0.003, 0.2); /* 66.7 steps */
     PS_CHECK_EQ_INT((long long)pb.n_steps, 67);
-    PS_CHECK(pb.penalty1_m == 1000.0 && pb.penalty_m == 2000.0 && pb.fail_penalty_m == 1000.0);
+    PS_CHECK(pb.penalty1_m == 1000.0 && pb.penalty_m == 2000.0 && pb.fail_penalty_m == 1e6);
     PS_CHECK_EQ_INT(pb.rk_method, PS_RK_RK4);
     PS_CHECK(memcmp(pb.joint_lo_rad, lo, sizeof lo) == 0 && memcmp(pb.joint_hi_rad, hi, sizeof hi) == 0);
 }
@@ -977,6 +977,14 @@ static void eval_penalty_by_hand(void)
     PS_INFO("2 steps past moved bounds: V1 %.6g rad s, V2 %.6g rad^2 s, largest excess %.4f rad, "
             "score %.6f m",
             r.violation1, r.violation, r.max_excess_rad, r.score);
+    /* penalties past PS_OPT_PENALTY_CAP_M count as the cap: a valid run
+     * however far past its bounds still outranks a failed one (whose score
+     * is at most PS_OPT_FAIL_DISTANCE_M - fail_penalty_m) */
+    pb.penalty1_m = 1e9;
+    PS_CHECK_EQ_INT(ps_opt_evaluate(&pb, &pol, &r, NULL), PS_OK);
+    PS_CHECK(r.fail_code == PS_OK && 1e9 * r.violation1 > PS_OPT_PENALTY_CAP_M);
+    PS_CHECK(r.score == r.distance_m - PS_OPT_PENALTY_CAP_M);
+    PS_CHECK(r.score > PS_OPT_FAIL_DISTANCE_M - pb.fail_penalty_m);
 }
 
 /* A failing run is scored by the documented rule: the built-in windows on
@@ -984,7 +992,8 @@ static void eval_penalty_by_hand(void)
  * check (every 64 steps: t = 0.192 s, as README says) and scored
  * -fail_penalty_m, at dt 2.8 ms by a residual just past the 2-J floor; a
  * run whose simulation fails (dt 20 ms, stiff tyre damping) counts at most
- * fail_penalty_m of its distance, less fail_penalty_m and the penalties. */
+ * PS_OPT_FAIL_DISTANCE_M of its distance, less fail_penalty_m and the
+ * penalties. */
 static void eval_failures_scored(void)
 {
     ps_params p;
@@ -997,14 +1006,14 @@ static void eval_failures_scored(void)
     ps_policy_from_params(&lay, &p, &pol);
     ps_opt_problem_init(&pb, &p, PS_MODEL_TRACK, 0.003, 0.6);
     PS_CHECK_EQ_INT(ps_opt_evaluate(&pb, &pol, &r, NULL), PS_OK);
-    PS_CHECK(r.fail_code == PS_ERR_RANGE && r.fail_step == 64u && r.score == -1000.0);
+    PS_CHECK(r.fail_code == PS_ERR_RANGE && r.fail_step == 64u && r.score == -1e6);
     PS_INFO("track, built-in windows, dt 3 ms: energy balance broken, stopped at step %llu "
             "(t = %.3f s), residual %.3g J",
             (unsigned long long)r.fail_step, (double)r.fail_step * 0.003, r.energy_residual_J);
     /* at 2.8 ms the first check finds 2.36 J: past the 2-J floor */
     ps_opt_problem_init(&pb, &p, PS_MODEL_TRACK, 0.0028, 0.6);
     PS_CHECK_EQ_INT(ps_opt_evaluate(&pb, &pol, &r, NULL), PS_OK);
-    PS_CHECK(r.fail_code == PS_ERR_RANGE && r.fail_step == 64u && r.score == -1000.0);
+    PS_CHECK(r.fail_code == PS_ERR_RANGE && r.fail_step == 64u && r.score == -1e6);
     PS_CHECK(fabs(r.energy_residual_J) > 2.0 && fabs(r.energy_residual_J) < 3.0);
     /* a simulation failure: dt 20 ms with the tyres' low-speed damping at
      * 10 s/m, far past RK4's edge (at the default damping the 10 steps now
@@ -1013,17 +1022,19 @@ static void eval_failures_scored(void)
     ps_policy_from_params(&lay, &p, &pol);
     ps_opt_problem_init(&pb, &p, PS_MODEL_TRACK, 0.02, 0.2);
     PS_CHECK_EQ_INT(ps_opt_evaluate(&pb, &pol, &r, NULL), PS_OK);
-    PS_CHECK(r.fail_code != PS_OK && r.score <= 0.0 && r.fail_step < 10u);
-    PS_CHECK_NEAR(r.score, fmin(r.distance_m, 1000.0) - 1000.0 - 1000.0 * r.violation1 -
+    PS_CHECK(r.fail_code != PS_OK && r.score <= 1000.0 - 1e6 && r.fail_step < 10u);
+    PS_CHECK_NEAR(r.score, fmin(r.distance_m, 1000.0) - 1e6 - 1000.0 * r.violation1 -
                                2000.0 * r.violation, 1e-9 * fabs(r.score));
     PS_INFO("track, dt 20 ms: failed at step %llu (code %d), distance %.3g m, score %.6g m",
             (unsigned long long)r.fail_step, r.fail_code, r.distance_m, r.score);
-    /* with a failure penalty below the distance reached, only that much of
-     * it counts: the score is still not above 0 */
+    /* the failing step's distance counts up to PS_OPT_FAIL_DISTANCE_M,
+     * whatever the failure penalty */
     pb.fail_penalty_m = 0.01;
     PS_CHECK_EQ_INT(ps_opt_evaluate(&pb, &pol, &r, NULL), PS_OK);
     PS_CHECK(r.distance_m > 0.01);
-    PS_CHECK_NEAR(r.score, -1000.0 * r.violation1 - 2000.0 * r.violation, 1e-12);
+    PS_CHECK_NEAR(r.score, fmin(r.distance_m, PS_OPT_FAIL_DISTANCE_M) - 0.01 -
+                               1000.0 * r.violation1 - 2000.0 * r.violation,
+                  1e-9 * fabs(r.score));
 }
 
 /* L-BFGS on a linear objective f = -z over [0, 1] from 0, where every step

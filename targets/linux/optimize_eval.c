@@ -49,7 +49,7 @@ void ps_opt_problem_init(ps_opt_problem *pb, const ps_params *p, ps_model_kind m
     ps_opt_joint_bounds(pb->joint_lo_rad, pb->joint_hi_rad);
     pb->penalty1_m = 1000.0;
     pb->penalty_m = 2000.0;
-    pb->fail_penalty_m = 1000.0;
+    pb->fail_penalty_m = 1e6;
 }
 
 static void record(const ps_opt_trace *tr, uint32_t k, const ps_outputs *o)
@@ -145,7 +145,11 @@ void ps_opt_result_at(const ps_opt_problem *pb, const ps_opt_snapshot *s, ps_opt
     r->violation = viol * pb->dt_s;
     r->violation1 = viol1 * pb->dt_s;
     r->max_excess_rad = max_ex;
-    r->score = r->distance_m - pb->penalty1_m * r->violation1 - pb->penalty_m * r->violation;
+    if (pb->penalty1_m * r->violation1 + pb->penalty_m * r->violation < PS_OPT_PENALTY_CAP_M) {
+        r->score = r->distance_m - pb->penalty1_m * r->violation1 - pb->penalty_m * r->violation;
+    } else {
+        r->score = r->distance_m - PS_OPT_PENALTY_CAP_M;
+    }
 }
 
 int ps_opt_evaluate(const ps_opt_problem *pb, const ps_policy *pol, ps_opt_result *r,
@@ -236,10 +240,10 @@ int ps_opt_evaluate_from(const ps_opt_problem *pb, const ps_policy *pol,
             r->violation1 = s.viol1 * pb->dt_s;
             r->max_excess_rad = s.max_ex;
             /* the failing step's state can be anything (a blow-up at a
-             * coarse dt reaches 1e30 m): at most fail_penalty_m of its
-             * distance counts, so a failure never scores above 0 */
-            r->score = (s.o.distance_m > pb->fail_penalty_m ? pb->fail_penalty_m
-                                                            : s.o.distance_m) -
+             * coarse dt reaches 1e30 m): at most PS_OPT_FAIL_DISTANCE_M of
+             * its distance counts, so a failure stays below every valid run */
+            r->score = (s.o.distance_m > PS_OPT_FAIL_DISTANCE_M ? PS_OPT_FAIL_DISTANCE_M
+                                                                : s.o.distance_m) -
                        pb->fail_penalty_m - pb->penalty1_m * r->violation1 -
                        pb->penalty_m * r->violation;
             return PS_OK;

@@ -15,12 +15,18 @@
  *       J = distance_m - penalty1_m * V1 - penalty_m * V2   (to maximise).
  *   The linear term is an exact penalty (with a weight above the bound's
  *   Lagrange multiplier the optimum sits on the bound, not beyond it); the
- *   quadratic one keeps large excursions expensive early in a search.
+ *   quadratic one keeps large excursions expensive early in a search. Of
+ *   the two penalty terms together at most PS_OPT_PENALTY_CAP_M counts.
  *   A simulation that fails (singular leg, non-finite state) scores its
- *   distance at the failure, counted up to fail_penalty_m (the failing
- *   step's state can be anything: at --dt 0.02 blow-ups scored 1.8e32 m
- *   and the search climbed them), minus fail_penalty_m and the penalties:
- *   a failure never scores above 0. One whose energy balance is broken
+ *   distance at the failure, counted up to PS_OPT_FAIL_DISTANCE_M (the
+ *   failing step's state can be anything: at --dt 0.02 blow-ups scored
+ *   1.8e32 m and the search climbed them), minus fail_penalty_m and the
+ *   penalties (uncapped). A valid run's distance is within
+ *   PS_OPT_MAX_SPEED_M_S * duration_s of 0, so with the default
+ *   fail_penalty_m (1e6 m) every valid run of up to 14 000 s outranks
+ *   every failed one, however far past its bounds (a penalty of 1000 m
+ *   once outranked the failures and the search could end on a failed
+ *   run). One whose energy balance is broken
  *   (|E - E0 - W_in + W_loss| above 2 % of the work done, at least 2 J,
  *   checked every PS_OPT_ENERGY_EVERY steps and at the end; the run stops
  *   at the first breach) scores -fail_penalty_m: a numerically unstable
@@ -56,6 +62,10 @@
 /* Steps between energy-balance checks (a power of 2). */
 #define PS_OPT_ENERGY_EVERY 64u
 #define PS_OPT_MAX_CADENCE_RPM 600.0
+/* At most this much of the bound penalties counts in a valid run's score,
+ * at most this much of a failed run's distance in its score (m). */
+#define PS_OPT_PENALTY_CAP_M 1e5
+#define PS_OPT_FAIL_DISTANCE_M 1000.0
 
 typedef struct {
     ps_params base;          /* parameters (foot angles replaced by the policy's) */
@@ -104,7 +114,7 @@ typedef struct {
 
 /* Fills *pb with the defaults for `model`: parameters p, dt, RK4,
  * n_steps = round(duration_s / dt_s), the physiological bounds, penalties
- * 1000 m per rad s and 2000 m per rad^2 s, failure penalty 1000 m. */
+ * 1000 m per rad s and 2000 m per rad^2 s, failure penalty 1e6 m. */
 void ps_opt_problem_init(ps_opt_problem *pb, const ps_params *p, ps_model_kind model,
                          double dt_s, double duration_s);
 
