@@ -1628,6 +1628,38 @@ static void rx_counter_gap_option(void)
     PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, 2, &m, &q, NULL), PS_ERR_STALE);
     cfg.max_counter_gap = 15;
     PS_CHECK_EQ_INT(ps_can_rx_init(&rx, &cfg), PS_ERR_RANGE);
+    /* the bands of every gap (can_stream.h, step 4), from a reference of 0:
+     * 1 .. 1 + gap pass, 0 and 8..15 beyond that are REPEATED, the rest
+     * SKIPPED (none from a gap of 6) */
+    {
+        unsigned g, d, n_skipped[15] = {0}, n_repeated[15] = {0};
+        int wrong = 0;
+        for (g = 0; g <= 14u; g++) {
+            for (d = 0; d < 16u; d++) {
+                ps_can_rx_reason why = PS_CAN_RX_N_REASON;
+                int rc;
+                const int pass = d >= 1u && d <= 1u + g;
+                const int late = d == 0u || (d >= 8u && d > 1u + g);
+                cfg.max_counter_gap = (uint8_t)g;
+                PS_CHECK_EQ_INT(ps_can_rx_init(&rx, &cfg), PS_OK);
+                f = make(PS_CAN_MSG_APP_ERG, &p, 0);
+                PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, 0, &m, &q, NULL), PS_OK);
+                f = make(PS_CAN_MSG_APP_ERG, &p, (uint8_t)d);
+                rc = ps_can_rx_accept(&rx, &f, 1, &m, &q, &why);
+                if (pass ? rc != PS_OK
+                         : rc != PS_ERR_STALE ||
+                               why != (late ? PS_CAN_RX_REPEATED : PS_CAN_RX_SKIPPED)) {
+                    wrong++;
+                }
+                n_skipped[g] += (unsigned)(!pass && !late);
+                n_repeated[g] += (unsigned)late;
+            }
+        }
+        PS_CHECK_EQ_INT(wrong, 0);
+        PS_CHECK(n_skipped[0] == 6u && n_repeated[0] == 9u);  /* 2..7; 0, 8..15 */
+        PS_CHECK(n_skipped[5] == 1u && n_skipped[6] == 0u && n_repeated[6] == 9u);
+        PS_CHECK(n_repeated[7] == 8u && n_repeated[14] == 1u); /* 0, 9..15; 0 */
+    }
 }
 
 /* ps_can_rx_forget_counters: a restarted sender (counter back at 0, no

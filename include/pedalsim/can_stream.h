@@ -89,7 +89,10 @@
  *      0 -> REPEATED; 1 .. 1 + max_counter_gap -> passes; 8..15 beyond
  *      that (the counter is 1..8 behind: a late or replayed copy of an
  *      earlier frame) -> REPEATED too; the rest (2..7 with the strict
- *      default) -> SKIPPED; the first frame, and the first frame after the
+ *      default) -> SKIPPED. A gap of 6 or more leaves no SKIPPED band,
+ *      one of 7 or more narrows the late band to 2 + max_counter_gap .. 15
+ *      (at 14 only delta 0 is REPEATED): a 4-bit counter cannot tell a copy
+ *      k behind from a sender 16 - k ahead. The first frame, and the first frame after the
  *      message went stale, pass with any counter (a restarted sender
  *      resynchronises at once; a sender that jumped 8..15 ahead is such a
  *      restart: its frames are rejected until the message goes stale);
