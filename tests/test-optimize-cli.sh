@@ -66,7 +66,8 @@ for s in -1 1.5 1e3 0x10 9223372036854775808; do
 done
 
 # 1b. --dt 0.02 (its limit): RK4 blows the track model up. A failed run
-#     counts at most fail_penalty_m of its broken distance (the search
+#     counts at most 1000 m of its broken distance, less the failure
+#     penalty of 1e6 m (the search
 #     used to climb blow-ups to 1e32 m), the progress calls a failed best a
 #     failure, the failing start is announced before the search, and the
 #     failed final trajectory writes nothing (exit 1)
@@ -75,8 +76,8 @@ $PS optimize --model track --duration 0.2 --dt 0.02 --budget 0.02 --threads 1 \
 rc=$?
 check "--dt 0.02 track: exit 1, the final trajectory failed, no table" \
     "[ $rc -eq 1 ] && grep -q 'the final trajectory failed' '$tmp/coarse.err' && [ ! -e '$tmp/coarse.csv' ]"
-check "--dt 0.02 track: no stage scores above 0 (a failure never does)" \
-    "grep -q ' done: ' '$tmp/coarse.err' && ! grep ' done: ' '$tmp/coarse.err' | sed 's/.*-> \([^ ]*\) .*/\1/' | grep -qv '^-'"
+check "--dt 0.02 track: no stage scores above 1000 - 1e6 m (a failure never does)" \
+    "grep -q ' done: ' '$tmp/coarse.err' && grep ' done: ' '$tmp/coarse.err' | sed 's/.*-> \([^ ]*\) .*/\1/' | awk '\$1 > -999000 { bad = 1 } END { exit bad }'"
 check "--dt 0.02 track: the progress shows no blown-up distance as the best" \
     "grep -q 'best: a failed run (score -' '$tmp/coarse.err' && ! grep -E 'best +[0-9]{3,}' '$tmp/coarse.err' | grep -q ."
 check "--dt 0.02 track: the failing start is announced before the search" \
@@ -286,14 +287,25 @@ $PS optimize --model ergometer --budget 0.03 --start results/ergometer.csv \
     --out "$tmp/st5.csv" >"$tmp/st5.out" 2>"$tmp/st5.err"
 check "--start: never below the start at the table's dt (the start is then the answer)" \
     "[ $? -eq 0 ] && grep -q 'below the start of a stage before it (93.5689 m): that start is the answer' '$tmp/st5.err' && grep -qE '^refinement_gain_pct = 0\.000 ' '$tmp/st5.out' && grep -q '^distance_m = 93.574723 ' '$tmp/st5.out'"
+# a policy foot angle outside its parameter's range is refused by name
+sed 's/^\(# policy: [a-z]* [a-z]* [0-9]*\) [^ ]* /\1 2.5 /' \
+    results/track.csv >"$tmp/pf.csv"
+$PS optimize --model track --start "$tmp/pf.csv" --budget 0.001 --quiet --out "$tmp/pf.out.csv" \
+    >/dev/null 2>"$tmp/pf.err"
+check "--start: a policy foot angle out of range is named (exit 2, nothing written)" \
+    "[ $? -eq 2 ] && grep -q \"the policy of --start .*pf.csv): its initial right foot angle, init_foot_angle_r_rad = 2.5 rad, is outside the parameter's range \[\" '$tmp/pf.err' && [ ! -e '$tmp/pf.out.csv' ]"
 # a valid run far past its bounds must outrank every failed run: at dt 4 ms
 # and a tiny budget the ergometer's valid candidates carry penalties of
 # 1000-2000 m, which once ranked them below the failures (-1000 m), and the
 # search ended on a failed run (exit 1, no table)
-$PS optimize --model ergometer --dt 0.004 --budget 0.001 --quiet --out "$tmp/pen.csv" \
+$PS optimize --model ergometer --dt 0.004 --budget 0.001 --check --quiet --out "$tmp/pen.csv" \
     >"$tmp/pen.out" 2>"$tmp/pen.err"
 check "heavily penalised valid runs outrank failed ones (a table, not a failed run)" \
     "[ $? -eq 0 ] && [ -s '$tmp/pen.csv' ] && grep -q '^joint_bound_max_excess_deg = ' '$tmp/pen.out'"
+# that answer's score is negative (penalty above distance): a relative gain
+# would read with the wrong sign, so the check decides nothing
+check "--check over a score that is not positive: not decided (not 'met')" \
+    "grep -q '^finer_parametrisation_gain_pct = n/a .*is not positive.*criterion < 0.5: not decided)' '$tmp/pen.out' && ! grep -q ': met)' '$tmp/pen.out'"
 # activations decay below the normal double range under a short
 # deactivation time: the table must still load (they are written as 0)
 printf 'tau_deact_s = 0.001\n' >"$tmp/tau.cfg"

@@ -977,14 +977,59 @@ static void eval_penalty_by_hand(void)
     PS_INFO("2 steps past moved bounds: V1 %.6g rad s, V2 %.6g rad^2 s, largest excess %.4f rad, "
             "score %.6f m",
             r.violation1, r.violation, r.max_excess_rad, r.score);
-    /* penalties past PS_OPT_PENALTY_CAP_M count as the cap: a valid run
-     * however far past its bounds still outranks a failed one (whose score
-     * is at most PS_OPT_FAIL_DISTANCE_M - fail_penalty_m) */
+    /* penalties past PS_OPT_PENALTY_SOFT_M count through the rising tail:
+     * a valid run however far past its bounds still outranks a failed one
+     * (whose score is at most PS_OPT_FAIL_DISTANCE_M - fail_penalty_m) */
     pb.penalty1_m = 1e9;
     PS_CHECK_EQ_INT(ps_opt_evaluate(&pb, &pol, &r, NULL), PS_OK);
-    PS_CHECK(r.fail_code == PS_OK && 1e9 * r.violation1 > PS_OPT_PENALTY_CAP_M);
-    PS_CHECK(r.score == r.distance_m - PS_OPT_PENALTY_CAP_M);
+    PS_CHECK(r.fail_code == PS_OK && 1e9 * r.violation1 > PS_OPT_PENALTY_SOFT_M);
+    PS_CHECK(r.score == r.distance_m - ps_opt_penalty_m(1e9 * r.violation1 + 2000.0 * r.violation));
     PS_CHECK(r.score > PS_OPT_FAIL_DISTANCE_M - pb.fail_penalty_m);
+    PS_INFO("penalty weight 1e9 m/(rad s): penalty %.6g m counts %.6f m", 1e9 * r.violation1 +
+            2000.0 * r.violation, r.distance_m - r.score);
+}
+
+/* The bounded penalty (optimize_eval.h): itself below the soft limit,
+ * continuous with slope 1 there, rising after it, never above the cap; and
+ * the score of a failed run: its distance within +-PS_OPT_FAIL_DISTANCE_M
+ * (a blow-up's 1e32 m, -1e32 m, NaN), so that every valid run of up to
+ * 14 000 s, even the worst (speed limit backwards, penalty at the cap),
+ * scores above every failure. */
+static void penalty_tail_and_failure_score(void)
+{
+    ps_params p;
+    ps_opt_problem pb;
+    const double S = PS_OPT_PENALTY_SOFT_M, C = PS_OPT_PENALTY_CAP_M;
+    double prev = 0.0, worst_valid;
+    int k, rising = 1;
+    PS_CHECK(ps_opt_penalty_m(0.0) == 0.0 && ps_opt_penalty_m(1234.5) == 1234.5);
+    PS_CHECK(ps_opt_penalty_m(nextafter(S, 0.0)) == nextafter(S, 0.0));
+    PS_CHECK(ps_opt_penalty_m(S) == S);
+    PS_CHECK_NEAR((ps_opt_penalty_m(S + 1.0) - S), 1.0, 1e-4); /* slope 1 at S */
+    for (k = 0; k <= 40; k++) {
+        const double v = ps_opt_penalty_m(S * pow(1.5, (double)k));
+        rising = rising && (k == 0 || v > prev || v == C) && v <= C;
+        prev = v;
+    }
+    PS_CHECK(rising);
+    PS_CHECK(ps_opt_penalty_m(2.0 * S) < ps_opt_penalty_m(3.0 * S)); /* 81606 < 86466 m */
+    PS_CHECK(ps_opt_penalty_m(HUGE_VAL) == C && ps_opt_penalty_m(NAN) == C);
+    PS_INFO("penalty 1e5 m counts %.1f m, 2e5 m %.1f m, 1e6 m %.1f m", ps_opt_penalty_m(1e5),
+            ps_opt_penalty_m(2e5), ps_opt_penalty_m(1e6));
+
+    ps_params_default(&p);
+    ps_opt_problem_init(&pb, &p, PS_MODEL_TRACK, 1e-3, 6.0);
+    PS_CHECK(ps_opt_fail_score(&pb, 12.5, 0.0, 0.0) == 12.5 - 1e6);
+    PS_CHECK(ps_opt_fail_score(&pb, 1e32, 0.0, 0.0) == PS_OPT_FAIL_DISTANCE_M - 1e6);
+    PS_CHECK(ps_opt_fail_score(&pb, -1e32, 0.0, 0.0) == -PS_OPT_FAIL_DISTANCE_M - 1e6);
+    PS_CHECK(ps_opt_fail_score(&pb, NAN, 0.0, 0.0) == -PS_OPT_FAIL_DISTANCE_M - 1e6);
+    PS_CHECK(ps_opt_fail_score(&pb, 12.5, 0.001, 0.5) == 12.5 - 1e6 - 1.0 - 1000.0);
+    PS_CHECK(ps_opt_fail_score(&pb, 12.5, NAN, 0.0) == -HUGE_VAL);
+    worst_valid = -PS_OPT_MAX_SPEED_M_S * 14000.0 - C;
+    PS_CHECK(worst_valid > PS_OPT_FAIL_DISTANCE_M - pb.fail_penalty_m);
+    /* whatever the failure penalty, the distance is clamped */
+    pb.fail_penalty_m = 0.01;
+    PS_CHECK(ps_opt_fail_score(&pb, 1e32, 0.0, 0.0) == PS_OPT_FAIL_DISTANCE_M - 0.01);
 }
 
 /* A failing run is scored by the documented rule: the built-in windows on
@@ -1024,17 +1069,11 @@ static void eval_failures_scored(void)
     PS_CHECK_EQ_INT(ps_opt_evaluate(&pb, &pol, &r, NULL), PS_OK);
     PS_CHECK(r.fail_code != PS_OK && r.score <= 1000.0 - 1e6 && r.fail_step < 10u);
     PS_CHECK_NEAR(r.score, fmin(r.distance_m, 1000.0) - 1e6 - 1000.0 * r.violation1 -
-                               2000.0 * r.violation, 1e-9 * fabs(r.score));
+                               2000.0 * r.violation, 1e-6);
     PS_INFO("track, dt 20 ms: failed at step %llu (code %d), distance %.3g m, score %.6g m",
             (unsigned long long)r.fail_step, r.fail_code, r.distance_m, r.score);
-    /* the failing step's distance counts up to PS_OPT_FAIL_DISTANCE_M,
-     * whatever the failure penalty */
-    pb.fail_penalty_m = 0.01;
-    PS_CHECK_EQ_INT(ps_opt_evaluate(&pb, &pol, &r, NULL), PS_OK);
-    PS_CHECK(r.distance_m > 0.01);
-    PS_CHECK_NEAR(r.score, fmin(r.distance_m, PS_OPT_FAIL_DISTANCE_M) - 0.01 -
-                               1000.0 * r.violation1 - 2000.0 * r.violation,
-                  1e-9 * fabs(r.score));
+    /* the score is ps_opt_fail_score's (its clamps: the test above) */
+    PS_CHECK(r.score == ps_opt_fail_score(&pb, r.distance_m, r.violation1, r.violation));
 }
 
 /* L-BFGS on a linear objective f = -z over [0, 1] from 0, where every step
@@ -1208,6 +1247,7 @@ int main(void)
     PS_RUN(eval_bounds_and_defaults);
     PS_RUN(eval_penalty_by_hand);
     PS_RUN(eval_failures_scored);
+    PS_RUN(penalty_tail_and_failure_score);
     PS_RUN(lbfgs_known_steps);
     PS_RUN(lbfgs_quadratic_superlinear);
     return ps_test_summary("optimize");

@@ -94,8 +94,9 @@
  *      (at 14 only delta 0 is REPEATED): a 4-bit counter cannot tell a copy
  *      k behind from a sender 16 - k ahead. The first frame, and the first frame after the
  *      message went stale, pass with any counter (a restarted sender
- *      resynchronises at once; a sender that jumped 8..15 ahead is such a
- *      restart: its frames are rejected until the message goes stale);
+ *      resynchronises at once; a sender that jumped into the late band, 8..15
+ *      ahead with the strict default, is such a restart: its frames are
+ *      rejected until the message goes stale);
  *   5. contents: every signal the frame carries within its DBC [min|max],
  *      a defined multiplexer value; otherwise OUT_OF_RANGE.
  *   A frame that passes steps 1..3 and is not REPEATED becomes the counter

@@ -491,6 +491,21 @@ static int start_posture_ok(const opt_opts *o, const ps_params *p, const ps_poli
 {
     ps_params ps = *p;
     const char *reason = "";
+    const double foot[2] = {start->foot_r_rad, start->foot_l_rad};
+    const char *const foot_name[2] = {"init_foot_angle_r_rad", "init_foot_angle_l_rad"};
+    int i;
+    for (i = 0; i < 2; i++) {
+        const ps_param_desc *d = ps_params_find(foot_name[i]);
+        if (d != NULL && ps_params_check_value(d, foot[i]) != PS_OK) {
+            fprintf(stderr,
+                    "pedalsim optimize: the search's start (%s%s): its initial %s foot angle, "
+                    "%s = %.17g rad, is outside the parameter's range [%g, %g] rad\n",
+                    o->start != NULL ? "the policy of --start " : "the parameters",
+                    o->start != NULL ? o->start : "", i == 0 ? "right" : "left", foot_name[i],
+                    foot[i], d->min, d->max);
+            return -1;
+        }
+    }
     ps.init_foot_angle_r_rad = start->foot_r_rad;
     ps.init_foot_angle_l_rad = start->foot_l_rad;
     if (ps_sim_setup_probe(&ps, (ps_model_kind)o->model, o->dt_s, PS_RK_RK4, &reason) != PS_OK) {

@@ -145,11 +145,41 @@ void ps_opt_result_at(const ps_opt_problem *pb, const ps_opt_snapshot *s, ps_opt
     r->violation = viol * pb->dt_s;
     r->violation1 = viol1 * pb->dt_s;
     r->max_excess_rad = max_ex;
-    if (pb->penalty1_m * r->violation1 + pb->penalty_m * r->violation < PS_OPT_PENALTY_CAP_M) {
-        r->score = r->distance_m - pb->penalty1_m * r->violation1 - pb->penalty_m * r->violation;
-    } else {
-        r->score = r->distance_m - PS_OPT_PENALTY_CAP_M;
+    {
+        const double pen = pb->penalty1_m * r->violation1 + pb->penalty_m * r->violation;
+        if (pen < PS_OPT_PENALTY_SOFT_M) {
+            /* the two terms subtracted one by one, as always (the same
+             * bits as before the tail existed) */
+            r->score =
+                r->distance_m - pb->penalty1_m * r->violation1 - pb->penalty_m * r->violation;
+        } else {
+            r->score = r->distance_m - ps_opt_penalty_m(pen);
+        }
     }
+}
+
+double ps_opt_penalty_m(double p)
+{
+    const double span = PS_OPT_PENALTY_CAP_M - PS_OPT_PENALTY_SOFT_M;
+    if (p < PS_OPT_PENALTY_SOFT_M) {
+        return p;
+    }
+    if (!(p <= HUGE_VAL)) { /* NaN: the most */
+        return PS_OPT_PENALTY_CAP_M;
+    }
+    return PS_OPT_PENALTY_SOFT_M - span * expm1(-(p - PS_OPT_PENALTY_SOFT_M) / span);
+}
+
+double ps_opt_fail_score(const ps_opt_problem *pb, double distance_m, double v1, double v2)
+{
+    /* the failing step's state can be anything (a blow-up at a coarse dt
+     * reaches 1e30 m, or NaN) */
+    const double d = distance_m > PS_OPT_FAIL_DISTANCE_M
+                         ? PS_OPT_FAIL_DISTANCE_M
+                         : (distance_m >= -PS_OPT_FAIL_DISTANCE_M ? distance_m
+                                                                  : -PS_OPT_FAIL_DISTANCE_M);
+    const double s = d - pb->fail_penalty_m - pb->penalty1_m * v1 - pb->penalty_m * v2;
+    return s == s ? s : -HUGE_VAL; /* NaN violations: the lowest */
 }
 
 int ps_opt_evaluate(const ps_opt_problem *pb, const ps_policy *pol, ps_opt_result *r,
@@ -239,13 +269,7 @@ int ps_opt_evaluate_from(const ps_opt_problem *pb, const ps_policy *pol,
             r->violation = s.viol * pb->dt_s;
             r->violation1 = s.viol1 * pb->dt_s;
             r->max_excess_rad = s.max_ex;
-            /* the failing step's state can be anything (a blow-up at a
-             * coarse dt reaches 1e30 m): at most PS_OPT_FAIL_DISTANCE_M of
-             * its distance counts, so a failure stays below every valid run */
-            r->score = (s.o.distance_m > PS_OPT_FAIL_DISTANCE_M ? PS_OPT_FAIL_DISTANCE_M
-                                                                : s.o.distance_m) -
-                       pb->fail_penalty_m - pb->penalty1_m * r->violation1 -
-                       pb->penalty_m * r->violation;
+            r->score = ps_opt_fail_score(pb, s.o.distance_m, r->violation1, r->violation);
             return PS_OK;
         }
     }

@@ -15,18 +15,26 @@
  *       J = distance_m - penalty1_m * V1 - penalty_m * V2   (to maximise).
  *   The linear term is an exact penalty (with a weight above the bound's
  *   Lagrange multiplier the optimum sits on the bound, not beyond it); the
- *   quadratic one keeps large excursions expensive early in a search. Of
- *   the two penalty terms together at most PS_OPT_PENALTY_CAP_M counts.
+ *   quadratic one keeps large excursions expensive early in a search.
+ *   The two penalty terms together, P, count as they are up to
+ *   PS_OPT_PENALTY_SOFT_M; beyond it they count as
+ *   S + (C - S) (1 - exp(-(P - S) / (C - S))), S = PS_OPT_PENALTY_SOFT_M,
+ *   C = PS_OPT_PENALTY_CAP_M: still rising with P (a run further past its
+ *   bounds still ranks lower, until the tail rounds to C near P = 2e6 m),
+ *   never above C (ps_opt_penalty_m).
  *   A simulation that fails (singular leg, non-finite state) scores its
- *   distance at the failure, counted up to PS_OPT_FAIL_DISTANCE_M (the
- *   failing step's state can be anything: at --dt 0.02 blow-ups scored
- *   1.8e32 m and the search climbed them), minus fail_penalty_m and the
- *   penalties (uncapped). A valid run's distance is within
- *   PS_OPT_MAX_SPEED_M_S * duration_s of 0, so with the default
- *   fail_penalty_m (1e6 m) every valid run of up to 14 000 s outranks
- *   every failed one, however far past its bounds (a penalty of 1000 m
- *   once outranked the failures and the search could end on a failed
- *   run). One whose energy balance is broken
+ *   distance at the failure, counted within +-PS_OPT_FAIL_DISTANCE_M (NaN
+ *   as -PS_OPT_FAIL_DISTANCE_M; the failing step's state can be anything:
+ *   at --dt 0.02 blow-ups scored 1.8e32 m and the search climbed them),
+ *   minus fail_penalty_m and the penalties (not capped; ps_opt_fail_score).
+ *   A valid run's distance is within PS_OPT_MAX_SPEED_M_S * duration_s of
+ *   0, so with the default fail_penalty_m (1e6 m) the score of every valid
+ *   run of up to 14 000 s is above that of every failed one, however far
+ *   past its bounds (with a failure penalty of 1000 m a valid run more
+ *   than about 1000 m of penalty past its bounds ranked below the
+ *   failures, and a search could end on a failed run). What CMA-ES ranks
+ *   adds its own box penalty (optimize_stage.c), a few metres for the
+ *   candidates of a search in the unit box. One whose energy balance is broken
  *   (|E - E0 - W_in + W_loss| above 2 % of the work done, at least 2 J,
  *   checked every PS_OPT_ENERGY_EVERY steps and at the end; the run stops
  *   at the first breach) scores -fail_penalty_m: a numerically unstable
@@ -62,8 +70,10 @@
 /* Steps between energy-balance checks (a power of 2). */
 #define PS_OPT_ENERGY_EVERY 64u
 #define PS_OPT_MAX_CADENCE_RPM 600.0
-/* At most this much of the bound penalties counts in a valid run's score,
- * at most this much of a failed run's distance in its score (m). */
+/* The bound penalties of a valid run count as they are up to SOFT, then
+ * rise ever more slowly towards CAP; of a failed run's distance at most
+ * FAIL_DISTANCE counts (m; see the score above). */
+#define PS_OPT_PENALTY_SOFT_M 5e4
 #define PS_OPT_PENALTY_CAP_M 1e5
 #define PS_OPT_FAIL_DISTANCE_M 1000.0
 
@@ -117,6 +127,15 @@ typedef struct {
  * 1000 m per rad s and 2000 m per rad^2 s, failure penalty 1e6 m. */
 void ps_opt_problem_init(ps_opt_problem *pb, const ps_params *p, ps_model_kind model,
                          double dt_s, double duration_s);
+
+/* The bound penalty that counts in a valid run's score for
+ * p = penalty1_m * V1 + penalty_m * V2 >= 0: p below PS_OPT_PENALTY_SOFT_M,
+ * then the rising tail towards PS_OPT_PENALTY_CAP_M (above). */
+double ps_opt_penalty_m(double p);
+
+/* The score of a failed simulation that reached distance_m with violations
+ * v1, v2 (above): at most PS_OPT_FAIL_DISTANCE_M - pb->fail_penalty_m. */
+double ps_opt_fail_score(const ps_opt_problem *pb, double distance_m, double v1, double v2);
 
 /* Joint bounds (rad) of side-independent joint j: hip flexion, knee
  * flexion, ankle dorsiflexion (the defaults: see optimize_eval.c). */

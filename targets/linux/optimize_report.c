@@ -325,7 +325,16 @@ void ps_opt_report_print(FILE *f, const ps_opt_report *rep, const char *out_path
     if (rep->have_check) {
         const double g = 100.0 * (rep->check_m - rep->final_r.score) / rep->final_r.score;
         fprintf(f, "finer_parametrisation_m = %.6f\n", rep->check_m);
-        if (rep->check_interrupted) {
+        if (!(rep->final_r.score > 0.0)) {
+            /* a relative gain over a score that is not positive (an answer
+             * whose joint-bound penalty exceeds its distance) reads with
+             * the wrong sign: the check decides nothing */
+            fprintf(f,
+                    "finer_parametrisation_gain_pct = n/a  (the answer's score %.6f m, its "
+                    "distance less the joint-bound penalty, is not positive; the check's "
+                    "score %.6f m, %+.6f m; criterion < 0.5: not decided)\n",
+                    rep->final_r.score, rep->check_m, rep->check_m - rep->final_r.score);
+        } else if (rep->check_interrupted) {
             fprintf(f,
                     "finer_parametrisation_gain_pct = %.3f  (over the answer's score %.6f m, its "
                     "distance less the joint-bound penalty; criterion < 0.5: not decided, the "
