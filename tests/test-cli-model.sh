@@ -150,6 +150,15 @@ expect_nolog "sim --duration 1 at --dt 0.0003 (3333.3 steps)" "is not a whole nu
 expect_nolog "sim --table: --duration 0.0105 at the table's 1 ms" \
     "is not a whole number of the table's dt 0.001 s steps" --model track --table builtin \
     --duration 0.0105
+# a foot angle set in a config would be replaced by the table's without a
+# word: refused (from a file table and the built-in one, with --force too)
+printf 'init_foot_angle_l_rad = -0.9\n' >"$tmp/foot.cfg"
+expect_nolog "sim --table FILE with a config's foot angle" \
+    "the parameters set init_foot_angle_l_rad = -0.9 rad, the table's initial left foot angle is" \
+    --model track --table results/track.csv --config "$tmp/foot.cfg" --force
+expect_nolog "sim --table builtin with a config's foot angle" \
+    "builtin: the parameters set init_foot_angle_l_rad = -0.9 rad" \
+    --model track --table builtin --config "$tmp/foot.cfg"
 # an option that cannot act is refused, not ignored
 expect_nolog "sim --force without --table" "--force only applies to --table" --model track \
     --duration 0.01 --force

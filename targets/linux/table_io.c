@@ -242,6 +242,29 @@ static int foot_out_of_range(const char *name, const char *side, double v, char 
     return 1;
 }
 
+int ps_table_foot_conflict(const ps_params *p, double foot_r_rad, double foot_l_rad, char *msg,
+                           size_t msg_size)
+{
+    ps_params d;
+    int side;
+    ps_params_default(&d);
+    for (side = 0; side < 2; side++) {
+        const double have = side == 0 ? p->init_foot_angle_r_rad : p->init_foot_angle_l_rad;
+        const double def = side == 0 ? d.init_foot_angle_r_rad : d.init_foot_angle_l_rad;
+        const double want = side == 0 ? foot_r_rad : foot_l_rad;
+        if (have != def && have != want) {
+            snprintf(msg, msg_size,
+                     "the parameters set %s = %.15g rad, the table's initial %s foot angle is "
+                     "%.15g rad: a table brings its own initial foot angles (leave the "
+                     "parameter out)",
+                     side == 0 ? "init_foot_angle_r_rad" : "init_foot_angle_l_rad", have,
+                     side == 0 ? "right" : "left", want);
+            return 1;
+        }
+    }
+    return 0;
+}
+
 int ps_table_file_match(const ps_table_file *tf, ps_model_kind model, ps_params *p, int force,
                         int *warned, char *msg, size_t msg_size)
 {
@@ -258,6 +281,9 @@ int ps_table_file_match(const ps_table_file *tf, ps_model_kind model, ps_params 
     if (foot_out_of_range("init_foot_angle_r_rad", "right", tf->foot_r_rad, msg, msg_size) ||
         foot_out_of_range("init_foot_angle_l_rad", "left", tf->foot_l_rad, msg, msg_size)) {
         return PS_ERR_RANGE;
+    }
+    if (ps_table_foot_conflict(p, tf->foot_r_rad, tf->foot_l_rad, msg, msg_size)) {
+        return PS_ERR_MISMATCH;
     }
     p->init_foot_angle_r_rad = tf->foot_r_rad;
     p->init_foot_angle_l_rad = tf->foot_l_rad;

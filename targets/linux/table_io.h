@@ -88,7 +88,9 @@
  * Model and parameters (ps_table_file_match)
  *   A table made for another model kind is refused, as is one whose initial
  *   foot angles are outside the ranges of init_foot_angle_r_rad and
- *   init_foot_angle_l_rad (PS_ERR_RANGE, --force or not). A table whose parameter
+ *   init_foot_angle_l_rad (PS_ERR_RANGE, --force or not), and one whose
+ *   foot angles differ from angles the parameters set away from their
+ *   defaults (PS_ERR_MISMATCH: ps_table_foot_conflict). A table whose parameter
  *   hash differs from the parameters in use (after setting the table's
  *   initial foot angles) was optimised for another rider or bicycle: it is
  *   refused by default; with force = 1 it is accepted with a warning (the
@@ -178,6 +180,13 @@ int ps_table_file_write(const char *path, const ps_table_file *tf, char *msg, si
  * folder, "'': cannot open: an empty file name" for "" (tf is then
  * empty). */
 int ps_table_file_load(const char *path, ps_table_file *tf, char *msg, size_t msg_size);
+
+/* 1 (msg set) when *p's initial foot angles were set away from the
+ * defaults (a config file, --param) to values other than a table's: the
+ * table's replace them, so such a setting would be dropped without a
+ * word. 0 otherwise. */
+int ps_table_foot_conflict(const ps_params *p, double foot_r_rad, double foot_l_rad, char *msg,
+                           size_t msg_size);
 
 /* Checks tf against the model kind and parameters in use: *p gets the
  * table's initial foot angles, then its hash is compared. PS_OK (msg empty,

@@ -52,6 +52,12 @@ int ps_replay_open(ps_replay *r, const char *spec, ps_model_kind model, ps_param
                      ps_table_model_name(model));
             return PS_ERR_UNKNOWN;
         }
+        if (ps_table_foot_conflict(p, t->foot_r_rad, t->foot_l_rad, msg, msg_size)) {
+            char m2[512];
+            snprintf(m2, sizeof m2, "builtin: %s", msg);
+            snprintf(msg, msg_size, "%s", m2);
+            return PS_ERR_MISMATCH;
+        }
         r->builtin = 1;
         r->table = *t;
         p->init_foot_angle_r_rad = t->foot_r_rad;
