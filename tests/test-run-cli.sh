@@ -88,6 +88,14 @@ usage_case() {
     fi
 }
 usage_case "--rate" --rate abc
+# an option that cannot act is refused, not ignored
+usage_case "--csv-every only applies to --csv" --fast --duration 0.01 --can log:/dev/null --csv-every 5
+usage_case "--rt-priority only applies to --rt" --fast --duration 0.01 --can log:/dev/null --rt-priority 50
+usage_case "--sndbuf only applies to --can socketcan:IFACE, not --can log:/dev/null" --fast \
+    --duration 0.01 --can log:/dev/null --sndbuf 8192
+usage_case "--rx-max only applies to --can socketcan:IFACE" --fast --duration 0.01 \
+    --can log:/dev/null --rx-max 4
+usage_case "--force only applies to --table file:PATH" --fast --duration 0.01 --can log:/dev/null --force
 usage_case "--rate" --rate 0
 usage_case "--rate" --rate 3000
 usage_case "--duration" --duration -1
@@ -492,6 +500,18 @@ out2=$(timeout 20 "$PS" run --fast --model track --scenario "$tmp/tf.scn" --tabl
 rc2=$?
 check '[ $rc -eq 2 ] && echo "$out" | grep -q "tf.scn:2: table file: no table to replay: give --table file:PATH" && [ $rc2 -eq 0 ] && [ "$(col "$tmp/tfs.csv" table)" = 1 ]' \
     "scenario 'table file': refused naming --table file:PATH without a table, replayed with one" \
+    "exit $rc/$rc2: $out $out2"
+# a scenario's param line that changes the parameters the table replays
+# under is refused as --param is (its hash), replayed with --force
+printf '0.01 param rider_mass_kg 80\n0.02 reset\n0.03 start\n' >"$tmp/pm.scn"
+out=$(timeout 20 "$PS" run --fast --model track --scenario "$tmp/pm.scn" --table "file:$T" \
+    --can "log:$tmp/pm.log" --duration 0.1 --quiet 2>&1)
+rc=$?
+out2=$(timeout 20 "$PS" run --fast --model track --scenario "$tmp/pm.scn" --table "file:$T" \
+    --can "log:$tmp/pm.log" --duration 0.1 --quiet --force 2>&1)
+rc2=$?
+check '[ $rc -eq 2 ] && echo "$out" | grep -q "pm.scn:2: reset: the parameters set so far (the last: param rider_mass_kg on line 1) hash to 0x[0-9a-f]*, the table .* was optimised for 0x[0-9a-f]* (--force replays it anyway)" && [ $rc2 -eq 0 ] && echo "$out2" | grep -q "warning: .*pm.scn:2: reset: .*--force: replaying anyway"' \
+    "scenario param line under a file table: refused (hash), replayed with --force and a warning" \
     "exit $rc/$rc2: $out $out2"
 # refused before anything is written, naming what to change
 refuse() { # label, fragment, args...

@@ -434,10 +434,16 @@ static int open_sim(ps_run *r, ps_rider_builtin_ctx *bctx, char *err, size_t err
     ps_rider_sources(src, avail, bctx);
     if (r->opt.table_file != NULL) {
         /* before the simulator: the table's foot angles are the session's */
-        e = ps_rider_file_open(&r->file, r->opt.table_file, r->opt.model, &p,
-                               (double)r->period_ns * 1e-9, r->opt.rk_method, err, errlen);
+        int warned = 0;
+        e = ps_rider_file_open(&r->file, r->opt.table_file, r->opt.model, &p, r->opt.force,
+                               &warned, (double)r->period_ns * 1e-9, r->opt.rk_method, err,
+                               errlen);
         if (e != PS_OK) {
             return PS_EXIT_USAGE;
+        }
+        if (warned) {
+            fprintf(stderr, "pedalsim run: warning: %s\n", err);
+            err[0] = '\0';
         }
         if (r->file.replay.note[0] != '\0') { /* e.g. excitations rounded to 2^-15 */
             fprintf(stderr, "pedalsim run: warning: %s\n", r->file.replay.note);

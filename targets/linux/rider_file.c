@@ -16,13 +16,13 @@ static ps_model_kind table_model_for(ps_model_kind model)
 }
 
 int ps_rider_file_open(ps_rider_file *f, const char *spec, ps_model_kind model, ps_params *p,
-                       double dt_s, int rk_method, char *msg, size_t msg_size)
+                       int force, int *warned, double dt_s, int rk_method, char *msg,
+                       size_t msg_size)
 {
     const ps_model_kind tm = table_model_for(model);
-    int warned = 0;
     int rc;
     memset(f, 0, sizeof *f);
-    rc = ps_replay_open(&f->replay, spec, tm, p, 0, &warned, msg, msg_size);
+    rc = ps_replay_open(&f->replay, spec, tm, p, force, warned, msg, msg_size);
     if (rc != PS_OK) {
         return rc;
     }

@@ -51,9 +51,11 @@ typedef struct {
 
 /* Opens spec (a table file path or "builtin") for a run of `model` with
  * step dt_s and rk_method; sets the table's initial foot angles in *p.
- * PS_OK; otherwise an error with msg ("PATH:LINE: what", a mismatch, a
- * step or integrator other than the run's, no map). */
+ * PS_OK (with force, a parameter-hash mismatch too: *warned = 1 and msg
+ * the warning); otherwise an error with msg ("PATH:LINE: what", a
+ * mismatch, a step or integrator other than the run's, no map). */
 int ps_rider_file_open(ps_rider_file *f, const char *spec, ps_model_kind model, ps_params *p,
+                       int force, int *warned,
                        double dt_s, int rk_method, char *msg, size_t msg_size);
 
 /* Makes FILE available in out[] / available[] (rider_source.h), its

@@ -68,7 +68,8 @@ void ps_run_opts_usage(FILE *f)
             "                     loop; with --fast the session is reproducible\n"
             "\n"
             "Simulation:\n"
-            "  --model NAME       ergometer, track or trainer (default ergometer)\n"
+            "  --model NAME       ergometer, track or trainer (default ergometer)\n");
+    fprintf(f,
             "  --table NAME       rider source: builtin (the crank-angle excitation\n"
             "                     pattern), file:PATH or file:builtin (an optimal table\n"
             "                     replayed: its rows, then its crank-angle x cadence map;\n"
@@ -78,6 +79,9 @@ void ps_run_opts_usage(FILE *f)
             "                     controller on --cadence, --effort its ceiling),\n"
             "                     passive (default builtin); builtin and file scaled by\n"
             "                     --effort\n"
+            "  --force            replay a file table whose parameter hash differs from\n"
+            "                     the parameters in use (--param, a scenario's param\n"
+            "                     lines), with a warning\n"
             "  --scenario FILE    timed session events (hil/scenarios: rider,\n"
             "                     run control, training-app targets, brake commands)\n"
             "  --idle             start idle, waiting for a Control START frame\n"
@@ -118,6 +122,13 @@ void ps_run_opts_usage(FILE *f)
 static int bad(const char *opt, const char *val, const char *what)
 {
     fprintf(stderr, "pedalsim run: %s '%s': %s (see pedalsim run --help)\n", opt, val, what);
+    return PS_EXIT_USAGE;
+}
+
+/* An option given without the one it acts with. */
+static int lonely(const char *opt, const char *what)
+{
+    fprintf(stderr, "pedalsim run: %s %s (see pedalsim run --help)\n", opt, what);
     return PS_EXIT_USAGE;
 }
 
@@ -187,6 +198,9 @@ int ps_run_opts_parse(ps_run_opts *o, int argc, char **argv)
         } else if (strcmp(a, "--quiet") == 0) {
             o->quiet = 1;
             takes = 0;
+        } else if (strcmp(a, "--force") == 0) {
+            o->force = 1;
+            takes = 0;
         } else if (strncmp(a, "--", 2) != 0) {
             return bad("argument", a, "not an option (options start with --)");
         } else if (v == NULL) {
@@ -228,11 +242,13 @@ int ps_run_opts_parse(ps_run_opts *o, int argc, char **argv)
                 return PS_EXIT_USAGE;
             }
             o->sndbuf_bytes = (int)l;
+            o->given |= PS_RUN_GIVEN_SNDBUF;
         } else if (strcmp(a, "--rx-max") == 0) {
             if (whole(a, v, 1, 1024, &l) != 0) {
                 return PS_EXIT_USAGE;
             }
             o->rx_max = (int)l;
+            o->given |= PS_RUN_GIVEN_RX_MAX;
         } else if (strcmp(a, "--rate") == 0) {
             if (num(a, v, PS_RUN_RATE_MIN_HZ, PS_RUN_RATE_MAX_HZ, &o->rate_hz) != 0) {
                 return PS_EXIT_USAGE;
@@ -249,6 +265,7 @@ int ps_run_opts_parse(ps_run_opts *o, int argc, char **argv)
                 return PS_EXIT_USAGE;
             }
             o->rt_priority = (int)l;
+            o->given |= PS_RUN_GIVEN_RT_PRIORITY;
         } else if (strcmp(a, "--model") == 0) {
             unsigned m;
             for (m = 0; m < 3u && strcmp(v, model_names[m]) != 0; m++) {
@@ -312,6 +329,7 @@ int ps_run_opts_parse(ps_run_opts *o, int argc, char **argv)
                 return PS_EXIT_USAGE;
             }
             o->csv_every = (int)l;
+            o->given |= PS_RUN_GIVEN_CSV_EVERY;
         } else {
             return bad("option", a, "unknown");
         }
@@ -354,6 +372,23 @@ int ps_run_opts_parse(ps_run_opts *o, int argc, char **argv)
     }
     if (o->rt && o->fast) {
         return bad("--rt", "--fast", "--rt paces a real-time loop; --fast has no pacing");
+    }
+    /* an option that cannot act is refused, not ignored */
+    if ((o->given & PS_RUN_GIVEN_CSV_EVERY) != 0u && o->csv_path == NULL) {
+        return lonely("--csv-every", "only applies to --csv");
+    }
+    if ((o->given & PS_RUN_GIVEN_RT_PRIORITY) != 0u && !o->rt) {
+        return lonely("--rt-priority", "only applies to --rt");
+    }
+    if ((o->given & (PS_RUN_GIVEN_SNDBUF | PS_RUN_GIVEN_RX_MAX)) != 0u &&
+        strncmp(o->can_spec, "socketcan:", 10) != 0) {
+        char what[PS_CLI_MSG_MAX];
+        (void)snprintf(what, sizeof what, "only applies to --can socketcan:IFACE, not --can %s",
+                       o->can_spec);
+        return lonely((o->given & PS_RUN_GIVEN_SNDBUF) != 0u ? "--sndbuf" : "--rx-max", what);
+    }
+    if (o->force && o->table_file == NULL) {
+        return lonely("--force", "only applies to --table file:PATH or file:builtin");
     }
     return 0;
 }

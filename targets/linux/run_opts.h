@@ -55,7 +55,17 @@ typedef struct {
     const char *table_file;   /* T of --table file:T: a table file or builtin  */
     const char *scenario_path;/* --scenario FILE (scenario_file.h)            */
     int lockstep_ms;          /* --lockstep MS, 1..60000 (0 = off; run_hil.h) */
+    int force;                /* --force: a file table whose parameter hash
+                                 differs is replayed, with a warning       */
+    unsigned given;           /* PS_RUN_GIVEN_* of the options given        */
 } ps_run_opts;
+
+/* Options that act only together with another one: given without it, they
+ * are refused, not ignored. */
+#define PS_RUN_GIVEN_CSV_EVERY 1u
+#define PS_RUN_GIVEN_RT_PRIORITY 2u
+#define PS_RUN_GIVEN_SNDBUF 4u
+#define PS_RUN_GIVEN_RX_MAX 8u
 
 /* Defaults, then argv (argv[0] is "run"). Returns 0, PS_EXIT_USAGE, or -1
  * after --help. */

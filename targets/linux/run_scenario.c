@@ -245,6 +245,42 @@ void ps_run_scenario_period(ps_run *r, uint64_t t_us)
 
 /* ---- set-up and report ---------------------------------------------------------- */
 
+/* At a re-initialisation (event i) with parameters p on `model`: 1 (err
+ * set) when the table of --table file: would replay its rows there (on
+ * its own model) under parameters whose hash differs from its own, as
+ * --param would be refused; 0 otherwise. */
+static int table_hash_differs(const ps_scn *scn, size_t i, const ps_params *p,
+                              ps_model_kind model, const ps_rider_file *file, int force,
+                              char *err, size_t errlen)
+{
+    const ps_scn_event *e = &scn->ev[i];
+    char who[128] = "";
+    uint64_t h;
+    size_t j;
+    if (file == NULL || !file->open || model != file->table_model) {
+        return 0;
+    }
+    h = ps_table_params_hash(p);
+    if (h == file->replay.table.param_hash) {
+        return 0;
+    }
+    for (j = i; j-- > 0 && scn->ev[j].kind != PS_SCN_PARAM;) {
+    }
+    if (j != (size_t)-1) {
+        (void)snprintf(who, sizeof who, " (the last: param %s on line %d)",
+                       ps_params_desc_at((size_t)scn->ev[j].i)->name, scn->ev[j].line);
+    }
+    (void)snprintf(err, errlen,
+                   "%s:%d: %s: the parameters set so far%s hash to 0x%016" PRIx64
+                   ", the table %s was optimised for 0x%016" PRIx64 "%s",
+                   scn->name, e->line, ps_scn_kind_name(e->kind), who, h, file->replay.name,
+                   file->replay.table.param_hash,
+                   force ? " (--force: replaying anyway; the result is not the optimum of "
+                           "these parameters)"
+                         : " (--force replays it anyway)");
+    return 1;
+}
+
 /* The param lines take effect at the next re-initialisation, which a reset
  * (or a start that changes the model or rider source) does: there the
  * parameters so far, from p0 (defaults, --param, the table's foot angles),
@@ -252,11 +288,13 @@ void ps_run_scenario_period(ps_run *r, uint64_t t_us)
  * lines break one is refused before the run, at the line of that reset and
  * the param line that set the last entry involved. */
 static int check_params(const ps_scn *scn, const ps_params *p0, const ps_run_state *rs,
-                        int method, char *err, size_t errlen)
+                        int method, const ps_rider_file *file, int force, char *err,
+                        size_t errlen)
 {
     ps_params p = *p0;
     ps_model_kind model = rs->model;
     size_t i;
+    int warned = 0;
     for (i = 0; i < scn->n; i++) {
         const ps_scn_event *e = &scn->ev[i];
         size_t bad = 0, idx[3], n_idx = 0, k, j;
@@ -283,6 +321,16 @@ static int check_params(const ps_scn *scn, const ps_params *p0, const ps_run_sta
                                scn->name, e->line, ps_scn_kind_name(e->kind),
                                ps_run_model_name(model), reason);
                 return PS_ERR_FORMAT;
+            }
+            if (table_hash_differs(scn, i, &p, model, file, force, err, errlen)) {
+                if (!force) {
+                    return PS_ERR_FORMAT;
+                }
+                if (!warned) { /* once: the first such re-initialisation */
+                    fprintf(stderr, "pedalsim run: warning: %s\n", err);
+                    warned = 1;
+                }
+                err[0] = '\0';
             }
             continue;
         }
@@ -341,7 +389,8 @@ int ps_run_hil_open(ps_run *r, const ps_params *p, const ps_trainer_params *tp,
              * and the parameter files); only a lack of memory is not */
             return rc == PS_ERR_FORMAT || rc == PS_ERR_STATE ? PS_EXIT_USAGE : PS_EXIT_FAIL;
         }
-        if (check_params(h->scn, p, &r->rs, r->opt.rk_method, err, errlen) != PS_OK) {
+        if (check_params(h->scn, p, &r->rs, r->opt.rk_method, &r->file, r->opt.force, err,
+                         errlen) != PS_OK) {
             return PS_EXIT_USAGE;
         }
     }
