@@ -88,6 +88,11 @@ usage_case() {
     fi
 }
 usage_case "--rate" --rate abc
+# a control byte in an interface name would reach every candump line
+usage_case "--log-iface '(not echoed)': expected 1..15 printable" --fast --duration 0.002 \
+    --log-iface "$(printf 'c\033[31m')"
+usage_case "--can '(not echoed)': an interface name has 1..15 printable" --duration 0.002 \
+    --can "socketcan:$(printf 'v\001can0')"
 # an option that cannot act is refused, not ignored
 usage_case "--csv-every only applies to --csv" --fast --duration 0.01 --can log:/dev/null --csv-every 5
 usage_case "--rt-priority only applies to --rt" --fast --duration 0.01 --can log:/dev/null --rt-priority 50

@@ -99,15 +99,18 @@ def usage_errors():
         (["--stdio", "--bogus", "1"], "option '--bogus': unknown"),
         (["--stdio", "--power"], "--power '': unknown option or missing value"),
         (["--stdio", "--can-base", "0x7F0"], "expected an identifier 0..0x7CC"),
-        (["--stdio", "--iface", "can 0"], "--iface 'can 0': expected 1..15 characters without spaces"),
-        (["--stdio", "--iface", ""], "--iface '': expected 1..15 characters"),
-        (["--stdio", "--iface", "x" * 16], "expected 1..15 characters"),
+        (["--stdio", "--iface", "can 0"], "--iface 'can 0': expected 1..15 printable characters without spaces"),
+        (["--stdio", "--iface", ""], "--iface '': expected 1..15 printable characters"),
+        (["--stdio", "--iface", "x" * 16], "expected 1..15 printable characters"),
         (["--stdio", "--ready", "r"], "--ready 'r': only with --can (a replay opens no bus)"),
         (["--stdio", "--duration", "1"], "--duration '1': only with --can"),
         (["--can", "socketcan:vcan0", "--iface", "can0"], "--iface 'can0': only with --stdio"),
-        (["--can", "socketcan:" + "x" * 16], "--can 'socketcan:%s': an interface name has 1..15 "
+        (["--can", "socketcan:" + "x" * 16], "--can 'socketcan:%s': an interface name has 1..15 printable "
          "characters" % ("x" * 16)),
-        (["--can", "socketcan:"], "--can 'socketcan:': an interface name has 1..15 characters"),
+        (["--can", "socketcan:"], "--can 'socketcan:': an interface name has 1..15 printable characters"),
+        # a control byte is refused and not echoed (it would reach every output line)
+        (["--stdio", "--iface", "c\x1b[31m"], "--iface '(not echoed)': expected 1..15 printable"),
+        (["--can", "socketcan:v\x01can0"], "--can '(not echoed)': an interface name has 1..15 printable"),
     ]
     for args, want in cases:
         rc, _, err = run([TRAINER] + args)
@@ -251,6 +254,7 @@ def malformed_lines():
         (b"(1.000000) can0 111#000102030405060708\n", "data: more than 8 bytes"),
         (b"(1.000000) can0 111#00 x\n", "unexpected characters after the data"),
         (b"(1.000000) averyveryverylongname 111#00\n", "interface name longer than 15"),
+        (b"(1.000000) c\x1b[31m 111#00\n", "interface name: a control byte, '(', ')' or '#' (not echoed)"),
     ]
     for text, want in cases:
         rc, _, err = run([TRAINER, "--stdio", "--quiet"], stdin=good + text)
@@ -1040,7 +1044,7 @@ def pedalsim_options(tmp):
             "on the bus), not --can log:" in err,
             "pedalsim run --lockstep with log: -> exit 2: %s" % err.strip())
     rc, _, err = run([PEDALSIM, "run", "--can", "socketcan:" + "x" * 16, "--duration", "0.1"])
-    S.check(rc == 2 and "--can 'socketcan:%s': an interface name has 1..15 characters"
+    S.check(rc == 2 and "--can 'socketcan:%s': an interface name has 1..15 printable characters"
             % ("x" * 16) in err,
             "pedalsim run --can socketcan: with a 16-character name -> exit 2 (bad usage, as "
             "--log-iface; it was 1): %s" % err.strip())

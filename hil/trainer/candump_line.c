@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "../../targets/linux/can_backend.h"
 #include "pedalsim/error.h"
 
 static int hexval(char c)
@@ -81,6 +82,9 @@ int ps_candump_parse(const char *line, uint64_t *t_us, char *iface, size_t cap,
         return bad(why, "expected an interface name and a space");
     }
     iface[k] = '\0';
+    if (!ps_canb_iface_name_ok(iface)) {
+        return bad(why, "interface name: a control byte, '(', ')' or '#' (not echoed)");
+    }
     for (n = 0; hexval(p[n]) >= 0; n++) {
         if (n < 8) {
             id = (id << 4) | (uint32_t)hexval(p[n]);

@@ -8,7 +8,7 @@
  * digits, candump pads to 10; the consumer's clock is int64_t nanoseconds,
  * which end at 9.22e9 s), with 1..9
  * fraction digits (beyond 6 truncated to microseconds), an interface name of
- * 1..15 characters without spaces, a 3-digit (11-bit) or 8-digit (29-bit,
+ * 1..15 printable characters (ps_canb_iface_name_ok), a 3-digit (11-bit) or 8-digit (29-bit,
  * flagged PS_CAN_EFF_FLAG) hexadecimal identifier, '#', 0..8 data bytes as
  * pairs of hex digits; trailing white space. Remote ("#R"), CAN FD
  * ("##") and error frames (candump -e: an 8-digit identifier with

@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "../../targets/linux/can_backend.h"
 #include "../../targets/linux/num_parse.h"
 #include "opts.h"
 #include "pedalsim/can_db.h"
@@ -167,8 +168,15 @@ int ps_trn_opts_parse(int argc, char **argv, ps_trn_opts *o)
             o->can_spec = v;
         } else if (strcmp(a, "--iface") == 0) {
             /* the candump -L interface field: what canplayer and candump read */
-            if (v[0] == '\0' || strlen(v) > 15 || strpbrk(v, " \t\n()#") != NULL) {
-                return bad("--iface", v, "expected 1..15 characters without spaces, '(', ')' or '#'");
+            if (!ps_canb_iface_name_ok(v)) {
+                size_t k;
+                for (k = 0; v[k] != '\0' && (unsigned char)v[k] >= 0x20u &&
+                            (unsigned char)v[k] < 0x7Fu;
+                     k++) {
+                }
+                return bad("--iface", v[k] == '\0' ? v : "(not echoed)",
+                           "expected 1..15 printable characters without spaces, '(', ')' or "
+                           "'#'");
             }
             o->iface = v;
         } else if (strcmp(a, "--log") == 0) {
@@ -273,9 +281,16 @@ int ps_trn_opts_parse(int argc, char **argv, ps_trn_opts *o)
     if (o->can_spec != NULL && strncmp(o->can_spec, "socketcan:", 10) != 0) {
         return bad("--can", o->can_spec, "expected socketcan:IFACE");
     }
-    if (o->can_spec != NULL && (o->can_spec[10] == '\0' || strlen(o->can_spec + 10) > 15)) {
+    if (o->can_spec != NULL && !ps_canb_iface_name_ok(o->can_spec + 10)) {
         /* the kernel's IFNAMSIZ: bad usage (exit 2), not a bus that fails */
-        return bad("--can", o->can_spec, "an interface name has 1..15 characters");
+        size_t k;
+        for (k = 0; o->can_spec[k] != '\0' && (unsigned char)o->can_spec[k] >= 0x20u &&
+                    (unsigned char)o->can_spec[k] < 0x7Fu;
+             k++) {
+        }
+        return bad("--can", o->can_spec[k] == '\0' ? o->can_spec : "(not echoed)",
+                   "an interface name has 1..15 printable characters without blanks, '(', ')' "
+                   "or '#'");
     }
     if (o->stdio && o->ready_path != NULL) {
         return bad("--ready", o->ready_path, "only with --can (a replay opens no bus)");

@@ -28,7 +28,7 @@
 
 typedef struct {
     const char *can_spec;     /* --can socketcan:IFACE (NULL: not given)        */
-    const char *iface;        /* --iface NAME, 1..15 characters without blanks,
+    const char *iface;        /* --iface NAME, 1..15 printable characters without blanks,
                                  '(', ')' or '#' (--stdio only; NULL: each
                                  input line's)                                 */
     const char *log_path;     /* --log FILE: the CSV of the control steps       */

@@ -14,6 +14,18 @@ const char *const ps_canb_err_class_name[PS_CANB_N_ERR_CLASS] = {
     "no-ack",     "bus-off",          "bus-error",  "restarted", "error-counter",
 };
 
+int ps_canb_iface_name_ok(const char *name)
+{
+    size_t n;
+    for (n = 0; name[n] != '\0'; n++) {
+        const unsigned char c = (unsigned char)name[n];
+        if (n >= 15u || c <= 0x20u || c >= 0x7Fu || c == '(' || c == ')' || c == '#') {
+            return 0;
+        }
+    }
+    return n > 0u;
+}
+
 int ps_canb_parse_spec(const char *spec, ps_canb_kind *kind, const char **arg)
 {
     if (strncmp(spec, "socketcan:", 10) == 0 && spec[10] != '\0') {

@@ -137,4 +137,10 @@ void ps_canb_close(ps_canb *b);
  * and its argument. Returns PS_OK or PS_ERR_FORMAT. */
 int ps_canb_parse_spec(const char *spec, ps_canb_kind *kind, const char **arg);
 
+/* 1 when name can be a CAN interface name in a candump -L line and on
+ * the command line: 1..15 bytes (the kernel's IFNAMSIZ - 1), each a
+ * printable ASCII character other than '(', ')' and '#' (no blank, no
+ * control byte: a name is echoed in logs and messages). 0 otherwise. */
+int ps_canb_iface_name_ok(const char *name);
+
 #endif /* PS_CAN_BACKEND_H */

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "can_backend.h"
 #include "cli.h"
 #include "num_parse.h"
 #include "pedalsim/rk.h"
@@ -123,6 +124,17 @@ static int bad(const char *opt, const char *val, const char *what)
 {
     fprintf(stderr, "pedalsim run: %s '%s': %s (see pedalsim run --help)\n", opt, val, what);
     return PS_EXIT_USAGE;
+}
+
+/* 1 when s holds no control and no non-ASCII byte (a value safe to echo). */
+static int printable(const char *s)
+{
+    for (; *s != '\0'; s++) {
+        if ((unsigned char)*s < 0x20u || (unsigned char)*s >= 0x7Fu) {
+            return 0;
+        }
+    }
+    return 1;
 }
 
 /* An option given without the one it acts with. */
@@ -341,17 +353,16 @@ int ps_run_opts_parse(ps_run_opts *o, int argc, char **argv)
     if (o->can_spec[strncmp(o->can_spec, "log:", 4) == 0 ? 4 : 10] == '\0') {
         return bad("--can", o->can_spec, "the interface or file name is missing");
     }
-    if (strncmp(o->can_spec, "log:", 4) == 0 &&
-        (o->log_iface[0] == '\0' || strlen(o->log_iface) > 15 ||
-         strpbrk(o->log_iface, " \t\n()#") != NULL)) {
-        return bad("--log-iface", o->log_iface,
-                   "expected 1..15 characters without blanks, '(', ')' or '#'");
+    if (strncmp(o->can_spec, "log:", 4) == 0 && !ps_canb_iface_name_ok(o->log_iface)) {
+        return bad("--log-iface", printable(o->log_iface) ? o->log_iface : "(not echoed)",
+                   "expected 1..15 printable characters without blanks, '(', ')' or '#'");
     }
-    if (strncmp(o->can_spec, "socketcan:", 10) == 0 &&
-        (o->can_spec[10] == '\0' || strlen(o->can_spec + 10) > 15)) {
+    if (strncmp(o->can_spec, "socketcan:", 10) == 0 && !ps_canb_iface_name_ok(o->can_spec + 10)) {
         /* the kernel's IFNAMSIZ; checked here as bad usage (exit 2), not at
          * the bus's opening (a runtime failure) */
-        return bad("--can", o->can_spec, "an interface name has 1..15 characters");
+        return bad("--can", printable(o->can_spec) ? o->can_spec : "(not echoed)",
+                   "an interface name has 1..15 printable characters without blanks, '(', ')' "
+                   "or '#'");
     }
     if (o->candump_path != NULL && strncmp(o->can_spec, "socketcan:", 10) != 0) {
         return bad("--candump", o->candump_path, "only with --can socketcan:IFACE (log: "

@@ -36,7 +36,7 @@ typedef struct {
     const char *csv_path;     /* --csv FILE|-                                  */
     int csv_every;            /* --csv-every N periods, 1..1000000 (1)        */
     const char *candump_path; /* --candump FILE (socketcan: record frames)     */
-    const char *log_iface;    /* --log-iface NAME (default "can0"), 1..15
+    const char *log_iface;    /* --log-iface NAME (default "can0"), 1..15 printable
                                  characters, no blanks, '(', ')' or '#'      */
     ps_model_kind model;      /* --model ergometer|track|trainer               */
     int idle;                 /* --idle: wait for a START control frame       */
