@@ -58,6 +58,13 @@ expect_usage() { # label, expected message fragment, command...
         bad "$label: exit $rc, stderr: $(head -2 "$tmp/u.err")"
     fi
 }
+# help: the command list, or one command's --help; an unknown command -> 2
+"$PS" help sim >"$tmp/h.out" 2>&1
+check '[ $? -eq 0 ] && head -n 1 "$tmp/h.out" | grep -q "^usage: pedalsim sim "' "help sim prints sim's help"
+"$PS" help >"$tmp/h.out" 2>&1
+check '[ $? -eq 0 ] && grep -q "^commands:" "$tmp/h.out"' "help prints the command list"
+expect_usage "help: an unknown command -> 2" "pedalsim help: unknown command 'bogus'" "$PS" help bogus
+expect_usage "help: two commands -> 2" "one command at most" "$PS" help sim run
 expect_usage "params: unknown option -> 2" "unknown option '--bogus'" "$PS" params --bogus
 expect_usage "params: unknown model -> 2" "unknown model 'bike'" "$PS" params --model bike
 expect_usage "params: unreadable config -> 2" "$tmp/none.cfg: cannot open" \

@@ -36,15 +36,41 @@ static void usage(FILE *f)
     for (i = 0; i < n_commands; i++) {
         fprintf(f, "  %-10s %s\n", commands[i].name, commands[i].summary);
     }
-    fprintf(f, "\n`pedalsim <command> --help` describes a command's options.\n");
+    fprintf(f, "\n`pedalsim <command> --help` or `pedalsim help <command>` describes a "
+               "command's options.\n");
 }
 
+/* `pedalsim help` (the command list) or `pedalsim help COMMAND` (that
+ * command's --help). */
 static int cmd_help(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
-    usage(stdout);
-    return PS_EXIT_OK;
+    size_t i;
+    static char help_opt[] = "--help";
+    if (argc < 2) {
+        usage(stdout);
+        return PS_EXIT_OK;
+    }
+    if (argc > 2) {
+        fprintf(stderr, "pedalsim help: one command at most (got '%s' after '%s')\n", argv[2],
+                argv[1]);
+        return PS_EXIT_USAGE;
+    }
+    for (i = 0; i < n_commands; i++) {
+        if (strcmp(argv[1], commands[i].name) == 0) {
+            char *sub[3];
+            sub[0] = argv[1];
+            sub[1] = help_opt;
+            sub[2] = NULL;
+            if (commands[i].fn == cmd_help) {
+                usage(stdout);
+                return PS_EXIT_OK;
+            }
+            return commands[i].fn(2, sub);
+        }
+    }
+    fprintf(stderr, "pedalsim help: unknown command '%s'\n", argv[1]);
+    usage(stderr);
+    return PS_EXIT_USAGE;
 }
 
 int main(int argc, char **argv)
