@@ -103,6 +103,8 @@ usage_case "--rx-max only applies to --can socketcan:IFACE" --fast --duration 0.
 usage_case "--force only applies to --table file:PATH" --fast --duration 0.01 --can log:/dev/null --force
 usage_case "--rate" --rate 0
 usage_case "--rate" --rate 3000
+# a rate just off a valid one is refused and echoed in full, not rounded to it
+usage_case "--rate 1000.0005: the loop period (999999.5" --rate 1000.0005 --fast --duration 0.01
 usage_case "--duration" --duration -1
 usage_case "--duration" --duration
 usage_case "--model" --model bicycle

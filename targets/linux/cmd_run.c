@@ -220,13 +220,16 @@ static int open_schedule(ps_run *r, char *err, size_t errlen)
     r->period_us = (uint32_t)(r->period_ns / 1000);
     ps_can_tx_config_default(&tc);
     tc.step_period_us = r->period_us;
-    if (r->period_ns % 1000 != 0 || ps_can_tx_init(&r->tx, &tc) != PS_OK) {
+    /* the rate must be the period's exactly: 1000.0005 Hz, rounded to the
+     * 1-ms period, ran at 1000 Hz without a word */
+    if (r->period_ns % 1000 != 0 || 1e9 / (double)r->period_ns != r->opt.rate_hz ||
+        ps_can_tx_init(&r->tx, &tc) != PS_OK) {
         char rates[160];
         valid_rates(rates, sizeof rates);
         (void)snprintf(err, errlen,
-                       "--rate %g: the loop period (%lld ns) must be a whole number of "
+                       "--rate %.15g: the loop period (%.15g ns) must be a whole number of "
                        "microseconds dividing every message cycle time; valid rates: %s Hz",
-                       r->opt.rate_hz, (long long)r->period_ns, rates);
+                       r->opt.rate_hz, 1e9 / r->opt.rate_hz, rates);
         return PS_EXIT_USAGE;
     }
     tc.base_id = r->opt.can_base;
