@@ -333,6 +333,10 @@ start_refused "--start: a table of another model" "for the ergometer model, not 
     --model track --duration 1 --start "$tmp/a1.csv"
 start_refused "--start: a table of another horizon" "spans 0 .. 1 s, the search 0 .. 0.5 s" \
     --model ergometer --duration 0.5 --start "$tmp/a1.csv"
+sed '0,/^# policy_node: /s/^# policy_node: [^ ]*/# policy_node: -5/' "$tmp/a1.csv" >"$tmp/neg.csv"
+start_refused "--start: a policy whose first node is not at 0 (no --duration hint)" \
+    "policy starts at -5 s: a search's policy has its first node at 0 s" \
+    --model ergometer --duration 1 --start "$tmp/neg.csv"
 grep -v '^# policy' "$tmp/a1.csv" >"$tmp/nopol.csv"
 start_refused "--start: a table without policy lines" "no policy lines" \
     --model ergometer --duration 1 --start "$tmp/nopol.csv"

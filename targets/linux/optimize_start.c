@@ -65,9 +65,16 @@ int ps_opt_policy_from_table(const ps_table_file *tf, ps_model_kind model, doubl
     }
     /* one node: the same excitation windows all along (the phased
      * policy of a search interrupted early), valid for any horizon */
+    if (tp->n_nodes > 1 && tp->node[0] != 0.0) {
+        /* no --duration mends a first node away from 0 */
+        snprintf(msg, msg_size,
+                 "the table's policy starts at %.17g s: a search's policy has its first node "
+                 "at 0 s (an edited or foreign table?)",
+                 tp->node[0]);
+        return PS_ERR_FORMAT;
+    }
     if (tp->n_nodes > 1 &&
-        (tp->node[0] != 0.0 ||
-         !(fabs(tp->node[tp->n_nodes - 1] - duration_s) <= 1e-9 * duration_s))) {
+        !(fabs(tp->node[tp->n_nodes - 1] - duration_s) <= 1e-9 * duration_s)) {
         snprintf(msg, msg_size,
                  "the table's policy spans %.17g .. %.17g s, the search 0 .. %.17g s: give "
                  "--duration %.17g or a table made for this horizon",
