@@ -108,6 +108,10 @@ def usage_errors():
         (["--can", "socketcan:" + "x" * 16], "--can 'socketcan:%s': an interface name has 1..15 printable "
          "characters" % ("x" * 16)),
         (["--can", "socketcan:"], "--can 'socketcan:': an interface name has 1..15 printable characters"),
+        # a --log that cannot be written is bad usage, found before any input is read
+        (["--stdio", "--log", ""], "ps-trainer: --log: empty output path"),
+        (["--stdio", "--log", "/nonexistent-folder/x.csv"], "--log: /nonexistent-folder/x.csv: "
+         "cannot create a file in its folder"),
         # a control byte is refused and not echoed (it would reach every output line)
         (["--stdio", "--iface", "c\x1b[31m"], "--iface '(not echoed)': expected 1..15 printable"),
         (["--can", "socketcan:v\x01can0"], "--can '(not echoed)': an interface name has 1..15 printable"),

@@ -15,9 +15,10 @@
  * opened or failed during the session (a receive or send error such as
  * ENETDOWN: reported when it starts and when the bus works again; the
  * controller keeps retrying every 10 ms and resumes), standard input cannot
- * be read, or standard output / the --log file cannot be written (what and
- * why on stderr); 2: bad usage (an output that is an input or the other
- * output: refused before anything is written) or a
+ * be read, or standard output / the --log file cannot be written during
+ * the session (what and why on stderr); 2: bad usage (a --log that cannot
+ * be created, an output that is an input or the other output: refused
+ * before anything is written) or a
  * malformed input line (its line number named: not a candump -L line, a
  * NUL byte, more than 510 characters, a timestamp going back). A replay
  * that fails leaves an old --log file as it was (meas.h).
@@ -35,6 +36,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "../../targets/linux/out_file.h"
 #include "meas.h"
 #include "opts.h"
 #include "out_check.h"
@@ -74,6 +76,15 @@ int main(int argc, char **argv)
     }
     if (rc != 0) {
         return rc;
+    }
+    if (o.log_path != NULL) {
+        /* a --log that cannot be written is bad usage (exit 2), found
+         * before the bus or the input is touched, as pedalsim's outputs */
+        char msg[512];
+        if (ps_out_check(o.log_path, msg, sizeof msg) != 0) {
+            fprintf(stderr, "ps-trainer: --log: %s\n", msg);
+            return 2;
+        }
     }
     memset(&m, 0, sizeof m);
     m.log_path = o.log_path; /* opened by the runner, once its input is (meas.h) */

@@ -26,7 +26,7 @@ int ps_trn_log_open(ps_trn_meas *m, int replace)
     }
     if (replace) {
         if (ps_out_open(&m->log_out, m->log_path, msg, sizeof msg) != 0) {
-            fprintf(stderr, "ps-trainer: --log %s\n", msg);
+            fprintf(stderr, "ps-trainer: --log: %s\n", msg);
             return 1;
         }
         m->log_replace = 1;
@@ -74,7 +74,7 @@ int ps_trn_log_close(ps_trn_meas *m, int keep)
         } else {
             char msg[256];
             if (ps_out_commit(&m->log_out, msg, sizeof msg) != 0) {
-                fprintf(stderr, "ps-trainer: --log %s\n", msg);
+                fprintf(stderr, "ps-trainer: --log: %s\n", msg);
                 return 1;
             }
             return 0;
