@@ -245,8 +245,12 @@ check '[ $? -eq 0 ] && grep -q "^gravity_m_s2 = 0 " "$tmp/u.out"' "params withou
 expect_nolog "sim --method rk5" "unknown method 'rk5'" --model track --method rk5
 expect_nolog "sim --excitation file" "--excitation: unknown 'table.csv'" --model track \
     --excitation table.csv
-expect_nolog "sim --every 0" "--every: 0 out of range" --model track --every 0
+expect_nolog "sim --every 0" "--every: '0' is out of range 1..1000000000" --model track --every 0
 expect_nolog "sim --every 1.5" "--every: '1.5' is not a whole number" --model track --every 1.5
+# decimal digits only: these read as doubles were 2 and 1000
+expect_nolog "sim --every 1.99999999999999999" "--every: '1.99999999999999999' is not a whole number" \
+    --model track --every 1.99999999999999999
+expect_nolog "sim --every 1e3" "--every: '1e3' is not a whole number" --model track --every 1e3
 expect_nolog "sim unreadable config" "$tmp/missing.cfg: cannot open" --model track \
     --config "$tmp/missing.cfg"
 printf 'rider_mass_kg = 80\nrider_mass_kg = 81\n' >"$tmp/dup.cfg"

@@ -43,6 +43,7 @@
 #include "pedalsim/error.h"
 #include "pedalsim/excitation.h"
 #include "pedalsim/sim.h"
+#include "num_parse.h"
 #include "sim_why.h"
 #include "table_replay.h"
 
@@ -134,7 +135,6 @@ static int parse_opts(int argc, char **argv, sim_opts *o)
     o->excitation_set = o->every_set = o->brake_set = 0;
     for (a = 1; a < argc; a++) {
         const char *opt = argv[a], *val = a + 1 < argc ? argv[a + 1] : NULL;
-        double v;
         if (strcmp(opt, "--help") == 0 || strcmp(opt, "-h") == 0) {
             usage(stdout);
             return 1;
@@ -201,14 +201,16 @@ static int parse_opts(int argc, char **argv, sim_opts *o)
             }
         } else if (strcmp(opt, "--every") == 0) {
             o->every_set = 1;
-            if (ps_cli_number("pedalsim sim", opt, val, 1.0, 1.0e9, &v) != 0) {
+            long ev = 0;
+            const int nrc = ps_num_long(val, 1, 1000000000L, &ev);
+            if (nrc != PS_NUM_OK) {
+                /* decimal digits only: 1.99999999999999999 read as a
+                 * double was 2 */
+                fprintf(stderr, "pedalsim sim: --every: '%s' %s 1..1000000000\n", val,
+                        nrc == PS_NUM_RANGE ? "is out of range" : "is not a whole number in");
                 return -1;
             }
-            if (floor(v) != v) {
-                fprintf(stderr, "pedalsim sim: --every: '%s' is not a whole number\n", val);
-                return -1;
-            }
-            o->every = (long)v;
+            o->every = ev;
         } else if (strcmp(opt, "--config") == 0) {
             o->config = val;
         } else {

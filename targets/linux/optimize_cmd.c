@@ -115,7 +115,6 @@ static int parse_opts(int argc, char **argv, opt_opts *o)
     for (a = 1; a < argc; a++) {
         const char *opt = argv[a];
         const char *val = a + 1 < argc ? argv[a + 1] : NULL;
-        double v;
         if (strcmp(opt, "--help") == 0 || strcmp(opt, "-h") == 0) {
             usage(stdout);
             return 1;
@@ -169,15 +168,17 @@ static int parse_opts(int argc, char **argv, opt_opts *o)
             }
             o->seed = (uint64_t)sv;
         } else if (strcmp(opt, "--threads") == 0) {
-            if (ps_cli_number("pedalsim optimize", opt, val, 1.0, (double)PS_POOL_MAX_THREADS, &v) != 0) {
+            long tv = 0;
+            const int nrc = ps_num_long(val, 1, PS_POOL_MAX_THREADS, &tv);
+            if (nrc != PS_NUM_OK) {
+                /* decimal digits only, as --seed: 1.9999999999999999999
+                 * read as a double was 2 */
+                fprintf(stderr, "pedalsim optimize: --threads: '%s' %s 1..%d\n", val,
+                        nrc == PS_NUM_RANGE ? "is out of range" : "is not a whole number in",
+                        PS_POOL_MAX_THREADS);
                 return -1;
             }
-            if (floor(v) != v) {
-                fprintf(stderr, "pedalsim optimize: --threads: '%s' is not a whole number\n",
-                        val);
-                return -1;
-            }
-            o->threads = (int)v;
+            o->threads = (int)tv;
         } else if (strcmp(opt, "--out") == 0) {
             o->out = val;
         } else if (strcmp(opt, "--start") == 0) {
