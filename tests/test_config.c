@@ -75,6 +75,14 @@ static void bad_input_is_refused(void)
     bad("\n\ngear_ratio 4\n", "t.cfg:3: malformed line (expected `name = value`)");
     bad("muscles_enable = 0.5\n", "t.cfg:1: muscles_enable: 0.5 out of range (a switch: 0 or 1)");
     bad("proj_max_iter = 2.5\n", "t.cfg:1: proj_max_iter: 2.5 out of range (a whole number");
+    /* whole and switch values in decimal digits only: these read as doubles
+     * are 5, 1 and 8 */
+    bad("proj_max_iter = 4.9999999999999999999\n",
+        "t.cfg:1: proj_max_iter: '4.9999999999999999999' is not a whole number in decimal digits");
+    bad("muscles_enable = 0.99999999999999999999\n",
+        "t.cfg:1: muscles_enable: '0.99999999999999999999' is not a switch, 0 or 1, in decimal "
+        "digits");
+    bad("proj_max_iter = 8e0\n", "t.cfg:1: proj_max_iter: '8e0' is not a whole number");
     bad("thigh_length_m = 0.4\n", "t.cfg:1: thigh_length_m: derived quantity, not settable");
     bad("rider_mass_kg = 80\nrider_mass_kg = 81\n", "duplicate key (first set on line 1)");
     /* relations: named at the line that set the last entry involved, with

@@ -139,6 +139,17 @@ static int parse_line(const char *b, const char *e, const char *name, unsigned l
                      name, lineno, key, val, d->unit);
             return -1;
         }
+        if (d->kind != PS_PARAM_REAL && floor(v) == v) {
+            /* decimal digits only: 4.9999999999999999999 read as a double
+             * is 5, and 0.99999999999999999999 switched a model part on */
+            long whole = 0;
+            if (ps_num_long(num, -1000000000L, 1000000000L, &whole) != PS_NUM_OK) {
+                snprintf(msg, msg_size, "%s:%lu: %s: '%s' is not %s in decimal digits", name,
+                         lineno, key, num,
+                         d->kind == PS_PARAM_SWITCH ? "a switch, 0 or 1," : "a whole number");
+                return -1;
+            }
+        }
     }
     rc = ps_params_set(p, key, v);
     if (rc == PS_ERR_RANGE) {
