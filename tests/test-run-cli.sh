@@ -114,6 +114,13 @@ usage_case "--effort" --effort 101
 usage_case "--rk" --rk rk5
 usage_case "--param" --param exc_level
 usage_case "--param" --param no_such_parameter=1
+# --param values: the range and kind named, the same number rules as a config file
+usage_case "--param 'proj_max_iter=5.5': out of range (a whole number in \[1, 50\])" --param proj_max_iter=5.5
+usage_case "--param 'trainer_crr=0.5': out of range (\[0, 0.1\])" --param trainer_crr=0.5
+usage_case "--param 'rider_mass_kg=1e-400': '1e-400' is below the smallest normal double" \
+    --param rider_mass_kg=1e-400
+usage_case "'4.9999999999999999999' is not a whole number in decimal digits" \
+    --param proj_max_iter=4.9999999999999999999
 usage_case "--bogus" --bogus
 usage_case "--csv" --csv - --can log:-
 # the CSV and the candump log named differently but one file (neither exists

@@ -103,26 +103,59 @@ static int apply_params(ps_params *p, ps_trainer_params *tp, const ps_run_opts *
         const char *eq = strchr(o->params[i], '=');
         size_t n = (size_t)(eq - o->params[i]);
         double v = 0.0;
-        int rc;
+        long whole = 0;
+        int rc, nrc;
+        const ps_param_desc *d;
         if (n >= sizeof name) {
             fprintf(stderr, "pedalsim run: --param '%s': name too long\n", o->params[i]);
             return PS_EXIT_USAGE;
         }
         memcpy(name, o->params[i], n);
         name[n] = '\0';
-        if (ps_num_double(eq + 1, &v) != PS_NUM_OK) {
-            fprintf(stderr, "pedalsim run: --param '%s': '%s' is not a number\n", o->params[i],
-                    eq + 1);
+        d = ps_params_find(name);
+        if (d == NULL) {
+            d = ps_trainer_params_find(name);
+        }
+        if (d == NULL) {
+            fprintf(stderr, "pedalsim run: --param '%s': no such parameter (pedalsim params "
+                            "lists them)\n",
+                    o->params[i]);
+            return PS_EXIT_USAGE;
+        }
+        nrc = ps_num_double(eq + 1, &v);
+        if (nrc != PS_NUM_OK) {
+            fprintf(stderr, "pedalsim run: --param '%s': '%s' %s\n", o->params[i], eq + 1,
+                    nrc == PS_NUM_TINY ? "is below the smallest normal double (2.2e-308)"
+                    : nrc == PS_NUM_NONFINITE ? "is not finite"
+                                              : "is not a number");
+            return PS_EXIT_USAGE;
+        }
+        if (d->kind != PS_PARAM_REAL && floor(v) == v &&
+            ps_num_long(eq + 1, -1000000000L, 1000000000L, &whole) != PS_NUM_OK) {
+            /* as in a config file: decimal digits only */
+            fprintf(stderr, "pedalsim run: --param '%s': '%s' is not %s in decimal digits\n",
+                    o->params[i], eq + 1,
+                    d->kind == PS_PARAM_SWITCH ? "a switch, 0 or 1," : "a whole number");
             return PS_EXIT_USAGE;
         }
         rc = ps_params_set(p, name, v);
         if (rc == PS_ERR_UNKNOWN) {
             rc = ps_trainer_params_set(tp, name, v);
         }
+        if (rc == PS_ERR_RANGE) {
+            if (d->kind == PS_PARAM_SWITCH) {
+                fprintf(stderr, "pedalsim run: --param '%s': out of range (a switch: 0 or 1)\n",
+                        o->params[i]);
+            } else {
+                fprintf(stderr, "pedalsim run: --param '%s': out of range (%s[%.15g, %.15g]%s%s)\n",
+                        o->params[i], d->kind == PS_PARAM_INT ? "a whole number in " : "",
+                        d->min, d->max, strcmp(d->unit, "1") != 0 ? " " : "",
+                        strcmp(d->unit, "1") != 0 ? d->unit : "");
+            }
+            return PS_EXIT_USAGE;
+        }
         if (rc != PS_OK) {
-            fprintf(stderr, "pedalsim run: --param '%s': %s\n", o->params[i],
-                    rc == PS_ERR_UNKNOWN ? "no such parameter (pedalsim params lists them)"
-                                         : ps_strerror(rc));
+            fprintf(stderr, "pedalsim run: --param '%s': %s\n", o->params[i], ps_strerror(rc));
             return PS_EXIT_USAGE;
         }
     }
