@@ -108,6 +108,10 @@ def usage_errors():
         (["--can", "socketcan:" + "x" * 16], "--can 'socketcan:%s': an interface name has 1..15 printable "
          "characters" % ("x" * 16)),
         (["--can", "socketcan:"], "--can 'socketcan:': an interface name has 1..15 printable characters"),
+        # --bench-torque runs TORQUE mode and sets the torque: another mode or a
+        # --torque would be dropped without a word
+        (["--stdio", "--mode", "erg", "--bench-torque", "1:2:3"], "--mode 'erg': --bench-torque runs TORQUE mode"),
+        (["--stdio", "--bench-torque", "1:2:3", "--torque", "5"], "--torque '5': --bench-torque sets the torque"),
         # a --log that cannot be written is bad usage, found before any input is read
         (["--stdio", "--log", ""], "ps-trainer: --log: empty output path"),
         (["--stdio", "--log", "/nonexistent-folder/x.csv"], "--log: /nonexistent-folder/x.csv: "

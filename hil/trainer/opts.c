@@ -64,7 +64,8 @@ void ps_trn_usage(FILE *f)
             "  --duration S           stop after S s of wall time, 0 < S <= 1e7 (--can\n"
             "                         only; without it: until SIGINT / SIGTERM; a replay\n"
             "                         ends with its input)\n"
-            "  --bench-torque L:H:S   TORQUE alternating L and H N*m every S s of bus time;\n"
+            "  --bench-torque L:H:S   TORQUE alternating L and H N*m every S s of bus time\n"
+            "                         (TORQUE mode: no other --mode, no --torque);\n"
             "                         reports the latency from each change to its effect\n"
             "                         in the streamed Flywheel.BrakeTorqueActual\n"
             "  --quiet                no statistics at exit\n");
@@ -131,7 +132,8 @@ int ps_trn_opts_parse(int argc, char **argv, ps_trn_opts *o)
 {
     static const char *const modes[] = {"off", "torque", "erg", "sim", "resistance"};
     const char *duration_arg = "";
-    int i, have_duration = 0;
+    int i, have_duration = 0, mode_arg = -1;
+    const char *torque_arg = NULL;
     memset(o, 0, sizeof *o);
     ps_tctl_config_default(&o->cfg);
     for (i = 1; i < argc; i++) {
@@ -197,6 +199,7 @@ int ps_trn_opts_parse(int argc, char **argv, ps_trn_opts *o)
                 return bad(a, v, "expected erg, sim, resistance, torque or off");
             }
             o->cfg.mode = m;
+            mode_arg = m;
         } else if (strcmp(a, "--power") == 0) {
             rc = num(a, v, 0.0, PS_ERG_MAX_W, &o->cfg.cmd.erg_power_W);
         } else if (strcmp(a, "--grade") == 0) {
@@ -220,6 +223,7 @@ int ps_trn_opts_parse(int argc, char **argv, ps_trn_opts *o)
             rc = num(a, v, 0.0, 100.0, &o->cfg.cmd.resistance_pct);
         } else if (strcmp(a, "--torque") == 0) {
             rc = num(a, v, 0.0, 655.0, &o->cfg.cmd.torque_Nm);
+            torque_arg = v;
         } else if (strcmp(a, "--guard") == 0) {
             rc = num(a, v, 0.0, 250.0, &o->cfg.ep.guard_rpm);
             if (rc == 0 && o->cfg.ep.stall_rpm > o->cfg.ep.guard_rpm) {
@@ -277,6 +281,16 @@ int ps_trn_opts_parse(int argc, char **argv, ps_trn_opts *o)
     if (o->stdio == (o->can_spec != NULL)) {
         return bad("--can / --stdio", o->can_spec != NULL ? o->can_spec : "",
                    "give exactly one of them");
+    }
+    if (o->have_bench && mode_arg >= 0 && mode_arg != PS_BRAKE_TORQUE) {
+        /* --bench-torque runs TORQUE mode; another mode would be dropped */
+        return bad("--mode", modes[mode_arg], "--bench-torque runs TORQUE mode");
+    }
+    if (o->have_bench) {
+        o->cfg.mode = PS_BRAKE_TORQUE; /* whatever the order of the options */
+    }
+    if (o->have_bench && torque_arg != NULL) {
+        return bad("--torque", torque_arg, "--bench-torque sets the torque: leave --torque out");
     }
     if (o->can_spec != NULL && strncmp(o->can_spec, "socketcan:", 10) != 0) {
         return bad("--can", o->can_spec, "expected socketcan:IFACE");
