@@ -302,30 +302,46 @@ static void write_targets(void)
     ps_table_file_free(&a);
 }
 
+/* Writes the good file's text with the first occurrence of `from`
+ * replaced by `to` to the test folder's `name`, its path into path:
+ * 0, or -1 (a failed check: `from` is not in the text, or no memory). */
+static int write_edited(const char *good, const char *from, const char *to, const char *name,
+                        char *path, size_t path_size)
+{
+    const char *hit = strstr(good, from);
+    char *text;
+    size_t pre;
+    if (hit == NULL) {
+        PS_CHECK(!"pattern not in the good file");
+        printf("    pattern: '%s'\n", from);
+        return -1;
+    }
+    pre = (size_t)(hit - good);
+    text = (char *)malloc(strlen(good) + strlen(to) + 1);
+    PS_CHECK(text != NULL);
+    if (text == NULL) {
+        return -1;
+    }
+    memcpy(text, good, pre);
+    strcpy(text + pre, to);
+    strcat(text, hit + strlen(from));
+    path_of(path, path_size, name);
+    spit(path, text);
+    free(text);
+    return 0;
+}
+
 /* Replaces the first occurrence of `from` in the good file's text with `to`,
  * loads it and checks the error message contains `want` (and the line). */
 static void expect_error(const char *good, const char *from, const char *to, const char *want,
                          int line)
 {
     char path[300], msg[512], lbuf[32];
-    const char *hit = strstr(good, from);
-    char *text;
     ps_table_file tf;
     int rc;
-    size_t pre;
-    if (hit == NULL) {
-        PS_CHECK(!"pattern not in the good file");
-        printf("    pattern: '%s'\n", from);
+    if (write_edited(good, from, to, "bad.csv", path, sizeof path) != 0) {
         return;
     }
-    pre = (size_t)(hit - good);
-    text = (char *)malloc(strlen(good) + strlen(to) + 1);
-    memcpy(text, good, pre);
-    strcpy(text + pre, to);
-    strcat(text, hit + strlen(from));
-    path_of(path, sizeof path, "bad.csv");
-    spit(path, text);
-    free(text);
     rc = ps_table_file_load(path, &tf, msg, sizeof msg);
     PS_CHECK_EQ_INT(rc, PS_ERR_FORMAT);
     PS_CHECK(strstr(msg, want) != NULL);
@@ -341,26 +357,10 @@ static void expect_error(const char *good, const char *from, const char *to, con
 static void expect_loads(const char *good, const char *from, const char *to, size_t solver_len)
 {
     char path[300], msg[512];
-    const char *hit = strstr(good, from);
-    char *text;
     ps_table_file tf;
-    size_t pre;
-    PS_CHECK(hit != NULL);
-    if (hit == NULL) {
+    if (write_edited(good, from, to, "edited.csv", path, sizeof path) != 0) {
         return;
     }
-    pre = (size_t)(hit - good);
-    text = (char *)malloc(strlen(good) + strlen(to) + 1);
-    PS_CHECK(text != NULL);
-    if (text == NULL) {
-        return;
-    }
-    memcpy(text, good, pre);
-    strcpy(text + pre, to);
-    strcat(text, hit + strlen(from));
-    path_of(path, sizeof path, "edited.csv");
-    spit(path, text);
-    free(text);
     PS_CHECK_EQ_INT(ps_table_file_load(path, &tf, msg, sizeof msg), PS_OK);
     PS_CHECK_EQ_INT((long long)strlen(tf.solver), (long long)solver_len);
     ps_table_file_free(&tf);
