@@ -94,16 +94,13 @@ void ps_opt_plan_make(ps_opt_plan *plan, double dt_s, double duration_s,
     ps_opt_layout_time(&time17, 17, duration_s);
     ps_opt_layout_time(&time33, 33, duration_s);
 
-    /* the opening: 8 short chains (the track start has local optima a few
-     * per cent apart; more chains find better ones than longer chains).
-     * With 4, track seed 1 kept a 25.56-m chain and ended at 28.057 m;
-     * with 8 it keeps chain 8 (27.24 m) and ends at 30.844 m, while seeds
-     * 2 and 3 keep the same chains as with 4 (30.620 and 30.606 m) */
+    /* the opening: 4 short chains (the track start has local optima a few
+     * per cent apart; more chains find better ones than longer chains) */
     plan->st[0] = cmaes("phased-soft", &phased, dt_search, 0.2, gens(30, budget), 1e-3, s0 + 1u);
     plan->st[0].penalty_scale = 0.01;
     plan->st[1] = cmaes("phased", &phased, dt_search, 0.05, gens(60, budget), 1e-3, s0 + 2u);
     plan->chain_len = 2;
-    plan->chains = 8;
+    plan->chains = 4;
     plan->st[2] = cmaes("phased-2", &phased, dt_search, 0.02, gens(120, budget), 1e-4, s0 + 5u);
     plan->st[3] = cmaes("time", &time3m, dt_search, 0.02, gens(150, budget), 1e-4, s0 + 6u);
     /* 500 generations (track): 29.86 m, with 300 29.68 m, and after the

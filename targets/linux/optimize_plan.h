@@ -11,7 +11,7 @@
  *                  penalty at 1 %, from the built-in windows: learns to
  *                  pedal before the bounds bite (30 generations);
  *   2 phased       the same with the full penalty (60 generations);
- *                  stages 1-2 form a chain run 8 times with different seeds
+ *                  stages 1-2 form a chain run 4 times with different seeds
  *                  (the track start has many local optima: single chains
  *                  end several per cent apart), the best chain continues;
  *   3 phased-2     120 more generations with a smaller step;
