@@ -95,7 +95,10 @@ void ps_opt_plan_make(ps_opt_plan *plan, double dt_s, double duration_s,
     ps_opt_layout_time(&time33, 33, duration_s);
 
     /* the opening: 4 short chains (the track start has local optima a few
-     * per cent apart; more chains find better ones than longer chains) */
+     * per cent apart; more chains find better ones than longer chains).
+     * 8 were measured and not kept: the best chain's phased score does not
+     * predict the basin (track seed 1: 30.844 m, but its check +0.701 %;
+     * ergometer: a better chain, an answer 7.3 % short; README) */
     plan->st[0] = cmaes("phased-soft", &phased, dt_search, 0.2, gens(30, budget), 1e-3, s0 + 1u);
     plan->st[0].penalty_scale = 0.01;
     plan->st[1] = cmaes("phased", &phased, dt_search, 0.05, gens(60, budget), 1e-3, s0 + 2u);
