@@ -2,6 +2,7 @@
  * opts.c - the command line of ps-trainer: parsing, checks and --help
  * (opts.h).
  */
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -255,10 +256,38 @@ int ps_trn_opts_parse(int argc, char **argv, ps_trn_opts *o)
             }
             memcpy(name, v, n);
             name[n] = '\0';
-            if (num(a, eq + 1, -1e300, 1e300, &d) != 0) {
-                return 2;
+            e = ps_num_double(eq + 1, &d);
+            if (e != PS_NUM_OK) {
+                return bad(a, v, e == PS_NUM_TINY ? "the value is below the smallest normal "
+                                                    "double (2.2e-308)"
+                                 : e == PS_NUM_NONFINITE ? "the value is not finite"
+                                                         : "the value is not a number");
             }
-            e = ps_trainer_params_set(&o->cfg.tp, name, d);
+            {
+                const ps_trainer_param_desc *pd = ps_trainer_params_find(name);
+                long whole = 0;
+                if (pd != NULL && pd->kind != PS_PARAM_REAL && fabs(d) <= 1e9 && floor(d) == d &&
+                    ps_num_long(eq + 1, -1000000000L, 1000000000L, &whole) != PS_NUM_OK) {
+                    /* as in pedalsim's config files: decimal digits only */
+                    return bad(a, v, pd->kind == PS_PARAM_SWITCH
+                                         ? "a switch, 0 or 1, in decimal digits"
+                                         : "a whole number in decimal digits");
+                }
+                e = ps_trainer_params_set(&o->cfg.tp, name, d);
+                if (e == PS_ERR_RANGE && pd != NULL) {
+                    char what[160];
+                    if (pd->kind == PS_PARAM_SWITCH) {
+                        (void)snprintf(what, sizeof what, "out of range (a switch: 0 or 1)");
+                    } else {
+                        (void)snprintf(what, sizeof what, "out of range (%s[%.15g, %.15g]%s%s)",
+                                       pd->kind == PS_PARAM_INT ? "a whole number in " : "",
+                                       pd->min, pd->max,
+                                       strcmp(pd->unit, "1") != 0 ? " " : "",
+                                       strcmp(pd->unit, "1") != 0 ? pd->unit : "");
+                    }
+                    return bad(a, v, what);
+                }
+            }
             if (e == PS_ERR_UNKNOWN) {
                 size_t k;
                 fprintf(stderr, "ps-trainer: %s '%s': no such trainer parameter; the trainer "
