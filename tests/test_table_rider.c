@@ -26,10 +26,10 @@ static int open_source(ps_rider_file *f, ps_rider_source src[PS_RIDER_N_SOURCES]
 {
     int avail[PS_RIDER_N_SOURCES];
     ps_params p;
-    int rc;
+    int rc, warned = 0;
     ps_params_default(&p);
     memset(src, 0, sizeof(ps_rider_source) * PS_RIDER_N_SOURCES);
-    rc = ps_rider_file_open(f, spec, model, &p, dt_s, rk, msg, msg_size);
+    rc = ps_rider_file_open(f, spec, model, &p, 0, &warned, dt_s, rk, msg, msg_size);
     if (rc != PS_OK) {
         return rc;
     }
