@@ -2,6 +2,7 @@
  * opts.c - the command line of ps-trainer: parsing, checks and --help
  * (opts.h).
  */
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -267,7 +268,7 @@ int ps_trn_opts_parse(int argc, char **argv, ps_trn_opts *o)
                 const ps_trainer_param_desc *pd = ps_trainer_params_find(name);
                 long whole = 0;
                 if (pd != NULL && pd->kind != PS_PARAM_REAL && fabs(d) <= 1e9 && floor(d) == d &&
-                    ps_num_long(eq + 1, -1000000000L, 1000000000L, &whole) != PS_NUM_OK) {
+                    ps_num_long(eq + 1, LONG_MIN, LONG_MAX, &whole) == PS_NUM_SYNTAX) {
                     /* as in pedalsim's config files: decimal digits only */
                     return bad(a, v, pd->kind == PS_PARAM_SWITCH
                                          ? "a switch, 0 or 1, in decimal digits"

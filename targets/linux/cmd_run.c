@@ -37,6 +37,7 @@
  */
 #include <errno.h>
 #include <inttypes.h>
+#include <limits.h>
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
@@ -131,7 +132,7 @@ static int apply_params(ps_params *p, ps_trainer_params *tp, const ps_run_opts *
             return PS_EXIT_USAGE;
         }
         if (d->kind != PS_PARAM_REAL && floor(v) == v &&
-            ps_num_long(eq + 1, -1000000000L, 1000000000L, &whole) != PS_NUM_OK) {
+            ps_num_long(eq + 1, LONG_MIN, LONG_MAX, &whole) == PS_NUM_SYNTAX) {
             /* as in a config file: decimal digits only */
             fprintf(stderr, "pedalsim run: --param '%s': '%s' is not %s in decimal digits\n",
                     o->params[i], eq + 1,

@@ -6,6 +6,7 @@
 #include "text_line.h"
 
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -143,7 +144,7 @@ static int parse_line(const char *b, const char *e, const char *name, unsigned l
             /* decimal digits only: 4.9999999999999999999 read as a double
              * is 5, and 0.99999999999999999999 switched a model part on */
             long whole = 0;
-            if (ps_num_long(num, -1000000000L, 1000000000L, &whole) != PS_NUM_OK) {
+            if (ps_num_long(num, LONG_MIN, LONG_MAX, &whole) == PS_NUM_SYNTAX) {
                 snprintf(msg, msg_size, "%s:%lu: %s: '%s' is not %s in decimal digits", name,
                          lineno, key, num,
                          d->kind == PS_PARAM_SWITCH ? "a switch, 0 or 1," : "a whole number");
