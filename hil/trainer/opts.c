@@ -2,13 +2,13 @@
  * opts.c - the command line of ps-trainer: parsing, checks and --help
  * (opts.h).
  */
-#include <limits.h>
-#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "../../targets/linux/can_backend.h"
 #include "../../targets/linux/num_parse.h"
+#include "../../targets/linux/param_text.h"
+#include "../../targets/linux/text_line.h"
 #include "opts.h"
 #include "pedalsim/can_db.h"
 #include "pedalsim/error.h"
@@ -173,12 +173,7 @@ int ps_trn_opts_parse(int argc, char **argv, ps_trn_opts *o)
         } else if (strcmp(a, "--iface") == 0) {
             /* the candump -L interface field: what canplayer and candump read */
             if (!ps_canb_iface_name_ok(v)) {
-                size_t k;
-                for (k = 0; v[k] != '\0' && (unsigned char)v[k] >= 0x20u &&
-                            (unsigned char)v[k] < 0x7Fu;
-                     k++) {
-                }
-                return bad("--iface", v[k] == '\0' ? v : "(not echoed)",
+                return bad("--iface", ps_text_echoable(v) ? v : "(not echoed)",
                            "expected 1..15 printable characters without spaces, '(', ')' or "
                            "'#'");
             }
@@ -266,26 +261,17 @@ int ps_trn_opts_parse(int argc, char **argv, ps_trn_opts *o)
             }
             {
                 const ps_trainer_param_desc *pd = ps_trainer_params_find(name);
-                long whole = 0;
-                if (pd != NULL && pd->kind != PS_PARAM_REAL && fabs(d) <= 1e9 && floor(d) == d &&
-                    ps_num_long(eq + 1, LONG_MIN, LONG_MAX, &whole) == PS_NUM_SYNTAX) {
-                    /* as in pedalsim's config files: decimal digits only */
-                    return bad(a, v, pd->kind == PS_PARAM_SWITCH
-                                         ? "a switch, 0 or 1, in decimal digits"
-                                         : "a whole number in decimal digits");
+                if (pd != NULL && ps_param_text_not_digits(pd, eq + 1, d)) {
+                    /* as in pedalsim's config files */
+                    char what[80];
+                    (void)snprintf(what, sizeof what, "not %s", ps_param_digits_words(pd));
+                    return bad(a, v, what);
                 }
                 e = ps_trainer_params_set(&o->cfg.tp, name, d);
                 if (e == PS_ERR_RANGE && pd != NULL) {
-                    char what[160];
-                    if (pd->kind == PS_PARAM_SWITCH) {
-                        (void)snprintf(what, sizeof what, "out of range (a switch: 0 or 1)");
-                    } else {
-                        (void)snprintf(what, sizeof what, "out of range (%s[%.15g, %.15g]%s%s)",
-                                       pd->kind == PS_PARAM_INT ? "a whole number in " : "",
-                                       pd->min, pd->max,
-                                       strcmp(pd->unit, "1") != 0 ? " " : "",
-                                       strcmp(pd->unit, "1") != 0 ? pd->unit : "");
-                    }
+                    char range[160], what[176];
+                    ps_param_range_words(pd, range, sizeof range);
+                    (void)snprintf(what, sizeof what, "out of range (%s)", range);
                     return bad(a, v, what);
                 }
             }
@@ -327,12 +313,7 @@ int ps_trn_opts_parse(int argc, char **argv, ps_trn_opts *o)
     }
     if (o->can_spec != NULL && !ps_canb_iface_name_ok(o->can_spec + 10)) {
         /* the kernel's IFNAMSIZ: bad usage (exit 2), not a bus that fails */
-        size_t k;
-        for (k = 0; o->can_spec[k] != '\0' && (unsigned char)o->can_spec[k] >= 0x20u &&
-                    (unsigned char)o->can_spec[k] < 0x7Fu;
-             k++) {
-        }
-        return bad("--can", o->can_spec[k] == '\0' ? o->can_spec : "(not echoed)",
+        return bad("--can", ps_text_echoable(o->can_spec) ? o->can_spec : "(not echoed)",
                    "an interface name has 1..15 printable characters without blanks, '(', ')' "
                    "or '#'");
     }

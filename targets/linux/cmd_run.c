@@ -37,7 +37,6 @@
  */
 #include <errno.h>
 #include <inttypes.h>
-#include <limits.h>
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
@@ -50,6 +49,7 @@
 #include "cli.h"
 #include "config.h"
 #include "num_parse.h"
+#include "param_text.h"
 #include "out_file.h"
 #include "pedalsim/error.h"
 #include "pedalsim/trainer.h"
@@ -104,7 +104,6 @@ static int apply_params(ps_params *p, ps_trainer_params *tp, const ps_run_opts *
         const char *eq = strchr(o->params[i], '=');
         size_t n = (size_t)(eq - o->params[i]);
         double v = 0.0;
-        long whole = 0;
         int rc, nrc;
         const ps_param_desc *d;
         if (n >= sizeof name) {
@@ -131,12 +130,10 @@ static int apply_params(ps_params *p, ps_trainer_params *tp, const ps_run_opts *
                                               : "is not a number");
             return PS_EXIT_USAGE;
         }
-        if (d->kind != PS_PARAM_REAL && floor(v) == v &&
-            ps_num_long(eq + 1, LONG_MIN, LONG_MAX, &whole) == PS_NUM_SYNTAX) {
-            /* as in a config file: decimal digits only */
-            fprintf(stderr, "pedalsim run: --param '%s': '%s' is not %s in decimal digits\n",
-                    o->params[i], eq + 1,
-                    d->kind == PS_PARAM_SWITCH ? "a switch, 0 or 1," : "a whole number");
+        if (ps_param_text_not_digits(d, eq + 1, v)) {
+            /* as in a config file */
+            fprintf(stderr, "pedalsim run: --param '%s': '%s' is not %s\n", o->params[i], eq + 1,
+                    ps_param_digits_words(d));
             return PS_EXIT_USAGE;
         }
         rc = ps_params_set(p, name, v);
@@ -144,15 +141,10 @@ static int apply_params(ps_params *p, ps_trainer_params *tp, const ps_run_opts *
             rc = ps_trainer_params_set(tp, name, v);
         }
         if (rc == PS_ERR_RANGE) {
-            if (d->kind == PS_PARAM_SWITCH) {
-                fprintf(stderr, "pedalsim run: --param '%s': out of range (a switch: 0 or 1)\n",
-                        o->params[i]);
-            } else {
-                fprintf(stderr, "pedalsim run: --param '%s': out of range (%s[%.15g, %.15g]%s%s)\n",
-                        o->params[i], d->kind == PS_PARAM_INT ? "a whole number in " : "",
-                        d->min, d->max, strcmp(d->unit, "1") != 0 ? " " : "",
-                        strcmp(d->unit, "1") != 0 ? d->unit : "");
-            }
+            char range[160];
+            ps_param_range_words(d, range, sizeof range);
+            fprintf(stderr, "pedalsim run: --param '%s': out of range (%s)\n", o->params[i],
+                    range);
             return PS_EXIT_USAGE;
         }
         if (rc != PS_OK) {

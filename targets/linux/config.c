@@ -3,10 +3,10 @@
  */
 #include "config.h"
 #include "num_parse.h"
+#include "param_text.h"
 #include "text_line.h"
 
 #include <errno.h>
-#include <limits.h>
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -140,16 +140,10 @@ static int parse_line(const char *b, const char *e, const char *name, unsigned l
                      name, lineno, key, val, d->unit);
             return -1;
         }
-        if (d->kind != PS_PARAM_REAL && floor(v) == v) {
-            /* decimal digits only: 4.9999999999999999999 read as a double
-             * is 5, and 0.99999999999999999999 switched a model part on */
-            long whole = 0;
-            if (ps_num_long(num, LONG_MIN, LONG_MAX, &whole) == PS_NUM_SYNTAX) {
-                snprintf(msg, msg_size, "%s:%lu: %s: '%s' is not %s in decimal digits", name,
-                         lineno, key, num,
-                         d->kind == PS_PARAM_SWITCH ? "a switch, 0 or 1," : "a whole number");
-                return -1;
-            }
+        if (ps_param_text_not_digits(d, num, v)) {
+            snprintf(msg, msg_size, "%s:%lu: %s: '%s' is not %s", name, lineno, key, num,
+                     ps_param_digits_words(d));
+            return -1;
         }
     }
     rc = ps_params_set(p, key, v);

@@ -9,6 +9,7 @@
 #include "num_parse.h"
 #include "pedalsim/rk.h"
 #include "rider_source.h"
+#include "text_line.h"
 
 static const char *const model_names[3] = {"ergometer", "track", "trainer"};
 static const char *const table_names[4] = {"builtin", "file", "cruise", "passive"};
@@ -124,17 +125,6 @@ static int bad(const char *opt, const char *val, const char *what)
 {
     fprintf(stderr, "pedalsim run: %s '%s': %s (see pedalsim run --help)\n", opt, val, what);
     return PS_EXIT_USAGE;
-}
-
-/* 1 when s holds no control and no non-ASCII byte (a value safe to echo). */
-static int printable(const char *s)
-{
-    for (; *s != '\0'; s++) {
-        if ((unsigned char)*s < 0x20u || (unsigned char)*s >= 0x7Fu) {
-            return 0;
-        }
-    }
-    return 1;
 }
 
 /* An option given without the one it acts with. */
@@ -354,13 +344,13 @@ int ps_run_opts_parse(ps_run_opts *o, int argc, char **argv)
         return bad("--can", o->can_spec, "the interface or file name is missing");
     }
     if (strncmp(o->can_spec, "log:", 4) == 0 && !ps_canb_iface_name_ok(o->log_iface)) {
-        return bad("--log-iface", printable(o->log_iface) ? o->log_iface : "(not echoed)",
+        return bad("--log-iface", ps_text_echoable(o->log_iface) ? o->log_iface : "(not echoed)",
                    "expected 1..15 printable characters without blanks, '(', ')' or '#'");
     }
     if (strncmp(o->can_spec, "socketcan:", 10) == 0 && !ps_canb_iface_name_ok(o->can_spec + 10)) {
         /* the kernel's IFNAMSIZ; checked here as bad usage (exit 2), not at
          * the bus's opening (a runtime failure) */
-        return bad("--can", printable(o->can_spec) ? o->can_spec : "(not echoed)",
+        return bad("--can", ps_text_echoable(o->can_spec) ? o->can_spec : "(not echoed)",
                    "an interface name has 1..15 printable characters without blanks, '(', ')' "
                    "or '#'");
     }

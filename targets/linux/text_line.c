@@ -2,6 +2,7 @@
 #include "text_line.h"
 
 #include <stdio.h>
+#include <string.h>
 
 int ps_text_has_bom(const char *text, size_t len)
 {
@@ -28,4 +29,11 @@ int ps_text_bad_byte(const char *b, size_t len, size_t *column, char *what, size
         return 1;
     }
     return 0;
+}
+
+int ps_text_echoable(const char *s)
+{
+    char what[48];
+    size_t column = 0;
+    return ps_text_bad_byte(s, strlen(s), &column, what, sizeof what) == 0;
 }

@@ -25,4 +25,8 @@ int ps_text_has_bom(const char *text, size_t len);
  * line", "control character 0x1B"). */
 int ps_text_bad_byte(const char *b, size_t len, size_t *column, char *what, size_t what_size);
 
+/* 1 when the string s holds no byte refused above (a value safe to echo
+ * in a message), else 0. */
+int ps_text_echoable(const char *s);
+
 #endif /* PS_TEXT_LINE_H */
