@@ -55,6 +55,14 @@ const ps_param_desc *ps_params_desc_at(size_t i)
     return i < ps_param_table_len ? &ps_param_table[i] : NULL;
 }
 
+int ps_params_acts_on(const ps_param_desc *d, int model)
+{
+    if (model < 0 || model > 2) {
+        return 1;
+    }
+    return (d->models & PS_PARAM_MODEL(model)) != 0u;
+}
+
 const ps_param_desc *ps_params_find(const char *name)
 {
     size_t i;

@@ -23,9 +23,18 @@
 #define IN PS_PARAM_INT
 #define PI_ 3.14159265358979323846
 
+#define ENTRY_ON(models, key, field, unit, def, lo, hi, kind, src) \
+    {key, unit, def, lo, hi, src, offsetof(ps_params, field), kind, models}
 #define ENTRY(key, field, unit, def, lo, hi, kind, src) \
-    {key, unit, def, lo, hi, kind, src, offsetof(ps_params, field)}
+    ENTRY_ON(PS_PARAM_ALL_MODELS, key, field, unit, def, lo, hi, kind, src)
 #define P(field, unit, def, lo, hi, kind, src) ENTRY(#field, field, unit, def, lo, hi, kind, src)
+/* A parameter acting on some models only (params.h, PS_PARAM_MODEL). */
+#define P_ON(models, field, unit, def, lo, hi, kind, src) \
+    ENTRY_ON(models, #field, field, unit, def, lo, hi, kind, src)
+#define TRK PS_PARAM_TRACK_ONLY
+#define ERG PS_PARAM_ERGOMETER_ONLY
+#define TRN PS_PARAM_TRAINER_ONLY
+#define TRK_TRN PS_PARAM_TRACK_TRAINER
 
 #define ANDERSON(ex, i, v1, v2, v3, v4, v5, v6)                                                  \
     ENTRY("anderson_" ex "_c1", anderson[i].c1, "1", v1, 0.0, 2.0, R, "[Anderson07] Table 3"),    \
@@ -69,8 +78,8 @@ const ps_param_desc ps_param_table[] = {
     P(foot_com_x_m, "m", 0.068, -0.3, 0.3, R, "est. (docs/model.md 7): COM in the foot frame"),
     P(foot_com_z_m, "m", -0.04, -0.3, 0.3, R, "est. (docs/model.md 7): COM in the foot frame"),
     P(trunk_angle_rad, "rad", 0.7853981633974483, 0.0, PI_, R, "[Jansen18] 45 deg lean"),
-    P(hat_com_dist_m, "m", 0.30, 0.0, 1.0, R, "est. (docs/model.md 7)"),
-    P(hat_inertia_kgm2, "kg*m^2", 3.2, 0.0, 20.0, R, "est. (docs/model.md 7)"),
+    P_ON(TRK, hat_com_dist_m, "m", 0.30, 0.0, 1.0, R, "est. (docs/model.md 7)"),
+    P_ON(TRK, hat_inertia_kgm2, "kg*m^2", 3.2, 0.0, 20.0, R, "est. (docs/model.md 7)"),
     P(hip_x_m, "m", -0.17, -0.6, 0.3, R, "est. (docs/model.md 7): behind the bottom bracket"),
     P(hip_z_m, "m", 0.76, 0.3, 1.2, R, "est. (docs/model.md 7): above the bottom bracket"),
 
@@ -89,55 +98,55 @@ const ps_param_desc ps_param_table[] = {
     P(crank_length_m, "m", 0.1725, 0.12, 0.2, R, "[Sireau11] 172.5 mm"),
     P(crank_inertia_kgm2, "kg*m^2", 0.02, 0.0, 1.0, R, "est. (docs/model.md 7): crankset + pedals"),
     P(wheel_radius_m, "m", 0.334, 0.2, 0.4, R, "est. (docs/model.md 7): 700c x 22 mm, rolling"),
-    P(tyre_free_radius_m, "m", 0.336, 0.2, 0.4, R,
+    P_ON(TRK, tyre_free_radius_m, "m", 0.336, 0.2, 0.4, R,
       "est.: unloaded radius, rolling radius + 2/3 of the ~3 mm static deflection"),
-    P(rear_wheel_mass_kg, "kg", 1.2, 0.1, 5.0, R, "est. (docs/model.md 7): disc"),
-    P(rear_wheel_inertia_kgm2, "kg*m^2", 0.10, 0.001, 1.0, R, "est. (docs/model.md 7)"),
-    P(front_wheel_mass_kg, "kg", 0.9, 0.1, 5.0, R, "est. (docs/model.md 7)"),
-    P(front_wheel_inertia_kgm2, "kg*m^2", 0.08, 0.001, 1.0, R, "est. (docs/model.md 7)"),
-    P(frame_mass_kg, "kg", 4.7, 0.5, 30.0, R, "est. (docs/model.md 7): frame+fork+bars+saddle"),
-    P(frame_inertia_kgm2, "kg*m^2", 0.3, 0.0, 10.0, R, "est. (docs/model.md 7): pitch, about COM"),
-    P(frame_com_x_m, "m", 0.15, -1.0, 1.0, R, "est. (docs/model.md 7)"),
-    P(frame_com_z_m, "m", 0.35, -1.0, 1.5, R, "est. (docs/model.md 7)"),
-    P(rear_axle_x_m, "m", -0.385, -1.0, -0.2, R, "est. (docs/model.md 7)"),
-    P(rear_axle_z_m, "m", 0.06, -0.2, 0.3, R, "est. (docs/model.md 7)"),
-    P(front_axle_x_m, "m", 0.585, 0.2, 1.5, R, "est. (docs/model.md 7)"),
-    P(front_axle_z_m, "m", 0.06, -0.2, 0.3, R, "est. (docs/model.md 7)"),
-    P(drive_efficiency, "1", 0.977, 0.5, 1.0, R, "[Martin98] drivetrain 97.7 %"),
-    P(bearing_loss_enable, "1", 0.0, 0.0, 1.0, SW,
+    P_ON(TRK, rear_wheel_mass_kg, "kg", 1.2, 0.1, 5.0, R, "est. (docs/model.md 7): disc"),
+    P_ON(TRK, rear_wheel_inertia_kgm2, "kg*m^2", 0.10, 0.001, 1.0, R, "est. (docs/model.md 7)"),
+    P_ON(TRK, front_wheel_mass_kg, "kg", 0.9, 0.1, 5.0, R, "est. (docs/model.md 7)"),
+    P_ON(TRK, front_wheel_inertia_kgm2, "kg*m^2", 0.08, 0.001, 1.0, R, "est. (docs/model.md 7)"),
+    P_ON(TRK, frame_mass_kg, "kg", 4.7, 0.5, 30.0, R, "est. (docs/model.md 7): frame+fork+bars+saddle"),
+    P_ON(TRK, frame_inertia_kgm2, "kg*m^2", 0.3, 0.0, 10.0, R, "est. (docs/model.md 7): pitch, about COM"),
+    P_ON(TRK, frame_com_x_m, "m", 0.15, -1.0, 1.0, R, "est. (docs/model.md 7)"),
+    P_ON(TRK, frame_com_z_m, "m", 0.35, -1.0, 1.5, R, "est. (docs/model.md 7)"),
+    P_ON(TRK, rear_axle_x_m, "m", -0.385, -1.0, -0.2, R, "est. (docs/model.md 7)"),
+    P_ON(TRK, rear_axle_z_m, "m", 0.06, -0.2, 0.3, R, "est. (docs/model.md 7)"),
+    P_ON(TRK, front_axle_x_m, "m", 0.585, 0.2, 1.5, R, "est. (docs/model.md 7)"),
+    P_ON(TRK, front_axle_z_m, "m", 0.06, -0.2, 0.3, R, "est. (docs/model.md 7)"),
+    P_ON(TRK_TRN, drive_efficiency, "1", 0.977, 0.5, 1.0, R, "[Martin98] drivetrain 97.7 %"),
+    P_ON(TRK, bearing_loss_enable, "1", 0.0, 0.0, 1.0, SW,
       "Dahn (via [Martin98]): P = v (91 + 8.7 v) 1e-3 W; off by default"),
-    P(drag_cda_m2, "m^2", 0.0, 0.0, 1.0, R, "aerodynamic drag area; 0 = off as in [Jansen18]"),
-    P(air_density_kg_m3, "kg/m^3", 1.2, 0.5, 1.5, R, "sea level, 20 C"),
-    P(rolling_crr, "1", 0.0, 0.0, 0.05, R, "rolling resistance; 0 = off as in [Jansen18]"),
+    P_ON(TRK, drag_cda_m2, "m^2", 0.0, 0.0, 1.0, R, "aerodynamic drag area; 0 = off as in [Jansen18]"),
+    P_ON(TRK, air_density_kg_m3, "kg/m^3", 1.2, 0.5, 1.5, R, "sea level, 20 C"),
+    P_ON(TRK, rolling_crr, "1", 0.0, 0.0, 0.05, R, "rolling resistance; 0 = off as in [Jansen18]"),
 
-    P(tyre_kz_N_m, "N/m", 1.5e5, 1.0e3, 1.0e7, R, "est. (docs/model.md 7)"),
-    P(tyre_cz_Ns_m, "N*s/m", 1000.0, 0.0, 1.0e5, R, "est. (docs/model.md 7)"),
-    P(tyre_mf_b, "1", 10.0, 0.1, 100.0, R, "est. (docs/model.md 7): Magic Formula B"),
+    P_ON(TRK, tyre_kz_N_m, "N/m", 1.5e5, 1.0e3, 1.0e7, R, "est. (docs/model.md 7)"),
+    P_ON(TRK, tyre_cz_Ns_m, "N*s/m", 1000.0, 0.0, 1.0e5, R, "est. (docs/model.md 7)"),
+    P_ON(TRK, tyre_mf_b, "1", 10.0, 0.1, 100.0, R, "est. (docs/model.md 7): Magic Formula B"),
     /* C < 2 and D > 0: what the tyre model accepts (tyre.h: no force
      * reversal at large slip; a tyre without grip is tyre_friction_enable 0) */
-    P(tyre_mf_c, "1", 1.9, 0.1, 1.99, R, "est. (docs/model.md 7): Magic Formula C"),
-    P(tyre_mf_d, "1", 0.9, 0.01, 3.0, R, "est. (docs/model.md 7): Magic Formula D (peak mu)"),
-    P(tyre_mf_e, "1", 0.97, -10.0, 1.0, R, "est. (docs/model.md 7): Magic Formula E"),
-    P(tyre_relax_m, "m", 0.3, 0.01, 2.0, R, "[Jansen18] relaxation length"),
-    P(tyre_damp_ramp_m, "m", 1.0e-3, 0.0, 0.05, R,
+    P_ON(TRK, tyre_mf_c, "1", 1.9, 0.1, 1.99, R, "est. (docs/model.md 7): Magic Formula C"),
+    P_ON(TRK, tyre_mf_d, "1", 0.9, 0.01, 3.0, R, "est. (docs/model.md 7): Magic Formula D (peak mu)"),
+    P_ON(TRK, tyre_mf_e, "1", 0.97, -10.0, 1.0, R, "est. (docs/model.md 7): Magic Formula E"),
+    P_ON(TRK, tyre_relax_m, "m", 0.3, 0.01, 2.0, R, "[Jansen18] relaxation length"),
+    P_ON(TRK, tyre_damp_ramp_m, "m", 1.0e-3, 0.0, 0.05, R,
       "est.: penetration over which the vertical damping ramps in (tyre.h)"),
-    P(tyre_kappa_max, "1", 1.0, 0.01, 10.0, R, "clamp on |slip| (tyre.h)"),
-    P(tyre_v_low_m_s, "m/s", 1.0, 0.01, 10.0, R,
+    P_ON(TRK, tyre_kappa_max, "1", 1.0, 0.01, 10.0, R, "clamp on |slip| (tyre.h)"),
+    P_ON(TRK, tyre_v_low_m_s, "m/s", 1.0, 0.01, 10.0, R,
       "est.: MF-Tyre low-speed damping threshold V_low (tyre.h)"),
-    P(tyre_vlow_damping_s_m, "s/m", 1.5, 0.0, 100.0, R,
+    P_ON(TRK, tyre_vlow_damping_s_m, "s/m", 1.5, 0.0, 100.0, R,
       "est.: low-speed damping k_Vlow0 / F_z; half tyre.h's 3.0 so the front wheel's spin "
       "mode (-1.5 F_z r^2 / I_front 1/s) stays inside RK4's 1-ms stability limit for dynamic "
       "loads up to 1.33 kN (3.0: 0.67 kN; a bike bucked onto its front wheel at standstill "
       "exceeds it, test_model_knee); standstill zeta 0.24 (rear static load 524 N)"),
 
-    P(ergo_inertia_kgm2, "kg*m^2", 37.16, 0.0, 1000.0, R,
+    P_ON(ERG, ergo_inertia_kgm2, "kg*m^2", 37.16, 0.0, 1000.0, R,
       "[Gardner07] SRM set-up, crank-equivalent (the crankset's crank_inertia_kgm2 comes on top)"),
-    P(ergo_coulomb_Nm, "N*m", 0.5, 0.0, 100.0, R, "est.: ergometer bearing friction"),
-    P(ergo_viscous_Nms, "N*m*s/rad", 0.02, 0.0, 100.0, R, "est.: ergometer bearing friction"),
-    P(trainer_inertia_kgm2, "kg*m^2", 2.3225, 0.001, 1000.0, R,
+    P_ON(ERG, ergo_coulomb_Nm, "N*m", 0.5, 0.0, 100.0, R, "est.: ergometer bearing friction"),
+    P_ON(ERG, ergo_viscous_Nms, "N*m*s/rad", 0.02, 0.0, 100.0, R, "est.: ergometer bearing friction"),
+    P_ON(TRN, trainer_inertia_kgm2, "kg*m^2", 2.3225, 0.001, 1000.0, R,
       "est.: 37.16/16, the rear-axle inertia that puts the SRM set-up's 37.16 at the crank through 4:1"),
-    P(trainer_coulomb_Nm, "N*m", 0.2, 0.0, 100.0, R, "est.: trainer flywheel bearing"),
-    P(trainer_viscous_Nms, "N*m*s/rad", 0.005, 0.0, 100.0, R, "est.: trainer flywheel bearing"),
+    P_ON(TRN, trainer_coulomb_Nm, "N*m", 0.2, 0.0, 100.0, R, "est.: trainer flywheel bearing"),
+    P_ON(TRN, trainer_viscous_Nms, "N*m*s/rad", 0.005, 0.0, 100.0, R, "est.: trainer flywheel bearing"),
     P(friction_smooth_rad_s, "rad/s", 0.5, 1.0e-4, 100.0, R,
       "est.: Coulomb friction smoothed as T w / sqrt(w^2 + w0^2)"),
 
@@ -166,7 +175,7 @@ const ps_param_desc ps_param_table[] = {
     P(passive_enable, "1", 1.0, 0.0, 1.0, SW, "switch: Riener-Edrich passive moments"),
     P(losses_enable, "1", 1.0, 0.0, 1.0, SW,
       "switch: drive loss, friction, tyre damping, drag/rolling/bearing options"),
-    P(tyre_friction_enable, "1", 1.0, 0.0, 1.0, SW, "switch: longitudinal tyre force"),
+    P_ON(TRK, tyre_friction_enable, "1", 1.0, 0.0, 1.0, SW, "switch: longitudinal tyre force"),
 
     P(exc_level, "1", 1.0, 0.0, 1.0, R, "built-in excitation: level inside a window"),
     P(exc_ramp_rad, "rad", 0.3490658503988659, 0.0, 1.5, R,

@@ -70,7 +70,7 @@ static int table_setup(ps_scenario *s, double dt_s)
         }
         s->params.init_foot_angle_r_rad = t->foot_r_rad;
         s->params.init_foot_angle_l_rad = t->foot_l_rad;
-        if (ps_table_params_hash(&s->params) != t->param_hash) {
+        if (ps_table_params_hash(&s->params, t->model) != t->param_hash) {
             return PS_ERR_MISMATCH;
         }
     }

@@ -13,7 +13,7 @@ static uint64_t fnv_byte(uint64_t h, uint8_t b)
     return (h ^ (uint64_t)b) * FNV_PRIME;
 }
 
-uint64_t ps_table_params_hash(const ps_params *p)
+uint64_t ps_table_params_hash(const ps_params *p, ps_model_kind model)
 {
     uint64_t h = FNV_OFFSET;
     const size_t n = ps_params_count();
@@ -26,6 +26,9 @@ uint64_t ps_table_params_hash(const ps_params *p)
             uint64_t u;
         } v;
         int k;
+        if (!ps_params_acts_on(d, (int)model)) {
+            continue;
+        }
         v.d = ps_params_get(p, d) + 0.0; /* -0 + 0 = +0: -0 and +0 hash alike */
         while (*s != '\0') {
             h = fnv_byte(h, (uint8_t)*s);

@@ -20,7 +20,7 @@
 #define R PS_PARAM_REAL
 #define SW PS_PARAM_SWITCH
 #define P(field, unit, def, lo, hi, kind, src) \
-    {#field, unit, def, lo, hi, kind, src, offsetof(ps_trainer_params, field)}
+    {#field, unit, def, lo, hi, src, offsetof(ps_trainer_params, field), kind, PS_PARAM_ALL_MODELS}
 
 static const ps_trainer_param_desc table[] = {
     P(trainer_flywheel_ratio, "1", 1.0, 0.1, 50.0, R,

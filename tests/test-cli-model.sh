@@ -40,6 +40,8 @@ check '[ "$np" -gt 120 ] && [ "$nd" -gt 20 ]' "params prints $np 'name = value u
 check 'grep -qx "rider_mass_kg = 86.200000000000003 kg  # \[Gardner07\] mean" "$tmp/p.txt"' \
     "params: rider_mass_kg = 86.2 kg with its source"
 check 'grep -q "^thigh_length_m = 0.4365.* m  # derived: " "$tmp/p.txt"' "params: derived thigh length"
+check 'grep -q "^ergo_inertia_kgm2 = .*(acts on the ergometer model only)$" "$tmp/p.txt" && grep -q "^tyre_mf_d = .*(acts on the track model only)$" "$tmp/p.txt" && grep -q "^rider_mass_kg = .*mean$" "$tmp/p.txt"' \
+    "params: a parameter of some models only says which"
 grep -v '# derived: ' "$tmp/p.txt" | grep -v '^#' >"$tmp/all.cfg"
 "$PS" params --config "$tmp/all.cfg" | grep -v '^#' >"$tmp/p2.txt"
 grep -v '^#' "$tmp/p.txt" >"$tmp/p1.txt"

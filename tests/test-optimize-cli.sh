@@ -92,9 +92,9 @@ got=$(grep '^table = ' "$tmp/sim.out" | sed -E 's/.*distance ([^ ]+) m\)/\1/')
 check "the printed distance is the header's ($want)" "[ -n '$want' ] && [ '$want' = '$got' ]"
 
 # 3. refusals
-expect_refusal() { # name, file, model, pattern
+expect_refusal() { # name, file, model, pattern, [more sim options]
     local out rc
-    out=$($PS sim --model "$3" --table "$2" 2>&1)
+    out=$($PS sim --model "$3" --table "$2" "${@:5}" 2>&1)
     rc=$?
     if [ $rc -eq 2 ] && echo "$out" | grep -q -- "$4"; then ok "$1"; else
         bad "$1 (exit $rc: $out)"
@@ -108,6 +108,17 @@ expect_refusal "parameter hash mismatch refused" "$tmp/hash.csv" ergometer "para
 out=$($PS sim --model ergometer --table "$tmp/hash.csv" --force 2>&1)
 check "--force replays past a hash mismatch with a warning" \
     "[ $? -eq 0 ] && echo \"\$out\" | grep -q 'warning: .*parameter hash mismatch'"
+# a parameter of another model changes neither the replay nor the hash, and
+# says so; one of the table's own model is a hash mismatch
+printf 'tyre_mf_d = 1.2\ntrainer_inertia_kgm2 = 3\n' >"$tmp/other.cfg"
+out=$($PS sim --model ergometer --table "$tmp/a1.csv" --config "$tmp/other.cfg" 2>&1)
+check "another model's parameters: the table replays, its distance exactly" \
+    "[ $? -eq 0 ] && echo \"\$out\" | grep -q '^table_distance_reproduced = exactly'"
+check "another model's parameters: one warning each, naming the models they act on" \
+    "[ \$(echo \"\$out\" | grep -c 'warning: .* acts on the .* model only: it changes nothing on the ergometer model') -eq 2 ] && echo \"\$out\" | grep -q 'tyre_mf_d = 1.2 acts on the track model only'"
+printf 'ergo_viscous_Nms = 0.03\n' >"$tmp/own.cfg"
+expect_refusal "a parameter of the table's own model changes the hash" "$tmp/a1.csv" \
+    ergometer "parameter hash mismatch" --config "$tmp/own.cfg"
 sed '1s/v1/v7/' "$tmp/a1.csv" >"$tmp/v7.csv"
 expect_refusal "wrong version refused (file:line)" "$tmp/v7.csv" ergometer "v7.csv:1: unsupported"
 head -n 300 "$tmp/a1.csv" >"$tmp/trunc.csv"

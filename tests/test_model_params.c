@@ -97,7 +97,8 @@ static void set_is_checked(void)
  * 3e9). */
 static void int_kind_whole_numbers_of_any_size(void)
 {
-    const ps_param_desc d = {"n", "1", 0.0, -1e20, 1e20, PS_PARAM_INT, "test", 0};
+    const ps_param_desc d = {"n", "1", 0.0, -1e20, 1e20, "test", 0, PS_PARAM_INT,
+                             PS_PARAM_ALL_MODELS};
     PS_CHECK_EQ_INT(ps_params_check_value(&d, 1e19), PS_OK);
     PS_CHECK_EQ_INT(ps_params_check_value(&d, -1e19), PS_OK);
     PS_CHECK_EQ_INT(ps_params_check_value(&d, 3e9), PS_OK);

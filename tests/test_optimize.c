@@ -645,7 +645,7 @@ static void replay_bit_exact_model(ps_model_kind model, double duration_s)
     pr = p;
     pr.init_foot_angle_r_rad = pol.foot_r_rad;
     pr.init_foot_angle_l_rad = pol.foot_l_rad;
-    tf.param_hash = ps_table_params_hash(&pr);
+    tf.param_hash = ps_table_params_hash(&pr, tf.model);
     tf.distance_m = r.distance_m;
     tf.end_crank_rad = tf.crank_rad[n];
     tf.end_cadence_rpm = tf.cadence_rpm[n];

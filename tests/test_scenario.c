@@ -253,7 +253,7 @@ static void make_table(ps_table *t)
     t->n_steps = TABLE_STEPS;
     t->foot_r_rad = sa.params.init_foot_angle_r_rad;
     t->foot_l_rad = sa.params.init_foot_angle_l_rad;
-    t->param_hash = ps_table_params_hash(&sa.params);
+    t->param_hash = ps_table_params_hash(&sa.params, t->model);
     t->distance_m = ps_scenario_outputs(&sa)->distance_m;
     t->u_q = table_q;
 }

@@ -363,16 +363,31 @@ static void params_hash(void)
     uint64_t h0, h1;
     ps_params_default(&p);
     q = p;
-    h0 = ps_table_params_hash(&p);
-    PS_CHECK(h0 == ps_table_params_hash(&q));
+    h0 = ps_table_params_hash(&p, PS_MODEL_TRACK);
+    PS_CHECK(h0 == ps_table_params_hash(&q, PS_MODEL_TRACK));
     q.rider_mass_kg += 1e-9;
-    h1 = ps_table_params_hash(&q);
+    h1 = ps_table_params_hash(&q, PS_MODEL_TRACK);
     PS_CHECK(h1 != h0);
+    PS_CHECK(ps_table_params_hash(&q, PS_MODEL_ERGOMETER) !=
+             ps_table_params_hash(&p, PS_MODEL_ERGOMETER));
     q = p;
     q.init_cadence_rpm = -0.0; /* -0 and +0 alike */
     p.init_cadence_rpm = 0.0;
-    PS_CHECK(ps_table_params_hash(&p) == ps_table_params_hash(&q));
-    PS_INFO("hash of the default parameters: 0x%016llx", (unsigned long long)h0);
+    PS_CHECK(ps_table_params_hash(&p, PS_MODEL_TRACK) == ps_table_params_hash(&q, PS_MODEL_TRACK));
+    /* another model's parameter leaves the hash alone; the model's own
+     * changes it */
+    q = p;
+    q.ergo_inertia_kgm2 = 5.0;
+    PS_CHECK(ps_table_params_hash(&q, PS_MODEL_TRACK) == h0);
+    PS_CHECK(ps_table_params_hash(&q, PS_MODEL_ERGOMETER) !=
+             ps_table_params_hash(&p, PS_MODEL_ERGOMETER));
+    q = p;
+    q.tyre_mf_d = 1.0;
+    PS_CHECK(ps_table_params_hash(&q, PS_MODEL_TRACK) != h0);
+    PS_CHECK(ps_table_params_hash(&q, PS_MODEL_ERGOMETER) ==
+             ps_table_params_hash(&p, PS_MODEL_ERGOMETER));
+    PS_CHECK(ps_table_params_hash(&p, PS_MODEL_ERGOMETER) != h0);
+    PS_INFO("hash of the default parameters: 0x%016llx (track)", (unsigned long long)h0);
 }
 
 /* The build embeds tables (and their maps) for the track and the ergometer
@@ -679,12 +694,55 @@ static uint64_t fnv1a_ref(uint64_t h, const unsigned char *s, size_t n)
     return h;
 }
 
+static uint64_t hash_param(uint64_t h, const char *name, double v)
+{
+    unsigned char b[8];
+    uint64_t bits;
+    int k;
+    if (v == 0.0) {
+        v = 0.0; /* -0 hashes as +0 */
+    }
+    memcpy(&bits, &v, sizeof bits);
+    for (k = 0; k < 8; k++) {
+        b[k] = (unsigned char)(bits >> (8 * k));
+    }
+    h = fnv1a_ref(h, (const unsigned char *)name, strlen(name) + 1u);
+    return fnv1a_ref(h, b, 8);
+}
+
+static int prefix(const char *s, const char *pre)
+{
+    return strncmp(s, pre, strlen(pre)) == 0;
+}
+
+/* The parameters of model m, written out by name (docs/model.md): the
+ * ergometer's flywheel data for the ergometer, the trainer's for the
+ * trainer, the bicycle, tyres and air for the track model, the drive's
+ * efficiency for the two with a drive. */
+static int own_param(const char *n, int m)
+{
+    const int ergo = prefix(n, "ergo_"), trainer = prefix(n, "trainer_");
+    const int track = prefix(n, "tyre_") || prefix(n, "frame_") || prefix(n, "front_") ||
+                      prefix(n, "rear_") || prefix(n, "hat_") || strcmp(n, "drag_cda_m2") == 0 ||
+                      strcmp(n, "air_density_kg_m3") == 0 || strcmp(n, "rolling_crr") == 0 ||
+                      strcmp(n, "bearing_loss_enable") == 0;
+    if (strcmp(n, "drive_efficiency") == 0) {
+        return m != PS_MODEL_ERGOMETER;
+    }
+    if (ergo || trainer || track) {
+        return (ergo && m == PS_MODEL_ERGOMETER) || (trainer && m == PS_MODEL_TRAINER) ||
+               (track && m == PS_MODEL_TRACK);
+    }
+    return 1;
+}
+
 static void params_hash_reference(void)
 {
     const uint64_t basis = UINT64_C(14695981039346656037);
     ps_params p;
     uint64_t h = basis;
     size_t i;
+    int m;
     const ps_table *bt;
     PS_CHECK(fnv1a_ref(basis, (const unsigned char *)"", 0) == UINT64_C(0xcbf29ce484222325));
     PS_CHECK(fnv1a_ref(basis, (const unsigned char *)"a", 1) == UINT64_C(0xaf63dc4c8601ec8c));
@@ -692,23 +750,21 @@ static void params_hash_reference(void)
              UINT64_C(0x85944171f73967e8));
     ps_params_default(&p);
     p.init_foot_angle_r_rad = -0.4321; /* a value with all 8 bytes in use */
-    for (i = 0; i < ps_params_count(); i++) {
-        const ps_param_desc *d = ps_params_desc_at(i);
-        unsigned char b[8];
-        double v = ps_params_get(&p, d);
-        uint64_t bits;
-        int k;
-        if (v == 0.0) {
-            v = 0.0; /* -0 hashes as +0 */
+    for (m = 0; m < 3; m++) {
+        size_t skipped = 0;
+        h = basis;
+        for (i = 0; i < ps_params_count(); i++) {
+            const ps_param_desc *d = ps_params_desc_at(i);
+            if (!own_param(d->name, m)) {
+                skipped++;
+                continue;
+            }
+            h = hash_param(h, d->name, ps_params_get(&p, d));
         }
-        memcpy(&bits, &v, sizeof bits);
-        for (k = 0; k < 8; k++) {
-            b[k] = (unsigned char)(bits >> (8 * k));
-        }
-        h = fnv1a_ref(h, (const unsigned char *)d->name, strlen(d->name) + 1u);
-        h = fnv1a_ref(h, b, 8);
+        PS_CHECK(ps_table_params_hash(&p, (ps_model_kind)m) == h);
+        PS_INFO("model %d: %zu of the %zu parameters act on others only", m, skipped,
+                ps_params_count());
     }
-    PS_CHECK(ps_table_params_hash(&p) == h);
     /* the built-in tables were made for the default parameters (with their
      * own foot angles): `make run` and the embedded image replay them so */
     for (i = 0; i < 2; i++) {
@@ -718,11 +774,10 @@ static void params_hash_reference(void)
             ps_params_default(&p);
             p.init_foot_angle_r_rad = bt->foot_r_rad;
             p.init_foot_angle_l_rad = bt->foot_l_rad;
-            PS_CHECK(ps_table_params_hash(&p) == bt->param_hash);
+            PS_CHECK(ps_table_params_hash(&p, bt->model) == bt->param_hash);
         }
     }
-    PS_INFO("ps_table_params_hash = FNV-1a 64 over %zu names and values, as written out here",
-            ps_params_count());
+    PS_INFO("ps_table_params_hash = FNV-1a 64 over the names and values, as written out here");
 }
 
 int main(void)

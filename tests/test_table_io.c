@@ -57,7 +57,7 @@ static void make_table(ps_table_file *tf, uint32_t n)
     tf->foot_l_rad = -0.7;
     p.init_foot_angle_r_rad = tf->foot_r_rad;
     p.init_foot_angle_l_rad = tf->foot_l_rad;
-    tf->param_hash = ps_table_params_hash(&p);
+    tf->param_hash = ps_table_params_hash(&p, tf->model);
     tf->distance_m = 27.123456789012345;
     tf->have_seed = 1;
     tf->seed = 42;

@@ -165,7 +165,7 @@ static void refusals(void)
     tf.rk_method = PS_RK_RK4;
     tf.foot_r_rad = p.init_foot_angle_r_rad;
     tf.foot_l_rad = p.init_foot_angle_l_rad;
-    tf.param_hash = ps_table_params_hash(&p);
+    tf.param_hash = ps_table_params_hash(&p, tf.model);
     for (k = 0; k <= 10; k++) {
         if (k < 10) {
             tf.t_s[k] = 1e-3 * k;
@@ -233,7 +233,7 @@ static void replay_notes(void)
     tf.rk_method = PS_RK_RK4;
     tf.foot_r_rad = p.init_foot_angle_r_rad;
     tf.foot_l_rad = p.init_foot_angle_l_rad;
-    tf.param_hash = ps_table_params_hash(&p);
+    tf.param_hash = ps_table_params_hash(&p, tf.model);
     for (k = 0; k <= 10; k++) {
         if (k < 10) {
             tf.t_s[k] = 1e-3 * k;

@@ -170,10 +170,24 @@ typedef struct {
     const char *unit;   /* SI unit, "1" for dimensionless                  */
     double def;         /* default                                         */
     double min, max;    /* valid range, inclusive                          */
-    ps_param_kind kind;
     const char *source; /* provenance: citation, or "est." with the reason */
     size_t offset;      /* offsetof(ps_params, field)                      */
+    ps_param_kind kind;
+    unsigned models;    /* the models it acts on: PS_PARAM_MODEL bits      */
 } ps_param_desc;
+
+/* Which models a parameter acts on (ps_param_desc.models): bit k is the
+ * model of ps_model_kind k (sim.h: ergometer 0, track 1, trainer 2). A
+ * parameter without a model's bit changes nothing in that model's
+ * trajectory, whatever its value and the other parameters' (tested in
+ * tests/test_model_params.c): the ergometer's and the trainer's own
+ * flywheel data, and the bicycle, tyre and air data of the track model. */
+#define PS_PARAM_MODEL(kind) (1u << (unsigned)(kind))
+#define PS_PARAM_ERGOMETER_ONLY 0x1u
+#define PS_PARAM_TRACK_ONLY 0x2u
+#define PS_PARAM_TRAINER_ONLY 0x4u
+#define PS_PARAM_TRACK_TRAINER 0x6u
+#define PS_PARAM_ALL_MODELS 0x7u
 
 typedef struct {
     const char *name;
@@ -188,6 +202,10 @@ void ps_params_default(ps_params *p);
 /* Number of table entries and entry i (NULL when i is out of range). */
 size_t ps_params_count(void);
 const ps_param_desc *ps_params_desc_at(size_t i);
+
+/* 1 when the entry acts on the model of kind `model` (ps_model_kind),
+ * else 0; 1 for every entry when `model` is not a model kind. */
+int ps_params_acts_on(const ps_param_desc *d, int model);
 
 /* Entry by exact name; NULL when there is none. */
 const ps_param_desc *ps_params_find(const char *name);

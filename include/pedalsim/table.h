@@ -63,15 +63,17 @@
  *   stored values, so it is always in [0, 1].
  *
  * Parameter hash (ps_table_params_hash)
- *   64-bit FNV-1a (Fowler, Noll, Vo) over every parameter of the table in
- *   params.h order: its name, a zero byte, and the 8 bytes of its IEEE
- *   double value, least significant byte first (-0 hashed as +0: the two
- *   are the same parameter value). The same parameter values
- *   give the same hash on every target; any changed value, or any added or
- *   renamed parameter, changes it. (It fingerprints the parameters, not the
- *   model's code.) The initial foot angles are part of the parameters: a
- *   table records the ones it was optimised with, and a replay sets them
- *   from the table before hashing.
+ *   64-bit FNV-1a (Fowler, Noll, Vo) over every parameter that acts on the
+ *   table's model (ps_params_acts_on, params.h), in params.h order: its
+ *   name, a zero byte, and the 8 bytes of its IEEE double value, least
+ *   significant byte first (-0 hashed as +0: the two are the same
+ *   parameter value). The same parameter values give the same hash on
+ *   every target; any changed value of such a parameter, or any added or
+ *   renamed one, changes it; the parameters of the other models (say the
+ *   ergometer's flywheel for a track table) do not enter it. (It
+ *   fingerprints the parameters, not the model's code.) The initial foot
+ *   angles are part of the parameters: a table records the ones it was
+ *   optimised with, and a replay sets them from the table before hashing.
  *
  * Memory and time
  *   Both structs are views: the caller (or the generated built-in source)
@@ -168,8 +170,9 @@ void ps_table_map_u(const ps_table_map *m, double crank_rad, double cadence_rpm,
 int ps_table_map_build(const ps_table_map *m, const double *crank_rad, const double *cadence_rpm,
                        const uint16_t *u_q, uint32_t n_steps, uint16_t *out_q);
 
-/* FNV-1a hash of a parameter set (rule in the header comment). */
-uint64_t ps_table_params_hash(const ps_params *p);
+/* FNV-1a hash of the parameters of *p that act on the model of kind
+ * `model` (rule in the header comment). */
+uint64_t ps_table_params_hash(const ps_params *p, ps_model_kind model);
 
 /* A replay source: the time table while step < n_steps, then (if map is
  * not NULL) the map at the current crank angle and cadence; with

@@ -117,7 +117,7 @@ typedef struct ps_trainer_params {
 } ps_trainer_params;
 
 /* Descriptor of one parameter (same layout and meaning as ps_param_desc,
- * offsets into ps_trainer_params). */
+ * offsets into ps_trainer_params; models is PS_PARAM_ALL_MODELS). */
 typedef ps_param_desc ps_trainer_param_desc;
 
 /* Defaults (documented in the table, trainer_params.c). Cannot fail. */

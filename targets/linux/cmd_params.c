@@ -1,7 +1,7 @@
 /*
  * cmd_params.c - `pedalsim params [--model ergometer|track|trainer]
  * [--config FILE]`: prints every parameter as `name = value unit  # source`
- * (SI units, %.17g), then the derived quantities (marked `# derived: ...`,
+ * (SI units, %.17g; a parameter of some models only says which), then the derived quantities (marked `# derived: ...`,
  * not settable), then, with --model, the model's initial state.
  * The parameter lines are themselves a valid config file.
  * Exit 2, nothing printed, when the config file is refused or, with
@@ -12,6 +12,7 @@
 
 #include "cli.h"
 #include "config.h"
+#include "param_text.h"
 #include "pedalsim/error.h"
 #include "pedalsim/params.h"
 #include "pedalsim/sim.h"
@@ -114,7 +115,9 @@ int ps_cmd_params(int argc, char **argv)
            config != NULL ? config : "");
     for (i = 0; i < ps_params_count(); i++) {
         const ps_param_desc *e = ps_params_desc_at(i);
-        printf("%s = %.17g %s  # %s\n", e->name, ps_params_get(&p, e), e->unit, e->source);
+        const char *w = ps_param_models_words(e);
+        printf("%s = %.17g %s  # %s%s%s%s\n", e->name, ps_params_get(&p, e), e->unit, e->source,
+               w != NULL ? " (acts on " : "", w != NULL ? w : "", w != NULL ? ")" : "");
     }
     ps_params_derive(&p, &d);
     printf("# derived quantities (computed from the parameters above, not settable)\n");

@@ -44,6 +44,7 @@
 #include "pedalsim/excitation.h"
 #include "pedalsim/sim.h"
 #include "num_parse.h"
+#include "param_text.h"
 #include "sim_why.h"
 #include "table_replay.h"
 
@@ -306,6 +307,7 @@ int ps_cmd_sim(int argc, char **argv)
         fprintf(stderr, "pedalsim sim: %s\n", msg);
         return PS_EXIT_USAGE;
     }
+    (void)ps_params_warn_other_models(stderr, "pedalsim sim", &p, (ps_model_kind)o.model);
     if (o.table != NULL) {
         int warned;
         char tmsg[PS_CLI_MSG_MAX];

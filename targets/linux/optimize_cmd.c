@@ -51,6 +51,7 @@
 #include "optimize_report.h"
 #include "optimize_start.h"
 #include "out_file.h"
+#include "param_text.h"
 #include "pedalsim/error.h"
 #include "sim_why.h"
 #include "table_io.h"
@@ -470,7 +471,7 @@ static int load_start(const opt_opts *o, const ps_params *p, ps_policy *pol,
     info->distance_m = tf.distance_m;
     pt.init_foot_angle_r_rad = tf.foot_r_rad;
     pt.init_foot_angle_l_rad = tf.foot_l_rad;
-    h = ps_table_params_hash(&pt);
+    h = ps_table_params_hash(&pt, tf.model);
     if (!o->quiet) {
         fprintf(stderr,
                 "optimize: starting from the policy of %s (%d nodes; %.6f m, made for "
@@ -556,6 +557,7 @@ int ps_cmd_optimize(int argc, char **argv)
         fprintf(stderr, "pedalsim optimize: %s\n", msg);
         return PS_EXIT_USAGE;
     }
+    (void)ps_params_warn_other_models(stderr, "pedalsim optimize", &p, (ps_model_kind)o.model);
     if (o.out == NULL) {
         snprintf(out_default, sizeof out_default, "optimal-%s.csv",
                  ps_table_model_name((ps_model_kind)o.model));

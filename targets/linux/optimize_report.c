@@ -69,7 +69,7 @@ static int render(ps_opt_report *rep, const ps_opt_problem *pb0, const ps_policy
         ps_params p = pb.base;
         p.init_foot_angle_r_rad = best->foot_r_rad;
         p.init_foot_angle_l_rad = best->foot_l_rad;
-        tf->param_hash = ps_table_params_hash(&p);
+        tf->param_hash = ps_table_params_hash(&p, tf->model);
     }
     tf->distance_m = rep->final_r.distance_m;
     tf->end_crank_rad = tf->crank_rad[n];

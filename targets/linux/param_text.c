@@ -32,3 +32,40 @@ void ps_param_range_words(const ps_param_desc *d, char *buf, size_t buf_size)
                    d->kind == PS_PARAM_INT ? "a whole number in " : "", d->min, d->max,
                    unit ? " " : "", unit ? d->unit : "");
 }
+
+const char *ps_param_models_words(const ps_param_desc *d)
+{
+    switch (d->models) {
+    case PS_PARAM_ERGOMETER_ONLY:
+        return "the ergometer model only";
+    case PS_PARAM_TRACK_ONLY:
+        return "the track model only";
+    case PS_PARAM_TRAINER_ONLY:
+        return "the trainer model only";
+    case PS_PARAM_TRACK_TRAINER:
+        return "the track and trainer models only";
+    default:
+        return NULL;
+    }
+}
+
+size_t ps_params_warn_other_models(FILE *f, const char *prog, const ps_params *p,
+                                   ps_model_kind model)
+{
+    static const char *const names[3] = {"ergometer", "track", "trainer"};
+    size_t i, n = 0;
+    for (i = 0; i < ps_params_count(); i++) {
+        const ps_param_desc *d = ps_params_desc_at(i);
+        const double v = ps_params_get(p, d);
+        const char *w = ps_param_models_words(d);
+        if (ps_params_acts_on(d, (int)model) || v == d->def || w == NULL) {
+            continue;
+        }
+        fprintf(f,
+                "%s: warning: %s = %.15g acts on %s: it changes nothing on the %s model (nor "
+                "the parameter hash of its tables)\n",
+                prog, d->name, v, w, (unsigned)model < 3u ? names[model] : "?");
+        n++;
+    }
+    return n;
+}

@@ -7,8 +7,10 @@
 #define PS_PARAM_TEXT_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "pedalsim/params.h"
+#include "pedalsim/sim.h"
 
 /* 1 when d is a whole-number or switch parameter and text, which reads as
  * the whole number v, is not written in decimal digits (an optional sign
@@ -24,5 +26,16 @@ const char *ps_param_digits_words(const ps_param_desc *d);
 /* d's valid range in words into buf: "a switch: 0 or 1", "a whole number
  * in [1, 50]", "[0, 0.1]" (dimensionless), "[30, 200] kg". */
 void ps_param_range_words(const ps_param_desc *d, char *buf, size_t buf_size);
+
+/* The models d acts on, in words ("the ergometer model only", "the track
+ * and trainer models only"); NULL when it acts on every model. */
+const char *ps_param_models_words(const ps_param_desc *d);
+
+/* For every parameter of *p that differs from its default and does not act
+ * on `model`, one line to f: "PROG: warning: NAME = VALUE acts on the
+ * ergometer model only: it changes nothing on the track model (nor the
+ * parameter hash of its tables)". Returns the number of lines. */
+size_t ps_params_warn_other_models(FILE *f, const char *prog, const ps_params *p,
+                                   ps_model_kind model);
 
 #endif /* PS_PARAM_TEXT_H */

@@ -260,7 +260,7 @@ static int table_hash_differs(const ps_scn *scn, size_t i, const ps_params *p,
     if (file == NULL || !file->open || model != file->table_model) {
         return 0;
     }
-    h = ps_table_params_hash(p);
+    h = ps_table_params_hash(p, model);
     if (h == file->replay.table.param_hash) {
         return 0;
     }

@@ -287,7 +287,7 @@ int ps_table_file_match(const ps_table_file *tf, ps_model_kind model, ps_params 
     }
     p->init_foot_angle_r_rad = tf->foot_r_rad;
     p->init_foot_angle_l_rad = tf->foot_l_rad;
-    h = ps_table_params_hash(p);
+    h = ps_table_params_hash(p, model);
     if (h != tf->param_hash) {
         snprintf(msg, msg_size,
                  "parameter hash mismatch: the table was optimised for parameters with hash "

@@ -62,7 +62,7 @@ int ps_replay_open(ps_replay *r, const char *spec, ps_model_kind model, ps_param
         r->table = *t;
         p->init_foot_angle_r_rad = t->foot_r_rad;
         p->init_foot_angle_l_rad = t->foot_l_rad;
-        h = ps_table_params_hash(p);
+        h = ps_table_params_hash(p, model);
         if (h != t->param_hash) {
             snprintf(msg, msg_size,
                      "builtin: parameter hash mismatch: the built-in table was optimised for "

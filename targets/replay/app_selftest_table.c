@@ -1,7 +1,7 @@
 /*
  * app_selftest_table.c - the `table` section of `selftest`: the optimal-
  * table code of the core (pedalsim/table.h) on this target.
- *   table hash H        ps_table_params_hash of the default parameters: a
+ *   table hash H        ps_table_params_hash of the default parameters (track): a
  *                       built-in table carries the hash computed on the host
  *                       (pedalsim table2c), and the image refuses a table
  *                       whose hash it computes differently, so it must be
@@ -60,7 +60,7 @@ static int make_table(ps_table *t)
         k++;
     }
     t->model = cfg.model;
-    t->param_hash = ps_table_params_hash(&ps_app_scenario.params);
+    t->param_hash = ps_table_params_hash(&ps_app_scenario.params, t->model);
     t->dt_s = (double)cfg.step_period_us / 1e6;
     t->rk_method = cfg.rk_method;
     t->n_steps = PS_APP_TABLE_STEPS;
@@ -149,7 +149,7 @@ int ps_app_selftest_table(void)
     ps_params_default(&p);
     ps_app_line_start(&l, "table hash");
     ps_fmt_char(&l.b, ' ');
-    ps_fmt_hex(&l.b, ps_table_params_hash(&p), 16u);
+    ps_fmt_hex(&l.b, ps_table_params_hash(&p, PS_MODEL_TRACK), 16u);
     (void)ps_app_line_end(&l);
     ok = make_table(&t) && ps_table_check(&t) == PS_OK && replay(&t);
     map_lookups();
