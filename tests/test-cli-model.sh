@@ -319,6 +319,11 @@ mkdir "$tmp/oldfig"
 "$PS" plot --table builtin:ergometer --config "$tmp/sing.cfg" --force --out "$tmp/oldfig" \
     >/dev/null 2>&1
 check '[ $? -eq 1 ] && [ -d "$tmp/oldfig" ]' "plot: the same into an existing folder -> exit 1, the folder kept"
+# a parameter of the other model: the track table plots as it is, with a warning
+printf 'ergo_inertia_kgm2 = 5\n' >"$tmp/ergo.cfg"
+"$PS" plot --table builtin:track --config "$tmp/ergo.cfg" --out "$tmp/ofig" >"$tmp/u.out" 2>"$tmp/u.err"
+check '[ $? -eq 0 ] && grep -q "reproduced exactly" "$tmp/u.out" && grep -q "^pedalsim plot: warning: ergo_inertia_kgm2 = 5 acts on the ergometer model only" "$tmp/u.err"' \
+    "plot: another model's parameter warns and changes nothing" "$(head -2 "$tmp/u.err")"
 
 # --- sim: a state going non-finite -> exit 1 with the step, nothing written -----------------
 rm -f "$tmp"/out.csv*

@@ -527,6 +527,18 @@ rc2=$?
 check '[ $rc -eq 2 ] && echo "$out" | grep -q "pm.scn:2: reset: the parameters set so far (the last: param rider_mass_kg on line 1) hash to 0x[0-9a-f]*, the table .* was optimised for 0x[0-9a-f]* (--force replays it anyway)" && [ $rc2 -eq 0 ] && echo "$out2" | grep -q "warning: .*pm.scn:2: reset: .*--force: replaying anyway"' \
     "scenario param line under a file table: refused (hash), replayed with --force and a warning" \
     "exit $rc/$rc2: $out $out2"
+# a parameter of another model changes neither the replay nor the hash:
+# the scenario line is taken, --param says it acts on another model
+printf '0.01 param ergo_inertia_kgm2 5\n0.02 reset\n0.03 start\n' >"$tmp/po.scn"
+out=$(timeout 20 "$PS" run --fast --model track --scenario "$tmp/po.scn" --table "file:$T" \
+    --can "log:$tmp/po.log" --duration 0.1 --quiet 2>&1)
+rc=$?
+out2=$(timeout 20 "$PS" run --fast --model track --param trainer_coulomb_Nm=1 --table "file:$T" \
+    --can "log:$tmp/po.log" --duration 0.1 --quiet 2>&1)
+rc2=$?
+check '[ $rc -eq 0 ] && [ $rc2 -eq 0 ] && echo "$out2" | grep -q "^pedalsim run: warning: trainer_coulomb_Nm = 1 acts on the trainer model only: it changes nothing on the track model"' \
+    "another model's parameter under a file table: a scenario line is taken, --param warns" \
+    "exit $rc/$rc2: $out $out2"
 # refused before anything is written, naming what to change
 refuse() { # label, fragment, args...
     local label=$1 frag=$2

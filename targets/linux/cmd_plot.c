@@ -49,6 +49,7 @@
 #include "cli.h"
 #include "config.h"
 #include "out_file.h"
+#include "param_text.h"
 #include "pedalsim/error.h"
 #include "plot_data.h"
 #include "svg.h"
@@ -428,6 +429,7 @@ static int open_table(plot_opts *o, int i, const ps_params *base)
         return -1;
     }
     t->p = *base;
+    (void)ps_params_warn_other_models(stderr, "pedalsim plot", base, t->model);
     rc = loaded ? ps_replay_open_file(&t->r, &tf, t->spec, t->model, &t->p, o->force, &warned,
                                       msg, sizeof msg)
                 : ps_replay_open(&t->r, t->spec, t->model, &t->p, o->force, &warned, msg,
