@@ -132,6 +132,8 @@ static void bad_input(void)
     expect_error("0 cadence 251\n", "bad.scn:1: cadence 251: out of range 0..250 rpm");
     expect_error("0 effort 50 ramp -1\n", "bad.scn:1: ramp -1: out of range 0..3600 s");
     expect_error("0 sim 3 crr\n", "bad.scn:1: 'sim': 'crr' needs a value");
+    expect_error("0 sim 0 foo\n",
+                 "bad.scn:1: 'sim': unknown option 'foo' (expected crr, cda or wind)");
     expect_error("0 sim 3 crr 0.005 wind 1 crr 0.006\n", "bad.scn:1: 'sim': 'crr' given twice");
     expect_error("0 brake sim 3 cda 0.4 cda 0.5\n", "bad.scn:1: 'brake sim': 'cda' given twice");
     expect_error("0 sim 3 drag 1\n",
@@ -155,20 +157,27 @@ static void bad_input(void)
     {
         const ps_param_desc *d = ps_params_find("gear_ratio");
         char want[160];
-        (void)snprintf(want, sizeof want, "bad.scn:1: param gear_ratio 0: out of range %g..%g",
+        (void)snprintf(want, sizeof want, "bad.scn:1: param gear_ratio 0: out of range ([%g, %g])",
                        d->min, d->max);
         expect_error("0 param gear_ratio 0\n", want);
         expect_error("0 param rider_mass_kg 1\n", "bad.scn:1: param rider_mass_kg 1: out of "
-                                                   "range 30..200 kg");
+                                                   "range ([30, 200] kg)");
     }
     expect_error("0 param gear_ratio two\n", "bad.scn:1: param gear_ratio 'two': not a number");
     /* a switch, a whole number, a number too small for a double: said so */
     expect_error("0 param muscles_enable 0.5\n",
-                 "bad.scn:1: param muscles_enable 0.5: a switch: 0 or 1");
+                 "bad.scn:1: param muscles_enable 0.5: out of range (a switch: 0 or 1)");
     expect_error("0 param proj_max_iter 2.5\n",
-                 "bad.scn:1: param proj_max_iter 2.5: not a whole number in 1..50");
+                 "bad.scn:1: param proj_max_iter 2.5: out of range (a whole number in [1, 50])");
     expect_error("0 param proj_max_iter 60\n",
-                 "bad.scn:1: param proj_max_iter 60: not a whole number in 1..50");
+                 "bad.scn:1: param proj_max_iter 60: out of range (a whole number in [1, 50])");
+    /* whole numbers and switches in decimal digits, as in config files and
+     * --param (0.99999999999999999999 reads as 1, 5e0 as 5) */
+    expect_error("0 param muscles_enable 0.99999999999999999999\n",
+                 "bad.scn:1: param muscles_enable 0.99999999999999999999: not a switch, 0 or 1, "
+                 "in decimal digits");
+    expect_error("0 param proj_max_iter 5e0\n",
+                 "bad.scn:1: param proj_max_iter 5e0: not a whole number in decimal digits");
     expect_error("0 param init_cadence_rpm 1e-310\n",
                  "bad.scn:1: param init_cadence_rpm '1e-310': below the smallest normal double "
                  "(2.2e-308)");

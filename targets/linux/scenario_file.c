@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "num_parse.h"
+#include "param_text.h"
 #include "pedalsim/error.h"
 #include "pedalsim/params.h"
 #include "pedalsim/sim.h"
@@ -136,6 +137,9 @@ static int sim_args(const ctx *c, const char *cmd, char **a, int na, double grad
     e->v[2] = 0.51;
     e->v[3] = 0.0;
     for (k = 1; rc == PS_OK && k < na; k += 2) {
+        if (strcmp(a[k], "crr") != 0 && strcmp(a[k], "cda") != 0 && strcmp(a[k], "wind") != 0) {
+            return fail(c, "'%s': unknown option '%s' (expected crr, cda or wind)", cmd, a[k]);
+        }
         if (k + 1 >= na) {
             return fail(c, "'%s': '%s' needs a value", cmd, a[k]);
         }
@@ -143,10 +147,8 @@ static int sim_args(const ctx *c, const char *cmd, char **a, int na, double grad
             rc = value(c, "crr", a[k + 1], 0.0, 0.01275, "", &e->v[1]);
         } else if (strcmp(a[k], "cda") == 0) {
             rc = value(c, "cda", a[k + 1], 0.0, 2.55, "kg/m", &e->v[2]);
-        } else if (strcmp(a[k], "wind") == 0) {
-            rc = value(c, "wind", a[k + 1], -32.768, 32.767, "m/s", &e->v[3]);
         } else {
-            return fail(c, "'%s': unknown option '%s' (expected crr, cda or wind)", cmd, a[k]);
+            rc = value(c, "wind", a[k + 1], -32.768, 32.767, "m/s", &e->v[3]);
         }
     }
     return rc;
@@ -248,14 +250,13 @@ static int command(const ctx *c, char **a, int na, ps_scn_event *e)
             (void)snprintf(what, sizeof what, "param %s", a[0]);
             return not_a_number(c, what, a[1]);
         }
+        if (ps_param_text_not_digits(d, a[1], e->v[0])) {
+            return fail(c, "param %s %s: not %s", a[0], a[1], ps_param_digits_words(d));
+        }
         if (ps_params_check_value(d, e->v[0]) != PS_OK) {
-            if (d->kind == PS_PARAM_SWITCH) {
-                return fail(c, "param %s %s: a switch: 0 or 1", a[0], a[1]);
-            }
-            return fail(c, "param %s %s: %s %g..%g%s%s", a[0], a[1],
-                        d->kind == PS_PARAM_INT ? "not a whole number in" : "out of range",
-                        d->min, d->max, strcmp(d->unit, "1") != 0 ? " " : "",
-                        strcmp(d->unit, "1") != 0 ? d->unit : "");
+            char range[128];
+            ps_param_range_words(d, range, sizeof range);
+            return fail(c, "param %s %s: out of range (%s)", a[0], a[1], range);
         }
         for (k = 0; ps_params_desc_at(k) != d; k++) {
         }
