@@ -140,7 +140,11 @@ int ps_scenario_init(ps_scenario *s, const ps_scenario_config *cfg, const ps_par
 
     s->status.state = (uint8_t)PS_CAN_STATUS_STATE_RUNNING_CHOICE;
     s->status.model = (uint8_t)cfg->model;
-    s->status.table = (uint8_t)PS_CAN_RUN_INFO_TABLE_BUILTIN_CHOICE;
+    /* RunInfo.Table as pedalsim run reports it: BUILTIN is the excitation
+     * pattern, FILE an optimal table (the DBC's Table signal) */
+    s->status.table = (uint8_t)(cfg->source == PS_SCENARIO_EXC_TABLE
+                                    ? PS_CAN_RUN_INFO_TABLE_FILE_CHOICE
+                                    : PS_CAN_RUN_INFO_TABLE_BUILTIN_CHOICE);
     s->status.brake_mode = (uint8_t)PS_CAN_FLYWHEEL_BRAKE_MODE_OFF_CHOICE;
     s->status.fault_flags = 0u;
     s->status.effort_pct = cfg->effort * 100.0;

@@ -195,6 +195,22 @@ static void test_run_determinism_summary(void)
 
 /* effort scales every excitation: 0 gives a passive rider (all u zero),
  * and less crank work than the full pattern over the same time. */
+/* RunInfo.Table of the frames f[0..n) (-1 when none is a RunInfo frame). */
+static int run_info_table(const ps_scenario_config *cfg, const ps_can_frame *f, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; i++) {
+        ps_can_run_info_t raw;
+        ps_can_run_info_phys phys;
+        if (f[i].id - cfg->can.base_id == ps_can_msg_table[PS_CAN_MSG_RUN_INFO].offset &&
+            ps_can_run_info_unpack(&raw, f[i].data, f[i].len) == PS_OK) {
+            ps_can_run_info_decode(&phys, &raw);
+            return (int)phys.table;
+        }
+    }
+    return -1;
+}
+
 static void test_effort(void)
 {
     ps_scenario_config cfg;
@@ -203,13 +219,19 @@ static void test_effort(void)
     ps_scenario_summary none;
     size_t n;
     int i;
-    int zero = 1;
+    int zero = 1, builtin = 1, n_info = 0;
     ps_scenario_config_default(&cfg);
     cfg.source = PS_SCENARIO_EXC_BUILTIN;
     cfg.n_steps = 500u;
     PS_CHECK_EQ_INT(ps_scenario_init(&sa, &cfg, NULL), PS_OK);
     while (ps_scenario_step(&sa, f, PS_CAN_TX_MAX_FRAMES, &n) == PS_OK) {
+        i = run_info_table(&cfg, f, n);
+        if (i >= 0) { /* the excitation pattern is BUILTIN */
+            builtin = builtin && i == (int)PS_CAN_RUN_INFO_TABLE_BUILTIN_CHOICE;
+            n_info++;
+        }
     }
+    PS_CHECK(builtin && n_info > 0);
     ps_scenario_summary_get(&sa, &full);
     cfg.effort = 0.0;
     PS_CHECK_EQ_INT(ps_scenario_init(&sb, &cfg, NULL), PS_OK);
@@ -267,7 +289,7 @@ static void test_table_source(void)
     ps_scenario_summary sum;
     size_t n;
     uint64_t k = 0u;
-    int replayed = 1;
+    int replayed = 1, tables_ok = 1, n_info = 0;
     int g;
     make_table(&t);
     ps_scenario_config_default(&cfg);
@@ -289,9 +311,15 @@ static void test_table_source(void)
                                                      PS_TABLE_U_SCALE;
         }
         replayed = replayed && outputs_equal(ps_scenario_outputs(&sa), ps_scenario_outputs(&sb));
+        g = run_info_table(&cfg, f, nb);
+        if (g >= 0) { /* an optimal table is FILE, as pedalsim run sends it */
+            tables_ok = tables_ok && g == (int)PS_CAN_RUN_INFO_TABLE_FILE_CHOICE;
+            n_info++;
+        }
         k++;
     }
     PS_CHECK(replayed);
+    PS_CHECK(tables_ok && n_info > 0);
     PS_CHECK_EQ_INT(k, TABLE_STEPS);
     ps_scenario_summary_get(&sa, &sum);
     PS_CHECK_EQ_INT(sum.status, PS_OK);
