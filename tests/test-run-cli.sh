@@ -527,6 +527,41 @@ rc2=$?
 check '[ $rc -eq 2 ] && echo "$out" | grep -q "pm.scn:2: reset: the parameters set so far (the last: param rider_mass_kg on line 1) hash to 0x[0-9a-f]*, the table .* was optimised for 0x[0-9a-f]* (--force replays it anyway)" && [ $rc2 -eq 0 ] && echo "$out2" | grep -q "warning: .*pm.scn:2: reset: .*--force: replaying anyway"' \
     "scenario param line under a file table: refused (hash), replayed with --force and a warning" \
     "exit $rc/$rc2: $out $out2"
+# a param line then a start from --idle: the start re-initialises and takes
+# it (it was dropped), the run the same as with --param
+printf '0 param rider_mass_kg 50\n0 start\n' >"$tmp/ps.scn"
+timeout 20 "$PS" run --fast --idle --duration 0.3 --scenario "$tmp/ps.scn" --can log:/dev/null \
+    --csv "$tmp/ps1.csv" --quiet 2>"$tmp/ps.err"
+rc=$?
+timeout 20 "$PS" run --fast --duration 0.3 --param rider_mass_kg=50 --can log:/dev/null \
+    --csv "$tmp/ps2.csv" --quiet 2>/dev/null
+check '[ $rc -eq 0 ] && cmp -s "$tmp/ps1.csv" "$tmp/ps2.csv" && [ ! -s "$tmp/ps.err" ]' \
+    "scenario param + start from idle: taken at that start (the run of --param)" \
+    "exit $rc: $(head -2 "$tmp/ps.err")"
+# ... and without --idle the start finds the run running: nothing takes it, said
+timeout 20 "$PS" run --fast --duration 0.1 --scenario "$tmp/ps.scn" --can log:/dev/null \
+    --quiet 2>"$tmp/ps.err"
+check '[ $? -eq 0 ] && grep -q "ps.scn:1: param rider_mass_kg: no reset or start from idle follows" "$tmp/ps.err"' \
+    "scenario param that no re-initialisation follows: a warning" "$(head -2 "$tmp/ps.err")"
+# a scenario cannot change a file table's foot angles (--force or not), as
+# --param cannot
+printf '0 param init_foot_angle_r_rad -0.2\n0 reset\n0 start\n' >"$tmp/pf.scn"
+out=$(timeout 20 "$PS" run --fast --model track --scenario "$tmp/pf.scn" --table "file:$T" \
+    --can "log:$tmp/pf.log" --duration 0.1 --quiet --force 2>&1)
+check '[ $? -eq 2 ] && echo "$out" | grep -q "pf.scn:2: reset: the parameters set init_foot_angle_r_rad = -0.2 rad, the table.s initial right foot angle is .*a table brings its own"' \
+    "scenario foot angle against a file table's: refused, --force or not" "$out"
+# the simulator's brake acts on the trainer plant only
+printf '0 brake torque 100\n' >"$tmp/pb.scn"
+out=$(timeout 20 "$PS" run --fast --model ergometer --scenario "$tmp/pb.scn" \
+    --can "log:$tmp/pb.log" --duration 0.1 --quiet 2>&1)
+rc=$?
+printf '0 model trainer\n0 reset\n0 start\n0.01 brake torque 10\n' >"$tmp/pb2.scn"
+timeout 20 "$PS" run --fast --model ergometer --scenario "$tmp/pb2.scn" --can "log:$tmp/pb.log" \
+    --duration 0.1 --quiet 2>/dev/null
+rc2=$?
+check '[ $rc -eq 2 ] && echo "$out" | grep -q "pb.scn:1: brake: the simulator.s brake acts on the trainer model only, and the model here is ergometer" && [ $rc2 -eq 0 ]' \
+    "scenario brake line on the ergometer: refused; after 'model trainer' and a reset: taken" \
+    "exit $rc/$rc2: $out"
 # a parameter of another model changes neither the replay nor the hash:
 # the scenario line is taken, --param says it acts on another model
 printf '0.01 param ergo_inertia_kgm2 5\n0.02 reset\n0.03 start\n' >"$tmp/po.scn"
@@ -536,8 +571,8 @@ rc=$?
 out2=$(timeout 20 "$PS" run --fast --model track --param trainer_coulomb_Nm=1 --table "file:$T" \
     --can "log:$tmp/po.log" --duration 0.1 --quiet 2>&1)
 rc2=$?
-check '[ $rc -eq 0 ] && [ $rc2 -eq 0 ] && echo "$out2" | grep -q "^pedalsim run: warning: trainer_coulomb_Nm = 1 acts on the trainer model only: it changes nothing on the track model"' \
-    "another model's parameter under a file table: a scenario line is taken, --param warns" \
+check '[ $rc -eq 0 ] && [ $rc2 -eq 0 ] && echo "$out" | grep -q "^pedalsim run: warning: .*po.scn:1: param ergo_inertia_kgm2 acts on the ergometer model only: it changes nothing on the track model the reset on line 2 sets up" && echo "$out2" | grep -q "^pedalsim run: warning: trainer_coulomb_Nm = 1 acts on the trainer model only: it changes nothing on the track model"' \
+    "another model's parameter under a file table: taken, with a warning (scenario line, --param)" \
     "exit $rc/$rc2: $out $out2"
 # refused before anything is written, naming what to change
 refuse() { # label, fragment, args...

@@ -211,6 +211,43 @@ static void fault_until_reset(void)
     PS_CHECK_EQ_INT(rs.fault_code, 0);
 }
 
+/* A parameter set while IDLE is taken by the next START (which
+ * re-initialises for it), one set while STOPPED waits for the next
+ * re-initialisation: a START from STOPPED resumes. */
+static void parameters_at_the_next_init(void)
+{
+    ps_can_control_phys c;
+    const ps_param_desc *d = ps_params_find("rider_mass_kg");
+    PS_CHECK_EQ_INT(setup(0, PS_RIDER_BUILTIN), PS_OK);
+    PS_CHECK_EQ_INT((long long)rs.inits, 1);
+    PS_CHECK_EQ_INT(ps_run_state_set_param(&rs, d, 50.0), PS_OK);
+    PS_CHECK_EQ_INT(ps_run_state_set_param(&rs, d, 1e6), PS_ERR_RANGE);
+    PS_CHECK(rs.params.rider_mass_kg == 50.0);
+    PS_CHECK(rs.sim.model.p.rider_mass_kg == 86.2); /* not yet */
+    c = ctl(PS_CAN_CONTROL_COMMAND_START_CHOICE, PS_MODEL_ERGOMETER, PS_RIDER_BUILTIN, 100);
+    PS_CHECK_EQ_INT(ps_run_state_control(&rs, &c), PS_OK);
+    PS_CHECK_EQ_INT((long long)rs.inits, 2);
+    PS_CHECK(rs.sim.model.p.rider_mass_kg == 50.0);
+    PS_CHECK_EQ_INT(rs.params_pending, 0);
+    run(5);
+    c = ctl(PS_CAN_CONTROL_COMMAND_STOP_CHOICE, PS_MODEL_ERGOMETER, PS_RIDER_BUILTIN, 100);
+    PS_CHECK_EQ_INT(ps_run_state_control(&rs, &c), PS_OK);
+    PS_CHECK_EQ_INT(ps_run_state_set_param(&rs, d, 70.0), PS_OK);
+    c = ctl(PS_CAN_CONTROL_COMMAND_START_CHOICE, PS_MODEL_ERGOMETER, PS_RIDER_BUILTIN, 100);
+    PS_CHECK_EQ_INT(ps_run_state_control(&rs, &c), PS_OK);
+    PS_CHECK_EQ_INT(rs.state, PS_RUN_RUNNING);
+    PS_CHECK_EQ_INT((long long)rs.inits, 2); /* resumed */
+    PS_CHECK_EQ_INT((long long)rs.out.step, 5);
+    PS_CHECK(rs.sim.model.p.rider_mass_kg == 50.0);
+    c = ctl(PS_CAN_CONTROL_COMMAND_RESET_CHOICE, PS_MODEL_ERGOMETER, PS_RIDER_BUILTIN, 100);
+    PS_CHECK_EQ_INT(ps_run_state_control(&rs, &c), PS_OK);
+    PS_CHECK(rs.sim.model.p.rider_mass_kg == 70.0);
+    /* a START from IDLE with nothing new does not re-initialise */
+    c = ctl(PS_CAN_CONTROL_COMMAND_START_CHOICE, PS_MODEL_ERGOMETER, PS_RIDER_BUILTIN, 100);
+    PS_CHECK_EQ_INT(ps_run_state_control(&rs, &c), PS_OK);
+    PS_CHECK_EQ_INT((long long)rs.inits, 3);
+}
+
 int main(void)
 {
     PS_RUN(sources_available);
@@ -218,5 +255,6 @@ int main(void)
     PS_RUN(settings_and_model_changes);
     PS_RUN(effort_scales_the_rider);
     PS_RUN(fault_until_reset);
+    PS_RUN(parameters_at_the_next_init);
     return ps_test_summary("run_state");
 }

@@ -8,6 +8,7 @@
 
 #include "cli.h"
 #include "config.h"
+#include "param_text.h"
 #include "pedalsim/error.h"
 #include "run.h"
 #include "sim_why.h"
@@ -211,7 +212,7 @@ static void apply(ps_run *r, const ps_scn_event *e, uint64_t t_us)
         break;
     case PS_SCN_PARAM:
         /* checked at load; the simulator takes it at the next re-initialisation */
-        (void)ps_params_set(&rs->params, ps_params_desc_at((size_t)e->i)->name, e->v[0]);
+        (void)ps_run_state_set_param(rs, ps_params_desc_at((size_t)e->i), e->v[0]);
         break;
     default: /* PS_SCN_END: max_periods does it */
         break;
@@ -281,48 +282,100 @@ static int table_hash_differs(const ps_scn *scn, size_t i, const ps_params *p,
     return 1;
 }
 
-/* The param lines take effect at the next re-initialisation, which a reset
- * (or a start that changes the model or rider source) does: there the
- * parameters so far, from p0 (defaults, --param, the table's foot angles),
- * must keep the relations of ps_params_check, so a scenario whose param
- * lines break one is refused before the run, at the line of that reset and
- * the param line that set the last entry involved. */
+/* The scenario's own course of the run state, followed before the run
+ * (run_state.h): param, model and table lines take effect at the next
+ * re-initialisation, which a reset does, and a start from IDLE when one of
+ * them came since the last; the run begins IDLE with --idle, else RUNNING.
+ * (Control frames from the bus can add re-initialisations; they are not
+ * known here.) At each re-initialisation the parameters so far, from p0
+ * (defaults, --param, the table's foot angles), must keep the relations of
+ * ps_params_check (refused at the line of that reset or start, naming the
+ * param line that set the last entry involved), give the model an initial
+ * state, keep a file table's own foot angles and, without --force, its
+ * parameter hash. A param line for a parameter that does not act on the
+ * model set up there gets a warning, as --param does, and so does one that
+ * no re-initialisation follows. A brake line while the model is not the
+ * trainer is refused: the simulator's brake acts on the trainer plant only
+ * (run_trainer.h). */
 static int check_params(const ps_scn *scn, const ps_params *p0, const ps_run_state *rs,
                         int method, const ps_rider_file *file, int force, char *err,
                         size_t errlen)
 {
     ps_params p = *p0;
-    ps_model_kind model = rs->model;
-    size_t i;
-    int warned = 0;
+    ps_model_kind model = rs->model, next_model = rs->model;
+    int table = rs->table, next_table = rs->table, state = rs->state;
+    size_t i, first_param = 0;
+    int warned = 0, pending = 0;
     for (i = 0; i < scn->n; i++) {
         const ps_scn_event *e = &scn->ev[i];
         size_t bad = 0, idx[3], n_idx = 0, k, j;
         char what[256];
-        if (e->kind == PS_SCN_PARAM) {
+        switch (e->kind) {
+        case PS_SCN_PARAM:
             (void)ps_params_set(&p, ps_params_desc_at((size_t)e->i)->name, e->v[0]);
+            if (!pending) {
+                first_param = i;
+            }
+            pending = 1;
+            continue;
+        case PS_SCN_MODEL:
+            next_model = (ps_model_kind)e->i;
+            continue;
+        case PS_SCN_TABLE:
+            next_table = e->i;
+            continue;
+        case PS_SCN_BRAKE:
+            if (model != PS_MODEL_TRAINER) {
+                (void)snprintf(err, errlen,
+                               "%s:%d: brake: the simulator's brake acts on the trainer model "
+                               "only, and the model here is %s (a 'model trainer' line, then "
+                               "a reset, sets it)",
+                               scn->name, e->line, ps_run_model_name(model));
+                return PS_ERR_FORMAT;
+            }
+            continue;
+        case PS_SCN_STOP:
+            if (state == (int)PS_RUN_RUNNING) {
+                state = (int)PS_RUN_STOPPED;
+            }
+            continue;
+        case PS_SCN_START:
+            if (state != (int)PS_RUN_IDLE) { /* resumes, or nothing: no re-initialisation */
+                state = (int)PS_RUN_RUNNING;
+                continue;
+            }
+            state = (int)PS_RUN_RUNNING;
+            if (next_model == model && next_table == table && !pending) {
+                continue;
+            }
+            break;
+        case PS_SCN_RESET:
+            state = (int)PS_RUN_IDLE;
+            break;
+        default:
             continue;
         }
-        if (e->kind == PS_SCN_MODEL) {
-            model = (ps_model_kind)e->i;
-            continue;
-        }
-        if (e->kind != PS_SCN_RESET && e->kind != PS_SCN_START) {
-            continue;
-        }
+        /* a re-initialisation: model next_model with the parameters p */
         if (ps_params_check(&p, &bad) == PS_OK) {
             /* the relations hold; the model must also have an initial state
              * there (the pedals within reach, the joints in their range) */
             const char *reason = "";
-            if (ps_sim_setup_probe(&p, model, rs->dt_s, method, &reason) != PS_OK) {
+            if (ps_sim_setup_probe(&p, next_model, rs->dt_s, method, &reason) != PS_OK) {
                 (void)snprintf(err, errlen,
                                "%s:%d: %s: the %s model cannot be set up from the parameters "
                                "set so far: %s",
                                scn->name, e->line, ps_scn_kind_name(e->kind),
-                               ps_run_model_name(model), reason);
+                               ps_run_model_name(next_model), reason);
                 return PS_ERR_FORMAT;
             }
-            if (table_hash_differs(scn, i, &p, model, file, force, err, errlen)) {
+            if (file != NULL && file->open && next_model == file->table_model &&
+                ps_table_foot_conflict(&p, file->replay.table.foot_r_rad,
+                                       file->replay.table.foot_l_rad, what, sizeof what)) {
+                (void)snprintf(err, errlen, "%s:%d: %s: %s", scn->name, e->line,
+                               ps_scn_kind_name(e->kind), what);
+                return PS_ERR_FORMAT;
+            }
+            if (table_hash_differs(scn, i, &p, next_model, file, force, err, errlen)) {
                 if (!force) {
                     return PS_ERR_FORMAT;
                 }
@@ -332,6 +385,20 @@ static int check_params(const ps_scn *scn, const ps_params *p0, const ps_run_sta
                 }
                 err[0] = '\0';
             }
+            for (j = first_param; pending && j < i; j++) {
+                const ps_scn_event *q = &scn->ev[j];
+                const ps_param_desc *d = ps_params_desc_at((size_t)q->i);
+                if (q->kind == PS_SCN_PARAM && !ps_params_acts_on(d, (int)next_model)) {
+                    fprintf(stderr,
+                            "pedalsim run: warning: %s:%d: param %s acts on %s: it changes "
+                            "nothing on the %s model the %s on line %d sets up\n",
+                            scn->name, q->line, d->name, ps_param_models_words(d),
+                            ps_run_model_name(next_model), ps_scn_kind_name(e->kind), e->line);
+                }
+            }
+            model = next_model;
+            table = next_table;
+            pending = 0;
             continue;
         }
         if (ps_config_relation(&p, bad, idx, &n_idx, what, sizeof what) != 0) {
@@ -356,6 +423,13 @@ static int check_params(const ps_scn *scn, const ps_params *p0, const ps_run_sta
                            scn->name, e->line, ps_scn_kind_name(e->kind), what);
         }
         return PS_ERR_FORMAT;
+    }
+    if (pending) {
+        fprintf(stderr,
+                "pedalsim run: warning: %s:%d: param %s: no reset or start from idle follows "
+                "in the scenario, so it takes effect only at a Control frame's RESET\n",
+                scn->name, scn->ev[first_param].line,
+                ps_params_desc_at((size_t)scn->ev[first_param].i)->name);
     }
     return PS_OK;
 }

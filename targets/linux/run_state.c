@@ -21,6 +21,7 @@ static int reinit(ps_run_state *rs)
     }
     rs->model = rs->next_model;
     rs->table = rs->next_table;
+    rs->params_pending = 0;
     if (rs->trainer != NULL) {
         ps_run_trainer_reset(rs->trainer, rs->model, &rs->params);
     }
@@ -85,8 +86,8 @@ int ps_run_state_control(ps_run_state *rs, const ps_can_control_phys *c)
     rs->next_table = table;
     switch (command) {
     case PS_CAN_CONTROL_COMMAND_START_CHOICE:
-        if (rs->state == PS_RUN_IDLE &&
-            (rs->next_model != rs->model || rs->next_table != rs->table)) {
+        if (rs->state == PS_RUN_IDLE && (rs->next_model != rs->model ||
+                                         rs->next_table != rs->table || rs->params_pending)) {
             int rc = reinit(rs);
             if (rc != PS_OK) {
                 return rc;
@@ -109,6 +110,15 @@ int ps_run_state_control(ps_run_state *rs, const ps_can_control_phys *c)
     default:
         return PS_OK; /* NONE: settings only */
     }
+}
+
+int ps_run_state_set_param(ps_run_state *rs, const ps_param_desc *d, double v)
+{
+    const int rc = ps_params_set(&rs->params, d->name, v);
+    if (rc == PS_OK) {
+        rs->params_pending = 1;
+    }
+    return rc;
 }
 
 int ps_run_state_period(ps_run_state *rs)

@@ -17,7 +17,9 @@
  *   NONE   apply EffortLevel and TargetCadence (at once), remember Model
  *          and Table for the next RESET / START from IDLE;
  *   START  IDLE -> RUNNING (re-initialising first when Model or Table
- *          changed), STOPPED -> RUNNING; ignored while RUNNING;
+ *          changed, or parameters were set: ps_run_state_set_param),
+ *          STOPPED -> RUNNING (resumes; parameters set meanwhile wait for
+ *          the next re-initialisation); ignored while RUNNING;
  *          refused in FAULT;
  *   STOP   RUNNING -> STOPPED; ignored otherwise;
  *   RESET  any state -> re-initialise with the remembered Model and Table
@@ -53,7 +55,9 @@ struct ps_run_trainer; /* run_trainer.h */
 #define PS_RUN_FAULT PS_CAN_STATUS_STATE_FAULT_CHOICE
 
 typedef struct {
-    ps_params params;
+    ps_params params;           /* taken at the next (re-)initialisation       */
+    int params_pending;         /* set since the last one (START from IDLE
+                                   re-initialises then)                       */
     ps_sim sim;
     ps_inputs in;
     ps_outputs out;             /* outputs of the last good step (or t = 0)    */
@@ -93,6 +97,11 @@ int ps_run_state_init(ps_run_state *rs, const ps_params *p, ps_model_kind model,
  * PS_ERR_ARG (model value undefined), PS_ERR_STATE (START in FAULT), or the
  * re-initialisation error of a RESET / START (state FAULT). */
 int ps_run_state_control(ps_run_state *rs, const ps_can_control_phys *c);
+
+/* Sets parameter d (a ps_params_desc_at entry) to v for the next
+ * re-initialisation: a RESET, or a START from IDLE. Returns PS_OK, or the
+ * ps_params_set error (nothing changed). */
+int ps_run_state_set_param(ps_run_state *rs, const ps_param_desc *d, double v);
 
 /* One loop period: when RUNNING, one step of the rider source, the trainer
  * plant (when rs->trainer is set) and the simulator; otherwise nothing. Returns PS_OK, or the failing error

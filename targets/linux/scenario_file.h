@@ -22,14 +22,24 @@
  *     model ergometer|track|trainer     at the next reset / start from idle
  *     table builtin|file|cruise|passive rider source, likewise
  *     param NAME VALUE                  a model parameter (`pedalsim params`),
- *                                       likewise (e.g. param gear_ratio 2);
- *                                       pedalsim run refuses a scenario whose
- *                                       params break a relation between
- *                                       parameters (params.h), or give the
- *                                       model no initial state (a pedal out
- *                                       of reach, a joint out of its range,
- *                                       a wheel off the ground), at a reset
- *                                       or start, before the run (exit 2)
+ *                                       likewise (e.g. param gear_ratio 2;
+ *                                       whole numbers and switches in
+ *                                       decimal digits); a start from idle
+ *                                       re-initialises when a model, table
+ *                                       or param line came since the last
+ *                                       (run_state.h). pedalsim run follows
+ *                                       the scenario's starts, stops and
+ *                                       resets before the run and refuses
+ *                                       (exit 2) one whose params break a
+ *                                       relation between parameters
+ *                                       (params.h), give the model no
+ *                                       initial state (a pedal out of reach,
+ *                                       a joint out of its range, a wheel
+ *                                       off the ground) or change a file
+ *                                       table's foot angles at a
+ *                                       re-initialisation; it warns about a
+ *                                       param of another model and one no
+ *                                       re-initialisation follows
  *     end                               the run ends after this period
  *   Rider (rider_source.h; optional `ramp S`: linear change over S s; while
  *   a ramp runs it sets its value every period, over a Control frame's
@@ -55,7 +65,10 @@
  *     brake sim GRADE [crr C] [cda K] [wind V]
  *                              as the App commands, but straight to the
  *                              simulated plant: a grade within -100..100 %,
- *                              its road model's range (trainer.h)
+ *                              its road model's range (trainer.h); the
+ *                              plant is the trainer model's, so pedalsim
+ *                              run refuses a brake line where the
+ *                              scenario's model is another
  *
  *   Only the most recent of erg / sim / resistance is repeated (it selects
  *   the controller's mode); user is repeated alongside.
