@@ -93,10 +93,12 @@ double ps_erg_step(ps_brake_ctl *c, double target_W, const ps_brake_meas *m, dou
     c->target_W = target_W;
     if (!c->have_filt) {
         c->cad_f = cad;
+        c->cad_w = cad;
         c->w_f = w;
         c->have_filt = 1;
     } else {
         c->cad_f = lowpass(c->cad_f, cad, ep->cadence_tau_s, dt);
+        c->cad_w = lowpass(c->cad_w, cad, ep->speed_tau_s, dt);
         c->w_f = lowpass(c->w_f, w, ep->speed_tau_s, dt);
     }
 
@@ -139,9 +141,12 @@ double ps_erg_step(ps_brake_ctl *c, double target_W, const ps_brake_meas *m, dou
 
     /* 2a. low-cadence guard */
     c->use_W = c->eff_W;
-    c->guard = ep->guard_rpm > 0.0 && c->cad_f < ep->guard_rpm;
+    /* the cadence of the divisor's filter: the torque use_W / w_f then
+     * stays the guard's while the cadence falls (continuous at guard_rpm,
+     * so the pedal stroke's ripple cannot make it chatter) */
+    c->guard = ep->guard_rpm > 0.0 && c->cad_w < ep->guard_rpm;
     if (c->guard) {
-        c->use_W = c->eff_W * (c->cad_f > 0.0 ? c->cad_f : 0.0) / ep->guard_rpm;
+        c->use_W = c->eff_W * (c->cad_w > 0.0 ? c->cad_w : 0.0) / ep->guard_rpm;
     }
 
     /* 4. power matching, once per completed revolution */

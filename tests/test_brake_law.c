@@ -174,6 +174,44 @@ static void erg_guard_threshold(void)
 /* The stall release: once c_f has stayed below stall_rpm for stall_s (the
  * time summed step by step, the step that reaches it releases), not over
  * dips that add up to it with recoveries in between. */
+/* With the default filters (cadence 0.3 s, flywheel speed 0.05 s) and the
+ * flywheel geared to the crank, a cadence falling through the guard at
+ * 40 rpm/s (and a step from 50 to 10 rpm) keeps the torque at the guard's:
+ * it does not rise as the cadence falls. */
+static void erg_guard_holds_torque_while_falling(void)
+{
+    const double ratio = 4.0 * 2.0 * M_PI / 60.0; /* flywheel rad/s per rpm */
+    int k, pass;
+    for (pass = 0; pass < 2; pass++) {
+        double t, t_guard, t_max = 0.0;
+        setup(200.0);
+        ps_erg_params_default(&ep);
+        ep.ramp_W_s = 0.0;
+        PS_CHECK_EQ_INT(init(), PS_OK);
+        for (k = 0; k < 600; k++) {
+            const double s = k * 0.01;
+            double cad = s < 2.0 ? 90.0 : 90.0 - 40.0 * (s - 2.0);
+            if (pass == 1) {
+                cad = s < 2.0 ? 50.0 : 10.0;
+            }
+            cad = cad > 10.0 ? cad : 10.0;
+            m.cadence_rpm = cad;
+            m.flywheel_rad_s = cad * ratio;
+            t = step(0.0, 0.0);
+            if (s >= 2.0 && t > t_max) {
+                t_max = t;
+            }
+            if (c.released) {
+                break;
+            }
+        }
+        t_guard = 200.0 / (ep.guard_rpm * ratio);
+        PS_CHECK_LE(t_max, t_guard * (1.0 + 1e-9));
+        PS_INFO("%s: largest torque %.4f N*m, the guard's %.4f N*m",
+                pass == 0 ? "falling at 40 rpm/s" : "a step 50 -> 10 rpm", t_max, t_guard);
+    }
+}
+
 static void erg_stall_timer(void)
 {
     double sum = 0.0;
@@ -355,6 +393,7 @@ int main(void)
     PS_RUN(parameter_ranges);
     PS_RUN(erg_ramp_and_seed);
     PS_RUN(erg_guard_threshold);
+    PS_RUN(erg_guard_holds_torque_while_falling);
     PS_RUN(erg_stall_timer);
     PS_RUN(erg_power_matching);
     PS_RUN(sim_law);

@@ -34,16 +34,17 @@ static void erg_step_200_to_400(void)
     tl_stats s200, s400, cad;
     double settle, over;
     PS_CHECK_EQ_INT(tl_init(&L, 4.0), PS_OK);
-    /* the start-up's cadence overshoot disturbs ERG for a while: 200 W is
-     * held from about 15 s */
-    PS_CHECK_EQ_INT(tl_run_to(&L, 20.0), PS_OK);
-    s200 = tl_rev_stats(&L, L.rev_P, 16.0, 20.0);
+    /* the start-up's cadence overshoot disturbs ERG for a while: the power
+     * matching brings it back slowly (revolution means 204 W at 16-20 s,
+     * 201.8 W at 20-24 s, 200.8 W at 24-28 s), so the step comes at 30 s */
+    PS_CHECK_EQ_INT(tl_run_to(&L, 30.0), PS_OK);
+    s200 = tl_rev_stats(&L, L.rev_P, 26.0, 30.0);
     L.cmd.erg_power_W = 400.0;
-    PS_CHECK_EQ_INT(tl_run_to(&L, 40.0), PS_OK);
-    s400 = tl_rev_stats(&L, L.rev_P, 30.0, 40.0);
-    cad = tl_rev_stats(&L, L.rev_cad, 30.0, 40.0);
-    settle = settle_time(&L, 20.0, 400.0, 0.05);
-    over = (tl_rev_stats(&L, L.rev_P, 20.0, 40.0).max - 400.0) / 4.0;
+    PS_CHECK_EQ_INT(tl_run_to(&L, 50.0), PS_OK);
+    s400 = tl_rev_stats(&L, L.rev_P, 40.0, 50.0);
+    cad = tl_rev_stats(&L, L.rev_cad, 40.0, 50.0);
+    settle = settle_time(&L, 30.0, 400.0, 0.05);
+    over = (tl_rev_stats(&L, L.rev_P, 30.0, 50.0).max - 400.0) / 4.0;
     PS_CHECK_NEAR(s200.mean, 200.0, 4.0);
     PS_CHECK_NEAR(s400.mean, 400.0, 4.0);
     PS_CHECK(s400.min > 380.0 && s400.max < 420.0);
@@ -70,7 +71,7 @@ static void erg_cadence_drop_guard(void)
     PS_CHECK_EQ_INT(tl_run_to(&L, 40.0), PS_OK);
     p = tl_rev_stats(&L, L.rev_P, 30.0, 40.0);
     c = tl_rev_stats(&L, L.rev_cad, 30.0, 40.0);
-    want = 400.0 * L.bc.cad_f / L.ep.guard_rpm; /* the documented guard rule */
+    want = 400.0 * L.bc.cad_w / L.ep.guard_rpm; /* the documented guard rule */
     PS_CHECK(L.bc.guard && !L.released_seen);
     PS_CHECK_NEAR(c.mean, 50.0, 2.0);
     PS_CHECK_NEAR(p.mean, want, 0.02 * want);
@@ -78,7 +79,7 @@ static void erg_cadence_drop_guard(void)
     PS_CHECK(L.min_cadence_rpm > 40.0); /* no stall */
     PS_INFO("ERG 400 W, cadence 90 -> 50 rpm: %.1f rpm, %.1f W (guard: 400 x %.1f / %.0f = "
             "%.1f W), lowest cadence %.1f rpm, no release",
-            c.mean, p.mean, L.bc.cad_f, L.ep.guard_rpm, want, L.min_cadence_rpm);
+            c.mean, p.mean, L.bc.cad_w, L.ep.guard_rpm, want, L.min_cadence_rpm);
 }
 
 static void erg_beyond_the_rider(void)

@@ -60,6 +60,7 @@
   - pedalsim run: bad --scenario / --table / --lockstep usage, scenario end.
 Run with /usr/bin/python3 (Debian's: canmatrix).
 """
+import csv as csv_mod
 import os
 import signal
 import stat
@@ -94,7 +95,19 @@ def usage_errors():
         (["--can", "log:x"], "--can 'log:x': expected socketcan:IFACE"),
         (["--stdio", "--can", "socketcan:vcan0"], "give exactly one of them"),
         (["--stdio", "--param", "nope=1"], "--param 'nope=1': no such trainer parameter"),
-        (["--stdio", "--param", "trainer_brake_tau_s=0"], "--param 'trainer_brake_tau_s=0': out of range ([0.0001, 10] s)"),
+        (["--stdio", "--param", "trainer_accel_tau_s=0"], "--param 'trainer_accel_tau_s=0': out of range ([0.001, 10] s)"),
+        # the simulated actuator's parameters, which the controller does not use
+        (["--stdio", "--param", "trainer_brake_tau_s=5"], "--param 'trainer_brake_tau_s=5': a parameter of "
+         "the simulated brake actuator (pedalsim run --param): the controller does not use it"),
+        (["--stdio", "--param", "trainer_brake_crit_rpm=1"], "the controller does not use it"),
+        # a target of another mode than the one it starts in would never act
+        (["--stdio", "--torque", "10"], "--torque '10': a target of --mode torque, and the mode is erg: "
+         "it would never act"),
+        (["--stdio", "--resistance", "50"], "--resistance '50': a target of --mode resistance, and the mode is erg"),
+        (["--stdio", "--grade", "8"], "--grade '8': a target of --mode sim, and the mode is erg"),
+        (["--stdio", "--wind", "3", "--mode", "resistance"], "--wind '3': a target of --mode sim, and the mode is resistance"),
+        (["--stdio", "--mode", "sim", "--power", "100"], "--power '100': a target of --mode erg (the default), "
+         "and the mode is sim"),
         (["--stdio", "--param", "trainer_crr=1e301"], "--param 'trainer_crr=1e301': out of range ([0, 0.1])"),
         (["--stdio", "--param", "trainer_crr=1e-400"], "below the smallest normal double"),
         (["--stdio", "--param", "trainer_inertia_emulation=0.99999999999999999999"],
@@ -1075,6 +1088,32 @@ def pedalsim_options(tmp):
             "pedalsim run: a scenario's end stops the run after its period (exit %d)" % rc, err)
 
 
+def guard_order(db, tmp):
+    """--guard sets the guard whatever the order: the stall release (below 20 rpm for 2 s)
+    works below it, so a guard under 20 rpm lowers it, and a later --guard 60 restores it."""
+    slow = []
+    for k in range(600):  # 6 s of a rider at 10 rpm (40 rpm at the flywheel)
+        t = k * 10000
+        slow += [(t, "Flywheel", dict(FLY, FlywheelSpeed=40.0)),
+                 (t + 1, "CrankMotion", dict(MOTION, Cadence=10.0, CrankPower=20.0))]
+    stdin = crafted(db, slow)
+
+    def torques(extra):
+        csv = os.path.join(tmp, "guard.csv")
+        rc, _, err = run([TRAINER, "--stdio", "--quiet", "--log", csv] + extra, stdin=stdin)
+        with open(csv) as fh:
+            rows = list(csv_mod.DictReader(fh))
+        return rc, [float(r["torque_cmd_Nm"]) for r in rows], err
+    rc60, t60, _ = torques(["--guard", "60"])
+    rc_o, t_o, _ = torques(["--guard", "10", "--guard", "60"])
+    rc10, t10, _ = torques(["--guard", "10"])
+    S.check(rc60 == 0 and rc_o == 0 and rc10 == 0 and t60 == t_o,
+            "--guard 10 --guard 60 is --guard 60 (the stall release back at 20 rpm)")
+    S.check(t60[-1] == 0.0 and t10[-1] > 0.0,
+            "a rider at 10 rpm: released by --guard 60 (torque 0 at the end), not by --guard 10 "
+            "(%.3f N*m)" % t10[-1])
+
+
 def main():
     for b in (TRAINER, PEDALSIM):
         if not os.path.exists(b):
@@ -1108,6 +1147,7 @@ def main():
         param_road(db, tmp)
         torque_range(db, tmp)
         cadence_clamped(db)
+        guard_order(db, tmp)
         asan_same(data, out)
         pedalsim_options(tmp)
     return S.summary()

@@ -46,7 +46,9 @@ void ps_trn_usage(FILE *f)
             "                         either is outside these ranges (a rider of 0 kg)\n"
             "  --resistance PCT       RESISTANCE level, 0..100 %% (default 0)\n"
             "  --torque NM            TORQUE mode flywheel torque, 0..655 N*m (default 0)\n"
-            "  --guard RPM            ERG low-cadence guard, 0..250 rpm (default 60)\n"
+            "  --guard RPM            ERG low-cadence guard, 0..250 rpm (default 60; 0 off);\n"
+            "                         the stall release (below 20 rpm for 2 s) works below\n"
+            "                         it: a guard under 20 rpm lowers it to the guard\n"
             "  --ramp W_S             ERG target slew rate, 0..100000 W/s (default 200)\n"
             "  --flywheel-inertia I   flywheel at the axle, kg*m^2 (default 2.3225)\n"
             "  --param NAME=VALUE     a trainer plant parameter (pedalsim/trainer.h; the\n"
@@ -82,6 +84,13 @@ void ps_trn_usage(FILE *f)
 }
 
 /* A usage error: one line naming the option and its value; returns 2. */
+/* 1 for the trainer parameters of the simulated brake actuator (its lag and
+ * eddy-current speed), which the controller does not use. */
+static int actuator_param(const char *name)
+{
+    return strcmp(name, "trainer_brake_tau_s") == 0 || strcmp(name, "trainer_brake_crit_rpm") == 0;
+}
+
 static int bad(const char *opt, const char *val, const char *what)
 {
     fprintf(stderr, "ps-trainer: %s '%s': %s (see ps-trainer --help)\n", opt, val, what);
@@ -136,6 +145,9 @@ int ps_trn_opts_parse(int argc, char **argv, ps_trn_opts *o)
     const char *duration_arg = "";
     int i, have_duration = 0, mode_arg = -1;
     const char *torque_arg = NULL;
+    /* the targets of one mode each, refused in another: the App frames
+     * that select a mode bring their own targets */
+    const char *mode_arg_v[5] = {NULL, NULL, NULL, NULL, NULL}, *mode_arg_n[5] = {"", "", "", "", ""};
     memset(o, 0, sizeof *o);
     ps_tctl_config_default(&o->cfg);
     for (i = 1; i < argc; i++) {
@@ -199,17 +211,27 @@ int ps_trn_opts_parse(int argc, char **argv, ps_trn_opts *o)
             mode_arg = m;
         } else if (strcmp(a, "--power") == 0) {
             rc = num(a, v, 0.0, PS_ERG_MAX_W, &o->cfg.cmd.erg_power_W);
+            mode_arg_n[PS_BRAKE_ERG] = a;
+            mode_arg_v[PS_BRAKE_ERG] = v;
         } else if (strcmp(a, "--grade") == 0) {
             rc = num(a, v, -100.0, 100.0, &d);
             o->cfg.cmd.road.grade = d * 0.01;
+            mode_arg_n[PS_BRAKE_SIM] = a;
+            mode_arg_v[PS_BRAKE_SIM] = v;
         } else if (strcmp(a, "--crr") == 0) {
             rc = num(a, v, 0.0, 0.1, &o->crr);
             o->have_crr = 1;
+            mode_arg_n[PS_BRAKE_SIM] = a;
+            mode_arg_v[PS_BRAKE_SIM] = v;
         } else if (strcmp(a, "--cdarho") == 0) {
             rc = num(a, v, 0.0, 10.0, &o->cda_rho);
             o->have_cda_rho = 1;
+            mode_arg_n[PS_BRAKE_SIM] = a;
+            mode_arg_v[PS_BRAKE_SIM] = v;
         } else if (strcmp(a, "--wind") == 0) {
             rc = num(a, v, -50.0, 50.0, &o->cfg.cmd.road.wind_m_s);
+            mode_arg_n[PS_BRAKE_SIM] = a;
+            mode_arg_v[PS_BRAKE_SIM] = v;
         } else if (strcmp(a, "--rider-mass") == 0) {
             rc = num(a, v, PS_TCTL_RIDER_MIN_KG, PS_TCTL_RIDER_MAX_KG, &o->rider_kg);
             o->have_rider = 1;
@@ -218,14 +240,15 @@ int ps_trn_opts_parse(int argc, char **argv, ps_trn_opts *o)
             o->have_bike = 1;
         } else if (strcmp(a, "--resistance") == 0) {
             rc = num(a, v, 0.0, 100.0, &o->cfg.cmd.resistance_pct);
+            mode_arg_n[PS_BRAKE_RESISTANCE] = a;
+            mode_arg_v[PS_BRAKE_RESISTANCE] = v;
         } else if (strcmp(a, "--torque") == 0) {
             rc = num(a, v, 0.0, 655.0, &o->cfg.cmd.torque_Nm);
             torque_arg = v;
+            mode_arg_n[PS_BRAKE_TORQUE] = a;
+            mode_arg_v[PS_BRAKE_TORQUE] = v;
         } else if (strcmp(a, "--guard") == 0) {
             rc = num(a, v, 0.0, 250.0, &o->cfg.ep.guard_rpm);
-            if (rc == 0 && o->cfg.ep.stall_rpm > o->cfg.ep.guard_rpm) {
-                o->cfg.ep.stall_rpm = o->cfg.ep.guard_rpm;
-            }
         } else if (strcmp(a, "--ramp") == 0) {
             rc = num(a, v, 0.0, 1e5, &o->cfg.ep.ramp_W_s);
         } else if (strcmp(a, "--flywheel-inertia") == 0) {
@@ -261,6 +284,11 @@ int ps_trn_opts_parse(int argc, char **argv, ps_trn_opts *o)
             }
             {
                 const ps_trainer_param_desc *pd = ps_trainer_params_find(name);
+                if (actuator_param(name)) {
+                    /* the simulated actuator's, which no controller sets */
+                    return bad(a, v, "a parameter of the simulated brake actuator (pedalsim "
+                                     "run --param): the controller does not use it");
+                }
                 if (pd != NULL && ps_param_text_not_digits(pd, eq + 1, d)) {
                     /* as in pedalsim's config files */
                     char what[80];
@@ -280,7 +308,10 @@ int ps_trn_opts_parse(int argc, char **argv, ps_trn_opts *o)
                 fprintf(stderr, "ps-trainer: %s '%s': no such trainer parameter; the trainer "
                                 "parameters are:\n", a, v);
                 for (k = 0; k < ps_trainer_params_count(); k++) {
-                    fprintf(stderr, "  %s\n", ps_trainer_params_desc_at(k)->name);
+                    const char *pn = ps_trainer_params_desc_at(k)->name;
+                    if (!actuator_param(pn)) {
+                        fprintf(stderr, "  %s\n", pn);
+                    }
                 }
                 return 2;
             }
@@ -307,6 +338,31 @@ int ps_trn_opts_parse(int argc, char **argv, ps_trn_opts *o)
     }
     if (o->have_bench && torque_arg != NULL) {
         return bad("--torque", torque_arg, "--bench-torque sets the torque: leave --torque out");
+    }
+    {
+        /* a target of another mode than the one it starts in would never
+         * act: the App frames that select a mode carry their own targets */
+        int m;
+        for (m = 1; m < 5; m++) {
+            if (mode_arg_v[m] != NULL && m != o->cfg.mode) {
+                char why[160];
+                (void)snprintf(why, sizeof why,
+                               "a target of --mode %s%s, and the mode is %s: it would never act "
+                               "(an App frame that selects a mode brings its own target)",
+                               modes[m], m == PS_BRAKE_ERG ? " (the default)" : "",
+                               modes[o->cfg.mode]);
+                return bad(mode_arg_n[m], mode_arg_v[m], why);
+            }
+        }
+    }
+    /* the stall release (below stall_rpm for stall_s) works below the
+     * guard: a guard under its default threshold lowers it to the guard
+     * (0: both off), whatever the order of the options */
+    {
+        ps_erg_params def;
+        ps_erg_params_default(&def);
+        o->cfg.ep.stall_rpm = def.stall_rpm < o->cfg.ep.guard_rpm ? def.stall_rpm
+                                                                   : o->cfg.ep.guard_rpm;
     }
     if (o->can_spec != NULL && strncmp(o->can_spec, "socketcan:", 10) != 0) {
         return bad("--can", o->can_spec, "expected socketcan:IFACE");

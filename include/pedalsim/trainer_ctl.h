@@ -26,12 +26,17 @@
  *   1. Ramp: the effective target P_eff moves towards the target at most
  *      ramp_W_s per second (ps_erg_params; 0 = steps at once).
  *   2. Spiral-of-death protection, two rules:
- *      a. low-cadence guard: while the filtered cadence c_f (low-pass
- *         cadence_tau_s) is below guard_rpm, the power asked is
- *         P_use = P_eff * c_f / guard_rpm - the brake then holds the
- *         constant torque it had at guard_rpm instead of raising the torque
- *         as the cadence falls (the positive feedback that stalls riders).
- *         Flag: guard (TrainerStatus.SpiralGuard).
+ *      a. low-cadence guard: while the cadence c_w, filtered as the
+ *         flywheel speed w_f is (low-pass speed_tau_s), is below guard_rpm,
+ *         the power asked is P_use = P_eff * c_w / guard_rpm - the brake
+ *         then holds the constant torque it had at guard_rpm instead of
+ *         raising the torque as the cadence falls (the positive feedback
+ *         that stalls riders): with the flywheel geared to the crank, c_w /
+ *         w_f is the gear's constant ratio however fast the cadence falls.
+ *         (With the slower c_f for both the guard and its scale, the torque
+ *         rose to 1.9 times the guard's while the cadence fell at 40
+ *         rpm/s, 2.8 times after a step from 50 to 10 rpm: tested.) Flag:
+ *         guard (TrainerStatus.SpiralGuard).
  *      b. stall release: when c_f stays below stall_rpm for stall_s, the
  *         brake is released (torque 0, integrator cleared) until c_f rises
  *         above resume_rpm; then P_eff restarts from 0 and ramps up again.
@@ -161,6 +166,7 @@ typedef struct {
     double i_W;            /* power-matching integrator                        */
     double e_W;            /* last revolution's error                          */
     double cad_f, w_f;     /* filtered cadence (rpm), flywheel speed (rad/s)   */
+    double cad_w;          /* cadence filtered as w_f (speed_tau_s), rpm      */
     double stall_t_s;
     int released, guard, sat_hi, sat_lo, have_filt;
     /* SIM */
