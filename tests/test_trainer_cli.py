@@ -1088,6 +1088,31 @@ def pedalsim_options(tmp):
             "pedalsim run: a scenario's end stops the run after its period (exit %d)" % rc, err)
 
 
+def flywheel_missing(db, tmp):
+    """ERG without a fresh Flywheel frame (none at all, or none after 1 s) releases the
+    brake and says so; it asked the brake maximum (60 N*m) from the 1-rad/s floor."""
+    def torques(frames):
+        csv = os.path.join(tmp, "fly.csv")
+        rc, _, err = run([TRAINER, "--stdio", "--log", csv], stdin=crafted(db, frames))
+        with open(csv) as fh:
+            rows = list(csv_mod.DictReader(fh))
+        return rc, [(float(r["t_s"]), float(r["torque_cmd_Nm"])) for r in rows], err
+    motion = [(k * 10000 + 1, "CrankMotion", MOTION) for k in range(300)]
+    rc, rows, err = torques(motion)
+    S.check(rc == 0 and rows and all(tq == 0.0 for _, tq in rows) and
+            "300 ERG/SIM steps with the brake released: no fresh Flywheel frame" in err,
+            "ERG with no Flywheel frame: the brake released at every step, counted",
+            "exit %d, %s" % (rc, err.strip()[-200:]))
+    frames = [f for f in riding(0, 3) if f[1] == "CrankMotion" or f[0] < 1000000]
+    rc, rows, err = torques(frames)
+    before = [tq for t, tq in rows if 0.5 < t < 1.0]
+    after = [tq for t, tq in rows if t > 1.2]
+    S.check(rc == 0 and before and min(before) > 0.0 and after and all(tq == 0.0 for tq in after)
+            and "ERG/SIM steps with the brake released" in err,
+            "ERG whose Flywheel frames stop at 1 s: braking before, released 100 ms after",
+            "exit %d, %s" % (rc, err.strip()[-200:]))
+
+
 def guard_order(db, tmp):
     """--guard sets the guard whatever the order: the stall release (below 20 rpm for 2 s)
     works below it, so a guard under 20 rpm lowers it, and a later --guard 60 restores it."""
@@ -1148,6 +1173,7 @@ def main():
         torque_range(db, tmp)
         cadence_clamped(db)
         guard_order(db, tmp)
+        flywheel_missing(db, tmp)
         asan_same(data, out)
         pedalsim_options(tmp)
     return S.summary()

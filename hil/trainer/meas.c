@@ -192,6 +192,12 @@ void ps_trn_report(const ps_tctl *t, const ps_trn_meas *m, const ps_trn_opts *o)
             (unsigned long long)t->status_sent, (unsigned long long)t->failsafes,
             (unsigned long long)t->sim_stops,
             t->failsafe ? " (in fail-safe)" : "", mode[t->cmd.mode >= 0 && t->cmd.mode < 5 ? t->cmd.mode : 0]);
+    if (t->flywheel_missing > 0) {
+        fprintf(stderr,
+                "ps-trainer: %llu ERG/SIM steps with the brake released: no fresh Flywheel frame "
+                "(none yet, or none for %g ms)\n",
+                (unsigned long long)t->flywheel_missing, o->cfg.sim_timeout_ms);
+    }
     if (t->clamped > 0) {
         fprintf(stderr,
                 "ps-trainer: %llu frames sent with a value beyond its DBC range, sent as the "

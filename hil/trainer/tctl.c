@@ -170,7 +170,8 @@ static void send_status(ps_tctl *t, ps_can_frame *out, size_t *n_out)
     ph.trainer_status.trainer_mode = t->cmd.mode;
     ph.trainer_status.fail_safe = t->failsafe;
     ph.trainer_status.spiral_guard = ps_brake_ctl_guard(&t->law) && !t->failsafe;
-    ph.trainer_status.sim_stale = t->stale;
+    ph.trainer_status.sim_stale = t->stale || (t->flywheel_stale && (t->cmd.mode == PS_BRAKE_ERG ||
+                                                                    t->cmd.mode == PS_BRAKE_SIM));
     ph.trainer_status.app_stale = ps_tctl_app_stale(t);
     ph.trainer_status.measured_power = t->rev_power_W;
     ph.trainer_status.target_power = t->failsafe ? 0.0 : ps_brake_ctl_erg_target_W(&t->law);
@@ -191,11 +192,14 @@ static void send_brake(ps_tctl *t, double torque_Nm, ps_can_frame *out, size_t *
 }
 
 /* One control step on an accepted CrankMotion frame. */
-static void control(ps_tctl *t, ps_can_frame *out, size_t *n_out)
+static void control(ps_tctl *t, int64_t now_ns, ps_can_frame *out, size_t *n_out)
 {
     ps_brake_meas m;
     double tq = 0.0;
+    const int64_t timeout_ns = (int64_t)(t->cfg.sim_timeout_ms * 1e6);
     const double lim = t->have_flywheel ? t->limit_Nm : 0.0; /* 0: unknown */
+    const int needs_speed = t->cmd.mode == PS_BRAKE_ERG || t->cmd.mode == PS_BRAKE_SIM;
+    t->flywheel_stale = !t->have_flywheel || now_ns - t->last_flywheel_ns >= timeout_ns;
     m.dt_s = PS_TCTL_CYCLE_US * 1e-6;
     m.cadence_rpm = t->cadence_rpm;
     m.flywheel_rad_s = t->have_flywheel ? t->flywheel_rad_s : 0.0;
@@ -206,7 +210,10 @@ static void control(ps_tctl *t, ps_can_frame *out, size_t *n_out)
     m.rev_power_W = t->rev_power_W;
     m.rev_time_s = t->rev_time_s;
     t->rev_new = 0;
-    if (ps_brake_ctl_step(&t->law, &t->cmd, &m, &tq) != PS_OK) {
+    if (needs_speed && t->flywheel_stale) {
+        ps_brake_ctl_reset(&t->law); /* no speed: released (tctl.h "Fail-safe") */
+        t->flywheel_missing++;
+    } else if (ps_brake_ctl_step(&t->law, &t->cmd, &m, &tq) != PS_OK) {
         tq = 0.0; /* cannot happen for a command that passed the checks */
     }
     if (t->tick % STATUS_EVERY == 0) {
@@ -262,6 +269,7 @@ int ps_tctl_frame(ps_tctl *t, const ps_can_frame *f, int64_t now_ns, ps_can_fram
         t->limit_Nm = ph.flywheel.brake_torque_limit;
         t->brake_actual_Nm = ph.flywheel.brake_torque_actual;
         t->have_flywheel = 1;
+        t->last_flywheel_ns = now_ns;
         break;
     case PS_CAN_MSG_CRANK_EVENT:
         crank_event(t, &ph.crank_event, now_ns);
@@ -289,7 +297,7 @@ int ps_tctl_frame(ps_tctl *t, const ps_can_frame *f, int64_t now_ns, ps_can_fram
             t->failsafe = 0;
             ps_brake_ctl_reset(&t->law); /* ERG restarts its ramp */
         }
-        control(t, out, n_out);
+        control(t, now_ns, out, n_out);
         t->tick++;
         break;
     case PS_CAN_MSG_STATUS:

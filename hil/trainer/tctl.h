@@ -77,6 +77,13 @@
  *   restarted runner, whose counters start at 0 again, is accepted at once
  *   (it was refused as "repeated counter" until its counters passed the
  *   old ones, up to 0.5 s of fail-safe).
+ *   ERG and SIM compute the torque from the flywheel speed: while no
+ *   Flywheel frame has been accepted yet, or none for sim_timeout_ms of the
+ *   caller's clock, their steps command 0 N*m (brake released; without a
+ *   speed ERG would divide by its 1-rad/s floor and ask the brake maximum)
+ *   with their state cleared, TrainerStatus SimStale = 1 (FailSafe stays 0:
+ *   CrankMotion comes), counted in flywheel_missing; TORQUE, RESISTANCE and
+ *   OFF need no speed.
  *   The simulator's own word counts too: an accepted Status with State
  *   STOPPED or FAULT (a paused simulation, or the last frame of a stopped
  *   runner, pedalsim/can_stream.h ps_can_tx_final_status) enters FAILSAFE
@@ -151,6 +158,9 @@ typedef struct {
     double cadence_rpm, crank_power_W, torque_Nm, flywheel_rad_s, limit_Nm, brake_actual_Nm;
     double speed_m_s;
     int have_flywheel;
+    int64_t last_flywheel_ns;   /* caller's clock at the last Flywheel          */
+    int flywheel_stale;         /* none, or none for sim_timeout_ms: ERG and SIM
+                                   release the brake (Fail-safe)               */
     /* crank-event accumulators (raw units) */
     int have_event;
     uint32_t ev_revs, ev_time, ev_torque;
@@ -175,6 +185,8 @@ typedef struct {
                                    signal's range, sent as the nearest limit
                                    (e.g. MeasuredCadence above 250 rpm)         */
     uint64_t failsafes;         /* FAILSAFE entries on stale CrankMotion        */
+    uint64_t flywheel_missing;  /* ERG / SIM steps released for want of a fresh
+                                   Flywheel frame                              */
     uint64_t sim_stops;         /* ... on a Status STOPPED / FAULT              */
 } ps_tctl;
 
