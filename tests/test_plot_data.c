@@ -68,15 +68,16 @@ static void rising_or_flat_torque_has_no_apex(void)
     PS_CHECK(rv.slope_Nm_rpm == 0.0 && !signbit(rv.slope_Nm_rpm));
 }
 
-/* Stroke averages worked out by hand: 4 bins; stroke 0 (crank in [0, 2 pi))
- * has two samples per bin (b * 10 + 1 and b * 10 + 3: mean b * 10 + 2),
- * stroke 1 one (b * 10 + 6), stroke 2 reaches bin 0 only (100). Per bin
- * the mean and the standard deviation of the per-stroke means: bins 1-3
- * 10 b + 4 and 2; bin 0 (2 + 6 + 100) / 3 = 36, sd sqrt((34^2 + 30^2 +
- * 64^2) / 3). Bin centres 45, 135, 225, 315 deg. */
+/* Stroke averages worked out by hand: 4 bins. Stroke 0 starts at 202.5
+ * deg (a start from rest past top dead centre: bins 2 and 3 only, 1000)
+ * and stroke 3 is where the trajectory ends (bin 0, 100): neither is a
+ * complete stroke, neither counts. Stroke 1 has two samples per bin
+ * (b * 10 + 1 and b * 10 + 3: mean b * 10 + 2), stroke 2 one (b * 10 + 6).
+ * Per bin the mean and the standard deviation of the per-stroke means:
+ * 10 b + 4 and 2. Bin centres 45, 135, 225, 315 deg. */
 static void stroke_mean_by_hand(void)
 {
-    enum { NS = 8 + 4 + 1 };
+    enum { NS = 2 + 8 + 4 + 1 };
     static double cr[NS], joint[NS * 6];
     ps_plot_data d;
     double ang[4], mean[4], sd[4], m8[16], s8[16], a8[16];
@@ -85,43 +86,48 @@ static void stroke_mean_by_hand(void)
     int b, ok = 1;
     memset(&d, 0, sizeof d);
     memset(joint, 0, sizeof joint);
-    for (b = 0; b < 4; b++) { /* stroke 0: 2 samples per bin */
-        cr[k] = (2 * b + 0.5) * q;
+    cr[k] = 4.5 * q; /* stroke 0, partial: bins 2 and 3 */
+    joint[k++ * 6 + 4] = 1000.0;
+    cr[k] = 6.5 * q;
+    joint[k++ * 6 + 4] = 1000.0;
+    for (b = 0; b < 4; b++) { /* stroke 1: 2 samples per bin */
+        cr[k] = 8.0 * q + (2 * b + 0.5) * q;
         joint[k * 6 + 4] = b * 10 + 1;
         k++;
-        cr[k] = (2 * b + 1.5) * q;
+        cr[k] = 8.0 * q + (2 * b + 1.5) * q;
         joint[k * 6 + 4] = b * 10 + 3;
         k++;
     }
-    for (b = 0; b < 4; b++) { /* stroke 1 */
-        cr[k] = 8.0 * q + (2 * b + 1.25) * q;
+    for (b = 0; b < 4; b++) { /* stroke 2 */
+        cr[k] = 16.0 * q + (2 * b + 1.25) * q;
         joint[k * 6 + 4] = b * 10 + 6;
         k++;
     }
-    cr[k] = 16.0 * q + 0.1; /* stroke 2, bin 0 */
+    cr[k] = 24.0 * q + 0.1; /* stroke 3, partial: bin 0 */
     joint[k * 6 + 4] = 100.0;
     d.n = NS;
     d.crank_rad = cr;
     d.joint_rad = joint;
     ps_plot_stroke_mean(&d, 4, 4, ang, mean, sd);
-    for (b = 1; b < 4; b++) {
+    for (b = 0; b < 4; b++) {
         ok = ok && fabs(mean[b] - (10.0 * b + 4.0)) < 1e-12 && fabs(sd[b] - 2.0) < 1e-12;
     }
     PS_CHECK(ok);
-    PS_CHECK_NEAR(mean[0], 36.0, 1e-12);
-    PS_CHECK_NEAR(sd[0], sqrt((34.0 * 34.0 + 30.0 * 30.0 + 64.0 * 64.0) / 3.0), 1e-12);
     PS_CHECK(ang[0] == 45.0 && ang[1] == 135.0 && ang[2] == 225.0 && ang[3] == 315.0);
-    /* 8 bins: stroke 0 has one sample in each, stroke 1 reaches only the
-     * odd ones, stroke 2 bin 0: bin 2 holds 11 alone (sd 0), bin 3 the
-     * means 13 and 16 */
+    /* 8 bins: stroke 1 has one sample in each, stroke 2 reaches only the
+     * odd ones: bin 2 holds 11 alone (sd 0), bin 3 the means 13 and 16 */
     ps_plot_stroke_mean(&d, 4, 8, a8, m8, s8);
     PS_CHECK(m8[2] == 11.0 && s8[2] == 0.0 && m8[3] == (13.0 + 16.0) / 2.0);
     PS_CHECK(a8[0] == 22.5);
-    /* 16 bins over stroke 0 alone: its samples fall in the odd bins; the
-     * even ones, which no stroke reaches, are NaN */
-    d.n = 8;
+    /* the first two strokes only: stroke 1 is not complete either (nothing
+     * after it), so with no complete stroke the partial ones are averaged:
+     * 16 bins, stroke 1's samples in the odd bins, stroke 0's in bins 9 and
+     * 13 (with stroke 1's 21 and 31); the even bins, which no stroke
+     * reaches, are NaN */
+    d.n = 10;
     ps_plot_stroke_mean(&d, 4, 16, a8, m8, s8);
     PS_CHECK(isnan(m8[0]) && isnan(s8[0]) && m8[1] == 1.0 && s8[1] == 0.0);
+    PS_CHECK(m8[9] == (1000.0 + 21.0) / 2.0 && m8[13] == (1000.0 + 31.0) / 2.0);
     /* 3 bins, the middle one (120-240 deg) across half a revolution: two
      * revolutions with samples at 150 and 210 deg (1, 3, then 5, 7): the
      * strokes' means 2 and 6, so 4 and sd 2 */

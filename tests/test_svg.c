@@ -165,6 +165,42 @@ static void text_is_escaped_and_well_formed(void)
     free(t);
 }
 
+/* A legend as wide as its longest name needs (a 60-byte file name was cut
+ * at a fixed 190 px), at most the panel's width; the text-size estimate
+ * counts characters, not bytes; a title too long for its width is set
+ * smaller. */
+static const char long_name[] = "track, track_optimum_rider86kg_gear4_seed1_2024-06-01.csv";
+
+static void draw_legend(ps_svg *s)
+{
+    ps_plot pl;
+    const char *names[2] = {"short", long_name};
+    const char *colors[2] = {"#000000", "#ff0000"};
+    ps_plot_begin(&pl, s, 40.0, 30.0, 340.0, 200.0, 0.0, 1.0, 0.0, 0.0, 1.0, NULL, NULL, NULL);
+    ps_plot_legend(&pl, names, colors, NULL, 2);
+}
+
+static void legend_and_titles_fit(void)
+{
+    char *t = render(draw_legend);
+    const double need = 38.0 + ps_svg_text_width(long_name, 11.0) + 8.0;
+    PS_CHECK(t != NULL);
+    if (t != NULL) {
+        /* the panel is 340 px wide: the box is 324 px, its long name smaller */
+        PS_CHECK(need > 324.0);
+        PS_CHECK(strstr(t, "width=\"324.00\"") != NULL);
+        char want[48];
+        snprintf(want, sizeof want, "font-size=\"%.2f\"",
+                 11.0 * (324.0 - 46.0) / ps_svg_text_width(long_name, 11.0));
+        PS_CHECK(strstr(t, want) != NULL);
+        free(t);
+    }
+    PS_CHECK_NEAR(ps_svg_text_width("abc", 10.0), 18.0, 1e-12);
+    PS_CHECK_NEAR(ps_svg_text_width("\303\251t\303\251", 10.0), 18.0, 1e-12); /* 3 code points */
+    PS_CHECK(ps_svg_text_fit("abc", 10.0, 100.0) == 10.0);
+    PS_CHECK_NEAR(ps_svg_text_fit("abc", 10.0, 9.0), 5.0, 1e-12);
+}
+
 int main(void)
 {
     snprintf(dir, sizeof dir, "/tmp/ps-test-svg.XXXXXX");
@@ -175,6 +211,7 @@ int main(void)
     PS_RUN(band_skips_empty_bins);
     PS_RUN(panel_without_finite_range);
     PS_RUN(text_is_escaped_and_well_formed);
+    PS_RUN(legend_and_titles_fit);
     rmdir(dir);
     return ps_test_summary("svg");
 }

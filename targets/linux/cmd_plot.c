@@ -209,7 +209,7 @@ static int fig_crank(const char *dir, const ps_plot_data *d, const char *label)
     {
         char title[160];
         snprintf(title, sizeof title, "Mechanical output at the crank (%s)", label);
-        ps_svg_text(&s, 410.0, 24.0, 16.0, "middle", 0.0, title);
+        ps_svg_text(&s, 410.0, 24.0, ps_svg_text_fit(title, 16.0, 800.0), "middle", 0.0, title);
     }
     for (i = 0; i < 3; i++) {
         ps_plot pl;
@@ -256,7 +256,7 @@ static int fig_joint_torque(const char *dir, const ps_plot_data *d, const char *
         char title[200];
         snprintf(title, sizeof title,
                  "Net active joint torque (%s); dotted: start of a pedal stroke", label);
-        ps_svg_text(&s, 410.0, 24.0, 16.0, "middle", 0.0, title);
+        ps_svg_text(&s, 410.0, 24.0, ps_svg_text_fit(title, 16.0, 800.0), "middle", 0.0, title);
     }
     for (j = 0; j < 3; j++) {
         ps_plot pl;

@@ -109,6 +109,27 @@ int ps_plot_record(ps_plot_data *d, ps_replay *r, const ps_params *p, ps_model_k
     return 0;
 }
 
+/* The stroke (right-crank revolution from top dead centre) of sample k. */
+static long stroke_of(const ps_plot_data *d, size_t k)
+{
+    return (long)floor(d->crank_rad[k] / TWO_PI);
+}
+
+/* 1 when the stroke of samples [k0, k1) is complete: entered from the
+ * neighbouring stroke before it and left to the one after it (forward, or
+ * both the other way round), so its samples cover the whole revolution. */
+static int stroke_complete(const ps_plot_data *d, size_t k0, size_t k1)
+{
+    long s, before, after;
+    if (k0 == 0 || k1 >= d->n) {
+        return 0;
+    }
+    s = stroke_of(d, k0);
+    before = stroke_of(d, k0 - 1);
+    after = stroke_of(d, k1);
+    return (before == s - 1 && after == s + 1) || (before == s + 1 && after == s - 1);
+}
+
 void ps_plot_stroke_mean(const ps_plot_data *d, int j, size_t n_bins, double *angle_deg,
                          double *mean, double *sd)
 {
@@ -119,8 +140,8 @@ void ps_plot_stroke_mean(const ps_plot_data *d, int j, size_t n_bins, double *an
     double *m1 = (double *)calloc(n_bins, sizeof(double));
     double *m2 = (double *)calloc(n_bins, sizeof(double));
     double *ns = (double *)calloc(n_bins, sizeof(double));
-    long stroke = -1;
-    size_t k, b;
+    size_t k, k0, b, n_complete = 0;
+    int all;
     if (sum == NULL || cnt == NULL || m1 == NULL || m2 == NULL || ns == NULL) {
         for (b = 0; b < n_bins; b++) {
             angle_deg[b] = (double)b;
@@ -129,22 +150,14 @@ void ps_plot_stroke_mean(const ps_plot_data *d, int j, size_t n_bins, double *an
         }
         goto done;
     }
-    for (k = 0; k <= d->n; k++) {
-        const long s = k < d->n ? (long)floor(d->crank_rad[k] / TWO_PI) : stroke + 1;
-        if (s != stroke) { /* close the previous stroke */
-            for (b = 0; b < n_bins; b++) {
-                if (cnt[b] > 0.0) {
-                    const double m = sum[b] / cnt[b];
-                    m1[b] += m;
-                    m2[b] += m * m;
-                    ns[b] += 1.0;
-                }
-                sum[b] = 0.0;
-                cnt[b] = 0.0;
-            }
-            stroke = s;
+    for (k0 = 0; k0 < d->n; k0 = k) { /* how many complete strokes */
+        for (k = k0 + 1; k < d->n && stroke_of(d, k) == stroke_of(d, k0); k++) {
         }
-        if (k < d->n) {
+        n_complete += (size_t)stroke_complete(d, k0, k);
+    }
+    all = n_complete == 0; /* no complete stroke: the partial ones */
+    for (k0 = 0; k0 < d->n; k0 = k) {
+        for (k = k0; k < d->n && stroke_of(d, k) == stroke_of(d, k0); k++) {
             const double a = d->crank_rad[k] - TWO_PI * floor(d->crank_rad[k] / TWO_PI);
             b = (size_t)(a / TWO_PI * (double)n_bins);
             if (b >= n_bins) {
@@ -152,6 +165,16 @@ void ps_plot_stroke_mean(const ps_plot_data *d, int j, size_t n_bins, double *an
             }
             sum[b] += d->joint_rad[k * N_JOINT + (size_t)j];
             cnt[b] += 1.0;
+        }
+        for (b = 0; b < n_bins; b++) { /* close the stroke */
+            if (cnt[b] > 0.0 && (all || stroke_complete(d, k0, k))) {
+                const double m = sum[b] / cnt[b];
+                m1[b] += m;
+                m2[b] += m * m;
+                ns[b] += 1.0;
+            }
+            sum[b] = 0.0;
+            cnt[b] = 0.0;
         }
     }
     for (b = 0; b < n_bins; b++) {

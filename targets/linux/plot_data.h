@@ -9,8 +9,13 @@
  * strokes as a function of the right crank angle: per stroke (one right
  * crank revolution counted from top dead centre) the mean of the samples in
  * each angle bin, then the mean and standard deviation of those per-stroke
- * means over the strokes that reach the bin, so slow early strokes (many
- * samples) do not outweigh fast late ones.
+ * means over the complete strokes that reach the bin, so slow early strokes
+ * (many samples) do not outweigh fast late ones. A complete stroke runs
+ * from one top dead centre to the next: the start from rest at 75 deg and
+ * the revolution the table ends in are left out (the start's partial
+ * stroke put a false 11-deg step into the track ankle's average at 75 deg,
+ * where 3 strokes met 4); a trajectory with no complete stroke is
+ * averaged over its partial ones.
  */
 #ifndef PS_PLOT_DATA_H
 #define PS_PLOT_DATA_H

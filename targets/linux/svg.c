@@ -363,7 +363,8 @@ void ps_plot_begin(ps_plot *pl, ps_svg *s, double px, double py, double pw, doub
     }
     ps_svg_rect(s, px, py, pw, ph, "#000000", "none");
     if (title != NULL) {
-        ps_svg_text(s, px + pw / 2.0, py - 10.0, 14.0, "middle", 0.0, title);
+        ps_svg_text(s, px + pw / 2.0, py - 10.0, ps_svg_text_fit(title, 14.0, pw), "middle", 0.0,
+                    title);
     }
     if (xlabel != NULL) {
         ps_svg_text(s, px + pw / 2.0, py + ph + 36.0, 12.0, "middle", 0.0, xlabel);
@@ -511,17 +512,43 @@ void ps_plot_hline(const ps_plot *pl, double y, const char *color, const char *d
     }
 }
 
+double ps_svg_text_width(const char *text, double size)
+{
+    size_t n = 0;
+    const unsigned char *p;
+    for (p = (const unsigned char *)text; *p != '\0'; p++) {
+        n += (*p & 0xC0u) != 0x80u; /* not a continuation byte */
+    }
+    return 0.6 * size * (double)n;
+}
+
+double ps_svg_text_fit(const char *text, double size, double width)
+{
+    const double w = ps_svg_text_width(text, size);
+    return w > width && w > 0.0 ? size * width / w : size;
+}
+
 void ps_plot_legend(const ps_plot *pl, const char *const *names, const char *const *colors,
                     const char *const *dashes, size_t n)
 {
-    const double w = 190.0, row = 16.0;
-    const double x0 = pl->px + pl->pw - w - 8.0, y0 = pl->py + 8.0;
+    /* as wide as the longest name needs (at least 190 px), at most the plot
+     * less its margins; a name longer than that gets a smaller font */
+    const double row = 16.0, wmax = pl->pw - 16.0;
+    double w = 190.0, x0;
+    const double y0 = pl->py + 8.0;
     size_t i;
+    for (i = 0; i < n; i++) {
+        const double need = 38.0 + ps_svg_text_width(names[i], 11.0) + 8.0;
+        w = need > w ? need : w;
+    }
+    w = w < wmax ? w : wmax;
+    x0 = pl->px + pl->pw - w - 8.0;
     ps_svg_rect(pl->svg, x0, y0, w, row * (double)n + 8.0, "#999999", "#ffffff");
     for (i = 0; i < n; i++) {
         const double y = y0 + 12.0 + row * (double)i;
         ps_svg_line(pl->svg, x0 + 6.0, y - 4.0, x0 + 32.0, y - 4.0, colors[i], 2.0,
                     dashes != NULL ? dashes[i] : NULL);
-        ps_svg_text(pl->svg, x0 + 38.0, y, 11.0, "start", 0.0, names[i]);
+        ps_svg_text(pl->svg, x0 + 38.0, y, ps_svg_text_fit(names[i], 11.0, w - 46.0), "start",
+                    0.0, names[i]);
     }
 }

@@ -59,6 +59,13 @@ void ps_svg_polygon(ps_svg *s, const double *x, const double *y, size_t n, const
 void ps_svg_rect(ps_svg *s, double x, double y, double w, double h, const char *stroke,
                  const char *fill);
 /* anchor: "start", "middle" or "end"; rotate_deg about (x, y). */
+/* The font size, at most `size`, at which text fits `width` px: its
+ * characters (UTF-8 code points) estimated at 0.6 em each, a sans-serif
+ * font's widest usual average (digits and lower case are 0.5-0.56 em). */
+double ps_svg_text_fit(const char *text, double size, double width);
+/* Width (px) of text at font size `size`, by the same estimate. */
+double ps_svg_text_width(const char *text, double size);
+
 void ps_svg_text(ps_svg *s, double x, double y, double size, const char *anchor,
                  double rotate_deg, const char *text);
 
