@@ -53,6 +53,12 @@ void ps_brake_ctl_reset(ps_brake_ctl *c)
     c->torque_Nm = 0.0;
 }
 
+int ps_app_user_ok(double rider_kg, double bike_kg)
+{
+    return rider_kg >= PS_APP_USER_RIDER_MIN_KG && rider_kg <= PS_APP_USER_RIDER_MAX_KG &&
+           bike_kg >= 0.0 && bike_kg <= PS_APP_USER_BIKE_MAX_KG;
+}
+
 int ps_brake_cmd_check(const ps_brake_cmd *cmd)
 {
     if (cmd == NULL) {

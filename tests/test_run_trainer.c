@@ -299,6 +299,19 @@ static void commands_the_law_refuses_are_refused_on_arrival(void)
     ph.app_user.bike_mass = 7.5;
     PS_CHECK_EQ_INT(deliver(PS_CAN_MSG_APP_USER, &ph, 62), PS_OK);
     PS_CHECK_NEAR(t.flat.road.mass_kg, 87.5, 1e-9);
+    /* the masses ps-trainer refuses are refused here too (ps_app_user_ok):
+     * a 0.01-kg rider (a road of air drag only), a 600-kg one */
+    ph.app_user.rider_mass = 0.01;
+    PS_CHECK_EQ_INT(deliver(PS_CAN_MSG_APP_USER, &ph, 63), PS_ERR_RANGE);
+    ph.app_user.rider_mass = 600.0;
+    PS_CHECK_EQ_INT(deliver(PS_CAN_MSG_APP_USER, &ph, 64), PS_ERR_RANGE);
+    PS_CHECK_EQ_INT((long long)t.rx_refused_user, 4);
+    PS_CHECK_NEAR(t.flat.road.mass_kg, 87.5, 1e-9);
+    ph.app_user.rider_mass = 500.0;
+    ph.app_user.bike_mass = 0.0;
+    PS_CHECK_EQ_INT(deliver(PS_CAN_MSG_APP_USER, &ph, 65), PS_OK);
+    PS_CHECK(t.flat.road.mass_kg == 500.0);
+    PS_CHECK(ps_app_user_ok(1.0, 0.0) && !ps_app_user_ok(NAN, 1.0) && !ps_app_user_ok(80.0, -1.0));
 }
 
 /* A command the law refuses when it is applied (here a scenario command

@@ -134,8 +134,7 @@ static void app_frame(ps_tctl *t, size_t msg, const ps_can_db_phys *ph)
         c.resistance_pct = ph->app_resistance.resistance_level;
     } else if (msg == PS_CAN_MSG_APP_USER) {
         const double rider = ph->app_user.rider_mass, bike = ph->app_user.bike_mass;
-        if (!(rider >= PS_TCTL_RIDER_MIN_KG && rider <= PS_TCTL_RIDER_MAX_KG && bike >= 0.0 &&
-              bike <= PS_TCTL_BIKE_MAX_KG)) {
+        if (!ps_app_user_ok(rider, bike)) {
             t->user_rejected++; /* tctl.h: never a partial total */
             t->rejected++;
             return;

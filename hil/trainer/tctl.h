@@ -116,12 +116,11 @@
  * apart in bus time or on the caller's clock is ambiguous (tctl.h
  * "Measurements"), us. */
 #define PS_TCTL_EVENT_SPAN_US 60000000u
-/* Masses accepted from AppUser and the command line, kg: a rider of
- * 1..500 kg (0, FE-C's "not set" in practice, is refused), a bike of
- * 0..100 kg (0: no bike mass, e.g. an ergometer). */
-#define PS_TCTL_RIDER_MIN_KG 1.0
-#define PS_TCTL_RIDER_MAX_KG 500.0
-#define PS_TCTL_BIKE_MAX_KG 100.0
+/* Masses accepted from AppUser and the command line, kg: those the
+ * simulator's plant takes too (pedalsim/trainer_ctl.h ps_app_user_ok). */
+#define PS_TCTL_RIDER_MIN_KG PS_APP_USER_RIDER_MIN_KG
+#define PS_TCTL_RIDER_MAX_KG PS_APP_USER_RIDER_MAX_KG
+#define PS_TCTL_BIKE_MAX_KG PS_APP_USER_BIKE_MAX_KG
 /* BrakeCommand.BrakeTorque's DBC maximum, N*m: the commanded torque never
  * exceeds it, also for a plant whose trainer_brake_max_Nm (up to 1000) is
  * larger (the law's limit, so ERG's anti-windup sees the bound too). */

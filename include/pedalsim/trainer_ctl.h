@@ -91,6 +91,19 @@
 /* ERG resolution and range of ANT+ FE-C page 49 (and the DBC). */
 #define PS_ERG_MAX_W 4000.0
 
+/* The AppUser masses both receivers take (the reference controller and the
+ * simulator's trainer plant), kg: a rider of 1..500 kg (0, FE-C's "not
+ * set" in practice, is refused), a bike of 0..100 kg (0: no bike mass,
+ * e.g. an ergometer). Anything else is refused whole, never a partial
+ * total. */
+#define PS_APP_USER_RIDER_MIN_KG 1.0
+#define PS_APP_USER_RIDER_MAX_KG 500.0
+#define PS_APP_USER_BIKE_MAX_KG 100.0
+
+/* 1 when rider_kg and bike_kg are AppUser masses to take (above), else 0
+ * (NaN included). */
+int ps_app_user_ok(double rider_kg, double bike_kg);
+
 /* A brake command: the mode and its target. */
 typedef struct {
     int mode;              /* PS_BRAKE_OFF .. PS_BRAKE_RESISTANCE              */

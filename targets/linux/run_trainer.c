@@ -93,8 +93,8 @@ static int user_from_frame(ps_run_trainer *t, const ps_can_app_user_phys *u)
 {
     ps_road r = t->flat.road;
     r.mass_kg = u->rider_mass + u->bike_mass;
-    if (!(u->rider_mass > 0.0 && u->bike_mass >= 0.0) || ps_road_check(&r) != PS_OK) {
-        t->rx_refused_user++; /* rider "not given" or impossible: the masses stay */
+    if (!ps_app_user_ok(u->rider_mass, u->bike_mass) || ps_road_check(&r) != PS_OK) {
+        t->rx_refused_user++; /* rider "not given" or out of range: the masses stay */
         return PS_ERR_RANGE;
     }
     t->mass_kg = r.mass_kg;

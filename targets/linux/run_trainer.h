@@ -34,10 +34,12 @@
  *   when it arrives: counted in rx_refused_cmd, the previous valid command
  *   stays in use, and it does not count as a command for the fallback
  *   rule (a controller that sends only such frames is silent: fallback
- *   after 50 ms). An AppUser frame with RiderMass 0 ("not given"), or
- *   whose total mass the road check refuses, is refused and counted in
- *   rx_refused_user; the masses in use stay. BikeMass 0 means no bike
- *   mass (the rider's includes it), as ps-trainer reads it.
+ *   after 50 ms). An AppUser frame whose masses ps-trainer would refuse
+ *   too (ps_app_user_ok: a rider of 1..500 kg - RiderMass 0 is "not
+ *   given" -, a bike of 0..100 kg), or whose total mass the road check
+ *   refuses, is refused and counted in rx_refused_user; the masses in use
+ *   stay. BikeMass 0 means no bike mass (the rider's includes it), as
+ *   ps-trainer reads it.
  *   Neither kind is counted as accepted (run.h).
  *
  * Fallback (the documented rule)
