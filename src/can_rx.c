@@ -58,6 +58,7 @@ int ps_can_rx_init(ps_can_rx *rx, const ps_can_rx_config *cfg)
         rx->last_tick[i] = 0;
         rx->msg[i].accepted = 0;
         rx->msg[i].resyncs = 0;
+        rx->msg[i].lost = 0;
         for (r = 0; r < (size_t)PS_CAN_RX_N_REASON; r++) {
             rx->msg[i].rejected[r] = 0;
         }
@@ -167,7 +168,7 @@ int ps_can_rx_accept(ps_can_rx *rx, const ps_can_frame *f, uint64_t tick, size_t
                      ps_can_db_phys *phys, ps_can_rx_reason *reason)
 {
     size_t i;
-    uint8_t alive;
+    uint8_t alive, delta = 1u;
     bool resync;
     ps_can_db_phys ph; /* decoded here: *phys changes only on acceptance */
     if (rx == NULL || f == NULL || msg == NULL || phys == NULL) {
@@ -187,7 +188,7 @@ int ps_can_rx_accept(ps_can_rx *rx, const ps_can_frame *f, uint64_t tick, size_t
     alive = ps_can_frame_alive(f);
     resync = !rx->have_ref[i] || (rx->have[i] && !fresh(rx, i, tick));
     if (!resync) {
-        uint8_t delta = ps_can_alive_delta(rx->last_alive[i], alive);
+        delta = ps_can_alive_delta(rx->last_alive[i], alive);
         /* 0, or behind the reference (8..15 beyond the tolerated gap): a
          * repeated or late copy; it must not become the reference, or the
          * genuine next frame would be rejected and a replayed one accepted */
@@ -212,6 +213,8 @@ int ps_can_rx_accept(ps_can_rx *rx, const ps_can_frame *f, uint64_t tick, size_t
     *phys = ph;
     if (resync) {
         rx->msg[i].resyncs++;
+    } else {
+        rx->msg[i].lost += (uint32_t)delta - 1u; /* a tolerated gap */
     }
     rx->msg[i].accepted++;
     rx->have[i] = true;

@@ -1622,10 +1622,15 @@ static void rx_counter_gap_option(void)
     memset(&p, 0, sizeof p);
     f = make(PS_CAN_MSG_APP_ERG, &p, 0);
     PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, 0, &m, &q, NULL), PS_OK);
-    f = make(PS_CAN_MSG_APP_ERG, &p, 3); /* two lost: tolerated */
+    f = make(PS_CAN_MSG_APP_ERG, &p, 3); /* two lost: tolerated, counted */
     PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, 1, &m, &q, NULL), PS_OK);
-    f = make(PS_CAN_MSG_APP_ERG, &p, 7); /* three lost */
-    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, 2, &m, &q, NULL), PS_ERR_STALE);
+    PS_CHECK_EQ_INT((long long)rx.msg[PS_CAN_MSG_APP_ERG].lost, 2);
+    f = make(PS_CAN_MSG_APP_ERG, &p, 4); /* the next: none lost */
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, 2, &m, &q, NULL), PS_OK);
+    PS_CHECK_EQ_INT((long long)rx.msg[PS_CAN_MSG_APP_ERG].lost, 2);
+    f = make(PS_CAN_MSG_APP_ERG, &p, 8); /* three lost: refused, not counted as lost */
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, 3, &m, &q, NULL), PS_ERR_STALE);
+    PS_CHECK_EQ_INT((long long)rx.msg[PS_CAN_MSG_APP_ERG].lost, 2);
     cfg.max_counter_gap = 15;
     PS_CHECK_EQ_INT(ps_can_rx_init(&rx, &cfg), PS_ERR_RANGE);
     /* the bands of every gap (can_stream.h, step 4), from a reference of 0:

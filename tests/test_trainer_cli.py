@@ -1113,6 +1113,18 @@ def flywheel_missing(db, tmp):
             "exit %d, %s" % (rc, err.strip()[-200:]))
 
 
+def counter_gaps(db):
+    """Frames lost on the bus (AliveCounter gaps up to 3) are tolerated and counted."""
+    lines = crafted(db, riding(0, 1)).decode().splitlines(True)
+    motion = [i for i, ln in enumerate(lines) if " 111#" in ln]
+    drop = {motion[10], motion[20], motion[21]}  # one lost, then two in a row
+    stdin = "".join(ln for i, ln in enumerate(lines) if i not in drop).encode()
+    rc, _, err = run([TRAINER, "--stdio"], stdin=stdin)
+    S.check(rc == 0 and "3 frames missing on the bus: AliveCounter gaps of up to 3 frames, "
+            "tolerated" in err and " 0 rejected" in err,
+            "frames lost on the bus: tolerated, counted", "exit %d, %s" % (rc, err.strip()))
+
+
 def guard_order(db, tmp):
     """--guard sets the guard whatever the order: the stall release (below 20 rpm for 2 s)
     works below it, so a guard under 20 rpm lowers it, and a later --guard 60 restores it."""
@@ -1173,6 +1185,7 @@ def main():
         torque_range(db, tmp)
         cadence_clamped(db)
         guard_order(db, tmp)
+        counter_gaps(db)
         flywheel_missing(db, tmp)
         asan_same(data, out)
         pedalsim_options(tmp)

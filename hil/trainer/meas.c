@@ -227,6 +227,19 @@ void ps_trn_report(const ps_tctl *t, const ps_trn_meas *m, const ps_trn_opts *o)
         fprintf(stderr, "ps-trainer: frames the receiver refused or does not consume: %s\n",
                 n < sizeof buf ? buf : "?");
     }
+    {
+        unsigned long long lost = 0;
+        size_t i;
+        for (i = 0; i < PS_CAN_N_MSG; i++) {
+            lost += t->rx.msg[i].lost;
+        }
+        if (lost > 0) {
+            fprintf(stderr,
+                    "ps-trainer: %llu frames missing on the bus: AliveCounter gaps of up to %u "
+                    "frames, tolerated (tctl.h)\n",
+                    lost, (unsigned)t->rx.max_counter_gap);
+        }
+    }
     if (m->rx_remote + m->rx_error + m->rx_fd > 0) {
         char where[48] = "";
         if (m->first_not_data > 0) {

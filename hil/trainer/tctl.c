@@ -59,7 +59,7 @@ int ps_tctl_init(ps_tctl *t, const ps_tctl_config *cfg)
     rc.base_id = cfg->base_id;
     rc.step_period_us = PS_TCTL_CYCLE_US;
     rc.accept_mask = PS_CAN_RX_MASK_TRAINER;
-    rc.max_counter_gap = 3;
+    rc.max_counter_gap = PS_TCTL_COUNTER_GAP;
     return ps_can_rx_init(&t->rx, &rc);
 }
 

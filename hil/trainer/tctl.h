@@ -9,7 +9,11 @@
  *   by the core's receiver (pedalsim/can_stream.h: length, Crc, alive
  *   counter, ranges; a frame it refuses, or one of a message this node
  *   does not consume, is counted in rejected, by reason in rx, the last
- *   reason in rx_reason), and answers every accepted CrankMotion frame with one
+ *   reason in rx_reason; up to PS_TCTL_COUNTER_GAP lost frames between two
+ *   accepted ones are tolerated - a frame lost on the bus costs one control
+ *   step, refusing the next ones would cost more - and counted in
+ *   rx.msg[].lost, more are a skip the receiver refuses), and answers every
+ *   accepted CrankMotion frame with one
  *   BrakeCommand (TORQUE, the flywheel torque of the control law; 10 ms,
  *   the DBC cycle) and every 10th with a TrainerStatus (100 ms), sent just
  *   before that BrakeCommand.
@@ -116,6 +120,10 @@
  * apart in bus time or on the caller's clock is ambiguous (tctl.h
  * "Measurements"), us. */
 #define PS_TCTL_EVENT_SPAN_US 60000000u
+/* AliveCounter gap the receiver tolerates: lost frames between two
+ * accepted ones (pedalsim/can_stream.h max_counter_gap; the DBC's strict
+ * rule is 0). */
+#define PS_TCTL_COUNTER_GAP 3
 /* Masses accepted from AppUser and the command line, kg: those the
  * simulator's plant takes too (pedalsim/trainer_ctl.h ps_app_user_ok). */
 #define PS_TCTL_RIDER_MIN_KG PS_APP_USER_RIDER_MIN_KG

@@ -307,6 +307,9 @@ typedef struct {
     uint32_t rejected[PS_CAN_RX_N_REASON]; /* frames rejected, by reason          */
     uint32_t resyncs;                     /* first frames / frames after staleness
                                              accepted without counter check      */
+    uint32_t lost;                        /* frames missing before accepted ones:
+                                             the counter gaps max_counter_gap
+                                             tolerated (0 when strict)           */
 } ps_can_rx_msg_stats;
 
 typedef struct {
