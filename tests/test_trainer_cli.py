@@ -311,6 +311,12 @@ def malformed_lines():
     rc, out, err = run([TRAINER, "--stdio", "--quiet"], stdin=back)
     S.check(rc == 2 and "-:3: timestamp 0.999999 s is earlier than the previous line's 1.000000 s"
             in err, "a timestamp that goes back -> exit 2: %s" % err.strip(), "exit %d, %r" % (rc, err))
+    # on a line the controller does not consume as well (a remote frame)
+    back = good + b"(1.000000) can0 110#00\n(0.500000) can0 111#R\n(1.010000) can0 110#00\n"
+    rc, out, err = run([TRAINER, "--stdio", "--quiet"], stdin=back)
+    S.check(rc == 2 and "-:3: timestamp 0.500000 s is earlier than the previous line's 1.000000 s"
+            in err, "a remote frame whose timestamp goes back -> exit 2: %s" % err.strip(),
+            "exit %d, %r" % (rc, err))
 
 
 def full_device(tmp):

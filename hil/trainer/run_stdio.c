@@ -117,7 +117,8 @@ int ps_trn_run_stdio(ps_tctl *t, ps_trn_meas *m, const ps_trn_opts *o)
     char line[512], iface[16];
     unsigned long lineno = 0;
     stdio_ctx c;
-    int r;
+    uint64_t prev_us = 0;
+    int r, have_prev = 0;
     size_t col = 0;
     memset(&c, 0, sizeof c);
     c.m = m;
@@ -149,6 +150,22 @@ int ps_trn_run_stdio(ps_tctl *t, ps_trn_meas *m, const ps_trn_opts *o)
             continue;
         }
         r = ps_candump_parse(line, &t_us, iface, sizeof iface, &f, &why);
+        if ((r == PS_OK || r == PS_ERR_UNKNOWN) && have_prev && t_us < prev_us) {
+            /* every line, the frames not consumed too: the log is in time
+             * order or it is not a log of one bus */
+            fprintf(stderr,
+                    "ps-trainer: -:%lu: timestamp %llu.%06llu s is earlier than the previous "
+                    "line's %llu.%06llu s (a replay needs its lines in time order)\n",
+                    lineno, (unsigned long long)(t_us / 1000000u),
+                    (unsigned long long)(t_us % 1000000u),
+                    (unsigned long long)(prev_us / 1000000u),
+                    (unsigned long long)(prev_us % 1000000u));
+            return 2;
+        }
+        if (r == PS_OK || r == PS_ERR_UNKNOWN) {
+            prev_us = t_us;
+            have_prev = 1;
+        }
         if (r == PS_ERR_UNKNOWN) {
             /* a remote, CAN FD or error frame: on a bus it never reaches the
              * controller either; counted, the replay goes on */
@@ -166,16 +183,6 @@ int ps_trn_run_stdio(ps_tctl *t, ps_trn_meas *m, const ps_trn_opts *o)
         }
         if (r != PS_OK) {
             fprintf(stderr, "ps-trainer: -:%lu: not a candump -L line: %s\n", lineno, why);
-            return 2;
-        }
-        if (c.started && t_us < c.clock_us) {
-            fprintf(stderr,
-                    "ps-trainer: -:%lu: timestamp %llu.%06llu s is earlier than the previous "
-                    "line's %llu.%06llu s (a replay needs its lines in time order)\n",
-                    lineno, (unsigned long long)(t_us / 1000000u),
-                    (unsigned long long)(t_us % 1000000u),
-                    (unsigned long long)(c.clock_us / 1000000u),
-                    (unsigned long long)(c.clock_us % 1000000u));
             return 2;
         }
         c.iface = o->iface != NULL ? o->iface : iface;
