@@ -1131,6 +1131,14 @@ def counter_gaps(db):
             "frames lost on the bus: tolerated, counted", "exit %d, %s" % (rc, err.strip()))
 
 
+def bench_no_effect(db):
+    """--bench-torque over a log whose brake never follows says it measured nothing."""
+    rc, _, err = run([TRAINER, "--stdio", "--bench-torque", "0:10:0.5"],
+                     stdin=crafted(db, riding(0, 3)))
+    S.check(rc == 0 and "no effect seen in Flywheel.BrakeTorqueActual (no latency measured)"
+            in err, "--bench-torque without any effect: said", "exit %d, %s" % (rc, err.strip()))
+
+
 def guard_order(db, tmp):
     """--guard sets the guard whatever the order: the stall release (below 20 rpm for 2 s)
     works below it, so a guard under 20 rpm lowers it, and a later --guard 60 restores it."""
@@ -1192,6 +1200,7 @@ def main():
         cadence_clamped(db)
         guard_order(db, tmp)
         counter_gaps(db)
+        bench_no_effect(db)
         flywheel_missing(db, tmp)
         asan_same(data, out)
         pedalsim_options(tmp)

@@ -280,6 +280,12 @@ void ps_trn_report(const ps_tctl *t, const ps_trn_meas *m, const ps_trn_opts *o)
                 m->first_max, m->first_bus_sum / (double)m->n_first,
                 m->n63 ? m->t63_sum / (double)m->n63 : 0.0, m->t63_min, m->t63_max,
                 m->n63 ? m->t63_bus_sum / (double)m->n63 : 0.0, (unsigned long long)m->n63);
+    } else if (o->have_bench) {
+        /* measured nothing: said, not left to the absence of a line */
+        fprintf(stderr,
+                "ps-trainer: torque steps %llu: no effect seen in Flywheel.BrakeTorqueActual "
+                "(no latency measured)\n",
+                (unsigned long long)m->n);
     }
 }
 
