@@ -5,7 +5,8 @@
 #
 #   $(BUILD)/hil/vm/vcan_smoke        functional SocketCAN check (make test)
 #   $(BUILD)/asan/hil/vm/vcan_smoke   the same with ASan + UBSan (make test)
-#   $(BUILD)/hil/vm/vcan_bench        sustained vcan frame rate without drops (make bench)
+#   $(BUILD)/hil/vm/vcan_bench        sustained vcan frame rate without drops (make bench;
+#                                     make test checks its option errors)
 
 VM_PROGS := $(BUILD)/hil/vm/vcan_smoke $(BUILD)/hil/vm/vcan_bench
 VM_SOCK_OBJ := $(BUILD)/hil/vm/vcan_sock.o
@@ -30,5 +31,5 @@ $(BUILD)/asan/hil/vm/vcan_smoke: $(BUILD)/asan/hil/vm/vcan_smoke.o $(BUILD)/asan
 
 .PRECIOUS: $(BUILD)/hil/vm/%.o $(BUILD)/asan/hil/vm/%.o
 
-TEST_DEPS += $(BUILD)/hil/vm/vcan_smoke $(BUILD)/asan/hil/vm/vcan_smoke
+TEST_DEPS += $(BUILD)/hil/vm/vcan_smoke $(BUILD)/asan/hil/vm/vcan_smoke $(BUILD)/hil/vm/vcan_bench
 BENCH_DEPS += $(BUILD)/hil/vm/vcan_bench

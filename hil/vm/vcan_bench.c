@@ -213,28 +213,57 @@ static int bench_parse(const char *arg, double lo, double hi, double *out)
     return 0;
 }
 
+/* A whole number (decimal digits) in [lo, hi]: 0 and *out, else -1. */
+static int bench_parse_whole(const char *arg, long lo, long hi, long *out)
+{
+    char *end = NULL;
+    long v;
+
+    errno = 0;
+    v = strtol(arg, &end, 10);
+    if (errno != 0 || end == arg || *end != '\0' || arg[0] == '+' || v < lo || v > hi)
+        return -1;
+    *out = v;
+    return 0;
+}
+
+static int bench_usage(char opt, const char *val, const char *what)
+{
+    if (opt != 0)
+        fprintf(stderr, "vcan_bench: -%c '%s': %s\n", opt, val, what);
+    fprintf(stderr, "usage: vcan_bench [-i IFACE] [-d STEP_S 0.1..60] [-t TICK_US "
+                    "100..100000] [-b RCVBUF 0|1024..16777216]\n");
+    return -1;
+}
+
 static int bench_args(int argc, char **argv)
 {
     int c;
     double v;
+    long w;
 
     while ((c = getopt(argc, argv, "i:d:t:b:h")) != -1) {
         if (c == 'i') {
             bench_if = optarg;
-        } else if (c == 'd' && bench_parse(optarg, 0.1, 60.0, &v) == 0) {
+        } else if (c == 'd') {
+            if (bench_parse(optarg, 0.1, 60.0, &v) != 0)
+                return bench_usage('d', optarg, "expected seconds, 0.1..60");
             bench_step_s = v;
-        } else if (c == 't' && bench_parse(optarg, 100.0, 100000.0, &v) == 0) {
-            bench_tick_us = (long)v;
-        } else if (c == 'b' && bench_parse(optarg, 0.0, 16777216.0, &v) == 0 &&
-                   (v == 0.0 || v >= 1024.0)) {
-            bench_rcvbuf = (long)v;
+        } else if (c == 't') {
+            if (bench_parse_whole(optarg, 100, 100000, &w) != 0)
+                return bench_usage('t', optarg, "expected whole microseconds, 100..100000");
+            bench_tick_us = w;
+        } else if (c == 'b') {
+            if (bench_parse_whole(optarg, 0, 16777216, &w) != 0 || (w != 0 && w < 1024))
+                return bench_usage('b', optarg, "expected whole bytes, 0 or 1024..16777216");
+            bench_rcvbuf = w;
         } else {
-            fprintf(stderr, "usage: vcan_bench [-i IFACE] [-d STEP_S 0.1..60] [-t TICK_US "
-                            "100..100000] [-b RCVBUF 0|1024..16777216]\n");
-            return -1;
+            return bench_usage(0, "", "");
         }
     }
-    return optind == argc ? 0 : -1;
+    if (optind != argc)
+        return bench_usage(0, "", "");
+    return 0;
 }
 
 int main(int argc, char **argv)
