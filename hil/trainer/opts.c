@@ -147,7 +147,8 @@ int ps_trn_opts_parse(int argc, char **argv, ps_trn_opts *o)
     const char *torque_arg = NULL;
     /* the targets of one mode each, refused in another: the App frames
      * that select a mode bring their own targets */
-    const char *mode_arg_v[5] = {NULL, NULL, NULL, NULL, NULL}, *mode_arg_n[5] = {"", "", "", "", ""};
+    const char *mode_arg_v[5] = {NULL, NULL, NULL, NULL, NULL};
+    const char *mode_arg_n[5] = {"", "", "", "", ""};
     memset(o, 0, sizeof *o);
     ps_tctl_config_default(&o->cfg);
     for (i = 1; i < argc; i++) {
