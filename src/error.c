@@ -18,6 +18,7 @@ const char *ps_strerror(int code)
     case PS_ERR_MISMATCH: return "data made for another model or parameter set";
     case PS_ERR_FULL: return "full";
     case PS_ERR_EMPTY: return "empty";
+    case PS_ERR_GROUND: return "the bicycle tipped over (frame or rider below the track)";
     default: return "unknown error";
     }
 }

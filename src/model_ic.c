@@ -168,7 +168,7 @@ int ps_model_initial_state(const ps_model *m, double *x)
             return rc;
         }
     }
-    return PS_OK;
+    return ps_model_ground_check(m, x);
 }
 
 int ps_model_outside_range(const double angle_rad[PS_N_JOINT])

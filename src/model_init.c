@@ -122,6 +122,8 @@ int ps_model_init(ps_model *m, const ps_params *p, ps_model_kind kind)
     m->w2 = m->m2 * m->c2 + m->m3 * m->l2;
     m->hip[0] = p->hip_x_m;
     m->hip[1] = p->hip_z_m;
+    m->hat[0] = d->hat_com_x_m;
+    m->hat[1] = d->hat_com_z_m;
     m->pedal[0] = p->foot_pedal_x_m;
     m->pedal[1] = p->foot_pedal_z_m;
     m->fcom[0] = p->foot_com_x_m;

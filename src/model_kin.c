@@ -12,6 +12,7 @@
  * generalised forces -sum m J^T b, gravity -g sum m dz/dq.
  */
 #include "model_internal.h"
+#include "pedalsim/error.h"
 #include "pedalsim/math.h"
 
 static double cross2(const double a[2], const double b[2])
@@ -302,4 +303,35 @@ double ps_model_potential(const ps_model *m, const ps_model_sys *s, const double
 double ps_model_smooth_sign(double w, double w0)
 {
     return w / ps_sqrt(w * w + w0 * w0);
+}
+
+int ps_model_ground_check(const ps_model *m, const double *x)
+{
+    const double *q;
+    double sp, cp, pts[6][2];
+    int k;
+    if (m->kind != PS_MODEL_TRACK) {
+        return PS_OK;
+    }
+    q = x + m->x_q;
+    ps_sincos(q[m->q_pitch], &sp, &cp);
+    pts[0][0] = 0.0; /* the bottom bracket */
+    pts[0][1] = 0.0;
+    pts[1][0] = m->hip[0];
+    pts[1][1] = m->hip[1];
+    pts[2][0] = m->chassis_s[0] / m->chassis_m;
+    pts[2][1] = m->chassis_s[1] / m->chassis_m;
+    pts[3][0] = m->axle[0][0];
+    pts[3][1] = m->axle[0][1];
+    pts[4][0] = m->axle[1][0];
+    pts[4][1] = m->axle[1][1];
+    pts[5][0] = m->hat[0];
+    pts[5][1] = m->hat[1];
+    for (k = 0; k < 6; k++) {
+        /* height above the track: the frame point rotated by the pitch */
+        if (!(q[m->q_z] + sp * pts[k][0] + cp * pts[k][1] >= 0.0)) {
+            return PS_ERR_GROUND;
+        }
+    }
+    return PS_OK;
 }

@@ -360,6 +360,9 @@ int ps_sim_step(ps_sim *sim, const ps_inputs *in, ps_outputs *out)
         return fail(sim, rc);
     }
     rc = end_eval(sim, in, &ev);
+    if (rc == PS_OK) {
+        rc = ps_model_ground_check(m, sim->x); /* tipped over: outside the model */
+    }
     if (rc != PS_OK) {
         return fail(sim, rc);
     }

@@ -327,10 +327,24 @@ check '[ $? -eq 0 ] && grep -q "reproduced exactly" "$tmp/u.out" && grep -q "^pe
 
 # --- sim: a state going non-finite -> exit 1 with the step, nothing written -----------------
 rm -f "$tmp"/out.csv*
-"$PS" sim --model track --method euler --dt 0.02 --log "$tmp/out.csv" >/dev/null 2>"$tmp/u.err"
+"$PS" sim --model ergometer --method euler --dt 0.02 --log "$tmp/out.csv" >/dev/null 2>"$tmp/u.err"
 rc=$?
 check '[ $rc -eq 1 ] && grep -qE "stopped at step [0-9]+ .*non-finite" "$tmp/u.err" && [ -z "$(ls "$tmp"/out.csv* 2>/dev/null)" ]' \
     "explicit Euler at 20 ms blows up -> exit 1, step number, no log" \
+    "exit $rc: $(head -1 "$tmp/u.err")"
+# ... the track bicycle's frame goes below the track first: outside the model
+"$PS" sim --model track --method euler --dt 0.02 --log "$tmp/out.csv" >/dev/null 2>"$tmp/u.err"
+rc=$?
+check '[ $rc -eq 1 ] && grep -qE "stopped at step [0-9]+ .*the bicycle tipped over" "$tmp/u.err" && [ -z "$(ls "$tmp"/out.csv* 2>/dev/null)" ]' \
+    "the same on the track model: the frame below the track -> exit 1, step number, no log" \
+    "exit $rc: $(head -1 "$tmp/u.err")"
+# a rider strong enough to flip the bicycle backwards: the run stops when the
+# frame meets the track (it went on with the rider below the track)
+printf 'strength_scale = 2.5\n' >"$tmp/flip.cfg"
+"$PS" sim --model track --config "$tmp/flip.cfg" >/dev/null 2>"$tmp/u.err"
+rc=$?
+check '[ $rc -eq 1 ] && grep -q "stopped at step 1004 (t = 1.004000 s): the bicycle tipped over" "$tmp/u.err"' \
+    "a flip backwards (strength_scale 2.5) -> exit 1 at the step the frame meets the track" \
     "exit $rc: $(head -1 "$tmp/u.err")"
 
 # --- sim --table: the committed tables replay to their own distance ---------------------

@@ -7,7 +7,7 @@
 static void codes_have_distinct_phrases(void)
 {
     int a, b;
-    for (a = PS_ERR_EMPTY; a <= PS_OK; a++) {
+    for (a = PS_ERR_GROUND; a <= PS_OK; a++) {
         PS_CHECK(ps_strerror(a) != NULL);
         PS_CHECK(strcmp(ps_strerror(a), "unknown error") != 0);
         for (b = a + 1; b <= PS_OK; b++) {

@@ -27,6 +27,7 @@
 #define PS_ERR_MISMATCH (-11)  /* data made for another model/parameter set   */
 #define PS_ERR_FULL (-12)      /* ring or queue full                          */
 #define PS_ERR_EMPTY (-13)     /* ring or queue empty                         */
+#define PS_ERR_GROUND (-14)    /* track: the frame or rider below the track   */
 
 /* Short description of a code; "unknown error" for codes not listed. */
 const char *ps_strerror(int code);

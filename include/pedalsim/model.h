@@ -139,6 +139,7 @@ typedef struct ps_model {
     double w1, w2;                   /* m1 c1 + (m2+m3) l1, m2 c2 + m3 l2 (kg m) */
     double j11, j22, j33;            /* constant diagonal of the leg mass matrix */
     double hip[2], pedal[2], fcom[2];/* hip (frame), spindle and COM (foot frame) */
+    double hat[2];                   /* HAT centre of mass (frame)              */
     double hip_ref_rad;              /* trunk + pi: alpha_thigh at hip flexion 0 */
     /* hub constants */
     double crank_inertia;            /* crank rotor (+ ergometer flywheel)      */
@@ -183,8 +184,19 @@ int ps_model_init(ps_model *m, const ps_params *p, ps_model_kind kind);
  * weight (Newton on the 2x2 system). x has m->nx entries.
  * PS_OK, PS_ERR_RANGE (a pedal out of the leg's reach; a joint angle of
  * the closed legs outside the human range below; track: a wheel off the
- * ground at that equilibrium), PS_ERR_SINGULAR. */
+ * ground at that equilibrium), PS_ERR_GROUND (track: the equilibrium puts
+ * a frame point below the track, ps_model_ground_check: tyres too soft for
+ * the weight), PS_ERR_SINGULAR. */
 int ps_model_initial_state(const ps_model *m, double *x);
+
+/* Track model: PS_ERR_GROUND when a point of the rigid chassis that has no
+ * contact model - the bottom bracket, the hip joint, the HAT's or the
+ * chassis's centre of mass, an axle (a tyre crushed to its rim) - is below the track surface
+ * in state x: the bicycle has tipped over (a wheelie past the point where
+ * the rider meets the ground), and the model, whose only ground contacts
+ * are the two tyres, no longer describes it. PS_OK otherwise, and always
+ * for the other models. */
+int ps_model_ground_check(const ps_model *m, const double *x);
 
 /* The human range of the initial posture's joint angles (rad; hip flexion,
  * knee flexion, ankle dorsiflexion, as ps_model_joints): wider than any

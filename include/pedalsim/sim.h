@@ -143,7 +143,8 @@ typedef struct {
  *   rk_method a ps_rk_method (PS_RK_RK4 recommended). Returns PS_OK,
  *   PS_ERR_ARG (NULL, unknown model or method), PS_ERR_RANGE (dt, or a
  *   parameter: see ps_params_check; sim->bad_param is then the table index,
- *   else (size_t)-1), PS_ERR_NONFINITE, PS_ERR_SINGULAR.
+ *   else (size_t)-1), PS_ERR_NONFINITE, PS_ERR_SINGULAR, PS_ERR_GROUND
+ *   (track: the initial state has the frame below the track).
  * ps_sim_step(sim, in, out)
  *   Validates *in (u in [0, 1], |joint torques| <= PS_SIM_MAX_TORQUE_NM,
  *   brake in [0, PS_SIM_MAX_TORQUE_NM], all finite: else PS_ERR_RANGE /
@@ -155,7 +156,10 @@ typedef struct {
  *   field of *out. The state and then every double of the outputs are
  *   checked: a non-finite value (also a derived output that overflows while
  *   the state is finite, e.g. an energy) is PS_ERR_NONFINITE on that step.
- *   On PS_ERR_SINGULAR / PS_ERR_NONFINITE the instance stops:
+ *   Track: an end state with the frame or rider below the track
+ *   (ps_model_ground_check: the bicycle tipped over, which the model, with
+ *   contacts at the tyres only, does not describe) is PS_ERR_GROUND.
+ *   On PS_ERR_SINGULAR / PS_ERR_NONFINITE / PS_ERR_GROUND the instance stops:
  *   sim->fail_step is the number of the failing step (1-based), sim->fail_code
  *   the error, every further step returns PS_ERR_STATE, and *out is not
  *   written (ps_sim_outputs keeps the last good step's). out may be NULL.

@@ -13,6 +13,11 @@ const char *ps_sim_init_why(const ps_params *p, ps_model_kind kind, int rc)
     static const char *const range[3] = {"-30..150", "-10..160", "-70..50"};
     double ang[PS_N_JOINT];
     int j;
+    if (rc == PS_ERR_GROUND) {
+        return "(at its static equilibrium on the tyres the bottom bracket, the hip, a "
+               "centre of mass or an axle is below the track: tyres too soft for the "
+               "weight, e.g. a small tyre_kz_N_m)";
+    }
     if (rc == PS_ERR_SINGULAR) {
         return "(a singular leg posture at the initial crank and foot angles, e.g. a "
                "straight knee)";
