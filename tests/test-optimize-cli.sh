@@ -212,6 +212,14 @@ check "SIGINT in the check: the answer's table and summary are not marked interr
 check "SIGINT in the check: the criterion is not decided" \
     "grep -q '^finer_parametrisation_gain_pct = .*criterion < 0.5: not decided, the check was interrupted after [0-9]* of [0-9]* generations)' '$tmp/ck.out' && ! grep -q ': met)' '$tmp/ck.out'"
 
+# 4f. a check cut by --budget decides nothing either: 16 generations over
+#     1193 variables found +0.408 % and said "met", where a larger budget
+#     beats that answer by 67 %
+$PS optimize --model ergometer --duration 1 --budget 0.002 --check --quiet --out "$tmp/cr.csv" \
+    >"$tmp/cr.out" 2>/dev/null
+check "a check cut by --budget: not decided (not 'met')" \
+    "[ $? -eq 0 ] && grep -q '^finer_parametrisation_gain_pct = .*criterion < 0.5: not decided, --budget cut the check to [0-9]* generations, the full check runs 60 a window)' '$tmp/cr.out' && ! grep -q ': met)' '$tmp/cr.out'"
+
 # 4c. a process limit that lets only 2 threads start: --threads 8 runs on 2
 #     and says so (a warning, and "2 threads" in the summary); run as nobody
 #     (root ignores RLIMIT_NPROC), root and setpriv/prlimit only

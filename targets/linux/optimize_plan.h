@@ -82,6 +82,8 @@ typedef struct {
     int chains;              /* ... run this many times with other seeds
                                 (seed + 1000 c); the best chain continues    */
     ps_opt_stage check;
+    int check_reduced;       /* --budget below 1 cut the check's generations:
+                                its gain is then no near-optimality verdict  */
 } ps_opt_plan;
 
 /* The step of a search stage that should run at about dt_max_s: dt_s when

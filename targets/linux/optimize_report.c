@@ -197,6 +197,7 @@ int ps_opt_report_make(ps_opt_report *rep, const ps_opt_problem *pb, const ps_po
         rep->check_interrupted = res[n_run - 1].stop == -1;
         rep->check_gens = res[n_run - 1].iters;
         rep->check_max_gens = ps_opt_stage_max_gens(&plan->check);
+        rep->check_reduced = plan->check_reduced;
     }
     /* the solver line: settings only (deterministic for a seed) */
     rep->table.have_seed = 1;
@@ -340,6 +341,16 @@ void ps_opt_report_print(FILE *f, const ps_opt_report *rep, const char *out_path
                     "distance less the joint-bound penalty; criterion < 0.5: not decided, the "
                     "check was interrupted after %ld of %ld generations)\n",
                     g, rep->final_r.score, rep->check_gens, rep->check_max_gens);
+        } else if (rep->check_reduced && g < 0.5) {
+            /* 2 generations a window find little: a reduced check's small
+             * gain is no proof of near-optimality (a large one is a
+             * counterexample however it was found: NOT met, below) */
+            fprintf(f,
+                    "finer_parametrisation_gain_pct = %.3f  (over the answer's score %.6f m, its "
+                    "distance less the joint-bound penalty; criterion < 0.5: not decided, "
+                    "--budget cut the check to %ld generations, the full check runs 60 a "
+                    "window)\n",
+                    g, rep->final_r.score, rep->check_max_gens);
         } else {
             fprintf(f,
                     "finer_parametrisation_gain_pct = %.3f  (over the answer's score %.6f m, its "

@@ -48,6 +48,8 @@ typedef struct {
     int check_interrupted;        /* the check stopped by an interrupt: its
                                      gain decides nothing                    */
     long check_gens, check_max_gens;
+    int check_reduced;            /* cut by --budget: a gain below 0.5 %
+                                     decides nothing                          */
     double peak_power_W, peak_torque_Nm, end_cadence_rpm, end_speed_m_s;
     double joint_min_rad[PS_N_JOINT], joint_max_rad[PS_N_JOINT];
     int n_stages;
