@@ -90,6 +90,15 @@ check "sim --table reproduces the table's distance exactly" \
 want=$(grep '^# distance_m: ' "$tmp/a1.csv" | sed 's/# distance_m: //')
 got=$(grep '^table = ' "$tmp/sim.out" | sed -E 's/.*distance ([^ ]+) m\)/\1/')
 check "the printed distance is the header's ($want)" "[ -n '$want' ] && [ '$want' = '$got' ]"
+check "sim --table reproduces every recorded column of every row" \
+    "grep -q '^table_trajectory_reproduced = exactly  (activations, net active torques, crank angle and cadence of its [0-9]* rows and the end state)' '$tmp/sim.out'"
+# a table whose recorded columns are not its trajectory (row 40's knee
+# torque changed; the excitations, and so the distance, are untouched):
+# named, where the distance alone said "exactly"
+awk -F, 'BEGIN{OFS=","} !/^#/ && !/^t_s/ {r++} r==40{$27=$27+1; r++}1' "$tmp/a1.csv" >"$tmp/tq.csv"
+$PS sim --model ergometer --table "$tmp/tq.csv" >"$tmp/tq.out" 2>&1
+check "a recorded column that is not the trajectory is named (row, column, both values)" \
+    "[ $? -eq 0 ] && grep -q '^table_distance_reproduced = exactly' '$tmp/tq.out' && grep -q '^table_trajectory_reproduced = NO  (row 39, t = 0.039000 s: tau_r_knee_Nm is ' '$tmp/tq.out'"
 
 # 3. refusals
 expect_refusal() { # name, file, model, pattern, [more sim options]

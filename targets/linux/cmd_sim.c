@@ -260,7 +260,9 @@ int ps_cmd_sim(int argc, char **argv)
     ps_outputs out;
     ps_csv csv;
     char msg[PS_CONFIG_MSG_MAX];
-    unsigned long long n, i;
+    unsigned long long n, i, diff_row = 0;
+    double diff_want = 0.0, diff_got = 0.0;
+    int diff_col = -1;
     double peak_p = 0.0, peak_t = 0.0, max_pos = 0.0, max_drift = 0.0, max_res = 0.0;
     int rc, logging = 0;
     ps_replay rp;
@@ -420,6 +422,10 @@ int ps_cmd_sim(int argc, char **argv)
             return SIM_EXIT_INTERRUPTED;
         }
         if (o.table != NULL) {
+            if (diff_col < 0 && i <= rp.table.n_steps) {
+                diff_col = ps_replay_row_differs(&rp, (uint32_t)i, &out, &diff_want, &diff_got);
+                diff_row = i;
+            }
             rc = ps_replay_u(&rp, &out, in.u);
             if (rc != PS_OK) {
                 fprintf(stderr, "pedalsim sim: --table: no excitations for step %llu: %s\n",
@@ -495,6 +501,22 @@ int ps_cmd_sim(int argc, char **argv)
         if (n == rp.table.n_steps) {
             fprintf(sum, "table_distance_reproduced = %s\n",
                    out.distance_m == rp.table.distance_m ? "exactly" : "NO (differs)");
+            if (diff_col < 0) {
+                diff_col = ps_replay_row_differs(&rp, (uint32_t)n, &out, &diff_want, &diff_got);
+                diff_row = n;
+            }
+            if (!rp.builtin && diff_col < 0) {
+                fprintf(sum, "table_trajectory_reproduced = exactly  (activations, net active "
+                             "torques, crank angle and cadence of its %llu rows and the end "
+                             "state)\n",
+                        n);
+            } else if (!rp.builtin) {
+                fprintf(sum, "table_trajectory_reproduced = NO  (%s %llu, t = %.6f s: %s is "
+                             "%.17g in the table, %.17g in the replay)\n",
+                        diff_row == n ? "the end state, after row" : "row", diff_row,
+                        (double)diff_row * rp.table.dt_s, ps_table_column_name(diff_col),
+                        diff_want, diff_got);
+            }
         }
         ps_replay_close(&rp);
     }

@@ -146,3 +146,40 @@ void ps_replay_close(ps_replay *r)
     free(r->map_q);
     r->map_q = NULL;
 }
+
+int ps_replay_row_differs(const ps_replay *r, uint32_t k, const ps_outputs *o, double *want,
+                          double *got)
+{
+    const ps_table_file *tf = &r->tf;
+    int i;
+    if (r->builtin || tf->act == NULL || k > tf->n_steps) {
+        return -1;
+    }
+    if (k < tf->n_steps) {
+        for (i = 0; i < PS_N_GEN; i++) {
+            if (tf->act[(size_t)k * PS_N_GEN + (size_t)i] != o->activation[i]) {
+                *want = tf->act[(size_t)k * PS_N_GEN + (size_t)i];
+                *got = o->activation[i];
+                return 1 + PS_N_GEN + i;
+            }
+        }
+        for (i = 0; i < PS_N_JOINT; i++) {
+            if (tf->torque_Nm[(size_t)k * PS_N_JOINT + (size_t)i] != o->active_torque_Nm[i]) {
+                *want = tf->torque_Nm[(size_t)k * PS_N_JOINT + (size_t)i];
+                *got = o->active_torque_Nm[i];
+                return 1 + 2 * PS_N_GEN + i;
+            }
+        }
+    }
+    if (tf->crank_rad[k] != o->crank_angle_rad) {
+        *want = tf->crank_rad[k];
+        *got = o->crank_angle_rad;
+        return PS_TABLE_FILE_COLUMNS - 2;
+    }
+    if (tf->cadence_rpm[k] != o->cadence_rpm) {
+        *want = tf->cadence_rpm[k];
+        *got = o->cadence_rpm;
+        return PS_TABLE_FILE_COLUMNS - 1;
+    }
+    return -1;
+}

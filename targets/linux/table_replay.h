@@ -61,6 +61,16 @@ int ps_replay_open_file(ps_replay *r, ps_table_file *tf, const char *spec, ps_mo
 /* Excitations for the step after now (ps_table_player_u). */
 int ps_replay_u(const ps_replay *r, const ps_outputs *now, double u[PS_N_GEN]);
 
+/* A file table's recorded row k against the replay's outputs o at t_k
+ * (k = 0 .. n_steps; the last row, the end state, has the crank angle and
+ * cadence only): -1 when the activations, net active torques, crank angle
+ * and cadence are the same values, else the first column that differs
+ * (ps_table_column_name) with *want the table's value and *got the
+ * replay's. -1 for the built-in table (it records excitations only) and
+ * for k beyond the table. */
+int ps_replay_row_differs(const ps_replay *r, uint32_t k, const ps_outputs *o, double *want,
+                          double *got);
+
 void ps_replay_close(ps_replay *r);
 
 #endif /* PS_TABLE_REPLAY_H */
