@@ -151,11 +151,12 @@ int ps_replay_row_differs(const ps_replay *r, uint32_t k, const ps_outputs *o, d
                           double *got)
 {
     const ps_table_file *tf = &r->tf;
-    int i;
+    const size_t nj = (size_t)PS_N_JOINT;
     if (r->builtin || tf->act == NULL || k > tf->n_steps) {
         return -1;
     }
     if (k < tf->n_steps) {
+        int i;
         for (i = 0; i < PS_N_GEN; i++) {
             if (tf->act[(size_t)k * PS_N_GEN + (size_t)i] != o->activation[i]) {
                 *want = tf->act[(size_t)k * PS_N_GEN + (size_t)i];
@@ -164,8 +165,8 @@ int ps_replay_row_differs(const ps_replay *r, uint32_t k, const ps_outputs *o, d
             }
         }
         for (i = 0; i < PS_N_JOINT; i++) {
-            if (tf->torque_Nm[(size_t)k * PS_N_JOINT + (size_t)i] != o->active_torque_Nm[i]) {
-                *want = tf->torque_Nm[(size_t)k * PS_N_JOINT + (size_t)i];
+            if (tf->torque_Nm[(size_t)k * nj + (size_t)i] != o->active_torque_Nm[i]) {
+                *want = tf->torque_Nm[(size_t)k * nj + (size_t)i];
                 *got = o->active_torque_Nm[i];
                 return 1 + 2 * PS_N_GEN + i;
             }
