@@ -128,6 +128,9 @@ check "another model's parameters: one warning each, naming the models they act 
 printf 'ergo_viscous_Nms = 0.03\n' >"$tmp/own.cfg"
 expect_refusal "a parameter of the table's own model changes the hash" "$tmp/a1.csv" \
     ergometer "parameter hash mismatch" --config "$tmp/own.cfg"
+{ head -n 2 "$tmp/a1.csv"; printf '# note: %09000d\n' 0; tail -n +3 "$tmp/a1.csv"; } >"$tmp/long.csv"
+expect_refusal "a line over the limit is refused, the limit named (file:line)" "$tmp/long.csv" \
+    ergometer "long.csv:3: line over 8191 characters"
 sed '1s/v1/v7/' "$tmp/a1.csv" >"$tmp/v7.csv"
 expect_refusal "wrong version refused (file:line)" "$tmp/v7.csv" ergometer "v7.csv:1: unsupported"
 head -n 300 "$tmp/a1.csv" >"$tmp/trunc.csv"

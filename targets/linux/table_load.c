@@ -21,7 +21,7 @@
 /* the joint count as a size (the macro multiplies ints) */
 #define N_JOINT ((size_t)PS_N_JOINT)
 
-#define LINE_MAX_LEN 8192
+#define LINE_MAX_LEN 8192 /* with the NUL: "line over 8191 characters" below */
 
 /* Required header keys, in the order they are checked for presence. */
 enum {
@@ -477,7 +477,7 @@ static int line_error(const loader *ld, int got)
         return fail(ld, "a carriage return (CR) not followed by a newline (CR-only line ends? "
                         "a table's lines end in LF or CR LF)");
     }
-    return fail(ld, "line too long");
+    return fail(ld, "line over 8191 characters (a table line's limit)");
 }
 
 /* A line read_line gave: refused when empty (in the header or among the
