@@ -90,6 +90,9 @@ int ps_model_init(ps_model *m, const ps_params *p, ps_model_kind kind)
         if (rc != PS_OK) {
             return rc;
         }
+        if (p->wheel_radius_m > p->tyre_free_radius_m) {
+            return PS_ERR_RANGE; /* a rolling radius beyond the unloaded one */
+        }
     }
     for (i = 0; i < PS_N_EXERTION; i++) {
         m->anderson[i].c1 = p->anderson[i].c1;

@@ -346,6 +346,16 @@ rc=$?
 check '[ $rc -eq 1 ] && grep -q "stopped at step 1004 (t = 1.004000 s): the bicycle tipped over" "$tmp/u.err"' \
     "a flip backwards (strength_scale 2.5) -> exit 1 at the step the frame meets the track" \
     "exit $rc: $(head -1 "$tmp/u.err")"
+# a rolling radius above the unloaded one (the drive force under the track)
+# and tyres too soft to keep the frame above the track: refused, said why
+printf 'wheel_radius_m = 0.4\ntyre_free_radius_m = 0.2\n' >"$tmp/wr.cfg"
+expect_usage "track: a rolling radius above the unloaded radius -> 2, named" \
+    "wheel_radius_m, the rolling radius, is above tyre_free_radius_m" \
+    "$PS" sim --model track --config "$tmp/wr.cfg"
+printf 'tyre_kz_N_m = 1000\n' >"$tmp/kz.cfg"
+expect_usage "track: tyres too soft for the weight -> 2, named" \
+    "the bicycle tipped over (frame or rider below the track) (at its static equilibrium" \
+    "$PS" sim --model track --config "$tmp/kz.cfg"
 
 # --- sim --table: the committed tables replay to their own distance ---------------------
 # They were written by earlier builds (see their headers), and the built-in

@@ -150,6 +150,13 @@ static void every_limit_builds_every_model(void)
             }
             for (kind = 0; kind < 3; kind++) {
                 const int rc = ps_model_init(&m, &p, (ps_model_kind)kind);
+                if (kind == PS_MODEL_TRACK && p.wheel_radius_m > p.tyre_free_radius_m) {
+                    /* the track model's own relation: a rolling radius
+                     * above the unloaded one (model.h ps_model_init) */
+                    PS_CHECK_EQ_INT(rc, PS_ERR_RANGE);
+                    n_rel++;
+                    continue;
+                }
                 PS_CHECK_EQ_INT(rc, PS_OK);
                 if (rc != PS_OK) {
                     printf("       %s = %g: model kind %d: %s\n", d->name, v, kind,

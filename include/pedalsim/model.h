@@ -172,7 +172,9 @@ typedef struct {
 
 /* Builds the model of `kind` from *p (checked with ps_params_check).
  * PS_OK; PS_ERR_ARG (NULL, unknown kind); parameter errors as
- * ps_params_check. */
+ * ps_params_check; track: PS_ERR_RANGE for a tyre the tyre model refuses
+ * or a rolling radius wheel_radius_m above the unloaded tyre_free_radius_m
+ * (the drive force would act below the tyre's contact, under the track). */
 int ps_model_init(ps_model *m, const ps_params *p, ps_model_kind kind);
 
 /* The initial state from the parameters: crank init_crank_angle_rad, feet at

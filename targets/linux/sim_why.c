@@ -22,6 +22,11 @@ const char *ps_sim_init_why(const ps_params *p, ps_model_kind kind, int rc)
         return "(a singular leg posture at the initial crank and foot angles, e.g. a "
                "straight knee)";
     }
+    if (rc == PS_ERR_RANGE && p != NULL && kind == PS_MODEL_TRACK &&
+        p->wheel_radius_m > p->tyre_free_radius_m) {
+        return "(wheel_radius_m, the rolling radius, is above tyre_free_radius_m, the unloaded "
+               "radius: the drive force would act below the tyre's contact)";
+    }
     if (rc != PS_ERR_RANGE || p == NULL ||
         ps_model_init(&m, p, PS_MODEL_ERGOMETER) != PS_OK) {
         return "";
