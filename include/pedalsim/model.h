@@ -193,8 +193,8 @@ int ps_model_initial_state(const ps_model *m, double *x);
 
 /* Track model: PS_ERR_GROUND when a point of the rigid chassis that has no
  * contact model - the bottom bracket, the hip joint, the HAT's or the
- * chassis's centre of mass, an axle (a tyre crushed to its rim) - is below the track surface
- * in state x: the bicycle has tipped over (a wheelie past the point where
+ * chassis's centre of mass, an axle (a tyre crushed to its rim) - is below
+ * the track surface in state x: the bicycle has tipped over (a wheelie past the point where
  * the rider meets the ground), and the model, whose only ground contacts
  * are the two tyres, no longer describes it. PS_OK otherwise, and always
  * for the other models. */

@@ -180,7 +180,7 @@ typedef struct {
  * model of ps_model_kind k (sim.h: ergometer 0, track 1, trainer 2). A
  * parameter without a model's bit changes nothing in that model's
  * trajectory, whatever its value and the other parameters' (tested in
- * tests/test_model_params.c): the ergometer's and the trainer's own
+ * tests/test_param_models.c): the ergometer's and the trainer's own
  * flywheel data, and the bicycle, tyre and air data of the track model. */
 #define PS_PARAM_MODEL(kind) (1u << (unsigned)(kind))
 #define PS_PARAM_ERGOMETER_ONLY 0x1u
