@@ -1,8 +1,9 @@
 /*
  * cmd_params.c - `pedalsim params [--model ergometer|track|trainer]
  * [--config FILE]`: prints every parameter as `name = value unit  # source`
- * (SI units, %.17g; a parameter of some models only says which), then the derived quantities (marked `# derived: ...`,
- * not settable), then, with --model, the model's initial state.
+ * (SI units, %.17g; a parameter of some models only says which), then
+ * the derived quantities (marked `# derived: ...`, not settable), then,
+ * with --model, the model's initial state.
  * The parameter lines are themselves a valid config file.
  * Exit 2, nothing printed, when the config file is refused or, with
  * --model, the model cannot be set up from the parameters.
