@@ -169,8 +169,7 @@ static void send_status(ps_tctl *t, ps_can_frame *out, size_t *n_out)
     ph.trainer_status.trainer_mode = t->cmd.mode;
     ph.trainer_status.fail_safe = t->failsafe;
     ph.trainer_status.spiral_guard = ps_brake_ctl_guard(&t->law) && !t->failsafe;
-    ph.trainer_status.sim_stale = t->stale || (t->flywheel_stale && (t->cmd.mode == PS_BRAKE_ERG ||
-                                                                    t->cmd.mode == PS_BRAKE_SIM));
+    ph.trainer_status.sim_stale = t->stale || t->flywheel_stale;
     ph.trainer_status.app_stale = ps_tctl_app_stale(t);
     ph.trainer_status.measured_power = t->rev_power_W;
     ph.trainer_status.target_power = t->failsafe ? 0.0 : ps_brake_ctl_erg_target_W(&t->law);
@@ -198,7 +197,8 @@ static void control(ps_tctl *t, int64_t now_ns, ps_can_frame *out, size_t *n_out
     const int64_t timeout_ns = (int64_t)(t->cfg.sim_timeout_ms * 1e6);
     const double lim = t->have_flywheel ? t->limit_Nm : 0.0; /* 0: unknown */
     const int needs_speed = t->cmd.mode == PS_BRAKE_ERG || t->cmd.mode == PS_BRAKE_SIM;
-    t->flywheel_stale = !t->have_flywheel || now_ns - t->last_flywheel_ns >= timeout_ns;
+    t->flywheel_stale =
+        needs_speed && (!t->have_flywheel || now_ns - t->last_flywheel_ns >= timeout_ns);
     m.dt_s = PS_TCTL_CYCLE_US * 1e-6;
     m.cadence_rpm = t->cadence_rpm;
     m.flywheel_rad_s = t->have_flywheel ? t->flywheel_rad_s : 0.0;
@@ -209,7 +209,7 @@ static void control(ps_tctl *t, int64_t now_ns, ps_can_frame *out, size_t *n_out
     m.rev_power_W = t->rev_power_W;
     m.rev_time_s = t->rev_time_s;
     t->rev_new = 0;
-    if (needs_speed && t->flywheel_stale) {
+    if (t->flywheel_stale) {
         ps_brake_ctl_reset(&t->law); /* no speed: released (tctl.h "Fail-safe") */
         t->flywheel_missing++;
     } else if (ps_brake_ctl_step(&t->law, &t->cmd, &m, &tq) != PS_OK) {

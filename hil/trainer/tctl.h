@@ -166,8 +166,9 @@ typedef struct {
     double speed_m_s;
     int have_flywheel;
     int64_t last_flywheel_ns;   /* caller's clock at the last Flywheel          */
-    int flywheel_stale;         /* none, or none for sim_timeout_ms: ERG and SIM
-                                   release the brake (Fail-safe)               */
+    int flywheel_stale;         /* ERG / SIM with no Flywheel yet, or none for
+                                   sim_timeout_ms: the brake released
+                                   (Fail-safe)                                */
     /* crank-event accumulators (raw units) */
     int have_event;
     uint32_t ev_revs, ev_time, ev_torque;

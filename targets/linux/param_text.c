@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "num_parse.h"
+#include "table_io.h"
 
 int ps_param_text_not_digits(const ps_param_desc *d, const char *text, double v)
 {
@@ -52,7 +53,6 @@ const char *ps_param_models_words(const ps_param_desc *d)
 size_t ps_params_warn_other_models(FILE *f, const char *prog, const ps_params *p,
                                    ps_model_kind model)
 {
-    static const char *const names[3] = {"ergometer", "track", "trainer"};
     size_t i, n = 0;
     for (i = 0; i < ps_params_count(); i++) {
         const ps_param_desc *d = ps_params_desc_at(i);
@@ -64,7 +64,7 @@ size_t ps_params_warn_other_models(FILE *f, const char *prog, const ps_params *p
         fprintf(f,
                 "%s: warning: %s = %.15g acts on %s: it changes nothing on the %s model (nor "
                 "the parameter hash of its tables)\n",
-                prog, d->name, v, w, (unsigned)model < 3u ? names[model] : "?");
+                prog, d->name, v, w, ps_table_model_name(model));
         n++;
     }
     return n;
