@@ -224,6 +224,46 @@ check "SIGINT in the check: the answer's table and summary are not marked interr
 check "SIGINT in the check: the criterion is not decided" \
     "grep -q '^finer_parametrisation_gain_pct = .*criterion < 0.5: not decided, the check was interrupted after [0-9]* of [0-9]* generations)' '$tmp/ck.out' && ! grep -q ': met)' '$tmp/ck.out'"
 
+# 4g. the stop is acknowledged on stderr as the signal comes (also with
+#     --quiet: it answers the user's key), and a second signal ends the
+#     process at once: the default action (status 128 + 2), no table and no
+#     temporary file left, in the search and while the table is written
+check "SIGINT: acknowledged on stderr, with --quiet too" \
+    "grep -q '^pedalsim optimize: interrupted: stopping after the runs under way, then writing the best table so far (Ctrl-C again quits at once, writing nothing)\$' '$tmp/int.out'"
+mkdir "$tmp/twice"
+$PS optimize --model ergometer --duration 2 --budget 5 --out "$tmp/twice/t.csv" \
+    >"$tmp/twice.out" 2>"$tmp/twice.err" &
+pid=$!
+if wait_sigint_handler $pid "$PS"; then
+    sleep 0.5
+    kill -INT $pid
+    for i in $(seq 1 400); do grep -q '^pedalsim optimize: interrupted' "$tmp/twice.err" && break; sleep 0.01; done
+    kill -INT $pid
+fi
+wait $pid
+rc=$?
+check "a second SIGINT in the search: killed by it (status $rc), nothing written" \
+    "[ $rc -eq 130 ] && [ -z \"\$(ls -A '$tmp/twice')\" ]"
+# while the table is written (0.26 s of the 8 s of this run)
+$PS optimize --model ergometer --duration 3 --dt 0.0001 --budget 0.001 --quiet \
+    --out "$tmp/twice/w.csv" >/dev/null 2>"$tmp/twice-w.err" &
+pid=$!
+seen=0
+while kill -0 $pid 2>/dev/null; do
+    if compgen -G "$tmp/twice/w.csv.tmp.*" >/dev/null; then
+        seen=1
+        kill -INT $pid
+        sleep 0.01
+        kill -INT $pid
+        break
+    fi
+    sleep 0.005
+done
+wait $pid
+rc=$?
+check "a second SIGINT while the table is written: killed (status $rc), its temporary file removed" \
+    "[ $seen -eq 1 ] && [ $rc -eq 130 ] && [ -z \"\$(ls -A '$tmp/twice')\" ]"
+
 # 4f. a check cut by --budget decides nothing either: 16 generations over
 #     1193 variables found +0.408 % and said "met", where a larger budget
 #     beats that answer by 67 %

@@ -51,11 +51,15 @@ int ps_cli_value(const char *cmd, const char *opt, const char *val);
 extern volatile sig_atomic_t ps_cli_interrupted;
 
 /* Catches SIGINT and SIGTERM for a command that stops itself at its next
- * step or generation (sim, optimize): the handler only sets
- * ps_cli_interrupted, which the command polls. No SA_RESTART; the other
- * signal is not blocked during the handler (setting the flag twice is
- * harmless). `run` has its own handler: it reports which signal came. */
-void ps_cli_catch_interrupt(void);
+ * step or generation (sim, optimize): the first signal sets
+ * ps_cli_interrupted, which the command polls, and writes `ack` (NULL:
+ * nothing; a whole line, newline included) to stderr, so a stop that takes
+ * a while is seen to be under way. A second one (either signal) ends the
+ * process at once by the default action of the signal that came, as if
+ * nothing had caught it, after removing the temporary files of outputs not
+ * yet committed (ps_out_remove_pending, out_file.h). No SA_RESTART. `run`
+ * has its own handler: it reports which signal came. */
+void ps_cli_catch_interrupt(const char *ack);
 
 typedef struct {
     const char *name;

@@ -396,7 +396,7 @@ int ps_cmd_sim(int argc, char **argv)
             sum = stderr; /* standard output carries the CSV alone */
         }
     }
-    ps_cli_catch_interrupt();
+    ps_cli_catch_interrupt(NULL); /* it stops at the next step */
     memset(&in, 0, sizeof in);
     in.brake_torque_Nm = o.brake_Nm;
     out = *ps_sim_outputs(&sim);

@@ -15,10 +15,12 @@
  * the planned stages, counting a --start run's further sweeps as they
  * begin; a best that is a failed run is shown as one) unless --quiet; a starting
  * policy that fails at --dt is announced (a warning) before the search.
- * SIGINT/SIGTERM stop the search between generations and
- * the best policy so far is rendered and written (the table's solver line
- * and the summary say "interrupted"; the summary lists exactly the stages
- * that ran). An interrupt during the check (--check) leaves the answer
+ * SIGINT/SIGTERM stop the search (acknowledged on stderr at once, whatever
+ * --quiet): no further candidate run starts, the generation under way is
+ * dropped once its runs in progress end, and the best policy so far is
+ * rendered and written (the table's solver line and the summary say
+ * "interrupted"; the summary lists exactly the stages that ran). The same
+ * signal again ends the process at once, writing nothing (cli.h). An interrupt during the check (--check) leaves the answer
  * complete: its table is not marked interrupted, and the summary says the
  * check was and decides nothing. "Best so far" is: during the opening chains (run_chains), the
  * best complete chain's policy, or the interrupted chain's or the starting
@@ -86,8 +88,10 @@ static void usage(FILE *f)
             "  --start TABLE  resume from the policy TABLE was made from (a table of this\n"
             "                 model and horizon written by optimize, e.g. for other\n"
             "                 parameters): the refinement stages only\n"
-            "  Ctrl-C stops the search and writes the best table found so far (during\n"
-            "  --check: the answer's table, complete; the check then decides nothing).\n"
+            "  Ctrl-C stops the search after the runs under way and writes the best\n"
+            "  table found so far (during --check: the answer's table, complete; the\n"
+            "  check then decides nothing); a second Ctrl-C quits at once, writing\n"
+            "  nothing.\n"
             "  Exit status: 0 table written (also after Ctrl-C, and whatever the check\n"
             "  finds); 1 no table (the final trajectory failed, no thread could start,\n"
             "  a write error); 2 bad options, config, --start table or --out path:\n"
@@ -542,8 +546,10 @@ int ps_cmd_optimize(int argc, char **argv)
     double cost_all = 0.0, t_solution = 0.0, cpu_solution = 0.0, fallback_score = -HUGE_VAL;
 
     /* from the start: a signal before the search makes it stop at once
-     * (the starting policy's table), never kills the command */
-    ps_cli_catch_interrupt();
+     * (the starting policy's table); only a second one kills the command */
+    ps_cli_catch_interrupt("pedalsim optimize: interrupted: stopping after the runs under way, "
+                           "then writing the best table so far (Ctrl-C again quits at once, "
+                           "writing nothing)\n");
     rc = parse_opts(argc, argv, &o);
     if (rc != 0) {
         if (rc < 0) {

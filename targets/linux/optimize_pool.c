@@ -8,11 +8,18 @@
 #include <string.h>
 
 /* Takes and runs jobs of the current batch until none is left; called with
- * the mutex held, returns with it held. */
-static void drain(ps_pool *pool)
+ * the mutex held, returns with it held. The calling thread of ps_pool_run
+ * passes its stop flag (the helpers NULL): once it is set, the jobs not yet
+ * taken are dropped (the batch's count becomes the number taken). */
+static void drain(ps_pool *pool, const volatile sig_atomic_t *stop)
 {
     while (pool->next < pool->count) {
-        const size_t i = pool->next++;
+        size_t i;
+        if (stop != NULL && *stop) {
+            pool->count = pool->next;
+            break;
+        }
+        i = pool->next++;
         const ps_pool_fn fn = pool->fn;
         void *ctx = pool->ctx;
         pthread_mutex_unlock(&pool->mu);
@@ -38,7 +45,7 @@ static void *helper(void *arg)
             break;
         }
         seen = pool->batch;
-        drain(pool);
+        drain(pool, NULL);
     }
     pthread_mutex_unlock(&pool->mu);
     return NULL;
@@ -73,8 +80,10 @@ int ps_pool_init(ps_pool *pool, int n_threads)
     return 0;
 }
 
-void ps_pool_run(ps_pool *pool, ps_pool_fn fn, void *ctx, size_t count)
+size_t ps_pool_run(ps_pool *pool, ps_pool_fn fn, void *ctx, size_t count,
+                   const volatile sig_atomic_t *stop)
 {
+    size_t ran;
     pthread_mutex_lock(&pool->mu);
     pool->fn = fn;
     pool->ctx = ctx;
@@ -83,11 +92,13 @@ void ps_pool_run(ps_pool *pool, ps_pool_fn fn, void *ctx, size_t count)
     pool->done = 0;
     pool->batch++;
     pthread_cond_broadcast(&pool->work_cv);
-    drain(pool);
+    drain(pool, stop);
     while (pool->done < pool->count) {
         pthread_cond_wait(&pool->done_cv, &pool->mu);
     }
+    ran = pool->count;
     pthread_mutex_unlock(&pool->mu);
+    return ran;
 }
 
 void ps_pool_free(ps_pool *pool)

@@ -19,12 +19,13 @@
  * Signals
  *   The helpers block every signal, so a SIGINT / SIGTERM handler runs on
  *   the thread that drives the pool (an interrupt flag it sets is polled
- *   by that thread only).
+ *   by that thread only: before each job it takes, see ps_pool_run).
  */
 #ifndef PS_OPTIMIZE_POOL_H
 #define PS_OPTIMIZE_POOL_H
 
 #include <pthread.h>
+#include <signal.h>
 #include <stddef.h>
 
 #define PS_POOL_MAX_THREADS 64
@@ -52,8 +53,15 @@ typedef struct {
  * asked for. */
 int ps_pool_init(ps_pool *pool, int n_threads);
 
-/* Runs fn(ctx, i) for i = 0 .. count - 1 and waits for all of them. */
-void ps_pool_run(ps_pool *pool, ps_pool_fn fn, void *ctx, size_t count);
+/* Runs fn(ctx, i) for i = 0 .. count - 1 and waits for all of them;
+ * returns count. With a stop flag (NULL: none), the calling thread reads it
+ * before each job it takes; once it is set no job is started any more, the
+ * jobs under way finish, and the return is the number that ran: the jobs
+ * 0 .. ran - 1, each complete (jobs are taken in index order). A job in
+ * progress is not cut, and while the calling thread runs one the helpers
+ * go on taking jobs: a stop waits for about two jobs' time at most. */
+size_t ps_pool_run(ps_pool *pool, ps_pool_fn fn, void *ctx, size_t count,
+                   const volatile sig_atomic_t *stop);
 
 /* Stops and joins the helpers. */
 void ps_pool_free(ps_pool *pool);

@@ -276,12 +276,21 @@ static void sur_learn(space *c, size_t count)
     ps_opt_lsq2(c->ns, (const double(*)[2])c->sx, c->sy, c->coef);
 }
 
-/* Evaluates count points on the pool and keeps the best (index order). */
-static void eval_batch(space *c, ps_pool *pool, const double *X, size_t count)
+/* Evaluates count points on the pool and keeps the best (index order).
+ * With an interrupt flag (a generation's batch; NULL: none), an interrupt
+ * during the batch stops it after the runs under way (ps_pool_run) and
+ * drops the whole batch: returns -1, nothing of it counts but its runs
+ * (out->evals); the best so far is the previous batches'. Otherwise 0. */
+static int eval_batch(space *c, ps_pool *pool, const double *X, size_t count,
+                      const volatile sig_atomic_t *interrupt)
 {
-    size_t k, i;
+    size_t k, i, ran;
     c->X = X;
-    ps_pool_run(pool, eval_one, c, count);
+    ran = ps_pool_run(pool, eval_one, c, count, interrupt);
+    if (ran < count) {
+        c->out->evals += (long)ran;
+        return -1;
+    }
     if (c->sur_on && c->sur_full) {
         sur_learn(c, count);
     }
@@ -313,6 +322,7 @@ static void eval_batch(space *c, ps_pool *pool, const double *X, size_t count)
         }
     }
     c->out->evals += (long)count;
+    return 0;
 }
 
 static void space_free(space *c)
@@ -374,7 +384,7 @@ static int space_init(space *c, const ps_opt_problem *pb, const ps_opt_stage *st
 /* The start point: the first incumbent. */
 static void eval_start(space *c, ps_pool *pool, const double *z)
 {
-    eval_batch(c, pool, z, 1);
+    (void)eval_batch(c, pool, z, 1, NULL);
     c->out->start_score = c->R[0].score;
 }
 
@@ -400,7 +410,10 @@ static void run_generations(space *c, const ps_opt_stage *st, ps_pool *pool, ps_
                 memcpy(X + k * c->n + off, Xw + k * es->n, es->n * sizeof(double));
             }
         }
-        eval_batch(c, pool, base != NULL ? X : Xw, es->lambda);
+        if (eval_batch(c, pool, base != NULL ? X : Xw, es->lambda, interrupt) != 0) {
+            c->out->stop = -1; /* the generation is dropped, not told */
+            break;
+        }
         ps_cmaes_tell(es, Xw, c->F);
         if (c->progress != NULL) {
             c->progress(c->progress_ctx, st, offset + es->gen, &c->out->best_r,
@@ -538,7 +551,7 @@ static void sur_end(space *c, ps_pool *pool, const ps_cmaes *es, const double *b
         X[count * c->n + off + i] = zi < 0.0 ? 0.0 : (zi > 1.0 ? 1.0 : zi);
     }
     count++;
-    eval_batch(c, pool, X, count);
+    (void)eval_batch(c, pool, X, count, NULL);
 }
 
 /* The windowed method (optimize_stage.h), from the incumbent (the start). */
@@ -618,7 +631,7 @@ static void lbfgs_batch(void *ctx, const double *Z, size_t count, double *F)
     size_t done = 0;
     while (done < count) { /* the space holds cap rows at a time */
         const size_t m = count - done < l->c->cap ? count - done : l->c->cap;
-        eval_batch(l->c, l->pool, Z + done * l->c->n, m);
+        (void)eval_batch(l->c, l->pool, Z + done * l->c->n, m, NULL);
         memcpy(F + done, l->c->F, m * sizeof(double));
         done += m;
     }

@@ -327,7 +327,7 @@ static const char *volatile pending[MAX_PENDING];
 static const int fatal_sig[3] = {SIGINT, SIGTERM, SIGHUP};
 static int ours[3]; /* on_fatal installed for fatal_sig[k] */
 
-static void on_fatal(int sig)
+void ps_out_remove_pending(void)
 {
     const int saved = errno;
     int i;
@@ -338,6 +338,11 @@ static void on_fatal(int sig)
         }
     }
     errno = saved;
+}
+
+static void on_fatal(int sig)
+{
+    ps_out_remove_pending();
     /* SA_RESETHAND | SA_NODEFER: the default action, now, as if not caught */
     (void)raise(sig);
 }

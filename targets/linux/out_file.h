@@ -77,6 +77,11 @@ int ps_out_commit(ps_out *o, char *msg, size_t msg_size);
 /* Closes the stream and removes the temporary file (after an error). */
 void ps_out_abort(ps_out *o);
 
+/* Removes every temporary file not yet committed or aborted, and nothing
+ * else: for a signal handler that is about to end the process (it is
+ * async-signal-safe: unlink only; errno is kept). */
+void ps_out_remove_pending(void);
+
 /* Whether path could be written by ps_out_open, checked before a long
  * computation: the same refusals as ps_out_open, and for a new or regular
  * file a temporary file is created in its folder and removed again. A
