@@ -7,7 +7,12 @@
  *    a kink in the tyre force, which lowers the local order of any
  *    fixed-step method: the track run reports how often it happens);
  *  - everything on, 6-s starts with the built-in excitation: the balance
- *    E - E0 - W_in + W_loss closes to truncation level, losses >= 0. */
+ *    E - E0 - W_in + W_loss closes to truncation level, losses >= 0;
+ *  - the track's road losses, off by default (air drag, rolling resistance,
+ *    the wheel bearings), on one at a time and all together: the balance
+ *    still closes, and each loss the model books matches a quadrature of
+ *    its textbook formula over the run's outputs (an independent
+ *    derivation: only the speed and the tyre loads are taken from it). */
 #include <math.h>
 #include <stdlib.h>
 
@@ -149,6 +154,79 @@ static void balance_everything_on(void)
     }
 }
 
+/* One loss's energy from the outputs: rectangle rule over the steps
+ * (the step's mean of the end values before and after). */
+static double road_loss_quadrature(int which, const ps_params *p, double v0, double v1,
+                                   const double fz0[2], const double fz1[2], double dt)
+{
+    const double v = 0.5 * (v0 + v1);
+    if (which == 0) { /* drag: P = rho/2 CdA v^3 */
+        return 0.5 * p->air_density_kg_m3 * p->drag_cda_m2 * v * v * fabs(v) * dt;
+    }
+    if (which == 1) { /* rolling: P = Crr (Fz_rear + Fz_front) v */
+        return p->rolling_crr * 0.5 * (fz0[0] + fz0[1] + fz1[0] + fz1[1]) * fabs(v) * dt;
+    }
+    /* Dahn et al.: P = v (91 + 8.7 v) 1e-3 W, both wheels */
+    return fabs(v) * (91.0 + 8.7 * fabs(v)) * 1e-3 * dt;
+}
+
+static void road_losses(void)
+{
+    static const char *const name[4] = {"air drag", "rolling resistance", "wheel bearings",
+                                        "all three"};
+    int which;
+    for (which = 0; which < 4; which++) {
+        ps_params p;
+        ps_inputs in = {{0.0}, {0.0}, 0.0};
+        ps_outputs o, prev;
+        const double dt = 1e-3;
+        const long n = lround(6.0 / dt);
+        double quad = 0.0, res_max = 0.0;
+        long i;
+        int k;
+        ps_params_default(&p);
+        if (which == 0 || which == 3) {
+            p.drag_cda_m2 = 0.25; /* a seated track sprinter, 0.2-0.3 m^2 */
+        }
+        if (which == 1 || which == 3) {
+            p.rolling_crr = 0.004; /* a track tyre on wood */
+        }
+        if (which == 2 || which == 3) {
+            p.bearing_loss_enable = 1.0;
+        }
+        PS_CHECK_EQ_INT(ps_sim_init(&sim, &p, PS_MODEL_TRACK, dt, PS_RK_RK4), PS_OK);
+        o = sim.out;
+        for (i = 0; i < n; i++) {
+            prev = o;
+            ps_excitation_builtin(&p, o.crank_angle_rad, in.u);
+            if (ps_sim_step(&sim, &in, &o) != PS_OK) {
+                PS_CHECK(0);
+                break;
+            }
+            for (k = 0; k < 3; k++) {
+                if (k == which || which == 3) {
+                    quad += road_loss_quadrature(k, &p, prev.speed_m_s, o.speed_m_s,
+                                                 prev.tyre_fz_N, o.tyre_fz_N, dt);
+                }
+            }
+            if (fabs(o.energy_residual_J) > res_max) {
+                res_max = fabs(o.energy_residual_J);
+            }
+        }
+        PS_INFO("track 6 s, %s: %.3f J booked as friction (the formula over the outputs %.3f J, "
+                "%+.2f %%), %.2f m, max |residual| %.3e J of W_in %.1f J",
+                name[which], o.loss_friction_J, quad, 100.0 * (o.loss_friction_J / quad - 1.0),
+                o.distance_m, res_max, o.work_in_J);
+        PS_CHECK_LE(res_max, 3e-6 * o.work_in_J);
+        PS_CHECK(o.loss_friction_J > 1.0);
+        /* the formulas take the bike's speed: the model's drag acts at the
+         * chassis's centre of mass (its velocity has a pitch-rate part),
+         * rolling resistance and the bearings at the wheels' spin (with the
+         * tyres' slip): within 1.5 % (0.03 %, 0.6 %, 0.6 % measured) */
+        PS_CHECK_LE(fabs(o.loss_friction_J / quad - 1.0), 0.015);
+    }
+}
+
 /* The balance residual of steady pedalling (ergometer, excitation, 30 N*m
  * brake, ~160 rpm) is integration error: 4th order in dt. */
 static void residual_converges(void)
@@ -185,6 +263,7 @@ int main(void)
     PS_RUN(free_fall_ergometer);
     PS_RUN(free_fall_track);
     PS_RUN(balance_everything_on);
+    PS_RUN(road_losses);
     PS_RUN(residual_converges);
     return ps_test_summary("model_energy");
 }
