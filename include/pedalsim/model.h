@@ -50,7 +50,13 @@
  *   is -eta*G. Branch "crank drives" is tried first, then "wheel drives";
  *   if neither is consistent (only near zero transmitted power) the ideal
  *   drive is used (loss 0). The loss is lambda_g (J_g - Jhat_g) q' >= 0 by
- *   construction: the drive never creates energy.
+ *   construction: the drive never creates energy. A change of branch is a
+ *   jump in the accelerations (the efficiency is not smoothed), and a fixed
+ *   step across it is first order: the trainer started from rest under
+ *   constant torques, whose drive starts on the ideal branch, has a global
+ *   RK4 error of 4.2e-5 / 2.1e-5 at dt 2 / 1 ms, against 5.3e-6 / 3.6e-7
+ *   with an ideal drive (test_model_convergence.c). Runs that stay on one
+ *   branch keep RK4's order.
  *
  * Forces
  *   gravity; joint torques (active Anderson 2007 x activation, passive Riener
