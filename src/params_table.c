@@ -157,10 +157,11 @@ const ps_param_desc ps_param_table[] = {
       "est.: Coulomb friction smoothed as T w / sqrt(w^2 + w0^2)"),
 
     P(baumgarte_alpha_1_s, "1/s", 10.0, 0.0, 1.0e4, R,
-      "numerics: velocity feedback 2 alpha phi' (projection keeps phi at round-off)"),
+      "numerics: velocity feedback 2 alpha phi' (projection keeps phi at round-off); "
+      "alpha * dt at most 0.25 (sim.h)"),
     P(baumgarte_beta_1_s, "1/s", 10.0, 0.0, 1.0e4, R,
-      "numerics: position feedback beta^2 phi (a stiffness: keep beta * dt well below RK4's "
-      "2.8; at 1 ms 3000 already moves a 2-s start by 0.8 %, 1e4 fails)"),
+      "numerics: position feedback beta^2 phi (a stiffness); beta * dt at most 0.25 (sim.h: "
+      "at 1 ms 1000 adds 2.6 J to a 6-s start, 1e4 fails)"),
     P(proj_tol_m, "m", 1.0e-14, 1.0e-16, 1.0e-6, R,
       "numerics: projection stops below this loop error (round-off is ~1e-16 m)"),
     P(proj_max_iter, "1", 5.0, 1.0, 50.0, IN, "numerics: Gauss-Newton projection iterations"),

@@ -11,6 +11,8 @@
  * (command torques, brake) is bit-identical: the excitations u only enter
  * the activation rates, which are recomputed.
  */
+#include <stddef.h>
+
 #include "pedalsim/error.h"
 #include "pedalsim/math.h"
 #include "pedalsim/muscle.h"
@@ -230,6 +232,32 @@ static int end_eval(ps_sim *sim, const ps_inputs *in, ps_model_eval *ev)
     return PS_OK;
 }
 
+/* The table index of the entry at offset `off` of ps_params. */
+static size_t param_index(size_t off)
+{
+    size_t i;
+    for (i = 0; i < ps_params_count(); i++) {
+        if (ps_params_desc_at(i)->offset == off) {
+            return i;
+        }
+    }
+    return (size_t)-1;
+}
+
+/* The parameters whose safe values depend on the step (sim.h). */
+static int check_step_numerics(const ps_params *p, double dt_s, size_t *bad)
+{
+    if (p->baumgarte_alpha_1_s * dt_s > PS_SIM_BAUMGARTE_DT_MAX) {
+        *bad = param_index(offsetof(ps_params, baumgarte_alpha_1_s));
+        return PS_ERR_RANGE;
+    }
+    if (p->baumgarte_beta_1_s * dt_s > PS_SIM_BAUMGARTE_DT_MAX) {
+        *bad = param_index(offsetof(ps_params, baumgarte_beta_1_s));
+        return PS_ERR_RANGE;
+    }
+    return PS_OK;
+}
+
 int ps_sim_init(ps_sim *sim, const ps_params *p, ps_model_kind model, double dt_s, int rk_method)
 {
     ps_inputs zero;
@@ -251,6 +279,10 @@ int ps_sim_init(ps_sim *sim, const ps_params *p, ps_model_kind model, double dt_
         return PS_ERR_RANGE;
     }
     rc = ps_params_check(p, &sim->bad_param);
+    if (rc != PS_OK) {
+        return rc;
+    }
+    rc = check_step_numerics(p, dt_s, &sim->bad_param);
     if (rc != PS_OK) {
         return rc;
     }

@@ -71,6 +71,21 @@ expect_usage "params: unknown option -> 2" "unknown option '--bogus'" "$PS" para
 expect_usage "params: unknown model -> 2" "unknown model 'bike'" "$PS" params --model bike
 expect_usage "params: unreadable config -> 2" "$tmp/none.cfg: cannot open" \
     "$PS" params --config "$tmp/none.cfg"
+# Baumgarte gains bounded by the step (sim.h): the product and the bound
+# named, in sim, run and optimize (whose search stages run at 2.5 ms)
+printf 'baumgarte_alpha_1_s = 1000\n' >"$tmp/bg.cfg"
+expect_usage "sim: a Baumgarte gain too large for the step, the product named" \
+    "parameter baumgarte_alpha_1_s: value out of range (1000 1/s at dt 0.001 s: baumgarte_alpha_1_s * dt = 1 is above the 0.25 the step allows" \
+    "$PS" sim --model ergometer --config "$tmp/bg.cfg"
+expect_usage "run: the same, named" "baumgarte_alpha_1_s * dt = 1 is above the 0.25" \
+    "$PS" run --model ergometer --param baumgarte_alpha_1_s=1000 --duration 1 --fast --can log:/dev/null
+printf 'baumgarte_beta_1_s = 150\n' >"$tmp/bg2.cfg"
+"$PS" sim --model ergometer --config "$tmp/bg2.cfg" --duration 0.1 >"$tmp/u.out" 2>&1
+check '[ $? -eq 0 ]' "sim: beta 150 1/s at 1 ms runs (0.15)"
+expect_usage "optimize: a gain fine at dt but not at the search's 2.5 ms, named" \
+    "cannot be set up at the search's step of 0.0025 s (the parameters of $tmp/bg2.cfg): parameter baumgarte_beta_1_s: value out of range (150 1/s at dt 0.0025 s: baumgarte_beta_1_s * dt = 0.375" \
+    "$PS" optimize --model ergometer --config "$tmp/bg2.cfg" --duration 0.5 --quiet --out "$tmp/bg.csv"
+check '[ ! -e "$tmp/bg.csv" ]' "optimize: nothing written"
 printf 'gear_ratio = 4\n\nfoo_bar = 1\n' >"$tmp/bad1.cfg"
 expect_usage "params: unknown key -> 2 with file:line: key" "$tmp/bad1.cfg:3: foo_bar: unknown" \
     "$PS" params --config "$tmp/bad1.cfg"

@@ -37,6 +37,22 @@ static void init_errors(void)
     PS_CHECK_EQ_INT(ps_sim_init(&a, &p, PS_MODEL_ERGOMETER, 1e-3, PS_RK_RK4), PS_ERR_RANGE);
     PS_CHECK(a.bad_param == (size_t)-1);
     PS_CHECK_EQ_INT(ps_sim_step(&a, &(ps_inputs){{0.0}, {0.0}, 0.0}, NULL), PS_ERR_STATE);
+    /* the Baumgarte gains are bounded by the step (sim.h): gain * dt at
+     * most PS_SIM_BAUMGARTE_DT_MAX, the bound included; the defaults pass
+     * at the largest dt */
+    ps_params_default(&p);
+    PS_CHECK_EQ_INT(ps_sim_init(&a, &p, PS_MODEL_TRACK, 0.02, PS_RK_RK4), PS_OK);
+    p.baumgarte_alpha_1_s = 250.0;
+    PS_CHECK_EQ_INT(ps_sim_init(&a, &p, PS_MODEL_ERGOMETER, 1e-3, PS_RK_RK4), PS_OK);
+    PS_CHECK_EQ_INT(ps_sim_init(&a, &p, PS_MODEL_ERGOMETER, 1.001e-3, PS_RK_RK4), PS_ERR_RANGE);
+    PS_CHECK(strcmp(ps_params_desc_at(a.bad_param)->name, "baumgarte_alpha_1_s") == 0);
+    PS_CHECK_EQ_INT(ps_sim_init(&a, &p, PS_MODEL_TRACK, 0.5e-3, PS_RK_RK4), PS_OK);
+    ps_params_default(&p);
+    p.baumgarte_beta_1_s = 1e4; /* its range's top: fine at 25 us, not at 1 ms */
+    PS_CHECK_EQ_INT(ps_sim_init(&a, &p, PS_MODEL_TRAINER, 25e-6, PS_RK_RK4), PS_OK);
+    PS_CHECK_EQ_INT(ps_sim_init(&a, &p, PS_MODEL_TRAINER, 1e-3, PS_RK_RK4), PS_ERR_RANGE);
+    PS_CHECK(strcmp(ps_params_desc_at(a.bad_param)->name, "baumgarte_beta_1_s") == 0);
+    PS_CHECK_EQ_INT(ps_sim_step(&a, &(ps_inputs){{0.0}, {0.0}, 0.0}, NULL), PS_ERR_STATE);
 }
 
 static void initial_outputs(void)

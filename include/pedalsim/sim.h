@@ -70,6 +70,10 @@ typedef enum {
  * the trainer brake's; keeps one step's motion finite. */
 #define PS_SIM_MAX_TORQUE_NM 1e5
 
+/* Largest baumgarte_alpha_1_s * dt and baumgarte_beta_1_s * dt that
+ * ps_sim_init accepts (below). */
+#define PS_SIM_BAUMGARTE_DT_MAX 0.25
+
 /* Inputs, held constant over one step. */
 typedef struct {
     double u[PS_N_GEN];              /* excitations, each in [0, 1]                  */
@@ -142,9 +146,20 @@ typedef struct {
  *   inputs (ps_sim_outputs). dt_s in [1e-6, 0.02] s (default 1e-3);
  *   rk_method a ps_rk_method (PS_RK_RK4 recommended). Returns PS_OK,
  *   PS_ERR_ARG (NULL, unknown model or method), PS_ERR_RANGE (dt, or a
- *   parameter: see ps_params_check; sim->bad_param is then the table index,
- *   else (size_t)-1), PS_ERR_NONFINITE, PS_ERR_SINGULAR, PS_ERR_GROUND
- *   (track: the initial state has the frame below the track).
+ *   parameter: see ps_params_check, or one of the Baumgarte gains too large
+ *   for the step, below; sim->bad_param is then the table index, else
+ *   (size_t)-1), PS_ERR_NONFINITE, PS_ERR_SINGULAR, PS_ERR_GROUND (track:
+ *   the initial state has the frame below the track).
+ *   The step bounds the constraint feedback: baumgarte_alpha_1_s * dt_s and
+ *   baumgarte_beta_1_s * dt_s must not exceed PS_SIM_BAUMGARTE_DT_MAX (the
+ *   defaults, 10 1/s, pass at every dt up to 0.02 s). The projection after
+ *   each step keeps the loops closed at round-off, so the feedback only
+ *   acts within a step, and there a large gain does work on the system:
+ *   over the ergometer's built-in 6-s start at 1 ms, alpha = 100, 250, 500
+ *   and 1000 1/s drain 0.09, 1.4, 11 and 87 J (distance -0.0004 % to -0.36 %),
+ *   beta = 300, 1000 and 2000 1/s add 0.06, 2.6 and -26 J, and at 2.5 ms
+ *   beta = 300 and 1000 1/s change the energy by 2.3 and 704 J (work_constraint_J
+ *   shows it).
  * ps_sim_step(sim, in, out)
  *   Validates *in (u in [0, 1], |joint torques| <= PS_SIM_MAX_TORQUE_NM,
  *   brake in [0, PS_SIM_MAX_TORQUE_NM], all finite: else PS_ERR_RANGE /

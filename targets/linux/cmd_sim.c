@@ -371,8 +371,9 @@ int ps_cmd_sim(int argc, char **argv)
     rc = ps_sim_init(&sim, &p, (ps_model_kind)o.model, o.dt_s, o.method);
     if (rc != PS_OK) {
         if (sim.bad_param != (size_t)-1 && ps_params_desc_at(sim.bad_param) != NULL) {
-            fprintf(stderr, "pedalsim sim: parameter %s: %s\n",
-                    ps_params_desc_at(sim.bad_param)->name, ps_strerror(rc));
+            fprintf(stderr, "pedalsim sim: parameter %s: %s %s\n",
+                    ps_params_desc_at(sim.bad_param)->name, ps_strerror(rc),
+                    ps_sim_param_why(&p, sim.bad_param, o.dt_s));
         } else {
             const char *why = ps_sim_init_why(&p, (ps_model_kind)o.model, rc);
             fprintf(stderr, "pedalsim sim: cannot set up the %s model: %s%s%s\n",

@@ -497,6 +497,7 @@ static int start_posture_ok(const opt_opts *o, const ps_params *p, const ps_poli
 {
     ps_params ps = *p;
     const char *reason = "";
+    double dt_search;
     const double foot[2] = {start->foot_r_rad, start->foot_l_rad};
     const char *const foot_name[2] = {"init_foot_angle_r_rad", "init_foot_angle_l_rad"};
     int i;
@@ -522,6 +523,18 @@ static int start_posture_ok(const opt_opts *o, const ps_params *p, const ps_poli
                 o->config != NULL ? o->config : "the defaults", start->foot_r_rad,
                 start->foot_l_rad, o->start != NULL ? " from --start " : "",
                 o->start != NULL ? o->start : "", reason);
+        return -1;
+    }
+    /* the search's stages run at a larger step (optimize_plan.h), where a
+     * parameter bound by the step can fail every run */
+    dt_search = ps_opt_search_step(o->dt_s, o->duration_s, PS_OPT_SEARCH_DT_MAX);
+    if (dt_search != o->dt_s &&
+        ps_sim_setup_probe(&ps, (ps_model_kind)o->model, dt_search, PS_RK_RK4, &reason) != PS_OK) {
+        fprintf(stderr,
+                "pedalsim optimize: the %s model cannot be set up at the search's step of "
+                "%.12g s (the parameters of %s): %s\n",
+                ps_table_model_name((ps_model_kind)o->model),
+                dt_search, o->config != NULL ? o->config : "the defaults", reason);
         return -1;
     }
     return 0;

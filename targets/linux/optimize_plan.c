@@ -82,8 +82,8 @@ void ps_opt_plan_make(ps_opt_plan *plan, double dt_s, double duration_s,
                       double budget, uint64_t seed)
 {
     ps_policy_layout phased, time3m, time5, time17, time33;
-    const double dt_search = ps_opt_search_step(dt_s, duration_s, 0.0025);
-    const double dt_fine = ps_opt_search_step(dt_s, duration_s, 0.002);
+    const double dt_search = ps_opt_search_step(dt_s, duration_s, PS_OPT_SEARCH_DT_MAX);
+    const double dt_fine = ps_opt_search_step(dt_s, duration_s, PS_OPT_FINE_DT_MAX);
     /* seeds of the stages: distinct, derived from the user's */
     const uint64_t s0 = seed * UINT64_C(0x9e3779b97f4a7c15);
     memset(plan, 0, sizeof *plan);

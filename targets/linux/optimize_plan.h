@@ -86,6 +86,11 @@ typedef struct {
                                 its gain is then no near-optimality verdict  */
 } ps_opt_plan;
 
+/* The step the stages up to 5 nodes run at, at most (dt_search); the
+ * 17-node ones run at most at PS_OPT_FINE_DT_MAX (dt_fine). */
+#define PS_OPT_SEARCH_DT_MAX 0.0025
+#define PS_OPT_FINE_DT_MAX 0.002
+
 /* The step of a search stage that should run at about dt_max_s: dt_s when
  * that is not finer, else duration_s over the fewest whole steps of at
  * most dt_max_s, so the stage's horizon is duration_s exactly (6 s: 2.5 ms

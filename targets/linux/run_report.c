@@ -45,7 +45,8 @@ void ps_run_report(const ps_run *r, FILE *f, const char *why)
         const int rc = ps_sim_init(&probe, &rs->params, rs->next_model, rs->dt_s, rs->rk_method);
         if (rc != PS_OK) {
             const ps_param_desc *d = ps_params_desc_at(probe.bad_param);
-            const char *hint = ps_sim_init_why(&rs->params, rs->next_model, rc);
+            const char *hint = d != NULL ? ps_sim_param_why(&rs->params, probe.bad_param, rs->dt_s)
+                                         : ps_sim_init_why(&rs->params, rs->next_model, rc);
             fprintf(f, "  simulation fault: at a reset the %s model cannot be set up: %s%s%s%s%s\n",
                     ps_run_model_name(rs->next_model), ps_strerror(rc), hint[0] != '\0' ? " " : "",
                     hint, d != NULL ? ": parameter " : "", d != NULL ? d->name : "");

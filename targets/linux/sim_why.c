@@ -1,7 +1,9 @@
 /* sim_why.c - the reason ps_sim_init refused the parameters (sim_why.h). */
 #include "sim_why.h"
 
+#include <stddef.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "pedalsim/error.h"
 #include "pedalsim/model.h"
@@ -55,16 +57,44 @@ const char *ps_sim_init_why(const ps_params *p, ps_model_kind kind, int rc)
     return "";
 }
 
+const char *ps_sim_param_why(const ps_params *p, size_t bad_param, double dt_s)
+{
+    static char msg[320];
+    const ps_param_desc *d = ps_params_desc_at(bad_param);
+    double v;
+    if (p == NULL || d == NULL) {
+        return "";
+    }
+    v = ps_params_get(p, d);
+    if ((d->offset == offsetof(ps_params, baumgarte_alpha_1_s) ||
+         d->offset == offsetof(ps_params, baumgarte_beta_1_s)) &&
+        v >= d->min && v <= d->max) {
+        (void)snprintf(msg, sizeof msg,
+                       "(%.17g 1/s at dt %.12g s: %s * dt = %.6g is above the %g the step "
+                       "allows; within a step a larger constraint feedback does work on the "
+                       "system: lower it or the step)",
+                       v, dt_s, d->name, v * dt_s, PS_SIM_BAUMGARTE_DT_MAX);
+        return msg;
+    }
+    (void)snprintf(msg, sizeof msg, "(%.17g %s, the range is %g..%g)", v, d->unit, d->min,
+                   d->max);
+    return msg;
+}
+
 int ps_sim_setup_probe(const ps_params *p, ps_model_kind kind, double dt_s, int rk_method,
                        const char **reason)
 {
     static ps_sim probe; /* several kB: not on the stack */
-    static char msg[400];
+    static char msg[640];
     const int rc = ps_sim_init(&probe, p, kind, dt_s, rk_method);
     if (rc != PS_OK) {
-        const char *why = ps_sim_init_why(p, kind, rc);
-        (void)snprintf(msg, sizeof msg, "%s%s%s", ps_strerror(rc), why[0] != '\0' ? " " : "",
-                       why);
+        const ps_param_desc *d = ps_params_desc_at(probe.bad_param);
+        const char *why = d != NULL ? ps_sim_param_why(p, probe.bad_param, dt_s)
+                                    : ps_sim_init_why(p, kind, rc);
+        (void)snprintf(msg, sizeof msg, "%s%s%s%s%s", d != NULL ? "parameter " : "",
+                       d != NULL ? d->name : "", d != NULL ? ": " : "", ps_strerror(rc),
+                       why[0] != '\0' ? " " : "");
+        (void)snprintf(msg + strlen(msg), sizeof msg - strlen(msg), "%s", why);
         *reason = msg;
     }
     return rc;

@@ -28,9 +28,16 @@
  * call). */
 const char *ps_sim_init_why(const ps_params *p, ps_model_kind kind, int rc);
 
+/* Why ps_sim_init refused parameter bad_param (its sim->bad_param) at
+ * step dt_s: "(value unit, the range is min..max)", or for a Baumgarte gain
+ * within its range but too large for the step (sim.h) the product and the
+ * bound; "" for no entry. Static storage, overwritten by the next call. */
+const char *ps_sim_param_why(const ps_params *p, size_t bad_param, double dt_s);
+
 /* Whether the model can be set up from p (ps_sim_init on a probe in static
  * storage): PS_OK, or ps_sim_init's error with *reason set to the whole
- * phrase, ps_strerror(rc) then ps_sim_init_why's (static storage,
+ * phrase, ps_strerror(rc) then ps_sim_init_why's, or for a parameter
+ * "parameter NAME: " ps_strerror(rc) then ps_sim_param_why's (static storage,
  * overwritten by the next call). For commands that refuse such parameters
  * before they start (optimize, run, a scenario's param lines). */
 int ps_sim_setup_probe(const ps_params *p, ps_model_kind kind, double dt_s, int rk_method,
