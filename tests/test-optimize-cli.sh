@@ -100,6 +100,16 @@ $PS sim --model ergometer --table "$tmp/tq.csv" >"$tmp/tq.out" 2>&1
 check "a recorded column that is not the trajectory is named (row, column, both values)" \
     "[ $? -eq 0 ] && grep -q '^table_distance_reproduced = exactly' '$tmp/tq.out' && grep -q '^table_trajectory_reproduced = NO  (row 39, t = 0.039000 s: tau_r_knee_Nm is ' '$tmp/tq.out'"
 
+# a trajectory with activations below the normal range (fast deactivation):
+# the file records them as 0, and the replay compares its values so
+# (it reported row 1379's 1.6e-308 as not reproduced)
+printf 'tau_deact_s = 0.001\ntau_act_s = 0.001\n' >"$tmp/fastact.cfg"
+$PS optimize --model ergometer --duration 2 --budget 0.001 --quiet --config "$tmp/fastact.cfg" \
+    --out "$tmp/fastact.csv" >/dev/null 2>&1
+$PS sim --model ergometer --config "$tmp/fastact.cfg" --table "$tmp/fastact.csv" >"$tmp/fastact.out" 2>&1
+check "subnormal activations: the table replays every column exactly" \
+    "grep -q '^table_trajectory_reproduced = exactly' '$tmp/fastact.out'"
+
 # 3. refusals
 expect_refusal() { # name, file, model, pattern, [more sim options]
     local out rc

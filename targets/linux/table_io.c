@@ -100,7 +100,7 @@ void ps_table_file_view(const ps_table_file *tf, ps_table *t)
  * for tens of seconds, or with a short deactivation time) is written as 0:
  * the reader refuses subnormal numbers (num_parse.h), and the file must
  * load again. */
-static double normal_or_0(double v)
+double ps_table_written_value(double v)
 {
     return v != 0.0 && fabs(v) < DBL_MIN ? 0.0 : v;
 }
@@ -145,13 +145,13 @@ int ps_table_file_write(const char *path, const ps_table_file *tf, char *msg, si
             fprintf(f, ",%.17g", (double)tf->u_q[r * PS_N_GEN + (size_t)c] / PS_TABLE_U_SCALE);
         }
         for (c = 0; c < PS_N_GEN; c++) {
-            fprintf(f, ",%.17g", normal_or_0(tf->act[r * PS_N_GEN + (size_t)c]));
+            fprintf(f, ",%.17g", ps_table_written_value(tf->act[r * PS_N_GEN + (size_t)c]));
         }
         for (c = 0; c < PS_N_JOINT; c++) {
-            fprintf(f, ",%.17g", normal_or_0(tf->torque_Nm[r * N_JOINT + (size_t)c]));
+            fprintf(f, ",%.17g", ps_table_written_value(tf->torque_Nm[r * N_JOINT + (size_t)c]));
         }
-        fprintf(f, ",%.17g,%.17g\n", normal_or_0(tf->crank_rad[r]),
-                normal_or_0(tf->cadence_rpm[r]));
+        fprintf(f, ",%.17g,%.17g\n", ps_table_written_value(tf->crank_rad[r]),
+                ps_table_written_value(tf->cadence_rpm[r]));
     }
     return ps_out_commit(&out, msg, msg_size);
 }

@@ -171,9 +171,13 @@ void ps_table_file_view(const ps_table_file *tf, ps_table *t);
  * table; a symbolic link followed; a device or FIFO written directly).
  * Activations, torques, crank angle and cadence below the normal double
  * range (2.2e-308: an activation decaying for tens of seconds) are written
- * as 0, since the loader refuses subnormal numbers (num_parse.h).
- * 0, or -1 with msg set ("path: what"). */
+ * as 0, since the loader refuses subnormal numbers (num_parse.h): see
+ * ps_table_written_value. 0, or -1 with msg set ("path: what"). */
 int ps_table_file_write(const char *path, const ps_table_file *tf, char *msg, size_t msg_size);
+
+/* The value ps_table_file_write records for a trajectory value v: v, or 0
+ * for a subnormal v (0 < |v| < DBL_MIN). */
+double ps_table_written_value(double v);
 
 /* Loads and validates path. PS_OK, or PS_ERR_FORMAT with msg =
  * "path:line: what", or "path: what" when it cannot be opened or is a

@@ -158,26 +158,28 @@ int ps_replay_row_differs(const ps_replay *r, uint32_t k, const ps_outputs *o, d
     if (k < tf->n_steps) {
         int i;
         for (i = 0; i < PS_N_GEN; i++) {
-            if (tf->act[(size_t)k * PS_N_GEN + (size_t)i] != o->activation[i]) {
+            if (tf->act[(size_t)k * PS_N_GEN + (size_t)i] !=
+                ps_table_written_value(o->activation[i])) {
                 *want = tf->act[(size_t)k * PS_N_GEN + (size_t)i];
                 *got = o->activation[i];
                 return 1 + PS_N_GEN + i;
             }
         }
         for (i = 0; i < PS_N_JOINT; i++) {
-            if (tf->torque_Nm[(size_t)k * nj + (size_t)i] != o->active_torque_Nm[i]) {
+            if (tf->torque_Nm[(size_t)k * nj + (size_t)i] !=
+                ps_table_written_value(o->active_torque_Nm[i])) {
                 *want = tf->torque_Nm[(size_t)k * nj + (size_t)i];
                 *got = o->active_torque_Nm[i];
                 return 1 + 2 * PS_N_GEN + i;
             }
         }
     }
-    if (tf->crank_rad[k] != o->crank_angle_rad) {
+    if (tf->crank_rad[k] != ps_table_written_value(o->crank_angle_rad)) {
         *want = tf->crank_rad[k];
         *got = o->crank_angle_rad;
         return PS_TABLE_FILE_COLUMNS - 2;
     }
-    if (tf->cadence_rpm[k] != o->cadence_rpm) {
+    if (tf->cadence_rpm[k] != ps_table_written_value(o->cadence_rpm)) {
         *want = tf->cadence_rpm[k];
         *got = o->cadence_rpm;
         return PS_TABLE_FILE_COLUMNS - 1;

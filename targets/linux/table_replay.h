@@ -64,7 +64,8 @@ int ps_replay_u(const ps_replay *r, const ps_outputs *now, double u[PS_N_GEN]);
 /* A file table's recorded row k against the replay's outputs o at t_k
  * (k = 0 .. n_steps; the last row, the end state, has the crank angle and
  * cadence only): -1 when the activations, net active torques, crank angle
- * and cadence are the same values, else the first column that differs
+ * and cadence are the same values (the replay's as the file records them,
+ * ps_table_written_value: a subnormal as 0), else the first column that differs
  * (ps_table_column_name) with *want the table's value and *got the
  * replay's. -1 for the built-in table (it records excitations only) and
  * for k beyond the table. */
