@@ -63,6 +63,11 @@ int ps_params_acts_on(const ps_param_desc *d, int model)
     return (d->models & PS_PARAM_MODEL(model)) != 0u;
 }
 
+int ps_params_is_pattern(const ps_param_desc *d)
+{
+    return d->offset >= offsetof(ps_params, exc_level); /* the struct's last fields */
+}
+
 const ps_param_desc *ps_params_find(const char *name)
 {
     size_t i;

@@ -8,9 +8,9 @@
  *
  * inputs: results/track.csv results/ergometer.csv
  *   results/track.csv: track model, 6000 steps of 0.001 s, distance 30.491862876502932 m,
- *     parameter hash 0xb85e09d7c7323ab6; map 72 x 15 (5 deg x 5 rpm)
+ *     parameter hash 0x8c34aa704c86b1f9; map 72 x 15 (5 deg x 5 rpm)
  *   results/ergometer.csv: ergometer model, 6000 steps of 0.001 s, distance 93.574723363470014 m,
- *     parameter hash 0x3f56408d9b75893e; map 72 x 38 (5 deg x 5 rpm)
+ *     parameter hash 0x22c6c861fa359551; map 72 x 38 (5 deg x 5 rpm)
  */
 #include <stddef.h>
 #include <stdint.h>
@@ -7106,7 +7106,7 @@ static const uint16_t track_map_q[12960] = {
 
 static const ps_table track_table = {
     PS_MODEL_TRACK,
-    UINT64_C(0xb85e09d7c7323ab6),
+    UINT64_C(0x8c34aa704c86b1f9),
     0x1.0624dd2f1a9fcp-10, /* dt_s = 0.001 */
     PS_RK_RK4,
     6000u,
@@ -15867,7 +15867,7 @@ static const uint16_t ergometer_map_q[32832] = {
 
 static const ps_table ergometer_table = {
     PS_MODEL_ERGOMETER,
-    UINT64_C(0x3f56408d9b75893e),
+    UINT64_C(0x22c6c861fa359551),
     0x1.0624dd2f1a9fcp-10, /* dt_s = 0.001 */
     PS_RK_RK4,
     6000u,

@@ -26,7 +26,7 @@ uint64_t ps_table_params_hash(const ps_params *p, ps_model_kind model)
             uint64_t u;
         } v;
         int k;
-        if (!ps_params_acts_on(d, (int)model)) {
+        if (!ps_params_acts_on(d, (int)model) || ps_params_is_pattern(d)) {
             continue;
         }
         v.d = ps_params_get(p, d) + 0.0; /* -0 + 0 = +0: -0 and +0 hash alike */

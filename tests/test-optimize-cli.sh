@@ -138,6 +138,12 @@ check "another model's parameters: one warning each, naming the models they act 
 printf 'ergo_viscous_Nms = 0.03\n' >"$tmp/own.cfg"
 expect_refusal "a parameter of the table's own model changes the hash" "$tmp/a1.csv" \
     ergometer "parameter hash mismatch" --config "$tmp/own.cfg"
+# the built-in excitation pattern is a policy, not the rider: no hash
+# mismatch (it was refused as made for "another rider/bicycle")
+printf 'exc_level = 0.5\nexc_knee_ext_on_rad = 1\n' >"$tmp/exc.cfg"
+$PS sim --model ergometer --table "$tmp/a1.csv" --config "$tmp/exc.cfg" >"$tmp/exc.out" 2>&1
+check "the excitation pattern's parameters leave the hash alone: the table replays exactly" \
+    "[ $? -eq 0 ] && grep -q '^table_trajectory_reproduced = exactly' '$tmp/exc.out' && ! grep -q 'mismatch' '$tmp/exc.out'"
 { head -n 2 "$tmp/a1.csv"; printf '# note: %09000d\n' 0; tail -n +3 "$tmp/a1.csv"; } >"$tmp/long.csv"
 expect_refusal "a line over the limit is refused, the limit named (file:line)" "$tmp/long.csv" \
     ergometer "long.csv:3: line over 8191 characters"

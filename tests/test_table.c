@@ -387,6 +387,29 @@ static void params_hash(void)
     PS_CHECK(ps_table_params_hash(&q, PS_MODEL_ERGOMETER) ==
              ps_table_params_hash(&p, PS_MODEL_ERGOMETER));
     PS_CHECK(ps_table_params_hash(&p, PS_MODEL_ERGOMETER) != h0);
+    /* the built-in excitation pattern (a policy) leaves it alone, every one
+     * of its entries, in every model; the entries before it are no pattern */
+    {
+        size_t i, n_pattern = 0;
+        int m;
+        for (i = 0; i < ps_params_count(); i++) {
+            const ps_param_desc *d = ps_params_desc_at(i);
+            const int pattern = strncmp(d->name, "exc_", 4) == 0;
+            PS_CHECK_EQ_INT(ps_params_is_pattern(d), pattern);
+            if (!pattern) {
+                continue;
+            }
+            n_pattern++;
+            for (m = 0; m < 3; m++) {
+                q = p;
+                *(double *)((char *)&q + d->offset) =
+                    ps_params_get(&p, d) == d->max ? d->min : d->max;
+                PS_CHECK(ps_table_params_hash(&q, (ps_model_kind)m) ==
+                         ps_table_params_hash(&p, (ps_model_kind)m));
+            }
+        }
+        PS_CHECK_EQ_INT((int)n_pattern, 2 + 3 * PS_PARAMS_N_EXERTION);
+    }
     PS_INFO("hash of the default parameters: 0x%016llx (track)", (unsigned long long)h0);
 }
 
@@ -715,10 +738,11 @@ static int prefix(const char *s, const char *pre)
     return strncmp(s, pre, strlen(pre)) == 0;
 }
 
-/* The parameters of model m, written out by name (docs/model.md): the
- * ergometer's flywheel data for the ergometer, the trainer's for the
- * trainer, the bicycle, tyres and air for the track model, the drive's
- * efficiency for the two with a drive. */
+/* The parameters of model m that its tables' hash covers, written out by
+ * name (docs/model.md): the ergometer's flywheel data for the ergometer,
+ * the trainer's for the trainer, the bicycle, tyres and air for the track
+ * model, the drive's efficiency for the two with a drive; the built-in
+ * excitation pattern (exc_*) for none. */
 static int own_param(const char *n, int m)
 {
     const int ergo = prefix(n, "ergo_"), trainer = prefix(n, "trainer_");
@@ -728,6 +752,9 @@ static int own_param(const char *n, int m)
                       strcmp(n, "bearing_loss_enable") == 0;
     if (strcmp(n, "drive_efficiency") == 0) {
         return m != PS_MODEL_ERGOMETER;
+    }
+    if (prefix(n, "exc_")) {
+        return 0;
     }
     if (ergo || trainer || track) {
         return (ergo && m == PS_MODEL_ERGOMETER) || (trainer && m == PS_MODEL_TRAINER) ||

@@ -135,7 +135,7 @@ typedef struct ps_params {
     double losses_enable;         /* drive loss, friction, tyre damping, options */
     double tyre_friction_enable;  /* longitudinal tyre force (0 = ice)        */
 
-    /* --- built-in excitation (excitation.h) ----------------------------------------- */
+    /* --- built-in excitation (excitation.h): the last fields (ps_params_is_pattern) -- */
     double exc_level;             /* excitation at the top of a window, [0,1] */
     double exc_ramp_rad;          /* width of the raised-cosine edges (0 = on/off) */
     ps_params_window exc_window[PS_PARAMS_N_EXERTION];
@@ -206,6 +206,13 @@ const ps_param_desc *ps_params_desc_at(size_t i);
 /* 1 when the entry acts on the model of kind `model` (ps_model_kind),
  * else 0; 1 for every entry when `model` is not a model kind. */
 int ps_params_acts_on(const ps_param_desc *d, int model);
+
+/* 1 when the entry belongs to the built-in excitation pattern (exc_*,
+ * excitation.h): a rider's policy, which drives the model under
+ * `--excitation builtin` and starts the optimiser's search, but is no part
+ * of the rider, the bicycle or the problem a table solves (so
+ * ps_table_params_hash leaves it out); else 0. */
+int ps_params_is_pattern(const ps_param_desc *d);
 
 /* Entry by exact name; NULL when there is none. */
 const ps_param_desc *ps_params_find(const char *name);

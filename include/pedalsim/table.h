@@ -64,7 +64,9 @@
  *
  * Parameter hash (ps_table_params_hash)
  *   64-bit FNV-1a (Fowler, Noll, Vo) over every parameter that acts on the
- *   table's model (ps_params_acts_on, params.h), in params.h order: its
+ *   table's model (ps_params_acts_on, params.h) but those of the built-in
+ *   excitation pattern (ps_params_is_pattern: a policy, not the rider or
+ *   the bicycle; a replay does not read them), in params.h order: its
  *   name, a zero byte, and the 8 bytes of its IEEE double value, least
  *   significant byte first (-0 hashed as +0: the two are the same
  *   parameter value). The same parameter values give the same hash on
