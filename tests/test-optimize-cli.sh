@@ -151,6 +151,12 @@ sed '1s/v1/v7/' "$tmp/a1.csv" >"$tmp/v7.csv"
 expect_refusal "wrong version refused (file:line)" "$tmp/v7.csv" ergometer "v7.csv:1: unsupported"
 head -n 300 "$tmp/a1.csv" >"$tmp/trunc.csv"
 expect_refusal "truncated file refused (file:line)" "$tmp/trunc.csv" ergometer "trunc.csv:300: truncated"
+# a short file claiming 1e7 steps (2.9 GB of rows): truncated where it ends,
+# also under a 1-GB address-space limit (it was "out of memory")
+sed 's/^# steps: .*/# steps: 10000000/' "$tmp/trunc.csv" >"$tmp/claim.csv"
+out=$(ulimit -v 1000000; $PS sim --model ergometer --table "$tmp/claim.csv" 2>&1)
+check "a step count the file cannot hold: truncated where it ends, no allocation for it" \
+    "[ $? -eq 2 ] && echo \"\$out\" | grep -q 'claim.csv:300: truncated: the header says 10000000 steps, the file ends after'"
 awk 'NR==40{sub(/,[^,]*$/, ",nan")}1' "$tmp/a1.csv" >"$tmp/nan.csv"
 expect_refusal "NaN refused (file:line)" "$tmp/nan.csv" ergometer "nan.csv:40: .*not finite"
 awk -F, 'NR==41{$1="0.5"}1' OFS=, "$tmp/a1.csv" >"$tmp/time.csv"
@@ -237,8 +243,16 @@ check "SIGINT in the check: exit 0, the check stage was interrupted" \
     "[ $rc -eq 0 ] && grep -q '^stage_8 = check-finer .*stop interrupted' '$tmp/ck.out'"
 check "SIGINT in the check: the answer's table and summary are not marked interrupted" \
     "grep -qx 'model = ergometer' '$tmp/ck.out' && grep -q '^# solver: pedalsim optimize: maximise' '$tmp/ck.csv'"
-check "SIGINT in the check: the criterion is not decided" \
-    "grep -q '^finer_parametrisation_gain_pct = .*criterion < 0.5: not decided, the check was interrupted after [0-9]* of [0-9]* generations)' '$tmp/ck.out' && ! grep -q ': met)' '$tmp/ck.out'"
+# (a gain below 0.5 % so far decides nothing; one of 0.5 % or more is NOT
+# met however far the check got, as under --budget)
+ckg=$(sed -n 's/^finer_parametrisation_gain_pct = \([-0-9.]*\) .*/\1/p' "$tmp/ck.out")
+if awk -v g="$ckg" 'BEGIN { exit !(g < 0.5) }'; then
+    ckwant='criterion < 0.5: not decided, the check was interrupted after [0-9]* of [0-9]* generations)'
+else
+    ckwant='criterion < 0.5: NOT met, found before the check was interrupted after [0-9]* of [0-9]* generations)'
+fi
+check "SIGINT in the check: the criterion is not met by it (gain $ckg %)" \
+    "[ -n '$ckg' ] && grep -q '^finer_parametrisation_gain_pct = .*$ckwant' '$tmp/ck.out' && ! grep -q ': met)' '$tmp/ck.out'"
 
 # 4g. the stop is acknowledged on stderr as the signal comes (also with
 #     --quiet: it answers the user's key), and a second signal ends the
@@ -281,12 +295,12 @@ check "a second SIGINT while the table is written: killed (status $rc), its temp
     "[ $seen -eq 1 ] && [ $rc -eq 130 ] && [ -z \"\$(ls -A '$tmp/twice')\" ]"
 
 # 4f. a check cut by --budget decides nothing either: 16 generations over
-#     1193 variables found +0.408 % and said "met", where a larger budget
+#     1193 variables (1 a window of the 16) found +0.408 % and said "met", where a larger budget
 #     beats that answer by 67 %
 $PS optimize --model ergometer --duration 1 --budget 0.002 --check --quiet --out "$tmp/cr.csv" \
     >"$tmp/cr.out" 2>/dev/null
 check "a check cut by --budget: not decided (not 'met')" \
-    "[ $? -eq 0 ] && grep -q '^finer_parametrisation_gain_pct = .*criterion < 0.5: not decided, --budget cut the check to [0-9]* generations, the full check runs 60 a window)' '$tmp/cr.out' && ! grep -q ': met)' '$tmp/cr.out'"
+    "[ $? -eq 0 ] && grep -q '^finer_parametrisation_gain_pct = .*criterion < 0.5: not decided, --budget cut the check to 16 generations, the full check runs 960)' '$tmp/cr.out' && ! grep -q ': met)' '$tmp/cr.out'"
 
 # 4c. a process limit that lets only 2 threads start: --threads 8 runs on 2
 #     and says so (a warning, and "2 threads" in the summary); run as nobody

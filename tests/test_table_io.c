@@ -415,6 +415,10 @@ static void validation_errors(void)
     expect_error(good, "# dt_s: 0.001", "# dt_s: 1e-320", "below the smallest normal double", 4);
     expect_error(good, "# rk: rk4", "# rk: rk45", "unknown integrator", 5);
     expect_error(good, "# steps: 20", "# steps: 21", "truncated", 34);
+    /* a step count the file cannot hold: truncated where it ends (rows are
+     * allocated for what the file can hold, not for 1e7: 2.9 GB) */
+    expect_error(good, "# steps: 20", "# steps: 10000000",
+                 "truncated: the header says 10000000 steps, the file ends after 20 data rows", 34);
     expect_error(good, "# steps: 20", "# steps: 19", "more data rows", 34);
     expect_error(good, "# steps: 20", "# steps: twenty", "steps", 6);
     expect_error(good, "# steps: 20", "# steps:  20", "steps: expected", 6);

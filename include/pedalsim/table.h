@@ -39,9 +39,11 @@
  *   (i = 0 .. n_cadence - 1). During a start-up the cadence rises with time,
  *   so the trajectory passes each crank angle once per revolution at an
  *   increasing cadence: a "crossing" of column j is a step k whose crank
- *   interval from theta_k (included) to theta_k+1 (excluded), in either
- *   direction of rotation, contains an angle congruent to column j's (mod
- *   2 pi), a fraction f of the way from theta_k to theta_k+1; it carries
+ *   interval [min(theta_k, theta_k+1), max(theta_k, theta_k+1)) (the lower
+ *   end included, the upper excluded, in either direction of rotation: a
+ *   forward step includes theta_k, a backward one theta_k+1) contains an
+ *   angle congruent to column j's (mod 2 pi), a fraction f of the way from
+ *   theta_k to theta_k+1; it carries
  *   the excitations and the cadence interpolated at that point,
  *   (1 - f) u_k + f u_k+1 (u_k alone in the last step) and (1 - f) c_k +
  *   f c_k+1. Cell (i, j) is then (rounded to the nearest q)

@@ -640,8 +640,7 @@ int ps_cmd_optimize(int argc, char **argv)
                     "s (%s at t = %.4g s); the search starts among failures and may find no "
                     "trajectory that does not fail\n",
                     o.start != NULL ? "the --start policy" : "the built-in windows", o.dt_s,
-                    r0.fail_code == PS_ERR_RANGE ? "energy balance or range broken"
-                                                         : ps_strerror(r0.fail_code),
+                    ps_opt_fail_name(r0.fail_code),
                     (double)r0.fail_step * o.dt_s);
         }
     }

@@ -170,6 +170,12 @@ double ps_opt_penalty_m(double p)
     return PS_OPT_PENALTY_SOFT_M - span * expm1(-(p - PS_OPT_PENALTY_SOFT_M) / span);
 }
 
+const char *ps_opt_fail_name(int fail_code)
+{
+    return fail_code == PS_ERR_RANGE ? "energy balance broken or the speed / cadence limit passed"
+                                     : ps_strerror(fail_code);
+}
+
 double ps_opt_fail_score(const ps_opt_problem *pb, double distance_m, double v1, double v2)
 {
     /* the failing step's state can be anything (a blow-up at a coarse dt

@@ -133,6 +133,11 @@ void ps_opt_problem_init(ps_opt_problem *pb, const ps_params *p, ps_model_kind m
  * then the rising tail towards PS_OPT_PENALTY_CAP_M (above). */
 double ps_opt_penalty_m(double p);
 
+/* What a failed result's fail_code means, for messages: PS_ERR_RANGE is
+ * "energy balance broken or the speed / cadence limit passed" (the
+ * evaluation's own checks), any other code ps_strerror's text. */
+const char *ps_opt_fail_name(int fail_code);
+
 /* The score of a failed simulation that reached distance_m with violations
  * v1, v2 (above): at most PS_OPT_FAIL_DISTANCE_M - pb->fail_penalty_m. */
 double ps_opt_fail_score(const ps_opt_problem *pb, double distance_m, double v1, double v2);

@@ -124,6 +124,8 @@ void ps_opt_plan_make(ps_opt_plan *plan, double dt_s, double duration_s,
     plan->n = 7;
     plan->check = windows("check-finer", &time33, dt_s, 0.002, gens(60, budget), 1, s0 + 9u);
     plan->check_reduced = gens(60, budget) < gens(60, 1.0);
+    plan->check_full = plan->check;
+    plan->check_full.max_iter = gens(60, 1.0);
 }
 
 void ps_opt_plan_from_start(ps_opt_plan *plan)

@@ -84,6 +84,8 @@ typedef struct {
     ps_opt_stage check;
     int check_reduced;       /* --budget below 1 cut the check's generations:
                                 its gain is then no near-optimality verdict  */
+    ps_opt_stage check_full; /* the check at --budget 1 (its generations
+                                are what check_reduced is told against) */
 } ps_opt_plan;
 
 /* The step the stages up to 5 nodes run at, at most (dt_search); the

@@ -56,7 +56,7 @@ static int render(ps_opt_report *rep, const ps_opt_problem *pb0, const ps_policy
     tr.distance_m = dist;
     if (ps_opt_evaluate(&pb, best, &rep->final_r, &tr) != PS_OK || rep->final_r.fail_code != PS_OK) {
         snprintf(msg, msg_size, "the final trajectory failed (%s at step %" PRIu64 ")",
-                 ps_strerror(rep->final_r.fail_code), rep->final_r.fail_step);
+                 ps_opt_fail_name(rep->final_r.fail_code), rep->final_r.fail_step);
         rc = -1;
         goto done;
     }
@@ -197,6 +197,7 @@ int ps_opt_report_make(ps_opt_report *rep, const ps_opt_problem *pb, const ps_po
         rep->check_interrupted = res[n_run - 1].stop == -1;
         rep->check_gens = res[n_run - 1].iters;
         rep->check_max_gens = ps_opt_stage_max_gens(&plan->check);
+        rep->check_full_gens = ps_opt_stage_max_gens(&plan->check_full);
         rep->check_reduced = plan->check_reduced;
     }
     /* the solver line: settings only (deterministic for a seed) */
@@ -335,7 +336,7 @@ void ps_opt_report_print(FILE *f, const ps_opt_report *rep, const char *out_path
                     "distance less the joint-bound penalty, is not positive; the check's "
                     "score %.6f m, %+.6f m; criterion < 0.5: not decided)\n",
                     rep->final_r.score, rep->check_m, rep->check_m - rep->final_r.score);
-        } else if (rep->check_interrupted) {
+        } else if (rep->check_interrupted && g < 0.5) {
             fprintf(f,
                     "finer_parametrisation_gain_pct = %.3f  (over the answer's score %.6f m, its "
                     "distance less the joint-bound penalty; criterion < 0.5: not decided, the "
@@ -348,9 +349,15 @@ void ps_opt_report_print(FILE *f, const ps_opt_report *rep, const char *out_path
             fprintf(f,
                     "finer_parametrisation_gain_pct = %.3f  (over the answer's score %.6f m, its "
                     "distance less the joint-bound penalty; criterion < 0.5: not decided, "
-                    "--budget cut the check to %ld generations, the full check runs 60 a "
-                    "window)\n",
-                    g, rep->final_r.score, rep->check_max_gens);
+                    "--budget cut the check to %ld generations, the full check runs %ld)\n",
+                    g, rep->final_r.score, rep->check_max_gens, rep->check_full_gens);
+        } else if (rep->check_interrupted) {
+            /* a gain found is a counterexample however far the check got */
+            fprintf(f,
+                    "finer_parametrisation_gain_pct = %.3f  (over the answer's score %.6f m, its "
+                    "distance less the joint-bound penalty; criterion < 0.5: NOT met, found "
+                    "before the check was interrupted after %ld of %ld generations)\n",
+                    g, rep->final_r.score, rep->check_gens, rep->check_max_gens);
         } else {
             fprintf(f,
                     "finer_parametrisation_gain_pct = %.3f  (over the answer's score %.6f m, its "

@@ -48,6 +48,7 @@ typedef struct {
     int check_interrupted;        /* the check stopped by an interrupt: its
                                      gain decides nothing                    */
     long check_gens, check_max_gens;
+    long check_full_gens;         /* the same check's generations at --budget 1 */
     int check_reduced;            /* cut by --budget: a gain below 0.5 %
                                      decides nothing                          */
     double peak_power_W, peak_torque_Nm, end_cadence_rpm, end_speed_m_s;

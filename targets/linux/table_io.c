@@ -293,7 +293,7 @@ int ps_table_file_match(const ps_table_file *tf, ps_model_kind model, ps_params 
                  "parameter hash mismatch: the table was optimised for parameters with hash "
                  "0x%016" PRIx64 ", the parameters in use hash to 0x%016" PRIx64 "%s",
                  tf->param_hash, h,
-                 force ? " (--force: replaying anyway; the result is not the optimum of these "
+                 force ? " (--force: taken anyway; its replay is not the optimum of these "
                          "parameters)"
                        : " (another rider/bicycle/model version; --force replays it anyway)");
         if (!force) {

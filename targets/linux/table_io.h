@@ -97,8 +97,11 @@
  *   replay is then not the optimum of the parameters in use).
  *
  * Memory
- *   ps_table_file_load allocates the columns on the heap (about 0.8 kB per
- *   row); ps_table_file_free releases them. Writing allocates nothing.
+ *   ps_table_file_load allocates the columns on the heap (288 bytes a row:
+ *   1.7 MB for 6 s at 1 ms) for the header's step count, but for no more
+ *   rows than the rest of a regular file can hold (a short file that claims
+ *   1e7 steps is reported truncated where it ends); ps_table_file_free
+ *   releases them. Writing allocates nothing.
  */
 #ifndef PS_TABLE_IO_H
 #define PS_TABLE_IO_H

@@ -505,7 +505,7 @@ static int load(FILE *f, loader *ld, ps_table_file *tf)
     int seen[K_COUNT] = {0};
     int rc = PS_OK, got;
     size_t i;
-    uint32_t k = 0;
+    uint32_t k = 0, cap = 0;
     if (line == NULL) {
         return fail(ld, "out of memory");
     }
@@ -562,8 +562,24 @@ static int load(FILE *f, loader *ld, ps_table_file *tf)
     if (rc == PS_OK) {
         rc = column_line(ld, line);
     }
-    if (rc == PS_OK && ps_table_file_alloc(tf, hdr.n_steps) != 0) {
-        rc = fail(ld, "out of memory for %" PRIu32 " rows", hdr.n_steps);
+    if (rc == PS_OK) {
+        /* rows are allocated for the header's step count, but no more than
+         * a regular file's rest can hold (each row at least a digit and a
+         * separator per column): a short file claiming 1e7 steps is
+         * reported truncated where it ends, not refused for memory */
+        struct stat st;
+        const long at = ftell(f);
+        const double min_row = 2.0 * (double)PS_TABLE_FILE_COLUMNS;
+        cap = hdr.n_steps;
+        if (at >= 0 && fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode)) {
+            const double fit = floor(((double)st.st_size - (double)at) / min_row);
+            if (fit < (double)cap) {
+                cap = fit > 1.0 ? (uint32_t)fit : 1u;
+            }
+        }
+    }
+    if (rc == PS_OK && ps_table_file_alloc(tf, cap) != 0) {
+        rc = fail(ld, "out of memory for %" PRIu32 " rows", cap);
     }
     if (rc == PS_OK) {
         double *t_s = tf->t_s, *u = tf->u, *act = tf->act, *tq = tf->torque_Nm;
@@ -604,6 +620,10 @@ static int load(FILE *f, loader *ld, ps_table_file *tf)
         }
         if (k >= tf->n_steps) {
             rc = fail(ld, "more data rows than the header's %" PRIu32 " steps", tf->n_steps);
+            break;
+        }
+        if (k >= cap) { /* only if the file grew while it was read */
+            rc = fail(ld, "the file grew while it was read (%" PRIu32 " rows allocated)", cap);
             break;
         }
         rc = data_row(ld, tf, k, line);
