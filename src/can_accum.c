@@ -46,6 +46,8 @@ void ps_can_accum_reset(ps_can_tx *tx)
     tx->next_event_angle_rad = 0.0;
     tx->crank_revs = 0;
     tx->last_event_t_s = 0.0;
+    tx->t_offset_s = 0.0;
+    tx->have_time = false;
     tx->rev_torque_Nm = 0.0;
     tx->event_torque_Nm = 0.0;
     tx->energy_J = 0.0;
@@ -69,6 +71,11 @@ static void keep_prev(ps_can_tx *tx, const ps_outputs *out, double torque, doubl
 
 static void rebase(ps_can_tx *tx, const ps_outputs *out, double torque, double power)
 {
+    if (tx->have_time && out->t_s < tx->prev_t_s) {
+        /* the stream's time goes on from the last output's */
+        tx->t_offset_s += tx->prev_t_s - out->t_s;
+    }
+    tx->have_time = true;
     tx->have_prev = true;
     keep_prev(tx, out, torque, power);
     /* the next multiple of 2 pi strictly above the present angle */
@@ -109,7 +116,7 @@ static void crank_events(ps_can_tx *tx, double angle, double dtheta, double dt, 
         f = 1.0;
     }
     tx->crank_revs += ps_can_wrap_floor(n + 1.0, 4294967296.0); /* mod 2^32 */
-    tx->last_event_t_s = tx->prev_t_s + f * dt;
+    tx->last_event_t_s = tx->prev_t_s + f * dt + tx->t_offset_s;
     /* the revolutions completed: their sum, negative net work counted as 0 */
     rev = tx->rev_torque_Nm + f * dtorque;
     if (rev > 0.0) {

@@ -641,10 +641,33 @@ static void stopped_and_reset_simulation(void)
         PS_CHECK_EQ_INT(tx.energy_J == e_before, 1);
         PS_CHECK_EQ_INT(tx.power_events - ev_before, 100); /* events continue, zero power */
     }
-    /* RESET: the simulator starts again at step 0; totals keep counting up */
-    for (t = 0; t < 5000; t++) {
-        rider((uint64_t)t, &o);
-        (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+    /* RESET: the simulator starts again at step 0; totals keep counting up,
+     * and the crank events' time goes on from the last output's (it went
+     * back by 5 s: a receiver read 62.5 s, modulo 64, between two events) */
+    {
+        double ev_t = floor(tx.last_event_t_s * 1024.0) / 1024.0, worst_back = 0.0; /* as sent */
+        size_t k;
+        size_t m;
+        ps_can_db_phys p;
+        for (t = 0; t < 5000; t++) {
+            rider((uint64_t)t, &o);
+            (void)ps_can_tx_step(&tx, &o, &st, fr, PS_CAN_TX_MAX_FRAMES, &n);
+            for (k = 0; k < n; k++) {
+                decode(&fr[k], &m, &p);
+                if (m == PS_CAN_MSG_CRANK_EVENT) {
+                    const double e = p.crank_event.last_crank_event_time;
+                    if (ev_t - e > worst_back) {
+                        worst_back = ev_t - e;
+                    }
+                    ev_t = e;
+                }
+            }
+        }
+        PS_CHECK_EQ_INT(worst_back == 0.0, 1);
+        PS_CHECK(tx.t_offset_s == 4999.0 * DT);
+        PS_CHECK_NEAR(tx.last_event_t_s, 4999.0 * DT + (double)4999 * DT, 0.5);
+        PS_INFO("after the reset the event time continues from %.3f s (offset %.3f s)",
+                4999.0 * DT, tx.t_offset_s);
     }
     PS_CHECK(tx.crank_revs > revs_before);
     PS_CHECK_NEAR(tx.energy_J, 2.0 * e_before, 1e-6 * e_before);

@@ -534,8 +534,9 @@ typedef struct {
     /* Completed forward crank revolutions; rolls over at 65536. */
     double crank_revolutions; /* no unit, [0|65535] */
     /*
-     * Simulation time of the last crank event in 1/1024 s; rolls over at 64
-     * s.
+     * Time of the last crank event in 1/1024 s: the simulation time,
+     * continued across a RESET so that it never goes back
+     * (pedalsim/can_stream.h); rolls over at 64 s.
      */
     double last_crank_event_time; /* s, [0|63.9990234375] */
     /*

@@ -44,7 +44,11 @@
  *   ps_can_tx_rebase (a re-initialised simulator whose step numbers do not
  *   show it); an unchanged out->step (stopped) adds nothing.
  *   They are never reset by a simulator RESET (only by ps_can_tx_init), so a
- *   receiver's differences stay valid across a reset. Roll-over is the
+ *   receiver's differences stay valid across a reset. Nor does the time of
+ *   CrankEvent.LastCrankEventTime go back: it is the simulation time plus an
+ *   offset that grows at a re-base whose output is earlier than the last
+ *   one (a RESET restarts the simulation's time at 0), so that the stream's
+ *   time goes on from the last output's; 0 until the first such re-base. Roll-over is the
  *   documented modulo of each signal (e.g. LastCrankEventTime at 64 s),
  *   never a saturation. A crank event is the right crank passing top dead
  *   centre (unwrapped crank angle reaching the next multiple of 2 pi) going
@@ -216,7 +220,12 @@ typedef struct {
     double prev_t_s, prev_angle_rad, prev_torque_Nm, prev_power_W, prev_distance_m;
     double next_event_angle_rad;   /* crank angle of the next crank event        */
     uint32_t crank_revs;           /* completed revolutions (mod 2^32)           */
-    double last_event_t_s;         /* simulation time of the last event          */
+    double last_event_t_s;         /* stream time of the last event: simulation
+                                      time plus t_offset_s                     */
+    double t_offset_s;             /* added to the simulation time so that the
+                                      stream's time never goes back (a RESET
+                                      restarts the simulation's at 0)          */
+    bool have_time;                /* prev_t_s holds an output's time          */
     double rev_torque_Nm;          /* torque sum of the revolution in progress
                                       (signed: work / 2 pi since the last event) */
     double event_torque_Nm;        /* AccumTorque latched at the last event
