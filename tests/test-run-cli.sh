@@ -605,5 +605,15 @@ head -n "$((nh + 100))" "$T" | sed "s/^# steps: 6000/# steps: 100/; s/^# end_cra
 refuse "--table file: a table of less than one revolution (no map) -> exit 2" "no crank-angle x cadence map" \
     --model track --table "file:$tmp/short.csv"
 
+# a scenario's AppUser masses a trainer refuses (a 600-kg rider): sent on
+# the bus for the controller under test, refused by the simulator's own
+# plant as a scenario event (it was counted as a rejected received frame,
+# and Status carried RX_REJECT with nothing received)
+printf '0 model trainer\n0 reset\n0 start\n0 user 600 10\n0.5 end\n' >"$tmp/user.scn"
+out=$("$PS" run --fast --scenario "$tmp/user.scn" --can "log:$tmp/user.log" 2>&1)
+rc=$?
+check '[ $rc -eq 0 ] && grep -q " 133#" "$tmp/user.log" && echo "$out" | grep -q "rejected 0 " && echo "$out" | grep -q "5 of 5 events applied, 1 refused" && echo "$out" | grep -q "first refused: .*user.scn:4: user: value out of range"' \
+    "scenario user 600 kg: on the bus, refused by the plant as an event, no frame rejected" "exit $rc: $out"
+
 echo "test-run-cli: $pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -53,6 +53,17 @@ int ps_scn_player_init(ps_scn_player *pl, const ps_scn *scn, uint64_t period_us,
 
 /* ---- applying events ---------------------------------------------------------- */
 
+/* Counts event e as refused with error rc (the first refusal is kept). */
+static void refuse(ps_scn_player *pl, const ps_scn_event *e, int rc)
+{
+    if (pl->refused == 0u) { /* the first one is the cause of the others */
+        pl->refused_line = e->line;
+        pl->refused_kind = e->kind;
+        pl->refused_code = rc;
+    }
+    pl->refused++;
+}
+
 static void control(ps_run *r, int command, const ps_scn_event *e)
 {
     ps_run_state *rs = &r->rs;
@@ -66,14 +77,8 @@ static void control(ps_run *r, int command, const ps_scn_event *e)
     c.target_cadence = rs->cmd.target_cadence_rpm;
     {
         const int rc = ps_run_state_control(rs, &c);
-        ps_scn_player *pl = &r->hil.player;
         if (rc != PS_OK) {
-            if (pl->refused == 0u) { /* the first one is the cause of the others */
-                pl->refused_line = e->line;
-                pl->refused_kind = e->kind;
-                pl->refused_code = rc;
-            }
-            pl->refused++;
+            refuse(&r->hil.player, e, rc);
         }
     }
     rs->cmd = keep;
@@ -203,8 +208,15 @@ static void apply(ps_run *r, const ps_scn_event *e, uint64_t t_us)
         pl->have_user = 1;
         pl->user = ph;
         send_app(r, (int)PS_CAN_MSG_APP_USER, &ph, t_us);
-        /* the simulator consumes AppUser itself as well (run_trainer.h) */
-        (void)ps_run_trainer_frame(&r->hil.trainer, PS_CAN_MSG_APP_USER, &ph, r->tick);
+        /* the simulator consumes AppUser itself as well (run_trainer.h);
+         * masses a trainer refuses (ps_app_user_ok) still go on the bus, for
+         * the controller under test, but its own plant refuses them as a
+         * scenario event, not as a received frame */
+        if (ps_app_user_ok(e->v[0], e->v[1])) {
+            (void)ps_run_trainer_frame(&r->hil.trainer, PS_CAN_MSG_APP_USER, &ph, r->tick);
+        } else {
+            refuse(pl, e, PS_ERR_RANGE);
+        }
         pl->next_user_tick = r->tick + APP_CYCLE_US / pl->period_us;
         break;
     case PS_SCN_BRAKE:

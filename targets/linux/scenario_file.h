@@ -58,7 +58,11 @@
  *                              (default 0.51), head wind -32.768..32.767 m/s
  *                              (default 0)
  *     resistance PCT           AppResistance: 0..100 %
- *     user RIDER_KG BIKE_KG    AppUser: 0.01..655.34 kg (0 is "not given"), 0..50 kg
+ *     user RIDER_KG BIKE_KG    AppUser: 0.01..655.34 kg (0 is "not given"), 0..50 kg;
+ *                              masses a trainer refuses (ps_app_user_ok: a
+ *                              rider of 1..500 kg) are still sent, and the
+ *                              simulator's own plant refuses them as a
+ *                              refused scenario event
  *   The simulator's own brake command (the bench playing the controller;
  *   run_trainer.h "Command sources"):
  *     brake off | brake torque NM | brake erg W | brake resistance PCT |
