@@ -78,6 +78,7 @@ typedef struct {
     ps_logwriter log;
     ps_canb can;
     ps_can_tx tx;
+    uint64_t tx_sat_before;     /* tx.saturations before this period's step   */
     uint64_t tx_inits;          /* rs.inits the accumulators last re-based on  */
     ps_can_rx rx;
     ps_run_state rs;

@@ -40,7 +40,9 @@ const char *const ps_run_csv_cols[PS_RUN_CSV_COLS] = {
     "work_in_J",
     "work_loss_J",
     "constraint_pos_m",
-    "fault_flags",           /* as sent in Status (when due)                */
+    "fault_flags",           /* Status's flags of this period, SATURATED
+                                when a value saturated in it (Status keeps
+                                that bit until its next frame)              */
     "latency_us",            /* this period's wake-up latency (0 in --fast) */
     "compute_us",            /* the previous period's compute time (0 in
                                 --fast, so batch logs are reproducible)      */
@@ -93,7 +95,10 @@ void ps_run_csv_fill(ps_run *r, uint64_t t_us)
     v[k++] = o->work_in_J;
     v[k++] = o->work_loss_J;
     v[k++] = o->constraint_pos_m;
-    v[k++] = r->status.fault_flags;
+    v[k++] = (double)(r->status.fault_flags |
+                      (r->tx.saturations != r->tx_sat_before
+                           ? (unsigned)PS_CAN_STATUS_FAULT_FLAGS_SATURATED_CHOICE
+                           : 0u));
     v[k++] = r->opt.fast ? 0.0 : (double)r->loop.last_latency_ns * 1e-3;
     v[k++] = r->opt.fast ? 0.0 : (double)r->loop.last_compute_ns * 1e-3;
     v[k++] = (double)r->loop.overruns;

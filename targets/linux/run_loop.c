@@ -192,6 +192,7 @@ static void transmit(ps_run *r, uint64_t t_us)
         ps_can_tx_rebase(&r->tx);
         r->tx_inits = r->rs.inits;
     }
+    r->tx_sat_before = r->tx.saturations;
     if (ps_can_tx_step(&r->tx, &r->rs.out, &r->status, frames, PS_CAN_TX_MAX_FRAMES, &n) !=
         PS_OK) {
         return; /* only for NULL pointers / capacity: cannot happen here */

@@ -132,11 +132,30 @@ def compare(db, sched, frames_by_msg, ticks_by_msg, head, rows, suite, tag="", a
                 if err > factor * 1.0001:
                     bad.append("%s.%s tick %d: frame %.6g, CSV %.9g -> %.6g" % (name, s, k, got[s], v, e))
             if name == "Status":
-                ff = int(got["FaultFlags"]) & ~256  # SATURATED is added by the stream
+                ff = int(got["FaultFlags"]) & ~256  # SATURATED: below
                 cf = int(row[col["fault_flags"]]) & ~256
                 n += 1
                 if ff != cf:
                     bad.append("Status.FaultFlags tick %d: frame %d, CSV %d" % (k, ff, cf))
+    # SATURATED (256): the CSV marks the periods in which a value saturated,
+    # a Status frame every one since the Status before (when the CSV has a
+    # row for each of those ticks)
+    st_ticks = ticks_by_msg.get("Status", [])
+    sat_n = 0
+    for i, (fr, k) in enumerate(zip(frames_by_msg.get("Status", []), st_ticks)):
+        k0 = st_ticks[i - 1] + 1 if i > 0 else 0
+        span = [by_tick.get(t) for t in range(k0, k + 1)]
+        if any(r is None for r in span):
+            continue
+        want_sat = any(int(r[col["fault_flags"]]) & 256 for r in span)
+        got_sat = bool(int(pslog.decode(db, fr)["FaultFlags"]) & 256)
+        sat_n += want_sat
+        n += 1
+        if want_sat != got_sat:
+            bad.append("Status.FaultFlags SATURATED tick %d: frame %d, CSV rows %d..%d %d"
+                       % (k, got_sat, k0, k, want_sat))
+    if sat_n:
+        suite.info("%s%d Status frames carry SATURATED, as the CSV's periods say" % (tag, sat_n))
     suite.check(not bad and n > 0, "%sdecoded values (canmatrix) match the CSV log: %d values" % (tag, n),
                 "; ".join(bad[:5]) + (" ... (%d mismatches)" % len(bad) if len(bad) > 5 else ""))
     if worst:
