@@ -615,5 +615,12 @@ rc=$?
 check '[ $rc -eq 0 ] && grep -q " 133#" "$tmp/user.log" && echo "$out" | grep -q "rejected 0 " && echo "$out" | grep -q "5 of 5 events applied, 1 refused" && echo "$out" | grep -q "first refused: .*user.scn:4: user: value out of range"' \
     "scenario user 600 kg: on the bus, refused by the plant as an event, no frame rejected" "exit $rc: $out"
 
+# a CSV that cannot be written: its rows counted, not its header (it said
+# "3 not" for 2 rows)
+out=$("$PS" run --fast --duration 0.01 --csv-every 5 --can log:/dev/null --csv /dev/full 2>&1)
+rc=$?
+check '[ $rc -eq 1 ] && echo "$out" | grep -q "(0 rows written, 2 not)" && echo "$out" | grep -q "lost 0 frames + 2 rows"' \
+    "--csv /dev/full: exit 1, the 2 rows counted as lost (not the header)" "exit $rc: $out"
+
 echo "test-run-cli: $pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -211,11 +211,14 @@ static size_t drain_rows(ps_logwriter *w)
 
 static void publish(ps_logwriter *w)
 {
+    /* the CSV's first line is its header: counted neither as a row
+     * written nor as a row lost */
     const uint64_t hdr = w->csv.lines_written > 0 ? 1u : 0u;
+    const uint64_t hdr_lost = hdr == 0u && w->csv.lines_lost > 0 ? 1u : 0u;
     __atomic_store_n(&w->frames_written, w->candump.lines_written, __ATOMIC_RELAXED);
     __atomic_store_n(&w->rows_written, w->csv.lines_written - hdr, __ATOMIC_RELAXED);
     __atomic_store_n(&w->frames_lost, w->candump.lines_lost, __ATOMIC_RELAXED);
-    __atomic_store_n(&w->rows_lost, w->csv.lines_lost, __ATOMIC_RELAXED);
+    __atomic_store_n(&w->rows_lost, w->csv.lines_lost - hdr_lost, __ATOMIC_RELAXED);
 }
 
 static void *writer_main(void *arg)
