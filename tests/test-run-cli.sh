@@ -91,6 +91,10 @@ usage_case "--rate" --rate abc
 # a control byte in an interface name would reach every candump line
 usage_case "--log-iface '(not echoed)': expected 1..15 printable" --fast --duration 0.002 \
     --log-iface "$(printf 'c\033[31m')"
+# --log-iface names log: lines only: with socketcan: it never acted (the
+# candump file names the real interface), and was not even checked
+usage_case "--log-iface only applies to --can log:" --duration 0.002 --can socketcan:vcan0 \
+    --candump "$tmp/never.log" --log-iface mybus
 usage_case "--can '(not echoed)': an interface name has 1..15 printable" --duration 0.002 \
     --can "socketcan:$(printf 'v\001can0')"
 # an option that cannot act is refused, not ignored

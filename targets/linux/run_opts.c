@@ -39,7 +39,7 @@ void ps_run_opts_usage(FILE *f)
             "  --can SPEC         socketcan:IFACE, log:FILE or log:- (candump -L lines on\n"
             "                     stdout; default). log: timestamps are the simulated time\n"
             "                     with --fast, the wall-clock time otherwise\n"
-            "  --log-iface NAME   interface name written in log: lines, 1..15 characters\n"
+            "  --log-iface NAME   with log: the interface name its lines carry, 1..15 characters\n"
             "                     without blanks, '(', ')' or '#' (default can0)\n"
             "  --candump FILE     with socketcan: also record sent and received frames\n"
             "  --can-base ID      identifier of the first message, decimal or 0x hex, the\n"
@@ -229,6 +229,7 @@ int ps_run_opts_parse(ps_run_opts *o, int argc, char **argv)
             o->can_spec = v;
         } else if (strcmp(a, "--log-iface") == 0) {
             o->log_iface = v;
+            o->given |= PS_RUN_GIVEN_LOG_IFACE;
         } else if (strcmp(a, "--candump") == 0) {
             o->candump_path = v;
         } else if (strcmp(a, "--csv") == 0) {
@@ -387,6 +388,10 @@ int ps_run_opts_parse(ps_run_opts *o, int argc, char **argv)
         (void)snprintf(what, sizeof what, "only applies to --can socketcan:IFACE, not --can %s",
                        o->can_spec);
         return lonely((o->given & PS_RUN_GIVEN_SNDBUF) != 0u ? "--sndbuf" : "--rx-max", what);
+    }
+    if ((o->given & PS_RUN_GIVEN_LOG_IFACE) != 0u && strncmp(o->can_spec, "log:", 4) != 0) {
+        return lonely("--log-iface", "only applies to --can log: (a --candump log of socketcan: "
+                                     "names its interface)");
     }
     if (o->force && o->table_file == NULL) {
         return lonely("--force", "only applies to --table file:PATH or file:builtin");

@@ -66,6 +66,7 @@ typedef struct {
 #define PS_RUN_GIVEN_RT_PRIORITY 2u
 #define PS_RUN_GIVEN_SNDBUF 4u
 #define PS_RUN_GIVEN_RX_MAX 8u
+#define PS_RUN_GIVEN_LOG_IFACE 16u
 
 /* Defaults, then argv (argv[0] is "run"). Returns 0, PS_EXIT_USAGE, or -1
  * after --help. */
