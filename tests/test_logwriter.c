@@ -2,6 +2,7 @@
  * candump -L line format (11- and 29-bit IDs, 0..8 bytes), a complete
  * candump log and CSV log through small rings in wait-when-full mode, drop
  * counting without waiting, and clear errors for bad configurations. */
+#include <errno.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -204,6 +205,21 @@ static void second_writer_refused(void)
     PS_CHECK_EQ_INT(ps_logwriter_frame(&w, &f), PS_OK);
     PS_CHECK_EQ_INT(ps_logwriter_open(&w2, &c, err2, sizeof err2), PS_ERR_STATE);
     PS_CHECK(strstr(err2, dpath) != NULL && strstr(err2, "locked") != NULL);
+    /* refused with a new file for the other log: that file is not left
+     * behind (it was, empty) */
+    {
+        ps_logwriter w3;
+        ps_logwriter_config c3 = c;
+        char npath[sizeof dpath + 8], err3[256] = "";
+        (void)snprintf(npath, sizeof npath, "%s.new", dpath);
+        c3.candump_path = npath;
+        c3.csv_path = dpath; /* locked by w */
+        c3.n_cols = 1;
+        c3.csv_cols = (const char *const[]){"x"};
+        PS_CHECK_EQ_INT(ps_logwriter_open(&w3, &c3, err3, sizeof err3), PS_ERR_STATE);
+        PS_CHECK(strstr(err3, "locked") != NULL);
+        PS_CHECK(access(npath, F_OK) != 0 && errno == ENOENT);
+    }
     PS_CHECK_EQ_INT(ps_logwriter_frame(&w, &f), PS_OK);
     PS_CHECK_EQ_INT(ps_logwriter_close(&w, err, sizeof err), PS_OK);
     lines = count_lines(dpath, NULL, 0, NULL, 0);

@@ -279,7 +279,18 @@ static int open_out(ps_logstream *s, char *err, size_t errlen)
             return PS_ERR_STATE;
         }
     } else {
-        s->fd = open(s->path, O_WRONLY | O_CREAT | O_CLOEXEC | O_NOCTTY, 0666);
+        s->fd = open(s->path, O_WRONLY | O_CLOEXEC | O_NOCTTY);
+        if (s->fd < 0 && errno == ENOENT) {
+            /* a new file: removed again if the open of the logs fails later
+             * (the other file locked, say), so a refused run leaves none */
+            s->fd = open(s->path, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOCTTY, 0666);
+            s->created = s->fd >= 0;
+            if (s->fd < 0 && errno == EEXIST) {
+                /* a dangling symbolic link (O_EXCL does not follow it), or a
+                 * file made meanwhile: created as before, and kept */
+                s->fd = open(s->path, O_WRONLY | O_CREAT | O_CLOEXEC | O_NOCTTY, 0666);
+            }
+        }
         if (s->fd < 0) {
             (void)snprintf(err, errlen, "cannot create %s '%s': %s", s->what, s->path,
                            strerror(errno));
@@ -333,6 +344,19 @@ static int close_stream(ps_logstream *s)
     free(s->buf);
     s->buf = NULL;
     return e;
+}
+
+/* The files this open created, removed (a failed ps_logwriter_open). */
+static void remove_created(ps_logwriter *w)
+{
+    ps_logstream *const s[2] = {&w->candump, &w->csv};
+    int i;
+    for (i = 0; i < 2; i++) {
+        if (s[i]->created && s[i]->fd >= 0) {
+            (void)unlink(s[i]->path);
+            s[i]->created = 0;
+        }
+    }
 }
 
 static void release(ps_logwriter *w)
@@ -399,6 +423,7 @@ int ps_logwriter_open(ps_logwriter *w, const ps_logwriter_config *c, char *err, 
         (c->csv_path != NULL && open_out(&w->csv, err, errlen) != PS_OK) ||
         truncate_out(&w->candump, err, errlen) != PS_OK ||
         truncate_out(&w->csv, err, errlen) != PS_OK) {
+        remove_created(w);
         release(w);
         return PS_ERR_STATE;
     }
@@ -409,6 +434,7 @@ int ps_logwriter_open(ps_logwriter *w, const ps_logwriter_config *c, char *err, 
             if (w->csv.len + l + 1u > PS_LOGWRITER_BUF_BYTES) {
                 (void)snprintf(err, errlen, "CSV log: the header is longer than %zu bytes",
                                PS_LOGWRITER_BUF_BYTES);
+                remove_created(w);
                 release(w);
                 return PS_ERR_ARG;
             }
@@ -428,6 +454,7 @@ int ps_logwriter_open(ps_logwriter *w, const ps_logwriter_config *c, char *err, 
     (void)pthread_sigmask(SIG_SETMASK, &old, NULL);
     if (rc != 0) {
         (void)snprintf(err, errlen, "cannot start the log writer thread: %s", strerror(rc));
+        remove_created(w);
         release(w);
         return PS_ERR_STATE;
     }

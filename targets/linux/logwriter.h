@@ -119,6 +119,8 @@ typedef struct {
                                     descriptors (/dev/stdout, /dev/fd/N):
                                     neither locked nor truncated          */
     int is_regular;              /* whole-buffer writes, no poll           */
+    int created;                 /* the open created the file: removed again
+                                    if ps_logwriter_open fails after it    */
     const char *path;            /* as configured ("-" = stdout)           */
     const char *what;            /* "candump log" / "CSV log"              */
     char *buf;                   /* PS_LOGWRITER_BUF_BYTES                 */
