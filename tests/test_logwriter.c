@@ -228,6 +228,32 @@ static void second_writer_refused(void)
     (void)unlink(dpath);
 }
 
+/* A CSV log that cannot be written (/dev/full): every row pushed is
+ * counted lost, the header is not (it was counted as one more row). */
+static void unwritable_csv_counts_rows_only(void)
+{
+    static const char *const cols[2] = {"step", "x"};
+    char err[256] = "";
+    ps_logwriter w;
+    ps_logwriter_config c;
+    int i;
+    memset(&c, 0, sizeof c);
+    c.csv_path = "/dev/full";
+    c.csv_cols = cols;
+    c.n_cols = 2;
+    c.wait_when_full = 1;
+    PS_CHECK_EQ_INT(ps_logwriter_open(&w, &c, err, sizeof err), PS_OK);
+    for (i = 0; i < 7; i++) {
+        const double row[2] = {(double)i, 0.5 * i};
+        (void)ps_logwriter_row(&w, row);
+    }
+    PS_CHECK(ps_logwriter_close(&w, err, sizeof err) != PS_OK);
+    PS_CHECK_EQ_INT((long long)w.rows_written, 0);
+    PS_CHECK_EQ_INT((long long)(w.rows_lost + w.rows_dropped), 7);
+    PS_INFO("/dev/full: %llu rows lost, %llu dropped, 0 written: \"%s\"",
+            (unsigned long long)w.rows_lost, (unsigned long long)w.rows_dropped, err);
+}
+
 int main(void)
 {
     PS_RUN(candump_line_format);
@@ -235,5 +261,6 @@ int main(void)
     PS_RUN(drops_counted_without_waiting);
     PS_RUN(bad_configurations);
     PS_RUN(second_writer_refused);
+    PS_RUN(unwritable_csv_counts_rows_only);
     return ps_test_summary("logwriter");
 }

@@ -440,6 +440,9 @@ static int open_sim(ps_run *r, ps_rider_builtin_ctx *bctx, char *err, size_t err
         return e;
     }
     (void)ps_params_warn_other_models(stderr, "pedalsim run", &p, r->opt.model);
+    if (r->opt.scenario_path == NULL) { /* a scenario's model lines may select the trainer */
+        (void)ps_trainer_params_warn_other_models(stderr, "pedalsim run", &tp, r->opt.model);
+    }
     /* each --param was in its own range; the relations between them
      * (e.g. the leg mass fractions) are checked here, by name */
     if (ps_params_check(&p, &bad) != PS_OK) {

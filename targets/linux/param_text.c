@@ -69,3 +69,25 @@ size_t ps_params_warn_other_models(FILE *f, const char *prog, const ps_params *p
     }
     return n;
 }
+
+size_t ps_trainer_params_warn_other_models(FILE *f, const char *prog,
+                                           const ps_trainer_params *tp, ps_model_kind model)
+{
+    size_t i, n = 0;
+    if (model == PS_MODEL_TRAINER) {
+        return 0;
+    }
+    for (i = 0; i < ps_trainer_params_count(); i++) {
+        const ps_trainer_param_desc *d = ps_trainer_params_desc_at(i);
+        const double v = ps_trainer_params_get(tp, d);
+        if (v == d->def) {
+            continue;
+        }
+        fprintf(f,
+                "%s: warning: %s = %.15g acts on the trainer model only: it changes nothing "
+                "on the %s model\n",
+                prog, d->name, v, ps_table_model_name(model));
+        n++;
+    }
+    return n;
+}

@@ -11,6 +11,7 @@
 
 #include "pedalsim/params.h"
 #include "pedalsim/sim.h"
+#include "pedalsim/trainer.h"
 
 /* 1 when d is a whole-number or switch parameter and text, which reads as
  * the whole number v, is not written in decimal digits (an optional sign
@@ -37,5 +38,12 @@ const char *ps_param_models_words(const ps_param_desc *d);
  * parameter hash of its tables)". Returns the number of lines. */
 size_t ps_params_warn_other_models(FILE *f, const char *prog, const ps_params *p,
                                    ps_model_kind model);
+
+/* The same for the trainer's own parameters (pedalsim/trainer.h: its
+ * controller and brake, which only the trainer model runs): one warning
+ * for each that differs from its default when model is not the trainer.
+ * Returns the number of warnings. */
+size_t ps_trainer_params_warn_other_models(FILE *f, const char *prog,
+                                           const ps_trainer_params *tp, ps_model_kind model);
 
 #endif /* PS_PARAM_TEXT_H */

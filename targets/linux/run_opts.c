@@ -300,6 +300,17 @@ int ps_run_opts_parse(ps_run_opts *o, int argc, char **argv)
             if (o->n_params >= PS_RUN_MAX_PARAMS) {
                 return bad(a, v, "too many --param options (64 at most)");
             }
+            {
+                /* one value a name, as in a config file (the last one
+                 * silently won) */
+                const size_t len = (size_t)(eq - v);
+                int k;
+                for (k = 0; k < o->n_params; k++) {
+                    if (strncmp(o->params[k], v, len) == 0 && o->params[k][len] == '=') {
+                        return bad(a, v, "the parameter is already set by an earlier --param");
+                    }
+                }
+            }
             o->params[o->n_params++] = v;
         } else if (strcmp(a, "--table") == 0) {
             int t = PS_RIDER_FILE;
