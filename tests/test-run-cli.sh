@@ -88,6 +88,10 @@ usage_case() {
     fi
 }
 usage_case "--rate" --rate abc
+# 1e10 periods and a half-hundredth: not whole (a relative tolerance let
+# it pass); its digits shown in full
+usage_case "--duration 1000000.0000005 s is not a whole number of loop periods" --fast --idle \
+    --rate 10000 --duration 1000000.0000005 --can log:/dev/null
 usage_case "--param 'rider_mass_kg=90': the parameter is already set by an earlier --param" \
     --param rider_mass_kg=80 --param rider_mass_kg=90
 # a control byte in an interface name would reach every candump line

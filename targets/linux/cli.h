@@ -38,6 +38,13 @@ typedef int (*ps_cmd_fn)(int argc, char **argv);
 int ps_cli_number(const char *cmd, const char *opt, const char *s, double lo, double hi,
                   double *v);
 
+/* 1 when q, a count computed as a quotient of two decimal inputs (a
+ * duration over a step), is a whole number up to their rounding:
+ * |q - round(q)| <= 1e-9 + 1e-14 q (a few units in the last place of the
+ * inputs, so a duration off by a fraction of a step is never rounded,
+ * whatever the count: 1e10 periods + 0.005 is not whole). 0 for q < 0.5. */
+int ps_cli_is_whole(double q);
+
 /* The value of option `opt`: val, the next argument, or NULL when opt is
  * the last one. Refuses a missing value ("<cmd>: option <opt> needs a
  * value") and a value that is an option ("--log --quiet" would otherwise

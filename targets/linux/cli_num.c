@@ -1,6 +1,7 @@
 /*
  * cli_num.c - the option-number parser of the `pedalsim` commands (cli.h).
  */
+#include <math.h>
 #include <stdio.h>
 
 #include "cli.h"
@@ -25,4 +26,10 @@ int ps_cli_number(const char *cmd, const char *opt, const char *s, double lo, do
         return -1;
     }
     return 0;
+}
+
+int ps_cli_is_whole(double q)
+{
+    const double n = floor(q + 0.5);
+    return n >= 1.0 && fabs(q - n) <= 1e-9 + 1e-14 * q;
 }

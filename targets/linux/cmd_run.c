@@ -576,10 +576,10 @@ int ps_cmd_run(int argc, char **argv)
         /* a whole number of loop periods, as `sim` asks a whole number of
          * steps (0.0015 s at 1 kHz used to run 2 periods) */
         if (r->opt.duration_s > 0.0 &&
-            (r->max_periods == 0 || fabs(periods - (double)r->max_periods) > 1e-12 * periods)) {
+            !ps_cli_is_whole(periods)) {
             (void)snprintf(err, sizeof err,
-                           "--duration %.12g s is not a whole number of loop periods (--rate %g "
-                           "Hz: %g s; %.12g periods)",
+                           "--duration %.17g s is not a whole number of loop periods (--rate %g "
+                           "Hz: %g s; %.17g periods)",
                            r->opt.duration_s, r->opt.rate_hz, (double)r->period_ns * 1e-9, periods);
             rc = PS_EXIT_USAGE;
         }

@@ -15,7 +15,7 @@
  * --excitation with --table, --force without --table, --every without
  * --log, --brake with the track model (which has no brake input).
  *
- * --duration must be a whole number of --dt steps (within 1e-12 relative: rounding only),
+ * --duration must be a whole number of --dt steps (up to rounding, ps_cli_is_whole),
  * at most SIM_MAX_STEPS of them: anything else is refused before the run
  * starts. SIGINT/SIGTERM stop the run at the next step: the log
  * is abandoned (its temporary file removed, an old file at the path kept),
@@ -349,7 +349,7 @@ int ps_cmd_sim(int argc, char **argv)
         /* n whole steps: a duration between two steps would be rounded
          * silently (0.0015 s at 1 ms ran 2 steps, 0.0004 s none) */
         const double steps = o.duration_s / o.dt_s;
-        if (fabs(steps - floor(steps + 0.5)) > 1e-12 * steps) {
+        if (!ps_cli_is_whole(steps)) {
             fprintf(stderr, "pedalsim sim: --duration %.12g s is not a whole number of %s "
                             "%.12g s steps (%.12g)\n",
                     o.duration_s, o.table != NULL ? "the table's dt" : "--dt", o.dt_s, steps);

@@ -200,7 +200,7 @@ static int parse_opts(int argc, char **argv, opt_opts *o)
         /* the table has n whole steps: a horizon between two steps would be
          * rounded silently (0.1005 s at 1 ms gave 101 steps) */
         const double steps = o->duration_s / o->dt_s;
-        if (fabs(steps - floor(steps + 0.5)) > 1e-12 * steps) {
+        if (!ps_cli_is_whole(steps)) {
             fprintf(stderr, "pedalsim optimize: --duration %.12g s is not a whole number of "
                             "--dt %.12g s steps (%.12g)\n",
                     o->duration_s, o->dt_s, steps);
