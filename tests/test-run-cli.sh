@@ -640,5 +640,11 @@ out2=$("$PS" run --fast --duration 0.01 --model trainer --param trainer_crr=0.00
 check 'echo "$out" | grep -q "warning: trainer_crr = 0.005 acts on the trainer model only: it changes nothing on the ergometer model" && ! echo "$out2" | grep -q warning' \
     "--param trainer_crr on the ergometer: a warning; on the trainer: none" "$out / $out2"
 
+# /dev/null as the scenario and the log: a character device is no input
+# to protect (it was refused as "overwriting an input")
+out=$("$PS" run --fast --duration 0.01 --scenario /dev/null --can log:/dev/null 2>&1)
+rc=$?
+check '[ $rc -eq 0 ]' "--scenario /dev/null with --can log:/dev/null runs" "exit $rc: $out"
+
 echo "test-run-cli: $pass passed, $fail failed"
 [ $fail -eq 0 ]

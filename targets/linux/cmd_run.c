@@ -345,6 +345,14 @@ static int output_ok(const char *path, const char *what, char *err, size_t errle
     return 0;
 }
 
+/* Whether path (links followed) is a character device: a terminal or
+ * /dev/null may well take both logs. */
+static int is_chardev(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0 && S_ISCHR(st.st_mode);
+}
+
 /* An output that would write one of the run's input files (the scenario,
  * the replayed table; links followed): refused before anything is opened,
  * as every pedalsim command does (out_file.h). */
@@ -352,8 +360,8 @@ static int not_an_input(const ps_run *r, const char *out, const char *what, char
                         size_t errlen)
 {
     const char *in = NULL, *in_what = NULL;
-    if (strcmp(out, "-") == 0) {
-        return 0;
+    if (strcmp(out, "-") == 0 || is_chardev(out)) {
+        return 0; /* /dev/null or a terminal: reading it leaves nothing to overwrite */
     }
     if (r->opt.scenario_path != NULL && ps_out_same_file(out, r->opt.scenario_path)) {
         in = r->opt.scenario_path;
@@ -372,13 +380,6 @@ static int not_an_input(const ps_run *r, const char *out, const char *what, char
     return 0;
 }
 
-/* Whether path (links followed) is a character device: a terminal or
- * /dev/null may well take both logs. */
-static int is_chardev(const char *path)
-{
-    struct stat st;
-    return stat(path, &st) == 0 && S_ISCHR(st.st_mode);
-}
 
 /* The files the log writer will open, before any is. */
 static int check_outputs(const ps_run *r, char *err, size_t errlen)
