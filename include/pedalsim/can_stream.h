@@ -346,7 +346,8 @@ int ps_can_rx_init(ps_can_rx *rx, const ps_can_rx_config *cfg);
  * counter, non-decreasing). On acceptance returns PS_OK, sets *msg to the
  * message index and *phys to the decoded physical values (the union member
  * of that message; signals of other multiplexer values are 0). On rejection
- * returns, with the reason counted and nothing else changed:
+ * returns, with the reason counted and nothing else changed but the
+ * counter reference (a frame that passed steps 1..3, "Receive validation"):
  *   PS_ERR_UNKNOWN  UNKNOWN_ID      PS_ERR_LENGTH   BAD_DLC
  *   PS_ERR_CRC      BAD_CRC         PS_ERR_STALE    REPEATED or SKIPPED
  *   PS_ERR_RANGE    OUT_OF_RANGE

@@ -3,7 +3,8 @@
  *
  * Format: one `name = value [unit]` per line, name a parameter of the table
  * (pedalsim/params.h, `pedalsim params` lists them), value a decimal number
- * in SI units (strtod syntax, finite), optionally followed by the table's
+ * in SI units (num_parse.h: decimal only, no hex or inf/nan; finite),
+ * optionally followed by the table's
  * own unit string (so the output of `pedalsim params` is a valid file; any
  * other unit is an error, nothing is converted). `#` starts a comment (to
  * the end of the line); blank lines are ignored; whitespace around name and
