@@ -48,8 +48,9 @@
  *   CrankEvent.LastCrankEventTime go back: it is the simulation time plus an
  *   offset that grows at a re-base whose output is earlier than the last
  *   one (a RESET restarts the simulation's time at 0), so that the stream's
- *   time goes on from the last output's; 0 until the first such re-base. Roll-over is the
- *   documented modulo of each signal (e.g. LastCrankEventTime at 64 s),
+ *   time goes on from the last output's; 0 until the first such re-base.
+ *   Roll-over is the documented modulo of each signal (e.g.
+ *   LastCrankEventTime at 64 s),
  *   never a saturation. A crank event is the right crank passing top dead
  *   centre (unwrapped crank angle reaching the next multiple of 2 pi) going
  *   forward; its time and accumulated torque are interpolated linearly
