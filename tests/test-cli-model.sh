@@ -86,6 +86,12 @@ expect_usage "optimize: a gain fine at dt but not at the search's 2.5 ms, named"
     "cannot be set up at the search's step of 0.0025 s (the parameters of $tmp/bg2.cfg): parameter baumgarte_beta_1_s: value out of range (150 1/s at dt 0.0025 s: baumgarte_beta_1_s * dt = 0.375" \
     "$PS" optimize --model ergometer --config "$tmp/bg2.cfg" --duration 0.5 --quiet --out "$tmp/bg.csv"
 check '[ ! -e "$tmp/bg.csv" ]' "optimize: nothing written"
+"$PS" params --model track >"$tmp/pm.out" 2>&1
+check '[ $? -eq 0 ] && grep -q "^#   tyre_fz_rear_N = 524\.00" "$tmp/pm.out" && grep -q "^#   energy_J = 948\.74" "$tmp/pm.out"' \
+    "params --model track: the initial state's static loads and energy"
+expect_usage "params --model: the gain named, at the default step" \
+    "params: --model ergometer: cannot set up the model at the default step of 1 ms: parameter baumgarte_alpha_1_s: value out of range (1000 1/s" \
+    "$PS" params --model ergometer --config "$tmp/bg.cfg"
 printf 'gear_ratio = 4\n\nfoo_bar = 1\n' >"$tmp/bad1.cfg"
 expect_usage "params: unknown key -> 2 with file:line: key" "$tmp/bad1.cfg:3: foo_bar: unknown" \
     "$PS" params --config "$tmp/bad1.cfg"
@@ -254,7 +260,7 @@ expect_nolog "sim track, gravity 0: the tyre equilibrium named" \
     "value out of range (no static equilibrium on both tyres" --model track --config "$tmp/g0.cfg"
 "$PS" params --model track --config "$tmp/g0.cfg" >"$tmp/u.out" 2>"$tmp/u.err"
 rc=$?
-check '[ $rc -eq 2 ] && [ ! -s "$tmp/u.out" ] && grep -q "params: --model track: cannot set up the initial state: value out of range (no static equilibrium" "$tmp/u.err"' \
+check '[ $rc -eq 2 ] && [ ! -s "$tmp/u.out" ] && grep -q "params: --model track: cannot set up the model at the default step of 1 ms: value out of range (no static equilibrium" "$tmp/u.err"' \
     "params --model track with parameters it cannot start from: exit 2, nothing printed" \
     "exit $rc: $(head -1 "$tmp/u.err")"
 "$PS" params --config "$tmp/g0.cfg" >"$tmp/u.out" 2>"$tmp/u.err"

@@ -103,12 +103,12 @@ int ps_cmd_params(int argc, char **argv)
     if (kind >= 0) {
         /* before any output: parameters the model cannot start from are bad
          * input (exit 2, nothing printed), as for `pedalsim sim` */
-        const int rc = ps_sim_init(&sim, &p, (ps_model_kind)kind, 1e-3, PS_RK_RK4);
-        if (rc != PS_OK) {
-            const char *why = ps_sim_init_why(&p, (ps_model_kind)kind, rc);
-            fprintf(stderr, "pedalsim params: --model %s: cannot set up the initial state: "
-                            "%s%s%s\n",
-                    model, ps_strerror(rc), why[0] != '\0' ? " " : "", why);
+        const char *reason = "";
+        if (ps_sim_init(&sim, &p, (ps_model_kind)kind, 1e-3, PS_RK_RK4) != PS_OK &&
+            ps_sim_setup_probe(&p, (ps_model_kind)kind, 1e-3, PS_RK_RK4, &reason) != PS_OK) {
+            fprintf(stderr, "pedalsim params: --model %s: cannot set up the model at the "
+                            "default step of 1 ms: %s\n",
+                    model, reason);
             return PS_EXIT_USAGE;
         }
     }
