@@ -321,8 +321,13 @@ fi
 
 # 5. figures: well-formed SVG with the expected content
 $PS plot --table "$tmp/a1.csv" --out "$tmp/fig" >"$tmp/plot.out" 2>&1
-check "plot exits 0 and reproduces the distance" \
-    "[ $? -eq 0 ] && grep -q 'reproduced exactly' '$tmp/plot.out'"
+check "plot exits 0 and reproduces the distance and the trajectory" \
+    "[ $? -eq 0 ] && grep -q 'distance reproduced exactly' '$tmp/plot.out' && ! grep -q 'NOT reproduced' '$tmp/plot.out'"
+# a recorded column that is not the trajectory (the torque changed above):
+# named, where the distance alone said "reproduced exactly"
+$PS plot --table "$tmp/tq.csv" --out "$tmp/fig" >"$tmp/plottq.out" 2>&1
+check "plot names a recorded column that is not the replay's" \
+    "[ $? -eq 0 ] && grep -q '^  trajectory NOT reproduced: row 39, t = 0.039000 s: tau_r_knee_Nm is ' '$tmp/plottq.out'"
 $PYTHON - "$tmp/fig" <<'EOF'
 import sys, os
 import xml.etree.ElementTree as ET

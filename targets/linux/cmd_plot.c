@@ -542,8 +542,18 @@ static int record_table(plot_table *t, ps_plot_data *d)
     printf("table %s (%s): distance %.6f m (table: %.6f m, %s), cadence at the end %.2f rpm, "
            "peak power %.1f W, peak torque %.1f N m\n",
            t->arg, ps_table_model_name(t->model), d->distance_end_m, d->table_distance_m,
-           d->table_distance_exact ? "reproduced exactly" : "DIFFERS", d->cadence_end_rpm,
+           d->table_distance_exact ? "distance reproduced exactly" : "distance DIFFERS",
+           d->cadence_end_rpm,
            d->peak_power_W, d->peak_torque_Nm);
+    if (d->table_diff_col >= 0) {
+        /* a file table whose recorded trajectory is not the replay's: the
+         * figures show the replay */
+        printf("  trajectory NOT reproduced: %s %zu, t = %.6f s: %s is %.17g in the table, "
+               "%.17g in the replay (the figures show the replay)\n",
+               d->table_diff_row + 1u == d->n ? "the end state, after row" : "row",
+               d->table_diff_row, (double)d->table_diff_row * d->dt_s,
+               ps_table_column_name(d->table_diff_col), d->table_diff_want, d->table_diff_got);
+    }
     ps_plot_revolutions(d, &rv);
     if (rv.n_rev > 0 && rv.falling) {
         printf("  per revolution (%d complete): best mean power %.1f W at %.1f rpm; "

@@ -82,7 +82,16 @@ int ps_plot_record(ps_plot_data *d, ps_replay *r, const ps_params *p, ps_model_k
     memset(&in, 0, sizeof in);
     o = *ps_sim_outputs(&sim);
     put(d, 0, &o);
-    for (k = 0; k < steps; k++) {
+    d->table_diff_col = -1;
+    for (k = 0; k <= steps; k++) {
+        if (d->table_diff_col < 0) {
+            d->table_diff_col = ps_replay_row_differs(r, (uint32_t)k, &o, &d->table_diff_want,
+                                                      &d->table_diff_got);
+            d->table_diff_row = k;
+        }
+        if (k == steps) {
+            break;
+        }
         rc = ps_replay_u(r, &o, in.u);
         if (rc == PS_OK) {
             rc = ps_sim_step(&sim, &in, &o);

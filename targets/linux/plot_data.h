@@ -35,6 +35,12 @@ typedef struct {
     double table_distance_m;
     ps_model_kind model;
     int table_distance_exact; /* the replayed distance == the table's       */
+    int table_diff_col;     /* a file table: -1 when every recorded column of
+                               every row is the replay's (ps_replay_row_differs),
+                               else the first column that differs; -1 for the
+                               built-in table (it records excitations only)  */
+    size_t table_diff_row;  /* its row (n_steps: the end state)            */
+    double table_diff_want, table_diff_got; /* the table's and the replay's */
 } ps_plot_data;
 
 /* Replays r (already opened for the model with parameters p) and records.
