@@ -56,6 +56,7 @@ int ps_can_rx_init(ps_can_rx *rx, const ps_can_rx_config *cfg)
         rx->have_ref[i] = false;
         rx->last_alive[i] = 0;
         rx->last_tick[i] = 0;
+        rx->ref_tick[i] = 0;
         rx->msg[i].accepted = 0;
         rx->msg[i].resyncs = 0;
         rx->msg[i].lost = 0;
@@ -75,6 +76,15 @@ static bool fresh(const ps_can_rx *rx, size_t i, uint64_t tick)
         return true;
     }
     return tick - rx->last_tick[i] <= (uint64_t)rx->timeout[i];
+}
+
+/* The counter reference is within the message's timeout (timeout 0: always). */
+static bool ref_fresh(const ps_can_rx *rx, size_t i, uint64_t tick)
+{
+    if (rx->timeout[i] == 0u || tick <= rx->ref_tick[i]) {
+        return true;
+    }
+    return tick - rx->ref_tick[i] <= (uint64_t)rx->timeout[i];
 }
 
 bool ps_can_rx_is_fresh(const ps_can_rx *rx, size_t msg, uint64_t tick)
@@ -186,7 +196,10 @@ int ps_can_rx_accept(ps_can_rx *rx, const ps_can_frame *f, uint64_t tick, size_t
         return reject(rx, i, PS_CAN_RX_BAD_CRC, reason);
     }
     alive = ps_can_frame_alive(f);
-    resync = !rx->have_ref[i] || (rx->have[i] && !fresh(rx, i, tick));
+    /* no reference, or the message stale; before its first accepted frame,
+     * a reference set only by refused frames (out of range) older than the
+     * timeout: it no longer holds a restarted sender's counter back */
+    resync = !rx->have_ref[i] || (rx->have[i] ? !fresh(rx, i, tick) : !ref_fresh(rx, i, tick));
     if (!resync) {
         delta = ps_can_alive_delta(rx->last_alive[i], alive);
         /* 0, or behind the reference (8..15 beyond the tolerated gap): a
@@ -201,11 +214,13 @@ int ps_can_rx_accept(ps_can_rx *rx, const ps_can_frame *f, uint64_t tick, size_t
              * Crc pass of a corrupt frame than a genuine one) */
             if (ps_can_db_decode(i, f->data, f->len, &ph) == PS_OK) {
                 rx->last_alive[i] = alive;
+                rx->ref_tick[i] = tick;
             }
             return reject(rx, i, PS_CAN_RX_SKIPPED, reason);
         }
     }
     rx->last_alive[i] = alive;
+    rx->ref_tick[i] = tick;
     rx->have_ref[i] = true;
     if (ps_can_db_decode(i, f->data, f->len, &ph) != PS_OK) {
         return reject(rx, i, PS_CAN_RX_OUT_OF_RANGE, reason);

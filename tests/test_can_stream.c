@@ -1809,7 +1809,8 @@ static void rx_staleness_at_other_rates(void)
 }
 
 /* The counter reference: a first frame that fails step 5 (out of range)
- * still sets it, so its repetition is REPEATED, not a resynchronisation;
+ * still sets it, so its repetition is REPEATED, not a resynchronisation
+ * (until that reference is older than the message's timeout);
  * with a gap option of 7 or more a delta of 1 + gap (8 and beyond) passes,
  * one more is "behind" (REPEATED). */
 static void rx_counter_reference_rules(void)
@@ -1834,6 +1835,20 @@ static void rx_counter_reference_rules(void)
     f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 6);
     PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, 2, &m, &q, &why), PS_OK);
     PS_CHECK_EQ_INT(rx.msg[PS_CAN_MSG_BRAKE_COMMAND].resyncs, 0);
+    /* such a reference, once older than the timeout, holds a restarted
+     * sender back no more: its first frame passes with any counter (it was
+     * REPEATED for counters 0..5, the message stale all the while) */
+    PS_CHECK_EQ_INT(ps_can_rx_init(&rx, &cfg), PS_OK);
+    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 5);
+    f.data[0] = 0x09;
+    ps_can_frame_seal(&f);
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, 0, &m, &q, &why), PS_ERR_RANGE);
+    f = make(PS_CAN_MSG_BRAKE_COMMAND, &p, 0);
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, (uint64_t)rx.timeout[PS_CAN_MSG_BRAKE_COMMAND],
+                                     &m, &q, &why),
+                    PS_ERR_STALE); /* within the timeout: still the reference */
+    PS_CHECK_EQ_INT(ps_can_rx_accept(&rx, &f, 100000, &m, &q, &why), PS_OK);
+    PS_CHECK_EQ_INT(rx.msg[PS_CAN_MSG_BRAKE_COMMAND].resyncs, 1);
     /* gap option 10: 11 ahead passes, then 12 ahead (4 behind) does not */
     cfg.max_counter_gap = 10;
     PS_CHECK_EQ_INT(ps_can_rx_init(&rx, &cfg), PS_OK);

@@ -98,7 +98,9 @@
  *      one of 7 or more narrows the late band to 2 + max_counter_gap .. 15
  *      (at 14 only delta 0 is REPEATED): a 4-bit counter cannot tell a copy
  *      k behind from a sender 16 - k ahead. The first frame, and the first frame after the
- *      message went stale, pass with any counter (a restarted sender
+ *      message went stale (before any frame was accepted: after the
+ *      reference, set by refused frames, is older than the timeout), pass
+ *      with any counter (a restarted sender
  *      resynchronises at once; a sender that jumped into the late band, 8..15
  *      ahead with the strict default, is such a restart: its frames are
  *      rejected until the message goes stale);
@@ -330,6 +332,7 @@ typedef struct {
     bool have[PS_CAN_N_MSG];             /* a frame was accepted (ever)           */
     uint8_t last_alive[PS_CAN_N_MSG];    /* counter reference                     */
     bool have_ref[PS_CAN_N_MSG];         /* last_alive is valid                   */
+    uint64_t ref_tick[PS_CAN_N_MSG];     /* tick at which last_alive was set       */
     uint64_t last_tick[PS_CAN_N_MSG];    /* tick of the last accepted frame        */
     ps_can_rx_msg_stats msg[PS_CAN_N_MSG];
     uint32_t unknown;                    /* UNKNOWN_ID rejections (no message)    */
