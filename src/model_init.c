@@ -69,24 +69,22 @@ int ps_model_init(ps_model *m, const ps_params *p, ps_model_kind kind)
 {
     int rc, i;
     const ps_derived *d;
+    ps_tyre_params tyre;
+    ps_anderson_coef anderson[PS_N_EXERTION];
     if (m == NULL || p == NULL) {
         return PS_ERR_ARG;
     }
     if (kind != PS_MODEL_ERGOMETER && kind != PS_MODEL_TRACK && kind != PS_MODEL_TRAINER) {
         return PS_ERR_ARG;
     }
+    /* every check before *m is written: a refused set is no half-built model */
     rc = ps_params_check(p, NULL);
     if (rc != PS_OK) {
         return rc;
     }
-    m->kind = kind;
-    m->p = *p;
-    ps_params_derive(p, &m->d);
-    d = &m->d;
-    layout(m);
-    tyre_from_params(p, &m->tyre);
+    tyre_from_params(p, &tyre);
     if (kind == PS_MODEL_TRACK) {
-        rc = ps_tyre_params_check(&m->tyre);
+        rc = ps_tyre_params_check(&tyre);
         if (rc != PS_OK) {
             return rc;
         }
@@ -95,13 +93,13 @@ int ps_model_init(ps_model *m, const ps_params *p, ps_model_kind kind)
         }
     }
     for (i = 0; i < PS_N_EXERTION; i++) {
-        m->anderson[i].c1 = p->anderson[i].c1;
-        m->anderson[i].c2 = p->anderson[i].c2;
-        m->anderson[i].c3 = p->anderson[i].c3_rad;
-        m->anderson[i].c4 = p->anderson[i].c4_rad_s;
-        m->anderson[i].c5 = p->anderson[i].c5_rad_s;
-        m->anderson[i].c6 = p->anderson[i].c6_s_rad;
-        rc = ps_anderson_check(&m->anderson[i], p->strength_scale, p->velocity_scale);
+        anderson[i].c1 = p->anderson[i].c1;
+        anderson[i].c2 = p->anderson[i].c2;
+        anderson[i].c3 = p->anderson[i].c3_rad;
+        anderson[i].c4 = p->anderson[i].c4_rad_s;
+        anderson[i].c5 = p->anderson[i].c5_rad_s;
+        anderson[i].c6 = p->anderson[i].c6_s_rad;
+        rc = ps_anderson_check(&anderson[i], p->strength_scale, p->velocity_scale);
         if (rc != PS_OK) {
             return rc;
         }
@@ -109,6 +107,15 @@ int ps_model_init(ps_model *m, const ps_params *p, ps_model_kind kind)
     rc = ps_activation_check(p->tau_act_s, p->tau_deact_s);
     if (rc != PS_OK) {
         return rc;
+    }
+    m->kind = kind;
+    m->p = *p;
+    ps_params_derive(p, &m->d);
+    d = &m->d;
+    layout(m);
+    m->tyre = tyre;
+    for (i = 0; i < PS_N_EXERTION; i++) {
+        m->anderson[i] = anderson[i];
     }
 
     m->l1 = d->thigh_length_m;

@@ -244,9 +244,15 @@ static size_t param_index(size_t off)
     return (size_t)-1;
 }
 
-/* The parameters whose safe values depend on the step (sim.h). */
-static int check_step_numerics(const ps_params *p, double dt_s, size_t *bad)
+/* The parameters whose safe values depend on the step (sim.h), and the
+ * relation ps_model_init refuses without naming it. */
+static int check_for_run(const ps_params *p, ps_model_kind model, double dt_s,
+                               size_t *bad)
 {
+    if (model == PS_MODEL_TRACK && p->wheel_radius_m > p->tyre_free_radius_m) {
+        *bad = param_index(offsetof(ps_params, wheel_radius_m));
+        return PS_ERR_RANGE; /* a rolling radius beyond the unloaded one */
+    }
     if (p->baumgarte_alpha_1_s * dt_s > PS_SIM_BAUMGARTE_DT_MAX) {
         *bad = param_index(offsetof(ps_params, baumgarte_alpha_1_s));
         return PS_ERR_RANGE;
@@ -282,7 +288,7 @@ int ps_sim_init(ps_sim *sim, const ps_params *p, ps_model_kind model, double dt_
     if (rc != PS_OK) {
         return rc;
     }
-    rc = check_step_numerics(p, dt_s, &sim->bad_param);
+    rc = check_for_run(p, model, dt_s, &sim->bad_param);
     if (rc != PS_OK) {
         return rc;
     }

@@ -53,6 +53,34 @@ static void init_errors(void)
     PS_CHECK_EQ_INT(ps_sim_init(&a, &p, PS_MODEL_TRAINER, 1e-3, PS_RK_RK4), PS_ERR_RANGE);
     PS_CHECK(strcmp(ps_params_desc_at(a.bad_param)->name, "baumgarte_beta_1_s") == 0);
     PS_CHECK_EQ_INT(ps_sim_step(&a, &(ps_inputs){{0.0}, {0.0}, 0.0}, NULL), PS_ERR_STATE);
+    /* a rolling radius above the unloaded one is named too (it was -1) */
+    ps_params_default(&p);
+    p.wheel_radius_m = 0.4;
+    PS_CHECK_EQ_INT(ps_sim_init(&a, &p, PS_MODEL_TRACK, 1e-3, PS_RK_RK4), PS_ERR_RANGE);
+    PS_CHECK(a.bad_param != (size_t)-1 &&
+             strcmp(ps_params_desc_at(a.bad_param)->name, "wheel_radius_m") == 0);
+    PS_CHECK_EQ_INT(ps_sim_init(&a, &p, PS_MODEL_ERGOMETER, 1e-3, PS_RK_RK4), PS_OK);
+    /* a refused re-init stops a running instance (sim.h) */
+    PS_CHECK_EQ_INT(ps_sim_step(&a, &(ps_inputs){{0.0}, {0.0}, 0.0}, NULL), PS_OK);
+    PS_CHECK_EQ_INT(ps_sim_init(&a, &p, PS_MODEL_ERGOMETER, 0.5, PS_RK_RK4), PS_ERR_RANGE);
+    PS_CHECK_EQ_INT(ps_sim_step(&a, &(ps_inputs){{0.0}, {0.0}, 0.0}, NULL), PS_ERR_STATE);
+}
+
+/* A refused ps_model_init leaves the model it was given as it was: every
+ * check comes before the first write (gear_ratio 6 was written, the derived
+ * constants not, before the rolling radius was refused). */
+static void model_init_refusal_changes_nothing(void)
+{
+    static ps_model m, before;
+    ps_params p;
+    ps_params_default(&p);
+    PS_CHECK_EQ_INT(ps_model_init(&m, &p, PS_MODEL_TRACK), PS_OK);
+    before = m;
+    p.gear_ratio = 6.0;
+    p.wheel_radius_m = 0.4;
+    PS_CHECK_EQ_INT(ps_model_init(&m, &p, PS_MODEL_TRACK), PS_ERR_RANGE);
+    PS_CHECK(memcmp(&m, &before, sizeof m) == 0);
+    PS_CHECK(m.p.gear_ratio == 4.0);
 }
 
 static void initial_outputs(void)
@@ -447,6 +475,7 @@ static void outputs_are_consistent(void)
 int main(void)
 {
     PS_RUN(init_errors);
+    PS_RUN(model_init_refusal_changes_nothing);
     PS_RUN(initial_outputs);
     PS_RUN(initial_outputs_rolling);
     PS_RUN(reach_limit);

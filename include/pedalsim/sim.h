@@ -146,10 +146,14 @@ typedef struct {
  *   inputs (ps_sim_outputs). dt_s in [1e-6, 0.02] s (default 1e-3);
  *   rk_method a ps_rk_method (PS_RK_RK4 recommended). Returns PS_OK,
  *   PS_ERR_ARG (NULL, unknown model or method), PS_ERR_RANGE (dt, or a
- *   parameter: see ps_params_check, or one of the Baumgarte gains too large
- *   for the step, below; sim->bad_param is then the table index, else
+ *   parameter: see ps_params_check, one of the Baumgarte gains too large
+ *   for the step, below, or on the track a wheel_radius_m above
+ *   tyre_free_radius_m; sim->bad_param is then the table index, else
  *   (size_t)-1), PS_ERR_NONFINITE, PS_ERR_SINGULAR, PS_ERR_GROUND (track:
  *   the initial state has the frame below the track).
+ *   On any error the instance is stopped, a running one too (its steps
+ *   return PS_ERR_STATE until an init succeeds): to keep a running
+ *   simulation while trying other parameters, initialise another instance.
  *   The step bounds the constraint feedback: baumgarte_alpha_1_s * dt_s and
  *   baumgarte_beta_1_s * dt_s must not exceed PS_SIM_BAUMGARTE_DT_MAX (the
  *   defaults, 10 1/s, pass at every dt up to 0.02 s). The projection after

@@ -24,11 +24,6 @@ const char *ps_sim_init_why(const ps_params *p, ps_model_kind kind, int rc)
         return "(a singular leg posture at the initial crank and foot angles, e.g. a "
                "straight knee)";
     }
-    if (rc == PS_ERR_RANGE && p != NULL && kind == PS_MODEL_TRACK &&
-        p->wheel_radius_m > p->tyre_free_radius_m) {
-        return "(wheel_radius_m, the rolling radius, is above tyre_free_radius_m, the unloaded "
-               "radius: the drive force would act below the tyre's contact)";
-    }
     if (rc != PS_ERR_RANGE || p == NULL ||
         ps_model_init(&m, p, PS_MODEL_ERGOMETER) != PS_OK) {
         return "";
@@ -74,6 +69,14 @@ const char *ps_sim_param_why(const ps_params *p, size_t bad_param, double dt_s)
                        "allows; within a step a larger constraint feedback does work on the "
                        "system: lower it or the step)",
                        v, dt_s, d->name, v * dt_s, PS_SIM_BAUMGARTE_DT_MAX);
+        return msg;
+    }
+    if (d->offset == offsetof(ps_params, wheel_radius_m) && v >= d->min && v <= d->max) {
+        (void)snprintf(msg, sizeof msg,
+                       "(wheel_radius_m, the rolling radius, is above tyre_free_radius_m, the "
+                       "unloaded radius: %.17g m against %.17g m; the drive force would act "
+                       "below the tyre's contact)",
+                       v, p->tyre_free_radius_m);
         return msg;
     }
     (void)snprintf(msg, sizeof msg, "(%.17g %s, the range is %g..%g)", v, d->unit, d->min,

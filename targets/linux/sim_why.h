@@ -31,7 +31,8 @@ const char *ps_sim_init_why(const ps_params *p, ps_model_kind kind, int rc);
 /* Why ps_sim_init refused parameter bad_param (its sim->bad_param) at
  * step dt_s: "(value unit, the range is min..max)", or for a Baumgarte gain
  * within its range but too large for the step (sim.h) the product and the
- * bound; "" for no entry. Static storage, overwritten by the next call. */
+ * bound, for a rolling radius above the unloaded one both radii; "" for no
+ * entry. Static storage, overwritten by the next call. */
 const char *ps_sim_param_why(const ps_params *p, size_t bad_param, double dt_s);
 
 /* Whether the model can be set up from p (ps_sim_init on a probe in static
