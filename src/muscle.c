@@ -169,10 +169,20 @@ double ps_anderson_fl(const ps_anderson_coef *c, double theta_rad)
     return ps_fl_eval(c, theta_rad, &dfl);
 }
 
+/* NaN when any of the inputs is (muscle.h: NaN in, NaN out), else 0. */
+static double nan_of(double a, double b, double c, double d, double e)
+{
+    return (a != a || b != b || c != c || d != d || e != e) ? a + b + c + d + e : 0.0;
+}
+
 double ps_anderson_fv(const ps_anderson_coef *c, double velocity_scale, double omega_rad_s)
 {
     double dfv;
     double s_v = ps_clamp(velocity_scale, PS_ANDERSON_VSCALE_MIN, PS_ANDERSON_SCALE_MAX);
+    const double nan_in = nan_of(velocity_scale, omega_rad_s, 0.0, 0.0, 0.0);
+    if (nan_in != 0.0) {
+        return nan_in;
+    }
     return ps_fv_eval(c, s_v, omega_rad_s, &dfv);
 }
 
@@ -198,8 +208,13 @@ void ps_anderson_eval(const ps_anderson_coef *c, double mgh_Nm, double strength_
     double fl = ps_fl_eval(c, theta_rad, &dfl);
     double fv = ps_fv_eval(c, s_v, omega_rad_s, &dfv);
     double peak = s_f * c->c1 * mgh; /* isometric peak, N*m */
+    const double nan_in = nan_of(mgh_Nm, strength_scale, velocity_scale, theta_rad, omega_rad_s);
     if (!(peak > 0.0) && peak == peak) {
         peak = 0.0; /* a negative C1 never makes a negative maximum */
+    }
+    if (nan_in != 0.0) {
+        out->fl = out->fv = out->tmax_Nm = out->dtmax_dtheta = out->dtmax_domega = nan_in;
+        return;
     }
     out->fl = fl;
     out->fv = fv;
@@ -219,8 +234,12 @@ double ps_anderson_tmax(const ps_anderson_coef *c, double mgh_Nm, double strengt
     double fl = ps_fl_eval(c, theta_rad, NULL);
     double fv = ps_fv_eval(c, s_v, omega_rad_s, NULL);
     double peak = s_f * c->c1 * mgh;
+    const double nan_in = nan_of(mgh_Nm, strength_scale, velocity_scale, theta_rad, omega_rad_s);
     if (!(peak > 0.0) && peak == peak) {
         peak = 0.0;
+    }
+    if (nan_in != 0.0) {
+        return nan_in;
     }
     return peak * fl * fv;
 }

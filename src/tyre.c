@@ -171,8 +171,8 @@ double ps_tyre_deflection_rate(const ps_tyre_params *p, double fz_N, double u_m,
     double w;
     double k_sl = 3.0 / (p->B * p->C);
     double k_lim;
-    if (fz_N != fz_N) {
-        return fz_N;
+    if (fz_N != fz_N || u_m != u_m || slip_speed_m_s != slip_speed_m_s || vx_m_s != vx_m_s) {
+        return fz_N + u_m + slip_speed_m_s + vx_m_s; /* NaN in, NaN out (tyre.h) */
     }
     if (!(fz_N > 0.0)) {
         /* in the air: no ground to wind the tread up against; it springs
@@ -207,9 +207,10 @@ void ps_tyre_fx_parts(const ps_tyre_params *p, double fz_N, double u_m, double s
     double fx;
     o->kappa = k1;
     o->kappa_damped = k2;
-    if (fz_N != fz_N) {
-        o->fx_N = fz_N;
-        o->fx_spring_N = fz_N;
+    if (fz_N != fz_N || u_m != u_m || slip_speed_m_s != slip_speed_m_s || vx_m_s != vx_m_s) {
+        const double nan_in = fz_N + u_m + slip_speed_m_s + vx_m_s; /* NaN in, NaN out */
+        o->fx_N = nan_in;
+        o->fx_spring_N = nan_in;
         return;
     }
     if (!(fz_N > 0.0)) {

@@ -526,6 +526,22 @@ static void activation_dynamics(void)
     PS_INFO("semigroup error of the exact update over 50 random cases: %.1e", worst_semi);
 }
 
+/* NaN in gives NaN out (muscle.h): a NaN rate or angle came back as 0. */
+static void nan_in_nan_out(void)
+{
+    ps_anderson_out o;
+    PS_CHECK(isnan(ps_anderson_tmax(male(0), 1500.0, 1.5, NAN, 0.9, 1.0)));
+    PS_CHECK(isnan(ps_anderson_tmax(male(0), 1500.0, 1.0, 1.0, 0.9, NAN)));
+    PS_CHECK(isnan(ps_anderson_tmax(male(0), 1500.0, 1.0, 1.0, NAN, 1.0)));
+    PS_CHECK(isnan(ps_anderson_tmax(male(0), NAN, 1.0, 1.0, 0.9, 1.0)));
+    PS_CHECK(isnan(ps_anderson_fv(male(0), NAN, 1.0)));
+    PS_CHECK(isnan(ps_anderson_fv(male(0), 1.0, NAN)));
+    ps_anderson_eval(male(0), 1500.0, 1.0, 1.0, 0.9, NAN, &o);
+    PS_CHECK(isnan(o.tmax_Nm) && isnan(o.fv) && isnan(o.dtmax_domega));
+    /* finite inputs: finite as before */
+    PS_CHECK(isfinite(ps_anderson_tmax(male(0), 1500.0, 1.0, 1.0, 0.9, 1.0)));
+}
+
 int main(void)
 {
     PS_RUN(isometric_peaks_default_rider);
@@ -544,5 +560,6 @@ int main(void)
     PS_RUN(tmax_is_eval_bit_for_bit);
     PS_RUN(check_rejects_bad_parameters);
     PS_RUN(activation_dynamics);
+    PS_RUN(nan_in_nan_out);
     return ps_test_summary("muscle");
 }

@@ -564,6 +564,22 @@ static void finite_for_extreme_inputs(void)
     }
 }
 
+/* NaN in gives NaN out (tyre.h): a NaN speed or deflection came back as
+ * a plausible force (251 N) or rate. */
+static void nan_in_nan_out(void)
+{
+    ps_tyre_long_out o;
+    PS_CHECK(isnan(ps_tyre_fx(&P, 500.0, 0.01, 0.1, NAN)));
+    PS_CHECK(isnan(ps_tyre_fx(&P, 500.0, 0.01, NAN, 5.0)));
+    PS_CHECK(isnan(ps_tyre_fx(&P, 500.0, NAN, 0.1, 5.0)));
+    PS_CHECK(isnan(ps_tyre_deflection_rate(&P, 500.0, NAN, 1.0, 0.0)));
+    PS_CHECK(isnan(ps_tyre_deflection_rate(&P, 500.0, 0.0, 1.0, NAN)));
+    PS_CHECK(isnan(ps_tyre_deflection_rate(&P, 0.0, 0.01, NAN, 1.0))); /* in the air too */
+    ps_tyre_long_eval(&P, 500.0, 0.01, NAN, 5.0, &o);
+    PS_CHECK(isnan(o.fx_N) && isnan(o.dudt_m_s));
+    PS_CHECK(isfinite(ps_tyre_fx(&P, 500.0, 0.01, 0.1, 5.0)));
+}
+
 int main(void)
 {
     PS_RUN(defaults_and_check);
@@ -578,5 +594,6 @@ int main(void)
     PS_RUN(standstill_modes_at_the_models_defaults);
     PS_RUN(energy_outputs);
     PS_RUN(finite_for_extreme_inputs);
+    PS_RUN(nan_in_nan_out);
     return ps_test_summary("tyre");
 }
