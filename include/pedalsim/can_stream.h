@@ -133,8 +133,8 @@
  *   are never stale once received.
  *
  * Memory and time
- *   Both objects are caller-owned, fixed size (ps_can_tx 408 bytes,
- *   ps_can_rx 872 bytes on x86-64), no heap, no statics. ps_can_tx_step costs
+ *   Both objects are caller-owned, fixed size (ps_can_tx 424 bytes,
+ *   ps_can_rx 1088 bytes on x86-64), no heap, no statics. ps_can_tx_step costs
  *   O(number of messages) plus the packing of the due frames, whatever the
  *   values (a crank angle is reduced exactly: at most ~2100 shift-subtract
  *   steps of ps_fmod for the largest doubles, a few for real angles);
@@ -188,7 +188,8 @@ typedef struct {
     uint8_t table;              /* PS_CAN_RUN_INFO_TABLE_*_CHOICE                     */
     uint8_t brake_mode;         /* PS_CAN_FLYWHEEL_BRAKE_MODE_*_CHOICE (OFF..FALLBACK)*/
     uint16_t fault_flags;       /* PS_CAN_STATUS_FAULT_FLAGS_*_CHOICE bits; the stream
-                                   adds SATURATED itself                              */
+                                   adds SATURATED itself; the signal has 12 bits:
+                                   bits 12..15 are not sent                          */
     double effort_pct;          /* rider effort level in use, 0..100 %               */
     double target_cadence_rpm;  /* effort controller's cadence target, 0 = none      */
     double flywheel_rpm;        /* trainer/ergometer flywheel speed, >= 0            */

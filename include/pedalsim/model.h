@@ -90,7 +90,7 @@
  *   on the same gear.
  *
  * Memory and time
- *   ps_model is about 2 kB (2024 bytes on x86-64), caller-owned, constant
+ *   ps_model is about 2 kB (2040 bytes on x86-64), caller-owned, constant
  *   after ps_model_init. ps_model_deriv() uses about 3.3 kB of stack
  *   (x86-64, -O2: its own frame ~2.1 kB with the assembled equations, the
  *   solver ~1.2 kB; tests/bench-model-stack.sh) and no heap; one evaluation
@@ -287,8 +287,8 @@ void ps_model_joints(const ps_model *m, const double *x, double angle_rad[PS_N_J
  * Returns PS_OK; PS_ERR_ARG (p, foot_angle, foot_rate or joint_torque_Nm
  * NULL); parameter errors as ps_params_check; PS_ERR_NONFINITE (non-finite
  * input); PS_ERR_RANGE (a pedal out of reach); PS_ERR_SINGULAR.
- * Uses about 7 kB of stack (it builds a ps_model from a copy of *p, then
- * evaluates it); not for the step path.
+ * Uses about 7.8 kB of stack (7,804 B on the Cortex-M7, port.h: it builds a
+ * ps_model from a copy of *p, then evaluates it); not for the step path.
  */
 int ps_model_ergometer_accel(const ps_params *p, double crank_rad, double crank_rate,
                              const double foot_angle[2], const double foot_rate[2],

@@ -136,8 +136,9 @@ extern const ps_anderson_coef ps_anderson_young_female[PS_N_EXERTION];
 const char *ps_exertion_name(int exertion);
 
 /* Validate one coefficient row and the scales: PS_OK, PS_ERR_ARG (c NULL),
- * PS_ERR_NONFINITE (any value non-finite), PS_ERR_RANGE (C1 < 0, C2 <= 0,
- * C4 <= 0, C5 <= C4, C6 < 0, strength_scale outside [0, PS_ANDERSON_SCALE_MAX],
+ * PS_ERR_NONFINITE (any value non-finite), PS_ERR_RANGE (C1 outside [0, 10],
+ * C2 outside (0, 100], |C3| > 2 pi, C4 <= 0, C5 <= C4 or C5 > 1e3, C6
+ * outside [0, 100], strength_scale outside [0, PS_ANDERSON_SCALE_MAX],
  * velocity_scale outside [PS_ANDERSON_VSCALE_MIN, PS_ANDERSON_SCALE_MAX]). */
 int ps_anderson_check(const ps_anderson_coef *c, double strength_scale, double velocity_scale);
 

@@ -19,10 +19,13 @@
  *   builds' objects): every object (ps_sim, ps_scenario...) is the
  *   caller's, in any storage, and a step is a function of its arguments.
  *   Core calls on different objects may run in different contexts; one
- *   object is never used by two at once. Stack: the deepest core call,
- *   ps_sim_step, needs 4,564 B on the Cortex-M7 (GCC 12 -O2, static call
- *   graph, tests/test-cortex-m7.sh); size the stack for that plus the
- *   application's frames plus the interrupt frames.
+ *   object is never used by two at once. Stack on the Cortex-M7 (GCC 12
+ *   -O2, static call graph, tests/test-cortex-m7.sh): ps_sim_step 4,564 B,
+ *   ps_scenario_step (which steps the simulator) 4,620 B, ps_sim_init
+ *   3,932 B, ps_scenario_init 4,004 B; size the stack for the deepest the
+ *   application calls plus its own frames plus the interrupt frames. The
+ *   validation entry ps_model_ergometer_accel (model.h) needs 7,804 B and
+ *   is not for a port's step path.
  * Floating point
  *   IEEE binary64, round to nearest, subnormals kept (no flush-to-zero),
  *   FP exceptions not trapped: the reset state the port must set up

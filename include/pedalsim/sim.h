@@ -9,7 +9,7 @@
  *
  * Memory and time
  *   ps_sim is a caller-owned struct of fixed size (no heap, no hidden
- *   statics; every RK stage buffer lives inside it): 5440 bytes on x86-64.
+ *   statics; every RK stage buffer lives inside it): 5456 bytes on x86-64.
  *   A step costs the RK method's stage count in model evaluations (the
  *   end-of-step evaluation doubles as the next first stage; one more when
  *   the command torques or the brake change), one projection and one energy

@@ -184,18 +184,21 @@
 #define PS_TYRE_PEN_MAX_M 1.0
 #define PS_TYRE_PEN_RATE_MAX_M_S 1.0e3
 
+/* The ranges are those ps_tyre_params_check enforces. */
 typedef struct {
     /* vertical */
-    double k_N_m;            /* radial stiffness, N/m, > 0                       */
-    double c_Ns_m;           /* radial damping, N*s/m, >= 0                      */
-    double damping_ramp_m;   /* penetration over which damping ramps in, m, >= 0 */
+    double k_N_m;            /* radial stiffness, N/m, (0, 1e9]                  */
+    double c_Ns_m;           /* radial damping, N*s/m, [0, 1e7]                  */
+    double damping_ramp_m;   /* penetration over which damping ramps in, m,
+                                [0, 0.1]                                         */
     /* Magic Formula, pure longitudinal slip */
-    double B, C, D, E;       /* stiffness, shape, peak (friction coeff.), curvature */
+    double B, C, D, E;       /* stiffness (0, 1e3], shape (0, 2), peak (friction
+                                coeff.) (0, 10], curvature [-100, 1]             */
     double kappa_max;        /* clamp on |kappa|, (0, 10]                        */
     /* transient slip */
-    double sigma_m;          /* relaxation length, m, > 0                        */
-    double v_low_m_s;        /* low-speed damping threshold V_low, m/s, > 0      */
-    double vlow_damping_s_m; /* k_Vlow0 / F_z, s/m, >= 0 (0 = no damping)        */
+    double sigma_m;          /* relaxation length, m, [1e-3, 10]                 */
+    double v_low_m_s;        /* low-speed damping threshold V_low, m/s, (0, 100] */
+    double vlow_damping_s_m; /* k_Vlow0 / F_z, s/m, [0, 1e3] (0 = no damping)    */
 } ps_tyre_params;
 
 /* Fill with the defaults above. p not NULL. */

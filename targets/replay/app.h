@@ -91,7 +91,7 @@ void ps_app_bench_begin(void);
 void ps_app_bench_end(void);
 
 /* The application's one scenario instance (the largest object:
- * 7,504 B on the Cortex-M7, `replay`'s "# sizes" line), shared by replay,
+ * 7,536 B on the Cortex-M7, `replay`'s "# sizes" line), shared by replay,
  * bench and tick, which never run together. */
 extern ps_scenario ps_app_scenario;
 
