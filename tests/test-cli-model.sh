@@ -86,6 +86,16 @@ expect_usage "optimize: a gain fine at dt but not at the search's 2.5 ms, named"
     "cannot be set up at the search's step of 0.0025 s (the parameters of $tmp/bg2.cfg): parameter baumgarte_beta_1_s: value out of range (150 1/s at dt 0.0025 s: baumgarte_beta_1_s * dt = 0.375" \
     "$PS" optimize --model ergometer --config "$tmp/bg2.cfg" --duration 0.5 --quiet --out "$tmp/bg.csv"
 check '[ ! -e "$tmp/bg.csv" ]' "optimize: nothing written"
+# the joints' range over a run: said in the summary, warned about when a
+# joint leaves the human range the model is valid in (it was checked at
+# t = 0 only: with the hip 0.83 m high the knee reached -24 deg unsaid)
+printf 'hip_z_m = 0.83\n' >"$tmp/hz.cfg"
+"$PS" sim --model track --config "$tmp/hz.cfg" >"$tmp/hz.out" 2>"$tmp/hz.err"
+check '[ $? -eq 0 ] && grep -q "^joint_range = OUTSIDE  (the right knee flexion reached -24\.[0-9]* deg at t = " "$tmp/hz.out" && grep -q "warning: a joint left the human range" "$tmp/hz.err"' \
+    "sim: a joint outside the model's human range during the run is named, with a warning"
+"$PS" sim --model track --table builtin >"$tmp/hz.out" 2>"$tmp/hz.err"
+check '[ $? -eq 0 ] && grep -q "^joint_range = within the human range" "$tmp/hz.out" && ! grep -q "warning: a joint" "$tmp/hz.err"' \
+    "sim: the built-in track table stays within the human range"
 "$PS" params --model track >"$tmp/pm.out" 2>&1
 check '[ $? -eq 0 ] && grep -q "^#   tyre_fz_rear_N = 524\.00" "$tmp/pm.out" && grep -q "^#   energy_J = 948\.74" "$tmp/pm.out"' \
     "params --model track: the initial state's static loads and energy"

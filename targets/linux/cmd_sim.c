@@ -39,6 +39,7 @@
 #include "cli.h"
 #include "config.h"
 #include "csv.h"
+#include "joint_watch.h"
 #include "out_file.h"
 #include "pedalsim/error.h"
 #include "pedalsim/excitation.h"
@@ -264,6 +265,7 @@ int ps_cmd_sim(int argc, char **argv)
     double diff_want = 0.0, diff_got = 0.0;
     int diff_col = -1;
     double peak_p = 0.0, peak_t = 0.0, max_pos = 0.0, max_drift = 0.0, max_res = 0.0;
+    ps_joint_watch jw;
     int rc, logging = 0;
     ps_replay rp;
     FILE *sum = stdout; /* the summary: on stderr when the log is on stdout */
@@ -406,6 +408,8 @@ int ps_cmd_sim(int argc, char **argv)
      * negative peak) */
     peak_p = out.crank_power_W;
     peak_t = out.crank_torque_total_Nm;
+    ps_joint_watch_init(&jw);
+    ps_joint_watch_add(&jw, &out);
     n = (unsigned long long)llround(o.duration_s / o.dt_s);
     if (logging) {
         ps_csv_row(&csv, &out, &in);
@@ -470,6 +474,7 @@ int ps_cmd_sim(int argc, char **argv)
         if (fabs(out.energy_residual_J) > max_res) {
             max_res = fabs(out.energy_residual_J);
         }
+        ps_joint_watch_add(&jw, &out);
         if (logging && ((i + 1) % (unsigned long long)o.every == 0 || i + 1 == n)) {
             ps_csv_row(&csv, &out, &in);
         }
@@ -493,6 +498,12 @@ int ps_cmd_sim(int argc, char **argv)
     fprintf(sum, "energy_residual_J = %.3e  (max |E - E0 - W_in + W_loss| %.3e; work in %.6f J, "
            "losses %.6f J)\n",
            out.energy_residual_J, max_res, out.work_in_J, out.work_loss_J);
+    ps_joint_watch_text(&jw, msg, sizeof msg);
+    fprintf(sum, "joint_range = %s\n", msg);
+    if (jw.worst_joint >= 0) {
+        fprintf(stderr, "pedalsim sim: warning: a joint left the human range the model is "
+                        "valid in (joint_range in the summary)\n");
+    }
     if (logging) {
         fprintf(sum, "log: %s (%lu rows)\n", o.log, csv.rows);
     }
