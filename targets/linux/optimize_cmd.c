@@ -20,9 +20,11 @@
  * dropped once its runs in progress end, and the best policy so far is
  * rendered and written (the table's solver line and the summary say
  * "interrupted"; the summary lists exactly the stages that ran). The same
- * signal again ends the process at once, writing nothing (cli.h). An interrupt during the check (--check) leaves the answer
- * complete: its table is not marked interrupted, and the summary says the
- * check was and decides nothing. "Best so far" is: during the opening chains (run_chains), the
+ * signal again ends the process at once, writing nothing (cli.h). An
+ * interrupt during the check (--check) leaves the answer complete: its
+ * table is not marked interrupted, and the summary says the check was
+ * (a gain below 0.5 % so far decides nothing; one of 0.5 % or more is NOT
+ * met). "Best so far" is: during the opening chains (run_chains), the
  * best complete chain's policy, or the interrupted chain's or the starting
  * policy when it scores higher at the table's conditions
  * (ps_opt_table_score); after them, the best policy of the interrupted
