@@ -96,6 +96,13 @@ check '[ $? -eq 0 ] && grep -q "^joint_range = OUTSIDE  (the right knee flexion 
 "$PS" sim --model track --table builtin >"$tmp/hz.out" 2>"$tmp/hz.err"
 check '[ $? -eq 0 ] && grep -q "^joint_range = within the human range" "$tmp/hz.out" && ! grep -q "warning: a joint" "$tmp/hz.err"' \
     "sim: the built-in track table stays within the human range"
+# an option given twice is refused (the last value silently won)
+expect_usage "sim: an option given twice refused" "pedalsim sim: option --model given twice (arguments 1 and 3): give it once" \
+    "$PS" sim --model track --model ergometer
+expect_usage "optimize: an option given twice refused" "option --seed given twice" \
+    "$PS" optimize --model track --seed 1 --seed 2 --quiet --out "$tmp/twice.csv"
+expect_usage "table2c: an option given twice refused" "option --out given twice" \
+    "$PS" table2c --out "$tmp/a.c" --out "$tmp/b.c" results/track.csv
 "$PS" params --model track >"$tmp/pm.out" 2>&1
 check '[ $? -eq 0 ] && grep -q "^#   tyre_fz_rear_N = 524\.00" "$tmp/pm.out" && grep -q "^#   energy_J = 948\.74" "$tmp/pm.out"' \
     "params --model track: the initial state's static loads and energy"

@@ -53,6 +53,13 @@ int ps_cli_is_whole(double q);
  * ./--NAME) on stderr with -1; 0 when val is a value (cli_value.c). */
 int ps_cli_value(const char *cmd, const char *opt, const char *val);
 
+/* An option that takes a value, given again: argv[a] is opt, and an earlier
+ * argv[1..a-1] is opt too (a value never starts with --, ps_cli_value).
+ * Prints "<cmd>: option <opt> given twice (arguments K and A): give it
+ * once" on stderr and returns -1 (the last value silently won); 0 when it
+ * is the first. */
+int ps_cli_once(const char *cmd, const char *opt, char **argv, int a);
+
 /* 0 until SIGINT or SIGTERM arrives after ps_cli_catch_interrupt(), then
  * 1 (cli_signal.c; one flag for the process, as signals are). */
 extern volatile sig_atomic_t ps_cli_interrupted;

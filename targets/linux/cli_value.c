@@ -21,3 +21,16 @@ int ps_cli_value(const char *cmd, const char *opt, const char *val)
     }
     return 0;
 }
+
+int ps_cli_once(const char *cmd, const char *opt, char **argv, int a)
+{
+    int k;
+    for (k = 1; k < a; k++) {
+        if (strcmp(argv[k], opt) == 0) {
+            fprintf(stderr, "%s: option %s given twice (arguments %d and %d): give it once\n",
+                    cmd, opt, k, a);
+            return -1;
+        }
+    }
+    return 0;
+}

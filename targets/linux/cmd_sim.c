@@ -153,7 +153,8 @@ static int parse_opts(int argc, char **argv, sim_opts *o)
             fprintf(stderr, "pedalsim sim: unknown option '%s'\n", opt);
             return -1;
         }
-        if (ps_cli_value("pedalsim sim", opt, val) != 0 || val == NULL) {
+        if (ps_cli_value("pedalsim sim", opt, val) != 0 || val == NULL ||
+            ps_cli_once("pedalsim sim", opt, argv, a) != 0) {
             return -1;
         }
         a++;

@@ -337,7 +337,8 @@ int ps_cmd_table2c(int argc, char **argv)
         }
         if (strcmp(opt, "--out") == 0 || strcmp(opt, "--angle-step") == 0 ||
             strcmp(opt, "--cadence-step") == 0) {
-            if (ps_cli_value("pedalsim table2c", opt, a + 1 < argc ? argv[a + 1] : NULL) != 0) {
+            if (ps_cli_value("pedalsim table2c", opt, a + 1 < argc ? argv[a + 1] : NULL) != 0 ||
+                ps_cli_once("pedalsim table2c", opt, argv, a) != 0) {
                 return PS_EXIT_USAGE;
             }
             a++;

@@ -142,7 +142,8 @@ static int parse_opts(int argc, char **argv, opt_opts *o)
             fprintf(stderr, "pedalsim optimize: unknown option '%s'\n", opt);
             return -1;
         }
-        if (ps_cli_value("pedalsim optimize", opt, val) != 0 || val == NULL) {
+        if (ps_cli_value("pedalsim optimize", opt, val) != 0 || val == NULL ||
+            ps_cli_once("pedalsim optimize", opt, argv, a) != 0) {
             return -1;
         }
         a++;
