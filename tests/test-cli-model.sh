@@ -93,6 +93,10 @@ printf 'hip_z_m = 0.83\n' >"$tmp/hz.cfg"
 "$PS" sim --model track --config "$tmp/hz.cfg" >"$tmp/hz.out" 2>"$tmp/hz.err"
 check '[ $? -eq 0 ] && grep -q "^joint_range = OUTSIDE  (the right knee flexion reached -24\.[0-9]* deg at t = " "$tmp/hz.out" && grep -q "warning: a joint left the human range" "$tmp/hz.err"' \
     "sim: a joint outside the model's human range during the run is named, with a warning"
+mkdir -p "$tmp/hzfig"
+"$PS" plot --table builtin:track --config "$tmp/hz.cfg" --force --out "$tmp/hzfig" >"$tmp/hz.out" 2>&1
+check '[ $? -eq 0 ] && grep -q "^  joint range: OUTSIDE  (the right knee flexion reached -2[0-9]\.[0-9]* deg" "$tmp/hz.out"' \
+    "plot: the same, in its summary of the table"
 "$PS" sim --model track --table builtin >"$tmp/hz.out" 2>"$tmp/hz.err"
 check '[ $? -eq 0 ] && grep -q "^joint_range = within the human range" "$tmp/hz.out" && ! grep -q "warning: a joint" "$tmp/hz.err"' \
     "sim: the built-in track table stays within the human range"

@@ -322,7 +322,7 @@ fi
 # 5. figures: well-formed SVG with the expected content
 $PS plot --table "$tmp/a1.csv" --out "$tmp/fig" >"$tmp/plot.out" 2>&1
 check "plot exits 0 and reproduces the distance and the trajectory" \
-    "[ $? -eq 0 ] && grep -q 'distance reproduced exactly' '$tmp/plot.out' && ! grep -q 'NOT reproduced' '$tmp/plot.out'"
+    "[ $? -eq 0 ] && grep -q 'distance reproduced exactly' '$tmp/plot.out' && ! grep -q 'NOT reproduced' '$tmp/plot.out' && grep -q '^  joint range: within the human range' '$tmp/plot.out'"
 # a recorded column that is not the trajectory (the torque changed above):
 # named, where the distance alone said "reproduced exactly"
 $PS plot --table "$tmp/tq.csv" --out "$tmp/fig" >"$tmp/plottq.out" 2>&1

@@ -48,6 +48,7 @@
 
 #include "cli.h"
 #include "config.h"
+#include "joint_watch.h"
 #include "out_file.h"
 #include "param_text.h"
 #include "pedalsim/error.h"
@@ -553,6 +554,24 @@ static int record_table(plot_table *t, ps_plot_data *d)
                d->table_diff_row + 1u == d->n ? "the end state, after row" : "row",
                d->table_diff_row, (double)d->table_diff_row * d->dt_s,
                ps_table_column_name(d->table_diff_col), d->table_diff_want, d->table_diff_got);
+    }
+    {
+        /* the joints against the model's human range, as sim reports them */
+        ps_joint_watch jw;
+        ps_outputs o;
+        size_t k;
+        int j;
+        memset(&o, 0, sizeof o);
+        ps_joint_watch_init(&jw);
+        for (k = 0; k < d->n; k++) {
+            o.t_s = d->t_s[k];
+            for (j = 0; j < PS_N_JOINT; j++) {
+                o.joint_angle_rad[j] = d->joint_rad[k * (size_t)PS_N_JOINT + (size_t)j];
+            }
+            ps_joint_watch_add(&jw, &o);
+        }
+        ps_joint_watch_text(&jw, msg, sizeof msg);
+        printf("  joint range: %s\n", msg);
     }
     ps_plot_revolutions(d, &rv);
     if (rv.n_rev > 0 && rv.falling) {
