@@ -52,17 +52,24 @@ static double max_diff(const double *a, const double *b, int n)
     return d;
 }
 
+/* Global error of method at dt0, dt0/2, dt0/4 against RK4 at dt0/32. */
+static void errors(const ps_params *p, ps_model_kind kind, int method, double dt0, double t_end,
+                   double e[3])
+{
+    double ref[2 * PS_MODEL_MAX_Q], x[2 * PS_MODEL_MAX_Q];
+    int n = 0, i;
+    PS_CHECK_EQ_INT(run(p, kind, PS_RK_RK4, dt0 / 32.0, t_end, ref, &n), 0);
+    for (i = 0; i < 3; i++) {
+        PS_CHECK_EQ_INT(run(p, kind, method, dt0 / (double)(1 << i), t_end, x, &n), 0);
+        e[i] = max_diff(x, ref, n);
+    }
+}
+
 static void check_order(const char *label, const ps_params *p, ps_model_kind kind, int method,
                         double dt0, double t_end, double lo, double hi)
 {
-    double ref[2 * PS_MODEL_MAX_Q], x[3][2 * PS_MODEL_MAX_Q], e[3];
-    int n = 0, i, ok = 1;
-    ok &= run(p, kind, PS_RK_RK4, dt0 / 32.0, t_end, ref, &n) == 0;
-    for (i = 0; i < 3; i++) {
-        ok &= run(p, kind, method, dt0 / (double)(1 << i), t_end, x[i], &n) == 0;
-        e[i] = max_diff(x[i], ref, n);
-    }
-    PS_CHECK(ok);
+    double e[3];
+    errors(p, kind, method, dt0, t_end, e);
     PS_INFO("%s %s: max state error %.3e / %.3e / %.3e at dt %.4g / %.4g / %.4g s, ratios %.2f "
             "%.2f",
             label, ps_rk_tableau_get(method)->name, e[0], e[1], e[2], dt0, dt0 / 2, dt0 / 4,
@@ -92,18 +99,6 @@ static void track_orders(void)
     check_order("track", &p, PS_MODEL_TRACK, PS_RK_HEUN, 2e-3, 0.5, 3.0, 5.0);
 }
 
-/* Global error at dt0, dt0/2, dt0/4 against dt0/32 (RK4). */
-static void errors(const ps_params *p, ps_model_kind kind, double dt0, double t_end, double e[3])
-{
-    double ref[2 * PS_MODEL_MAX_Q], x[2 * PS_MODEL_MAX_Q];
-    int n = 0, i;
-    PS_CHECK_EQ_INT(run(p, kind, PS_RK_RK4, dt0 / 32.0, t_end, ref, &n), 0);
-    for (i = 0; i < 3; i++) {
-        PS_CHECK_EQ_INT(run(p, kind, PS_RK_RK4, dt0 / (double)(1 << i), t_end, x, &n), 0);
-        e[i] = max_diff(x, ref, n);
-    }
-}
-
 static void trainer_orders(void)
 {
     ps_params p;
@@ -119,7 +114,7 @@ static void trainer_orders(void)
      * order (the same run with the ideal drive is the RK4 case above), at a
      * small error */
     p.drive_efficiency = 0.977;
-    errors(&p, PS_MODEL_TRAINER, 4e-3, 1.0, e);
+    errors(&p, PS_MODEL_TRAINER, PS_RK_RK4, 4e-3, 1.0, e);
     PS_INFO("trainer, drive efficiency 0.977, rk4: max state error %.3e / %.3e / %.3e at dt "
             "4 / 2 / 1 ms, ratios %.2f %.2f",
             e[0], e[1], e[2], e[0] / e[1], e[1] / e[2]);

@@ -7,6 +7,7 @@
 
 #include "pedalsim/error.h"
 #include "pedalsim/model.h"
+#include "param_text.h"
 
 const char *ps_sim_init_why(const ps_params *p, ps_model_kind kind, int rc)
 {
@@ -79,8 +80,11 @@ const char *ps_sim_param_why(const ps_params *p, size_t bad_param, double dt_s)
                        v, p->tyre_free_radius_m);
         return msg;
     }
-    (void)snprintf(msg, sizeof msg, "(%.17g %s, the range is %g..%g)", v, d->unit, d->min,
-                   d->max);
+    {
+        char range[160];
+        ps_param_range_words(d, range, sizeof range);
+        (void)snprintf(msg, sizeof msg, "(%.17g %s; its range: %s)", v, d->unit, range);
+    }
     return msg;
 }
 

@@ -29,7 +29,7 @@
 const char *ps_sim_init_why(const ps_params *p, ps_model_kind kind, int rc);
 
 /* Why ps_sim_init refused parameter bad_param (its sim->bad_param) at
- * step dt_s: "(value unit, the range is min..max)", or for a Baumgarte gain
+ * step dt_s: "(value unit; its range: ...)" (ps_param_range_words), or for a Baumgarte gain
  * within its range but too large for the step (sim.h) the product and the
  * bound, for a rolling radius above the unloaded one both radii; "" for no
  * entry. Static storage, overwritten by the next call. */
